@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(slungsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SLUNGSIM_WERROR "Treat warnings as errors" OFF)
+add_compile_options(-Wall -Wextra)
+if(SLUNGSIM_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# ---- dependencies (Debian packages only; see scripts/setup.sh) ----
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+# Bullet in double precision: Debian's libbullet-dev ships BulletConfig-float64.cmake whose
+# paths are relative to its root; turn it into an imported target.
+find_file(SLUNGSIM_BULLET_F64_CONFIG BulletConfig-float64.cmake
+          PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/bullet /usr/lib/cmake/bullet
+          REQUIRED)
+include(${SLUNGSIM_BULLET_F64_CONFIG})
+add_library(bullet_f64 INTERFACE)
+target_include_directories(bullet_f64 SYSTEM INTERFACE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
+target_compile_definitions(bullet_f64 INTERFACE BT_USE_DOUBLE_PRECISION)
+foreach(lib BulletDynamics-float64 BulletCollision-float64 LinearMath-float64)
+  find_library(SLUNGSIM_LIB_${lib} ${lib} PATHS ${BULLET_ROOT_DIR}/${BULLET_LIBRARY_DIRS} REQUIRED)
+  target_link_libraries(bullet_f64 INTERFACE ${SLUNGSIM_LIB_${lib}})
+endforeach()
+
+include(CTest)
+
+add_subdirectory(controllers)
+add_subdirectory(engine)
+add_subdirectory(worlds)
+add_subdirectory(render)
+add_subdirectory(bin)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)

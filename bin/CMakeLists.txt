@@ -1,0 +1,4 @@
+add_executable(slungsim slungsim.cpp)
+target_link_libraries(slungsim PRIVATE slungsim_worlds slungsim_engine slungsim_controllers
+                      slungsim_render CLI11::CLI11)
+set_target_properties(slungsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

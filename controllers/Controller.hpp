@@ -1,0 +1,73 @@
+#pragma once
+// The one interface every control law implements. Controllers see plain data only: no Bullet
+// types ever cross this boundary. Frames and signs are those of shared/paper/MODEL.md:
+// world W is x forward, y left, z up; body B is FLU; thrust along +z_B.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string_view>
+#include <vector>
+
+namespace slungsim {
+
+/// What the controller measures at a control tick (true state unless a sensor model is added).
+struct Observation {
+  double t_s = 0.0;                                          ///< simulated time
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();             ///< vehicle CoM position [m]
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();             ///< vehicle CoM velocity [m/s]
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();  ///< body-to-world attitude
+  Eigen::Vector3d w_B = Eigen::Vector3d::Zero();  ///< body angular rate, body frame [rad/s]
+  double alpha_rad = 0.0;         ///< rod angle from down-vertical in world x–z, + toward +x
+  double alpha_rate_rad_s = 0.0;  ///< d(alpha)/dt
+  double beta_rad = 0.0;          ///< rod angle from down-vertical in world y–z, + toward +y
+  double beta_rate_rad_s = 0.0;   ///< d(beta)/dt
+};
+
+/// What the vehicle should do at time t (position, velocity, acceleration feed-forward, yaw).
+struct Reference {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< [m]
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();  ///< [m/s]
+  Eigen::Vector3d a_W = Eigen::Vector3d::Zero();  ///< [m/s^2]
+  double yaw_rad = 0.0;
+};
+
+/// Collective thrust along +z_B and body torques; the vehicle's mixer turns it into rotor forces.
+struct Command {
+  double thrust_N = 0.0;
+  Eigen::Vector3d torque_B_Nm = Eigen::Vector3d::Zero();  ///< (roll, pitch, yaw) torques
+};
+
+/// What a controller may know about the plant it flies (nominal model values, SI units).
+struct PlantModel {
+  double vehicle_mass_kg = 0.6;
+  double payload_mass_kg = 0.1;                           ///< slung mass (plus rod mass, if any)
+  double rod_length_m = 0.2;                              ///< hinge to slung mass
+  Eigen::Vector3d inertia_B_kgm2{0.0075, 0.0075, 0.013};  ///< vehicle principal inertia
+  double gravity_m_s2 = 9.81;
+  double arm_length_m = 0.16;
+  double max_rotor_thrust_N = 4.0;
+  double control_period_s = 0.004;
+  double totalMass_kg() const { return vehicle_mass_kg + payload_mass_kg; }
+};
+
+/// A control law called at a fixed rate; its Command is held (zero-order hold) until the next call.
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// Called once per control period (the period is fixed and known at construction).
+  virtual Command update(const Observation& observation, const Reference& reference) = 0;
+  /// Clears all internal state (integrals, filters, observers).
+  virtual void reset() = 0;
+  virtual std::string_view name() const = 0;
+};
+
+/// Anything that gives the desired trajectory as a function of time.
+class ReferenceTrajectory {
+ public:
+  virtual ~ReferenceTrajectory() = default;
+  virtual Reference at(double t_s) const = 0;
+  /// Times at which the reference velocity changes abruptly (used by metrics: swing after stop).
+  virtual std::vector<double> abruptChangeTimes_s() const { return {}; }
+};
+
+}  // namespace slungsim

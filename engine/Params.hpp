@@ -1,0 +1,80 @@
+#pragma once
+// Parameters: plain structs, immutable after loading, SI units on every field. State lives apart
+// (engine/SimSample.hpp). Defaults are the paper's Table 1 where it gives a value; the others are
+// documented, typical values for a 0.6 kg vehicle with 0.16 m arms (see README, "Model choices").
+
+#include <Eigen/Core>
+#include <cstdint>
+
+namespace slungsim {
+
+struct RotorParams {
+  double arm_length_m = 0.16;               ///< d: CoM to each rotor, "+" layout (paper Table 1)
+  double max_thrust_N = 4.0;                ///< per rotor; thrust range [0, max_thrust_N]
+  double motor_time_constant_s = 0.0;       ///< first-order lag on rotor force; 0 = ideal
+  double yaw_moment_per_thrust_m = 0.016;   ///< reaction torque per unit rotor force
+  double thrust_coefficient_N_s2 = 1.5e-6;  ///< f = k w^2, only used to report rotor speed
+};
+
+struct VehicleParams {
+  double mass_kg = 0.6;                                   ///< M (paper Table 1)
+  Eigen::Vector3d inertia_B_kgm2{0.0075, 0.0075, 0.013};  ///< principal (Ixx, Iyy, Izz)
+  RotorParams rotors;
+};
+
+struct PayloadParams {
+  double mass_kg = 0.1;             ///< m: the slung point mass (paper Table 1)
+  double rod_length_m = 0.2;        ///< l: hinge to the mass centre (paper Table 1)
+  double rod_mass_kg = 0.0;         ///< uniform rod, 0 = massless (the paper's model)
+  double bob_radius_m = 0.0;        ///< solid-sphere bob inertia 2/5 m r^2; 0 = point mass
+  double hinge_offset_m = 0.0;      ///< hinge below the vehicle CoM along -z_B; 0 = paper
+  bool alpha_limit_enabled = true;  ///< mechanical stop on the hinge (joint-limit constraint)
+  double alpha_limit_rad = 0.7853981633974483;  ///< |hinge angle| bound, pi/4 (paper)
+  bool alpha_limit_fatal = false;               ///< hitting the stop ends the run with RodLimitHit
+  bool beta_enabled = false;           ///< second hinge about x; locked by a bearing in the paper
+  double bearing_friction_Nm_s = 0.0;  ///< viscous hinge friction, applied by the engine
+};
+
+/// Rates are integers of physics ticks: nothing is scheduled by adding floats.
+struct RateParams {
+  double physics_rate_hz = 1000.0;
+  int control_period_ticks = 4;  ///< 250 Hz
+  int log_period_ticks = 10;     ///< 100 Hz
+  double physicsPeriod_s() const { return 1.0 / physics_rate_hz; }
+  double controlRate_hz() const { return physics_rate_hz / control_period_ticks; }
+  double logRate_hz() const { return physics_rate_hz / log_period_ticks; }
+};
+
+/// Gaussian white noise added to the commanded inputs at every control update (paper Sec. 3).
+struct InputNoiseParams {
+  double thrust_variance_N2 = 0.0;
+  double torque_variance_Nm2 = 0.0;  ///< on each body torque component
+};
+
+struct InitialState {
+  Eigen::Vector3d p_W_m{3.0, 0.0, 0.0};  ///< paper Table 1: x(0)=3, z(0)=0
+  Eigen::Vector3d v_W_m_s = Eigen::Vector3d::Zero();
+  double roll_rad = 0.0, pitch_rad = 0.1, yaw_rad = 0.0;  ///< theta(0)=0.1 (Table 1)
+  Eigen::Vector3d w_B_rad_s = Eigen::Vector3d::Zero();
+  double alpha_rad = 0.1;  ///< absolute rod angle in x–z (Table 1)
+  double alpha_rate_rad_s = 0.0;
+  double beta_rad = 0.0, beta_rate_rad_s = 0.0;
+};
+
+/// A run stops with status Diverged when the state leaves these bounds (or is not finite).
+struct DivergenceLimits {
+  double max_distance_m = 10000.0;  ///< from the origin
+  double max_speed_m_s = 200.0;
+  double max_body_rate_rad_s = 200.0;
+};
+
+struct SimulationParams {
+  double duration_s = 20.0;
+  double gravity_m_s2 = 9.81;
+  RateParams rates;
+  InputNoiseParams input_noise;
+  DivergenceLimits limits;
+  std::uint64_t seed = 1;
+};
+
+}  // namespace slungsim

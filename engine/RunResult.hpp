@@ -1,0 +1,22 @@
+#pragma once
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace slungsim {
+
+/// A failed run is data, not a crash.
+enum class RunStatus { Completed, Diverged, RodLimitHit, Interrupted };
+
+std::string_view toString(RunStatus status);
+
+struct RunResult {
+  RunStatus status = RunStatus::Completed;
+  std::string message;  ///< human-readable reason when not Completed
+  double t_end_s = 0.0;
+  std::int64_t ticks = 0;
+  double wall_time_s = 0.0;
+  double realTimeFactor() const { return wall_time_s > 0 ? t_end_s / wall_time_s : 0.0; }
+};
+
+}  // namespace slungsim

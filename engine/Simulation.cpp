@@ -1,0 +1,251 @@
+#include "engine/Simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "controllers/Attitude.hpp"
+#include "engine/RandomStreams.hpp"
+#include "engine/SlungPayload.hpp"
+
+namespace slungsim {
+namespace {
+
+void validateRates(const RateParams& r) {
+  if (!(r.physics_rate_hz > 0) || !std::isfinite(r.physics_rate_hz)) {
+    throw std::invalid_argument("rates.physics_hz must be > 0");
+  }
+  if (r.control_period_ticks < 1) {
+    throw std::invalid_argument("rates.control_hz must divide rates.physics_hz (>= 1 tick)");
+  }
+  if (r.log_period_ticks < 1) {
+    throw std::invalid_argument("rates.log_hz must divide rates.physics_hz (>= 1 tick)");
+  }
+}
+
+}  // namespace
+
+PlantModel plantModelFor(const SimulationSetup& s) {
+  PlantModel p;
+  p.vehicle_mass_kg = s.vehicle.mass_kg;
+  p.payload_mass_kg = s.payload.mass_kg + s.payload.rod_mass_kg;
+  p.rod_length_m = s.payload.rod_length_m;
+  p.inertia_B_kgm2 = s.vehicle.inertia_B_kgm2;
+  p.gravity_m_s2 = s.sim.gravity_m_s2;
+  p.arm_length_m = s.vehicle.rotors.arm_length_m;
+  p.max_rotor_thrust_N = s.vehicle.rotors.max_thrust_N;
+  p.control_period_s = s.sim.rates.control_period_ticks / s.sim.rates.physics_rate_hz;
+  return p;
+}
+
+Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller> controller,
+                       std::shared_ptr<const ReferenceTrajectory> reference)
+    : setup_(setup),
+      dt_s_(1.0 / setup.sim.rates.physics_rate_hz),
+      total_ticks_(0),
+      controller_(std::move(controller)),
+      reference_(std::move(reference)),
+      mixer_(setup.vehicle.rotors),
+      input_noise_rng_(RandomStreams(setup.sim.seed).stream("input_noise")) {
+  validateRates(setup.sim.rates);
+  if (!controller_) throw std::invalid_argument("a controller is required");
+  if (!reference_) throw std::invalid_argument("a reference trajectory is required");
+  if (!(setup.sim.duration_s > 0)) throw std::invalid_argument("duration_s must be > 0");
+  if (setup.vehicle.rotors.motor_time_constant_s < 0) {
+    throw std::invalid_argument("vehicle.rotors.motor_time_constant_s must be >= 0");
+  }
+  if (setup.sim.input_noise.thrust_variance_N2 < 0 ||
+      setup.sim.input_noise.torque_variance_Nm2 < 0) {
+    throw std::invalid_argument("noise variances must be >= 0");
+  }
+  total_ticks_ = std::llround(setup.sim.duration_s * setup.sim.rates.physics_rate_hz);
+  vehicle_ =
+      std::make_unique<VehicleModel>(setup.vehicle, setup.payload, setup.sim.gravity_m_s2, dt_s_);
+  vehicle_->setInitialState(setup.initial);
+  controller_->reset();
+}
+
+Simulation::~Simulation() = default;
+
+PlantModel Simulation::plantModel() const {
+  return plantModelFor(setup_);
+}
+
+void Simulation::addForceField(std::unique_ptr<ForceField> field) {
+  fields_.push_back(std::move(field));
+}
+
+void Simulation::addTickHook(TickHook hook) {
+  tick_hooks_.push_back(std::move(hook));
+}
+
+void Simulation::addObserver(int period_ticks, Observer callback) {
+  if (period_ticks < 1) throw std::invalid_argument("observer period must be >= 1 tick");
+  observers_.push_back({period_ticks, std::move(callback)});
+}
+
+void Simulation::controlUpdate() {
+  const double t = time_s();
+  Observation o;
+  o.t_s = t;
+  const BodyKinematics k = vehicle_->kinematics();
+  o.p_W = k.p_vehicle_W;
+  o.v_W = k.v_vehicle_W;
+  o.q_WB = vehicle_->attitude_WB();
+  o.w_B = k.w_B;
+  vehicle_->rodAngles(o.alpha_rad, o.alpha_rate_rad_s, o.beta_rad, o.beta_rate_rad_s);
+  held_reference_ = reference_->at(t);
+  Command c = controller_->update(o, held_reference_);
+  const InputNoiseParams& noise = setup_.sim.input_noise;
+  if (noise.thrust_variance_N2 > 0 || noise.torque_variance_Nm2 > 0) {
+    std::normal_distribution<double> unit(0.0, 1.0);
+    c.thrust_N += std::sqrt(noise.thrust_variance_N2) * unit(input_noise_rng_);
+    for (int i = 0; i < 3; ++i) {
+      c.torque_B_Nm[i] += std::sqrt(noise.torque_variance_Nm2) * unit(input_noise_rng_);
+    }
+  }
+  held_command_ = c;
+  rotor_command_N_ = mixer_.rotorForces_N(c);
+  if (first_command_) {
+    rotor_force_N_ = rotor_command_N_;  // rotors start spun up to the first command
+    first_command_ = false;
+  }
+}
+
+SimSample Simulation::sample() const {
+  SimSample s;
+  s.tick = tick_;
+  s.t_s = time_s();
+  s.body = vehicle_->kinematics();
+  s.q_WB = vehicle_->attitude_WB();
+  const EulerZYX e = eulerZYX(s.q_WB);
+  s.roll_rad = e.roll_rad;
+  s.pitch_rad = e.pitch_rad;
+  s.yaw_rad = e.yaw_rad;
+  vehicle_->rodAngles(s.alpha_rad, s.alpha_rate_rad_s, s.beta_rad, s.beta_rate_rad_s);
+  s.hinge_alpha_rad = vehicle_->hinges().alpha_q_rad;
+  s.command = held_command_;
+  s.rotor_thrust_N = rotor_force_N_;
+  const double kf = setup_.vehicle.rotors.thrust_coefficient_N_s2;
+  for (int i = 0; i < 4; ++i) {
+    s.rotor_speed_rad_s[i] =
+        Mixer::kSpinDirection[i] * (kf > 0 ? std::sqrt(std::max(0.0, rotor_force_N_[i]) / kf) : 0);
+  }
+  s.reference = held_reference_;
+  s.aero = accumulator_.aero;
+  return s;
+}
+
+void Simulation::notifyObservers(bool final_sample) {
+  bool any = false;
+  for (const ObserverEntry& o : observers_) {
+    if (final_sample || tick_ % o.period_ticks == 0) any = true;
+  }
+  if (!any) return;
+  const SimSample s = sample();
+  for (const ObserverEntry& o : observers_) {
+    if (final_sample || tick_ % o.period_ticks == 0) o.callback(s);
+  }
+}
+
+bool Simulation::checkDivergence(std::string& why) const {
+  const BodyKinematics k = vehicle_->kinematics();
+  const HingeState h = vehicle_->hinges();
+  std::ostringstream msg;
+  if (!k.p_vehicle_W.allFinite() || !k.v_vehicle_W.allFinite() || !k.w_B.allFinite() ||
+      !k.R_WB.allFinite() || !std::isfinite(h.alpha_q_rad) || !std::isfinite(h.alpha_qd_rad_s) ||
+      !std::isfinite(h.beta_q_rad) || !std::isfinite(h.beta_qd_rad_s)) {
+    msg << "state became NaN/Inf";
+  } else if (k.p_vehicle_W.norm() > setup_.sim.limits.max_distance_m) {
+    msg << "vehicle " << k.p_vehicle_W.norm()
+        << " m from the origin (limits.max_distance_m = " << setup_.sim.limits.max_distance_m
+        << ")";
+  } else if (k.v_vehicle_W.norm() > setup_.sim.limits.max_speed_m_s) {
+    msg << "vehicle speed " << k.v_vehicle_W.norm()
+        << " m/s (limits.max_speed_m_s = " << setup_.sim.limits.max_speed_m_s << ")";
+  } else if (k.w_B.norm() > setup_.sim.limits.max_body_rate_rad_s ||
+             std::abs(h.alpha_qd_rad_s) > setup_.sim.limits.max_body_rate_rad_s) {
+    msg << "angular rate above limits.max_body_rate_rad_s = "
+        << setup_.sim.limits.max_body_rate_rad_s << " rad/s";
+  } else {
+    return false;
+  }
+  why = msg.str();
+  return true;
+}
+
+bool Simulation::step() {
+  if (finished_) return false;
+  if (tick_ >= total_ticks_) {
+    notifyObservers(true);
+    result_.status = RunStatus::Completed;
+    finished_ = true;
+    return false;
+  }
+  const double t = time_s();
+  if (tick_ % setup_.sim.rates.control_period_ticks == 0) controlUpdate();
+  for (const TickHook& hook : tick_hooks_) hook(t);
+  accumulator_.clear();
+  if (!fields_.empty()) {
+    const BodyKinematics k = vehicle_->kinematics();
+    for (const auto& field : fields_) field->accumulate(t, k, accumulator_);
+  }
+  notifyObservers(false);
+  // Motor lag: exact discretisation of tau f' = f_cmd - f over one tick.
+  const double tau = setup_.vehicle.rotors.motor_time_constant_s;
+  const double blend = tau > 0 ? 1.0 - std::exp(-dt_s_ / tau) : 1.0;
+  for (int i = 0; i < 4; ++i) {
+    rotor_force_N_[i] += blend * (rotor_command_N_[i] - rotor_force_N_[i]);
+  }
+  vehicle_->applyRotorForces(rotor_force_N_);
+  for (const PointForce& f : accumulator_.forces) vehicle_->applyPointForce(f);
+  vehicle_->step();
+  ++tick_;
+
+  std::string why;
+  if (checkDivergence(why)) {
+    result_.status = RunStatus::Diverged;
+    std::ostringstream msg;
+    msg << "diverged at t = " << time_s() << " s: " << why;
+    result_.message = msg.str();
+    finished_ = true;
+    return false;
+  }
+  if (setup_.payload.alpha_limit_enabled && setup_.payload.alpha_limit_fatal) {
+    const HingeState h = vehicle_->hinges();
+    const double margin = 1e-3;
+    if (std::abs(h.alpha_q_rad) >= setup_.payload.alpha_limit_rad - margin ||
+        std::abs(h.beta_q_rad) >= setup_.payload.alpha_limit_rad - margin) {
+      notifyObservers(true);
+      result_.status = RunStatus::RodLimitHit;
+      std::ostringstream msg;
+      msg << "rod reached its mechanical stop (" << setup_.payload.alpha_limit_rad
+          << " rad) at t = " << time_s() << " s";
+      result_.message = msg.str();
+      finished_ = true;
+      return false;
+    }
+  }
+  return true;
+}
+
+RunResult Simulation::run(const std::atomic<bool>* stop_requested) {
+  const auto start = std::chrono::steady_clock::now();
+  while (step()) {
+    if (stop_requested != nullptr && stop_requested->load(std::memory_order_relaxed)) {
+      notifyObservers(true);
+      result_.status = RunStatus::Interrupted;
+      result_.message = "interrupted at t = " + std::to_string(time_s()) + " s";
+      finished_ = true;
+      break;
+    }
+  }
+  result_.t_end_s = time_s();
+  result_.ticks = tick_;
+  result_.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result_;
+}
+
+}  // namespace slungsim

@@ -1,0 +1,328 @@
+#include "engine/VehicleModel.hpp"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "engine/Mixer.hpp"
+#include "engine/SlungPayload.hpp"
+
+static_assert(sizeof(btScalar) == sizeof(double), "slungsim needs Bullet in double precision");
+
+namespace slungsim {
+namespace {
+
+btVector3 toBt(const Eigen::Vector3d& v) {
+  return btVector3(v.x(), v.y(), v.z());
+}
+Eigen::Vector3d toEigen(const btVector3& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+Eigen::Matrix3d rotY(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
+}
+Eigen::Matrix3d rotX(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix();
+}
+
+constexpr double kGimbalMass_kg = 1e-6;  // the beta gimbal is (almost) massless
+constexpr double kGimbalInertia_kgm2 = 1e-10;
+
+}  // namespace
+
+struct VehicleModel::Bullet {
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::unique_ptr<btMultiBody> body;
+  std::unique_ptr<btSphereShape> base_shape, link_shape;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  int alpha_link = 0;  ///< link whose joint is the alpha hinge
+  int rod_link = 0;    ///< link that carries the rod and mass
+  bool has_beta = false;
+  PayloadMassProperties mass_props;
+};
+
+VehicleModel::VehicleModel(const VehicleParams& vehicle, const PayloadParams& payload,
+                           double gravity_m_s2, double dt_s)
+    : vehicle_(vehicle), payload_(payload), gravity_m_s2_(gravity_m_s2), dt_s_(dt_s) {
+  if (!(vehicle.mass_kg > 0)) throw std::invalid_argument("vehicle.mass_kg must be > 0");
+  if (!((vehicle.inertia_B_kgm2.array() > 0).all())) {
+    throw std::invalid_argument("vehicle.inertia_kgm2 must be > 0 on every axis");
+  }
+  if (!(dt_s > 0)) throw std::invalid_argument("physics period must be > 0");
+  bullet_ = std::make_unique<Bullet>();
+  Bullet& b = *bullet_;
+  b.mass_props = SlungPayload::massProperties(payload);
+  b.has_beta = payload.beta_enabled;
+  b.world = std::make_unique<btMultiBodyDynamicsWorld>(&b.dispatcher, &b.broadphase, &b.solver,
+                                                       &b.collision_config);
+  b.world->setGravity(btVector3(0, 0, -gravity_m_s2));
+
+  const int n_links = b.has_beta ? 2 : 1;
+  b.body = std::make_unique<btMultiBody>(n_links, vehicle.mass_kg, toBt(vehicle.inertia_B_kgm2),
+                                         /*fixedBase=*/false, /*canSleep=*/false);
+  const btVector3 hinge_from_com_B(0, 0, -payload.hinge_offset_m);
+  const btVector3 rod_inertia(b.mass_props.inertia_perp_kgm2, b.mass_props.inertia_perp_kgm2,
+                              b.mass_props.inertia_axial_kgm2);
+  const btVector3 pivot_to_rod_com(0, 0, -b.mass_props.com_distance_m);
+  const btQuaternion no_rotation = btQuaternion::getIdentity();
+  if (b.has_beta) {
+    b.alpha_link = 0;
+    b.rod_link = 1;
+    b.body->setupRevolute(
+        0, kGimbalMass_kg, btVector3(kGimbalInertia_kgm2, kGimbalInertia_kgm2, kGimbalInertia_kgm2),
+        -1, no_rotation, btVector3(0, 1, 0), hinge_from_com_B, btVector3(0, 0, 0), true);
+    b.body->setupRevolute(1, b.mass_props.link_mass_kg, rod_inertia, 0, no_rotation,
+                          btVector3(1, 0, 0), btVector3(0, 0, 0), pivot_to_rod_com, true);
+  } else {
+    b.alpha_link = b.rod_link = 0;
+    b.body->setupRevolute(0, b.mass_props.link_mass_kg, rod_inertia, -1, no_rotation,
+                          btVector3(0, 1, 0), hinge_from_com_B, pivot_to_rod_com, true);
+  }
+  b.body->finalizeMultiDof();
+  // Bullet defaults to 0.04 linear and angular damping, which would silently damp the swing.
+  b.body->setLinearDamping(0.0);
+  b.body->setAngularDamping(0.0);
+  b.body->setCanSleep(false);
+  b.body->setMaxCoordinateVelocity(1e6);
+  b.body->setUseGyroTerm(true);
+  b.body->setHasSelfCollision(false);
+  b.world->addMultiBody(b.body.get());
+
+  // Colliders exist only so that the constraint solver groups the body into an island (joint
+  // limits are solved per island); their filter mask is 0, so nothing ever collides.
+  b.base_shape = std::make_unique<btSphereShape>(0.05);
+  b.link_shape = std::make_unique<btSphereShape>(0.01);
+  auto add_collider = [&](int link, btSphereShape* shape) {
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(b.body.get(), link);
+    collider->setCollisionShape(shape);
+    b.world->addCollisionObject(collider.get(), 0, 0);
+    if (link < 0) {
+      b.body->setBaseCollider(collider.get());
+    } else {
+      b.body->getLink(link).m_collider = collider.get();
+    }
+    b.colliders.push_back(std::move(collider));
+  };
+  add_collider(-1, b.base_shape.get());
+  for (int i = 0; i < n_links; ++i) add_collider(i, b.link_shape.get());
+
+  if (payload.alpha_limit_enabled) {
+    for (int i = 0; i < n_links; ++i) {
+      auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(
+          b.body.get(), i, -payload.alpha_limit_rad, payload.alpha_limit_rad);
+      b.world->addMultiBodyConstraint(limit.get());
+      b.limits.push_back(std::move(limit));
+    }
+  }
+}
+
+VehicleModel::~VehicleModel() {
+  if (!bullet_) return;
+  Bullet& b = *bullet_;
+  for (auto& limit : b.limits) b.world->removeMultiBodyConstraint(limit.get());
+  for (auto& collider : b.colliders) b.world->removeCollisionObject(collider.get());
+  b.world->removeMultiBody(b.body.get());
+}
+
+void VehicleModel::setInitialState(const InitialState& s) {
+  Bullet& b = *bullet_;
+  const Eigen::Quaterniond q_WB = Eigen::AngleAxisd(s.yaw_rad, Eigen::Vector3d::UnitZ()) *
+                                  Eigen::AngleAxisd(s.pitch_rad, Eigen::Vector3d::UnitY()) *
+                                  Eigen::AngleAxisd(s.roll_rad, Eigen::Vector3d::UnitX());
+  const Eigen::Matrix3d R_WB = q_WB.toRotationMatrix();
+  b.body->setBasePos(toBt(s.p_W_m));
+  const Eigen::Quaterniond q_BW = q_WB.conjugate();
+  b.body->setWorldToBaseRot(btQuaternion(q_BW.x(), q_BW.y(), q_BW.z(), q_BW.w()));
+  b.body->setBaseVel(toBt(s.v_W_m_s));
+  const Eigen::Vector3d w_W = R_WB * s.w_B_rad_s;
+  b.body->setBaseOmega(toBt(w_W));
+
+  // Absolute rod direction from (alpha, beta): d ~ (tan a, tan b, -1).
+  auto direction = [](double a, double be) {
+    return Eigen::Vector3d(std::tan(a), std::tan(be), -1.0).normalized();
+  };
+  if (std::abs(s.alpha_rad) >= M_PI / 2 || std::abs(s.beta_rad) >= M_PI / 2) {
+    throw std::invalid_argument("initial.alpha_rad and initial.beta_rad must be in (-pi/2, pi/2)");
+  }
+  const double beta0 = b.has_beta ? s.beta_rad : 0.0;
+  const Eigen::Vector3d d_B = R_WB.transpose() * direction(s.alpha_rad, beta0);
+  // d_B = Ry(qa) Rx(qb) (0,0,-1) = (-cos qb sin qa, sin qb, -cos qb cos qa).
+  const double qa = std::atan2(-d_B.x(), -d_B.z());
+  const double qb = b.has_beta ? std::asin(std::clamp(d_B.y(), -1.0, 1.0)) : 0.0;
+  b.body->setJointPos(b.alpha_link, qa);
+  if (b.has_beta) b.body->setJointPos(b.rod_link, qb);
+
+  // Joint rates: least squares so that d_dot matches the requested absolute rates.
+  const double eps = 1e-6;
+  const double beta_rate0 = b.has_beta ? s.beta_rate_rad_s : 0.0;
+  const Eigen::Vector3d d_W = direction(s.alpha_rad, beta0);
+  const Eigen::Vector3d d_dot_W =
+      (direction(s.alpha_rad + eps * s.alpha_rate_rad_s, beta0 + eps * beta_rate0) -
+       direction(s.alpha_rad - eps * s.alpha_rate_rad_s, beta0 - eps * beta_rate0)) /
+      (2 * eps);
+  const Eigen::Vector3d axis_a_W = R_WB * Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d axis_b_W = R_WB * rotY(qa) * Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d rhs = d_dot_W - w_W.cross(d_W);
+  if (b.has_beta) {
+    Eigen::Matrix<double, 3, 2> J;
+    J.col(0) = axis_a_W.cross(d_W);
+    J.col(1) = axis_b_W.cross(d_W);
+    const Eigen::Vector2d qd = J.colPivHouseholderQr().solve(rhs);
+    b.body->setJointVel(b.alpha_link, qd[0]);
+    b.body->setJointVel(b.rod_link, qd[1]);
+  } else {
+    const Eigen::Vector3d j = axis_a_W.cross(d_W);
+    b.body->setJointVel(b.alpha_link, j.dot(rhs) / j.squaredNorm());
+  }
+  b.body->clearForcesAndTorques();
+  b.world->forwardKinematics();
+}
+
+void VehicleModel::applyRotorForces(const std::array<double, 4>& f) {
+  Bullet& b = *bullet_;
+  const Eigen::Matrix3d R_WB = attitude_WB().toRotationMatrix();
+  const auto rotors_B = Mixer::rotorPositions_B(vehicle_.rotors.arm_length_m);
+  Eigen::Vector3d force_W = Eigen::Vector3d::Zero(), torque_W = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d f_W = R_WB.col(2) * f[i];
+    force_W += f_W;
+    torque_W += (R_WB * rotors_B[i]).cross(f_W);
+    // Reaction torque: a rotor spinning counter-clockwise seen from above pushes the body
+    // clockwise (-z_B), and vice versa.
+    torque_W -=
+        R_WB.col(2) * (Mixer::kSpinDirection[i] * vehicle_.rotors.yaw_moment_per_thrust_m * f[i]);
+  }
+  b.body->addBaseForce(toBt(force_W));
+  b.body->addBaseTorque(toBt(torque_W));
+}
+
+void VehicleModel::applyPointForce(const PointForce& pf) {
+  Bullet& b = *bullet_;
+  const BodyKinematics k = kinematics();
+  if (pf.body == BodyId::Vehicle) {
+    b.body->addBaseForce(toBt(pf.force_W));
+    b.body->addBaseTorque(toBt((pf.point_W - k.p_vehicle_W).cross(pf.force_W)));
+  } else {
+    const Eigen::Vector3d com_W = k.p_hinge_W + k.rod_dir_W * bullet_->mass_props.com_distance_m;
+    b.body->addLinkForce(b.rod_link, toBt(pf.force_W));
+    b.body->addLinkTorque(b.rod_link, toBt((pf.point_W - com_W).cross(pf.force_W)));
+  }
+}
+
+void VehicleModel::step() {
+  Bullet& b = *bullet_;
+  if (payload_.bearing_friction_Nm_s > 0) {
+    for (int i = 0; i < b.body->getNumLinks(); ++i) {
+      b.body->addJointTorque(i, -payload_.bearing_friction_Nm_s * b.body->getJointVel(i));
+    }
+  }
+  // maxSubSteps = 0: exactly one internal step of dt, no interpolation.
+  b.world->stepSimulation(dt_s_, 0, dt_s_);
+}
+
+Eigen::Quaterniond VehicleModel::attitude_WB() const {
+  const btQuaternion q_BW = bullet_->body->getWorldToBaseRot();
+  return Eigen::Quaterniond(q_BW.w(), q_BW.x(), q_BW.y(), q_BW.z()).conjugate().normalized();
+}
+
+HingeState VehicleModel::hinges() const {
+  const Bullet& b = *bullet_;
+  HingeState h;
+  h.alpha_q_rad = b.body->getJointPos(b.alpha_link);
+  h.alpha_qd_rad_s = b.body->getJointVel(b.alpha_link);
+  if (b.has_beta) {
+    h.beta_q_rad = b.body->getJointPos(b.rod_link);
+    h.beta_qd_rad_s = b.body->getJointVel(b.rod_link);
+  }
+  return h;
+}
+
+BodyKinematics VehicleModel::kinematics() const {
+  const Bullet& b = *bullet_;
+  BodyKinematics k;
+  const Eigen::Matrix3d R_WB = attitude_WB().toRotationMatrix();
+  k.R_WB = R_WB;
+  k.p_vehicle_W = toEigen(b.body->getBasePos());
+  k.v_vehicle_W = toEigen(b.body->getBaseVel());
+  const Eigen::Vector3d w_W = toEigen(b.body->getBaseOmega());
+  k.w_B = R_WB.transpose() * w_W;
+  const HingeState h = hinges();
+  const Eigen::Matrix3d R_WG = R_WB * rotY(h.alpha_q_rad);  // gimbal (or rod) frame
+  const Eigen::Matrix3d R_WL = b.has_beta ? Eigen::Matrix3d(R_WG * rotX(h.beta_q_rad)) : R_WG;
+  Eigen::Vector3d w_rod_W = w_W + R_WB.col(1) * h.alpha_qd_rad_s;
+  if (b.has_beta) w_rod_W += R_WG.col(0) * h.beta_qd_rad_s;
+  const double l = payload_.rod_length_m;
+  k.rod_length_m = l;
+  k.rod_dir_W = -R_WL.col(2);
+  k.p_hinge_W = k.p_vehicle_W + R_WB * Eigen::Vector3d(0, 0, -payload_.hinge_offset_m);
+  const Eigen::Vector3d v_hinge_W = k.v_vehicle_W + w_W.cross(k.p_hinge_W - k.p_vehicle_W);
+  k.p_rod_mid_W = k.p_hinge_W + 0.5 * l * k.rod_dir_W;
+  k.v_rod_mid_W = v_hinge_W + w_rod_W.cross(0.5 * l * k.rod_dir_W);
+  k.p_mass_W = k.p_hinge_W + l * k.rod_dir_W;
+  k.v_mass_W = v_hinge_W + w_rod_W.cross(l * k.rod_dir_W);
+  k.w_rod_W = w_rod_W;
+  return k;
+}
+
+void VehicleModel::rodAngles(double& alpha, double& alpha_rate, double& beta,
+                             double& beta_rate) const {
+  const BodyKinematics k = kinematics();
+  const Eigen::Vector3d d = k.rod_dir_W;
+  const Eigen::Vector3d d_dot = k.w_rod_W.cross(d);
+  // alpha = atan2(d_x, -d_z), beta = atan2(d_y, -d_z): angles from the down-vertical.
+  alpha = std::atan2(d.x(), -d.z());
+  beta = std::atan2(d.y(), -d.z());
+  const double nxz = d.x() * d.x() + d.z() * d.z();
+  const double nyz = d.y() * d.y() + d.z() * d.z();
+  alpha_rate = nxz > 0 ? (-d_dot.x() * d.z() + d.x() * d_dot.z()) / nxz : 0.0;
+  beta_rate = nyz > 0 ? (-d_dot.y() * d.z() + d.y() * d_dot.z()) / nyz : 0.0;
+}
+
+Eigen::Vector3d VehicleModel::linearMomentum_W() const {
+  const Bullet& b = *bullet_;
+  const BodyKinematics k = kinematics();
+  const double lc = b.mass_props.com_distance_m;
+  const Eigen::Vector3d v_hinge_W =
+      k.v_vehicle_W + (k.R_WB * k.w_B).cross(k.p_hinge_W - k.p_vehicle_W);
+  const Eigen::Vector3d v_com_W = v_hinge_W + k.w_rod_W.cross(lc * k.rod_dir_W);
+  Eigen::Vector3d p = vehicle_.mass_kg * k.v_vehicle_W + b.mass_props.link_mass_kg * v_com_W;
+  if (b.has_beta) p += kGimbalMass_kg * v_hinge_W;
+  return p;
+}
+
+double VehicleModel::mechanicalEnergy_J() const {
+  const Bullet& b = *bullet_;
+  const BodyKinematics k = kinematics();
+  const HingeState h = hinges();
+  const double lc = b.mass_props.com_distance_m;
+  const Eigen::Vector3d w_W = k.R_WB * k.w_B;
+  const Eigen::Vector3d v_hinge_W = k.v_vehicle_W + w_W.cross(k.p_hinge_W - k.p_vehicle_W);
+  const Eigen::Vector3d v_com_W = v_hinge_W + k.w_rod_W.cross(lc * k.rod_dir_W);
+  const Eigen::Vector3d p_com_W = k.p_hinge_W + lc * k.rod_dir_W;
+  Eigen::Matrix3d R_WL = k.R_WB * rotY(h.alpha_q_rad);
+  if (b.has_beta) R_WL = R_WL * rotX(h.beta_q_rad);
+  const Eigen::Vector3d w_rod_L = R_WL.transpose() * k.w_rod_W;
+  const Eigen::Vector3d I_L(b.mass_props.inertia_perp_kgm2, b.mass_props.inertia_perp_kgm2,
+                            b.mass_props.inertia_axial_kgm2);
+  const double kinetic = 0.5 * vehicle_.mass_kg * k.v_vehicle_W.squaredNorm() +
+                         0.5 * k.w_B.dot(vehicle_.inertia_B_kgm2.cwiseProduct(k.w_B)) +
+                         0.5 * b.mass_props.link_mass_kg * v_com_W.squaredNorm() +
+                         0.5 * w_rod_L.dot(I_L.cwiseProduct(w_rod_L));
+  const double potential = gravity_m_s2_ * (vehicle_.mass_kg * k.p_vehicle_W.z() +
+                                            b.mass_props.link_mass_kg * p_com_W.z());
+  return kinetic + potential;
+}
+
+}  // namespace slungsim

@@ -1,0 +1,69 @@
+#pragma once
+// The Bullet side of the simulation, and the only place Bullet types live (pimpl): a
+// btMultiBodyDynamicsWorld (double precision) holding one btMultiBody whose floating base is the
+// vehicle and whose link(s) are the slung payload:
+//   - beta disabled (default): link 0 = rod+mass on a revolute joint about body y (alpha hinge);
+//   - beta enabled: link 0 = massless-ish gimbal on the alpha hinge (about body y), link 1 =
+//     rod+mass on a revolute joint about the gimbal's x axis (beta), both at the hinge point.
+// The hinge sits `hinge_offset_m` below the vehicle CoM. Bullet's default multibody damping is
+// zeroed, sleeping disabled, and each step() is exactly one internal step of dt.
+
+#include <array>
+#include <memory>
+
+#include "engine/ForceField.hpp"
+#include "engine/Params.hpp"
+#include "engine/SimSample.hpp"
+
+namespace slungsim {
+
+/// Joint-space state of the payload hinges (relative to the vehicle body).
+struct HingeState {
+  double alpha_q_rad = 0.0, alpha_qd_rad_s = 0.0;  ///< rotation about body y (Bullet's sign)
+  double beta_q_rad = 0.0, beta_qd_rad_s = 0.0;    ///< rotation about the gimbal x axis
+};
+
+class VehicleModel {
+ public:
+  VehicleModel(const VehicleParams& vehicle, const PayloadParams& payload, double gravity_m_s2,
+               double dt_s);
+  ~VehicleModel();
+  VehicleModel(const VehicleModel&) = delete;
+  VehicleModel& operator=(const VehicleModel&) = delete;
+
+  /// Places the vehicle and sets the hinge angles so the rod has the requested ABSOLUTE angles
+  /// (alpha in world x-z, beta in world y-z) and rates.
+  void setInitialState(const InitialState& initial);
+
+  /// Rotor forces along +z_B at the rotor positions plus the rotors' reaction torque about z_B.
+  /// Accumulates until the next step().
+  void applyRotorForces(const std::array<double, 4>& rotor_forces_N);
+  /// A force at a world point on the vehicle body or on the payload link.
+  void applyPointForce(const PointForce& force);
+  /// Advances exactly one physics step of dt (one Bullet internal step); clears applied forces.
+  void step();
+
+  BodyKinematics kinematics() const;
+  HingeState hinges() const;
+  /// Absolute rod angles and rates from the current state (MODEL.md convention).
+  void rodAngles(double& alpha_rad, double& alpha_rate_rad_s, double& beta_rad,
+                 double& beta_rate_rad_s) const;
+  Eigen::Quaterniond attitude_WB() const;
+  /// Total linear momentum of vehicle + payload, world frame [kg m/s].
+  Eigen::Vector3d linearMomentum_W() const;
+  /// Kinetic + potential energy [J] (potential relative to z = 0).
+  double mechanicalEnergy_J() const;
+
+  const VehicleParams& vehicleParams() const { return vehicle_; }
+  const PayloadParams& payloadParams() const { return payload_; }
+
+ private:
+  struct Bullet;
+  VehicleParams vehicle_;
+  PayloadParams payload_;
+  double gravity_m_s2_;
+  double dt_s_;
+  std::unique_ptr<Bullet> bullet_;
+};
+
+}  // namespace slungsim

@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per area; one test file per class inside it.
+function(slungsim_add_test_area area)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${area} ${sources})
+  target_link_libraries(test_${area} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_${area} PRIVATE
+      SLUNGSIM_CLI_PATH="$<TARGET_FILE:slungsim>"
+      SLUNGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+slungsim_add_test_area(controllers slungsim_controllers)
+slungsim_add_test_area(engine slungsim_engine slungsim_controllers)
+slungsim_add_test_area(worlds slungsim_worlds)
+slungsim_add_test_area(render slungsim_render slungsim_engine)
+slungsim_add_test_area(cli slungsim_worlds)
+if(TARGET test_cli)
+  add_dependencies(test_cli slungsim)
+endif()
