@@ -13,8 +13,8 @@ namespace slungsim {
 struct SlidingModeGains {
   // Vertical (paper 2.3): S_z = e_zdot + lambda_z e_z, r1 = -c e_zdot - k_z atan(S_z),
   // u = (m_tot (g + az_ref) + r1) / (cos(theta) cos(phi)).
-  double k_z_N = 0.44;                        ///< Table 1
-  double lambda_z_1_s = 1.0;                  ///< surface slope (paper: 1)
+  double k_z_N = 0.44;        ///< Table 1
+  double lambda_z_1_s = 2.0;  ///< surface slope; the literal 1 leaves a 0.37 1/s pole
   bool vertical_rate_scaled_by_mass = false;  ///< c = m_tot instead of the published c = 1
   // Longitudinal (paper 2.4): S_x = e_xdot + lambda_x e_x,
   // theta1 = -k_x atan(S_x) + xddot_d - e_xdot, theta_d = atan(theta1 / g).

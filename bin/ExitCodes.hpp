@@ -1,0 +1,10 @@
+#pragma once
+// The CLI's exit codes (documented in the README).
+namespace slungsim::exit_code {
+constexpr int kOk = 0;
+constexpr int kInternalError = 1;  ///< I/O failure or a bug
+constexpr int kBadInput = 2;       ///< usage error, bad scenario file, bad --set
+constexpr int kDiverged = 3;       ///< NaN/Inf or state out of bounds; telemetry kept
+constexpr int kRodLimitHit = 4;    ///< rod hit its stop with payload.alpha_limit.fatal = true
+constexpr int kInterrupted = 130;  ///< SIGINT/SIGTERM; telemetry up to then is written
+}  // namespace slungsim::exit_code

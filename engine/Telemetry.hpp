@@ -1,0 +1,37 @@
+#pragma once
+// Telemetry: an observer that keeps every logged SimSample, and an atomic CSV writer.
+// Columns (SI units, radians, MODEL.md conventions) are listed in telemetryColumns() and in the
+// README; numbers are written in the shortest form that reads back to the same double, so a
+// file is bit-for-bit reproducible.
+
+#include <string>
+#include <vector>
+
+#include "engine/SimSample.hpp"
+
+namespace slungsim {
+
+class Telemetry {
+ public:
+  void record(const SimSample& sample) { samples_.push_back(sample); }
+  const std::vector<SimSample>& samples() const { return samples_; }
+  void reserve(std::size_t n) { samples_.reserve(n); }
+
+  /// Column names, in file order.
+  static const std::vector<std::string>& columns();
+  /// The CSV text (header + one row per sample).
+  std::string csv() const;
+  /// Writes `path` atomically (temporary file in the same folder, then rename): a reader never
+  /// sees a truncated file under the final name. Throws std::runtime_error on I/O failure.
+  void writeCsv(const std::string& path) const;
+
+ private:
+  std::vector<SimSample> samples_;
+};
+
+/// Atomic whole-file write used by every output (CSV, JSON, Markdown).
+void writeFileAtomically(const std::string& path, const std::string& contents);
+/// Shortest round-trip decimal text of a double ("nan"/"inf" for non-finite values).
+std::string formatNumber(double value);
+
+}  // namespace slungsim
