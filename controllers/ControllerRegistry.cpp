@@ -73,6 +73,9 @@ const ControllerRegistry& ControllerRegistry::builtIn() {
     ControllerRegistry r;
     registerSlidingModeController(r);
     registerConstantController(r);
+    registerComparisonController(r);
+    registerPidCascadeController(r);
+    registerLqrController(r);
     // Further controllers register here (one line each).
     return r;
   }();

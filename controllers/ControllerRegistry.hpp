@@ -52,5 +52,8 @@ class ControllerRegistry {
 /// Registration functions, one per controller file, called by ControllerRegistry::builtIn().
 void registerSlidingModeController(ControllerRegistry& registry);
 void registerConstantController(ControllerRegistry& registry);
+void registerComparisonController(ControllerRegistry& registry);
+void registerPidCascadeController(ControllerRegistry& registry);
+void registerLqrController(ControllerRegistry& registry);
 
 }  // namespace slungsim

@@ -1,0 +1,238 @@
+#include "controllers/PidCascadeController.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "controllers/ControllerRegistry.hpp"
+#include "controllers/ControllerUtil.hpp"
+
+namespace slungsim {
+namespace {
+
+void requirePositive(double value, const char* field) {
+  if (!(value > 0.0)) {
+    throw std::invalid_argument(std::string("controller.gains.") + field + " must be > 0");
+  }
+}
+void requireNonNegative(double value, const char* field) {
+  if (!(value >= 0.0)) {
+    throw std::invalid_argument(std::string("controller.gains.") + field + " must be >= 0");
+  }
+}
+
+Eigen::Vector3d vee(const Eigen::Matrix3d& S) {
+  return {S(2, 1), S(0, 2), S(1, 0)};
+}
+
+}  // namespace
+
+PidCascadeController::PidCascadeController(const PlantModel& plant, const PidCascadeGains& gains)
+    : plant_(plant), gains_(gains) {
+  if (!(plant.totalMass_kg() > 0.0)) throw std::invalid_argument("plant mass must be > 0");
+  if (!(plant.control_period_s > 0.0)) {
+    throw std::invalid_argument("plant.control_period_s must be > 0");
+  }
+  const PidCascadeGains& k = gains;
+  requirePositive(k.kp_pos_xy_1_s, "kp_pos_xy_1_s");
+  requirePositive(k.kp_pos_z_1_s, "kp_pos_z_1_s");
+  requirePositive(k.max_vel_xy_m_s, "max_vel_xy_m_s");
+  requirePositive(k.max_vel_z_m_s, "max_vel_z_m_s");
+  requirePositive(k.kp_vel_xy_1_s, "kp_vel_xy_1_s");
+  requireNonNegative(k.ki_vel_xy_1_s2, "ki_vel_xy_1_s2");
+  requireNonNegative(k.kd_vel_xy, "kd_vel_xy");
+  requirePositive(k.kp_vel_z_1_s, "kp_vel_z_1_s");
+  requireNonNegative(k.ki_vel_z_1_s2, "ki_vel_z_1_s2");
+  requireNonNegative(k.kd_vel_z, "kd_vel_z");
+  requireNonNegative(k.max_vel_integral_m_s2, "max_vel_integral_m_s2");
+  if (!(k.max_tilt_rad > 0.0 && k.max_tilt_rad < M_PI / 2)) {
+    throw std::invalid_argument("controller.gains.max_tilt_rad must be in (0, pi/2)");
+  }
+  requirePositive(k.kp_att_rp_1_s, "kp_att_rp_1_s");
+  requirePositive(k.kp_att_yaw_1_s, "kp_att_yaw_1_s");
+  requirePositive(k.max_rate_rp_rad_s, "max_rate_rp_rad_s");
+  requirePositive(k.max_rate_yaw_rad_s, "max_rate_yaw_rad_s");
+  requirePositive(k.kp_rate_rp_Nm_s_rad, "kp_rate_rp_Nm_s_rad");
+  requireNonNegative(k.ki_rate_rp_Nm_rad, "ki_rate_rp_Nm_rad");
+  requireNonNegative(k.kd_rate_rp_Nm_s2_rad, "kd_rate_rp_Nm_s2_rad");
+  requirePositive(k.kp_rate_yaw_Nm_s_rad, "kp_rate_yaw_Nm_s_rad");
+  requireNonNegative(k.ki_rate_yaw_Nm_rad, "ki_rate_yaw_Nm_rad");
+  requireNonNegative(k.max_rate_integral_Nm, "max_rate_integral_Nm");
+}
+
+void PidCascadeController::reset() {
+  vel_integral_m_s2_.setZero();
+  rate_integral_Nm_.setZero();
+  prev_vel_error_m_s_.setZero();
+  prev_w_B_rad_s_.setZero();
+  has_previous_ = false;
+  last_tilt_rad_ = last_pitch_d_rad_ = 0.0;
+}
+
+Command PidCascadeController::update(const Observation& o, const Reference& ref) {
+  if (!isFinite(o) || !isFinite(ref)) return hoverFailSafe(plant_);
+  const PidCascadeGains& k = gains_;
+  const double dt = plant_.control_period_s;
+  const double g = plant_.gravity_m_s2;
+  const double m_tot = plant_.totalMass_kg();
+  const double thrust_max = 4.0 * plant_.max_rotor_thrust_N;
+
+  // Position P -> velocity setpoint (feed-forward + clamped correction).
+  const Eigen::Vector3d e_p = ref.p_W - o.p_W;
+  Eigen::Vector3d v_corr(k.kp_pos_xy_1_s * e_p.x(), k.kp_pos_xy_1_s * e_p.y(),
+                         k.kp_pos_z_1_s * e_p.z());
+  const double v_xy = v_corr.head<2>().norm();
+  if (v_xy > k.max_vel_xy_m_s) v_corr.head<2>() *= k.max_vel_xy_m_s / v_xy;
+  v_corr.z() = std::clamp(v_corr.z(), -k.max_vel_z_m_s, k.max_vel_z_m_s);
+  const Eigen::Vector3d v_sp = ref.v_W + v_corr;
+
+  // Velocity PID -> desired acceleration.
+  const Eigen::Vector3d e_v = v_sp - o.v_W;
+  const Eigen::Vector3d kp_v(k.kp_vel_xy_1_s, k.kp_vel_xy_1_s, k.kp_vel_z_1_s);
+  const Eigen::Vector3d ki_v(k.ki_vel_xy_1_s2, k.ki_vel_xy_1_s2, k.ki_vel_z_1_s2);
+  const Eigen::Vector3d kd_v(k.kd_vel_xy, k.kd_vel_xy, k.kd_vel_z);
+  const Eigen::Vector3d e_v_rate =
+      has_previous_ ? Eigen::Vector3d((e_v - prev_vel_error_m_s_) / dt) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d a_des =
+      ref.a_W + kp_v.cwiseProduct(e_v) + vel_integral_m_s2_ + kd_v.cwiseProduct(e_v_rate);
+
+  // Thrust vector with a tilt limit (vertical component kept, horizontal part shortened).
+  Eigen::Vector3d F = m_tot * (a_des + Eigen::Vector3d(0.0, 0.0, g));
+  const double f_z_min = 0.1 * m_tot * g;  // never ask for a downward or zero vertical force
+  // Saturation direction per axis (+1 / -1: the demand exceeds the upper / lower limit).
+  Eigen::Vector3d saturation_sign = Eigen::Vector3d::Zero();
+  if (F.z() < f_z_min) {
+    F.z() = f_z_min;
+    saturation_sign.z() = -1.0;
+  }
+  if (F.z() > thrust_max * std::cos(k.max_tilt_rad)) {
+    F.z() = thrust_max * std::cos(k.max_tilt_rad);
+    saturation_sign.z() = 1.0;
+  }
+  const double f_xy = F.head<2>().norm();
+  const double f_xy_max = F.z() * std::tan(k.max_tilt_rad);
+  if (f_xy > f_xy_max) {
+    F.head<2>() *= f_xy_max / f_xy;
+    saturation_sign.x() = F.x() > 0.0 ? 1.0 : -1.0;
+    saturation_sign.y() = F.y() > 0.0 ? 1.0 : -1.0;
+  }
+  const double thrust = std::clamp(F.norm(), 0.0, thrust_max);
+
+  // Conditional integration: freeze an axis while it is saturated and the error would push the
+  // integrator further into the saturation; always clamp.
+  for (int i = 0; i < 3; ++i) {
+    const double increment = ki_v(i) * e_v(i) * dt;
+    if (increment * saturation_sign(i) > 0.0) continue;
+    vel_integral_m_s2_(i) = std::clamp(vel_integral_m_s2_(i) + increment, -k.max_vel_integral_m_s2,
+                                       k.max_vel_integral_m_s2);
+  }
+
+  // Desired attitude: body z along F, heading from the reference yaw.
+  const Eigen::Vector3d z_d = F.normalized();
+  const Eigen::Vector3d x_c(std::cos(ref.yaw_rad), std::sin(ref.yaw_rad), 0.0);
+  const Eigen::Vector3d y_d = z_d.cross(x_c).normalized();
+  const Eigen::Vector3d x_d = y_d.cross(z_d);
+  Eigen::Matrix3d R_d;
+  R_d.col(0) = x_d;
+  R_d.col(1) = y_d;
+  R_d.col(2) = z_d;
+  last_tilt_rad_ = std::acos(std::clamp(z_d.z(), -1.0, 1.0));
+  last_pitch_d_rad_ = std::atan2(z_d.x(), z_d.z());
+
+  // Attitude P on the rotation error e_R = 1/2 vee(R_d^T R - R^T R_d) (body frame).
+  const Eigen::Matrix3d R = o.q_WB.normalized().toRotationMatrix();
+  const Eigen::Vector3d e_R = 0.5 * vee(R_d.transpose() * R - R.transpose() * R_d);
+  Eigen::Vector3d w_sp(-k.kp_att_rp_1_s * e_R.x(), -k.kp_att_rp_1_s * e_R.y(),
+                       -k.kp_att_yaw_1_s * e_R.z());
+  w_sp.x() = std::clamp(w_sp.x(), -k.max_rate_rp_rad_s, k.max_rate_rp_rad_s);
+  w_sp.y() = std::clamp(w_sp.y(), -k.max_rate_rp_rad_s, k.max_rate_rp_rad_s);
+  w_sp.z() = std::clamp(w_sp.z(), -k.max_rate_yaw_rad_s, k.max_rate_yaw_rad_s);
+
+  // Body-rate PID (derivative on the measurement) -> torques.
+  const Eigen::Vector3d e_w = w_sp - o.w_B;
+  const Eigen::Vector3d kp_w(k.kp_rate_rp_Nm_s_rad, k.kp_rate_rp_Nm_s_rad, k.kp_rate_yaw_Nm_s_rad);
+  const Eigen::Vector3d ki_w(k.ki_rate_rp_Nm_rad, k.ki_rate_rp_Nm_rad, k.ki_rate_yaw_Nm_rad);
+  const Eigen::Vector3d kd_w(k.kd_rate_rp_Nm_s2_rad, k.kd_rate_rp_Nm_s2_rad, 0.0);
+  const Eigen::Vector3d w_dot =
+      has_previous_ ? Eigen::Vector3d((o.w_B - prev_w_B_rad_s_) / dt) : Eigen::Vector3d::Zero();
+  Eigen::Vector3d torque = kp_w.cwiseProduct(e_w) + rate_integral_Nm_ - kd_w.cwiseProduct(w_dot);
+  const double torque_max_Nm = plant_.max_rotor_thrust_N * plant_.arm_length_m;
+  Command cmd;
+  for (int i = 0; i < 3; ++i) {
+    const double clamped = std::clamp(torque(i), -torque_max_Nm, torque_max_Nm);
+    const double increment = ki_w(i) * e_w(i) * dt;
+    const bool saturated = clamped != torque(i);
+    if (!(saturated && increment * torque(i) > 0.0)) {
+      rate_integral_Nm_(i) = std::clamp(rate_integral_Nm_(i) + increment, -k.max_rate_integral_Nm,
+                                        k.max_rate_integral_Nm);
+    }
+    cmd.torque_B_Nm(i) = clamped;
+  }
+  prev_vel_error_m_s_ = e_v;
+  prev_w_B_rad_s_ = o.w_B;
+  has_previous_ = true;
+  cmd.thrust_N = thrust;
+  return cmd;
+}
+
+void registerPidCascadeController(ControllerRegistry& registry) {
+  const PidCascadeGains d;
+  ControllerEntry entry;
+  entry.name = "pid-cascade";
+  entry.description =
+      "PX4-style cascade: position P, velocity PID, tilt-limited thrust vector, attitude P, "
+      "body-rate PID (no alpha feedback)";
+  entry.gains = {
+      {"kp_pos_xy_1_s", d.kp_pos_xy_1_s, "horizontal position P"},
+      {"kp_pos_z_1_s", d.kp_pos_z_1_s, "vertical position P"},
+      {"max_vel_xy_m_s", d.max_vel_xy_m_s, "horizontal velocity correction clamp"},
+      {"max_vel_z_m_s", d.max_vel_z_m_s, "vertical velocity correction clamp"},
+      {"kp_vel_xy_1_s", d.kp_vel_xy_1_s, "horizontal velocity P"},
+      {"ki_vel_xy_1_s2", d.ki_vel_xy_1_s2, "horizontal velocity I"},
+      {"kd_vel_xy", d.kd_vel_xy, "horizontal velocity D (dimensionless)"},
+      {"kp_vel_z_1_s", d.kp_vel_z_1_s, "vertical velocity P"},
+      {"ki_vel_z_1_s2", d.ki_vel_z_1_s2, "vertical velocity I"},
+      {"kd_vel_z", d.kd_vel_z, "vertical velocity D (dimensionless)"},
+      {"max_vel_integral_m_s2", d.max_vel_integral_m_s2, "velocity integrator clamp"},
+      {"max_tilt_rad", d.max_tilt_rad, "tilt limit of the thrust vector"},
+      {"kp_att_rp_1_s", d.kp_att_rp_1_s, "roll/pitch attitude P"},
+      {"kp_att_yaw_1_s", d.kp_att_yaw_1_s, "yaw attitude P"},
+      {"max_rate_rp_rad_s", d.max_rate_rp_rad_s, "roll/pitch rate setpoint clamp"},
+      {"max_rate_yaw_rad_s", d.max_rate_yaw_rad_s, "yaw rate setpoint clamp"},
+      {"kp_rate_rp_Nm_s_rad", d.kp_rate_rp_Nm_s_rad, "roll/pitch rate P"},
+      {"ki_rate_rp_Nm_rad", d.ki_rate_rp_Nm_rad, "roll/pitch rate I"},
+      {"kd_rate_rp_Nm_s2_rad", d.kd_rate_rp_Nm_s2_rad, "roll/pitch rate D (on measurement)"},
+      {"kp_rate_yaw_Nm_s_rad", d.kp_rate_yaw_Nm_s_rad, "yaw rate P"},
+      {"ki_rate_yaw_Nm_rad", d.ki_rate_yaw_Nm_rad, "yaw rate I"},
+      {"max_rate_integral_Nm", d.max_rate_integral_Nm, "rate integrator clamp"},
+  };
+  entry.make = [](const PlantModel& plant, const GainValues& v) -> std::unique_ptr<Controller> {
+    PidCascadeGains g;
+    g.kp_pos_xy_1_s = v.at("kp_pos_xy_1_s");
+    g.kp_pos_z_1_s = v.at("kp_pos_z_1_s");
+    g.max_vel_xy_m_s = v.at("max_vel_xy_m_s");
+    g.max_vel_z_m_s = v.at("max_vel_z_m_s");
+    g.kp_vel_xy_1_s = v.at("kp_vel_xy_1_s");
+    g.ki_vel_xy_1_s2 = v.at("ki_vel_xy_1_s2");
+    g.kd_vel_xy = v.at("kd_vel_xy");
+    g.kp_vel_z_1_s = v.at("kp_vel_z_1_s");
+    g.ki_vel_z_1_s2 = v.at("ki_vel_z_1_s2");
+    g.kd_vel_z = v.at("kd_vel_z");
+    g.max_vel_integral_m_s2 = v.at("max_vel_integral_m_s2");
+    g.max_tilt_rad = v.at("max_tilt_rad");
+    g.kp_att_rp_1_s = v.at("kp_att_rp_1_s");
+    g.kp_att_yaw_1_s = v.at("kp_att_yaw_1_s");
+    g.max_rate_rp_rad_s = v.at("max_rate_rp_rad_s");
+    g.max_rate_yaw_rad_s = v.at("max_rate_yaw_rad_s");
+    g.kp_rate_rp_Nm_s_rad = v.at("kp_rate_rp_Nm_s_rad");
+    g.ki_rate_rp_Nm_rad = v.at("ki_rate_rp_Nm_rad");
+    g.kd_rate_rp_Nm_s2_rad = v.at("kd_rate_rp_Nm_s2_rad");
+    g.kp_rate_yaw_Nm_s_rad = v.at("kp_rate_yaw_Nm_s_rad");
+    g.ki_rate_yaw_Nm_rad = v.at("ki_rate_yaw_Nm_rad");
+    g.max_rate_integral_Nm = v.at("max_rate_integral_Nm");
+    return std::make_unique<PidCascadeController>(plant, g);
+  };
+  registry.add(std::move(entry));
+}
+
+}  // namespace slungsim
