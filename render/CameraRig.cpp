@@ -1,0 +1,125 @@
+#include "render/CameraRig.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace slungsim {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+constexpr double kPositionTimeConstant_s = 0.35;
+constexpr double kYawTimeConstant_s = 1.0;
+constexpr double kChaseDistance_m = 1.1;
+constexpr double kChaseElevation_rad = 20.0 * kPi / 180.0;
+constexpr double kChaseAzimuth_rad = 230.0 * kPi / 180.0;  // from the nose: behind and right
+constexpr double kSideDistance_m = 2.2;
+
+double wrapPi(double a) {
+  return std::remainder(a, 2.0 * kPi);
+}
+}  // namespace
+
+CameraMode parseCameraMode(const std::string& name) {
+  if (name == "chase") return CameraMode::Chase;
+  if (name == "side") return CameraMode::Side;
+  if (name == "side-ortho") return CameraMode::SideOrtho;
+  if (name == "fixed") return CameraMode::Fixed;
+  throw std::invalid_argument("camera '" + name +
+                              "': expected one of chase, side, side-ortho, fixed");
+}
+
+const char* cameraModeName(CameraMode mode) {
+  switch (mode) {
+    case CameraMode::Chase:
+      return "chase";
+    case CameraMode::Side:
+      return "side";
+    case CameraMode::SideOrtho:
+      return "side-ortho";
+    case CameraMode::Fixed:
+      return "fixed";
+  }
+  return "?";
+}
+
+CameraRig::CameraRig(const RenderConfig& config, const SceneInfo& scene)
+    : mode_(parseCameraMode(config.camera)),
+      width_px_(config.width_px),
+      height_px_(config.height_px),
+      fov_deg_(config.fov_deg),
+      ortho_height_m_(config.ortho_height_m),
+      rod_length_m_(scene.rod_length_m),
+      reference_path_W_(scene.reference_path_W) {
+  if (!(fov_deg_ > 1.0 && fov_deg_ < 170.0)) {
+    throw std::invalid_argument("render fov_deg must be in (1, 170), got " +
+                                std::to_string(fov_deg_));
+  }
+  if (!(ortho_height_m_ > 0.0)) {
+    throw std::invalid_argument("render ortho_height_m must be > 0");
+  }
+}
+
+Camera CameraRig::makeCamera(const Eigen::Vector3d& eye_W, const Eigen::Vector3d& target_W) const {
+  if (mode_ == CameraMode::SideOrtho) {
+    return Camera::orthographic(eye_W, target_W, Eigen::Vector3d::UnitZ(), ortho_height_m_,
+                                width_px_, height_px_, 0.05, 1000.0);
+  }
+  return Camera::perspective(eye_W, target_W, Eigen::Vector3d::UnitZ(), fov_deg_, width_px_,
+                             height_px_, 0.05, 1000.0);
+}
+
+Camera CameraRig::update(const SimSample& s) {
+  const Eigen::Vector3d p = s.body.p_vehicle_W;
+  const Eigen::Matrix3d R = s.q_WB.toRotationMatrix();
+  const double yaw = std::atan2(R(1, 0), R(0, 0));
+  // Aim a little below the vehicle so the rod and the mass stay in the middle of the picture.
+  const Eigen::Vector3d aim = p - Eigen::Vector3d(0, 0, 0.5 * rod_length_m_);
+  if (!initialised_) {
+    initialised_ = true;
+    target_W_ = aim;
+    yaw_rad_ = yaw;
+    // Fixed camera: frame the reference path and the start position.
+    Eigen::Vector3d lo = p, hi = p;
+    for (const auto& q : reference_path_W_) {
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    lo.z() = std::min(lo.z() - rod_length_m_, 0.0);
+    const Eigen::Vector3d centre = 0.5 * (lo + hi);
+    const double radius = std::max(0.5 * (hi - lo).norm(), 1.5);
+    const double dist = 1.0 * radius / std::sin(0.5 * fov_deg_ * kPi / 180.0);
+    const Eigen::Vector3d dir = Eigen::Vector3d(-0.35, -1.0, 0.35).normalized();
+    fixed_target_W_ = centre;
+    fixed_eye_W_ = centre + dist * dir;
+  } else {
+    const double dt = std::max(s.t_s - last_t_s_, 0.0);
+    const double a_p = 1.0 - std::exp(-dt / kPositionTimeConstant_s);
+    const double a_y = 1.0 - std::exp(-dt / kYawTimeConstant_s);
+    target_W_ += a_p * (aim - target_W_);
+    yaw_rad_ = wrapPi(yaw_rad_ + a_y * wrapPi(yaw - yaw_rad_));
+  }
+  last_t_s_ = s.t_s;
+
+  switch (mode_) {
+    case CameraMode::Chase: {
+      const double az = yaw_rad_ + kChaseAzimuth_rad;
+      const Eigen::Vector3d offset(std::cos(az) * std::cos(kChaseElevation_rad),
+                                   std::sin(az) * std::cos(kChaseElevation_rad),
+                                   std::sin(kChaseElevation_rad));
+      const double dist = kChaseDistance_m + 3.0 * rod_length_m_;
+      return makeCamera(target_W_ + dist * offset, target_W_);
+    }
+    case CameraMode::Side:
+    case CameraMode::SideOrtho: {
+      const Eigen::Vector3d eye = target_W_ - Eigen::Vector3d(0, kSideDistance_m, 0);
+      return makeCamera(eye, target_W_);
+    }
+    case CameraMode::Fixed:
+      return makeCamera(fixed_eye_W_, fixed_target_W_);
+  }
+  return makeCamera(fixed_eye_W_, fixed_target_W_);
+}
+
+}  // namespace slungsim

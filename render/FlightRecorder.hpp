@@ -1,0 +1,57 @@
+#pragma once
+// Renders a run: one frame per addSample() (the simulation calls it every K physics ticks,
+// K = physics rate / fps), written as PNG and/or encoded to H.264 MP4 on a worker thread while
+// the next frame renders. Keeps the trail and the blade angles itself; the cameras' smoothing
+// depends only on the sample sequence, so the same run gives the same frames.
+//
+//   FlightRecorder rec(config, scene);
+//   for each render tick: rec.addSample(sample);
+//   rec.finish();  // flushes; the MP4 appears under its final name only now
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/SimSample.hpp"
+#include "render/Camera.hpp"
+#include "render/RenderConfig.hpp"
+#include "render/SceneInfo.hpp"
+
+namespace slungsim {
+
+class FlightRecorder {
+ public:
+  /// Validates the config (throws std::invalid_argument naming the field) and creates the
+  /// context, renderer, HUD, encoder and frames directory.
+  FlightRecorder(const RenderConfig& config, const SceneInfo& scene);
+  /// Without finish(): stops the worker and deletes the temporary video file.
+  ~FlightRecorder();
+  FlightRecorder(const FlightRecorder&) = delete;
+  FlightRecorder& operator=(const FlightRecorder&) = delete;
+
+  /// Renders one frame for this sample and queues it for PNG writing / encoding.
+  void addSample(const SimSample& sample);
+  /// Waits for the worker, flushes the encoder, writes the MP4 trailer and renames FILE.tmp to
+  /// FILE. Idempotent. Rethrows any error from the worker.
+  void finish();
+  /// Frames fully written (PNG and/or encoded); equals the number of samples after finish().
+  int framesWritten() const;
+  int framesRendered() const;
+  /// Camera of the last rendered frame (throws std::logic_error before the first).
+  const Camera& lastCamera() const;
+  /// Triangles submitted for the last frame.
+  long lastTriangleCount() const;
+  /// GL version / renderer string of the context.
+  std::string contextDescription() const;
+
+  /// Blade rotation drawn per radian of real rotor rotation: real rotors turn ~1000 rad/s,
+  /// which would alias at video rates; drawn blades turn at this fraction, signed and
+  /// proportional to rotor speed.
+  static constexpr double kBladeSpinRatio = 0.02;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace slungsim

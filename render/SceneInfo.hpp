@@ -1,0 +1,20 @@
+#pragma once
+// Static things about a run that the renderer needs before the first sample.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace slungsim {
+
+struct SceneInfo {
+  std::string scenario_name;
+  std::string controller_name;
+  double rod_length_m = 0.2;    ///< hinge to mass centre
+  double arm_length_m = 0.16;   ///< CoM to each rotor ("+" layout)
+  double hinge_offset_m = 0.0;  ///< hinge below the CoM along -z_B
+  double mass_radius_m = 0.0;   ///< drawn radius of the slung mass; 0 = a default visual size
+  std::vector<Eigen::Vector3d> reference_path_W;  ///< sampled reference positions, whole run [m]
+};
+
+}  // namespace slungsim

@@ -1,0 +1,48 @@
+#pragma once
+// Draws the 3-D scene into the current context's default framebuffer: sky (one full-screen
+// pass), ground (one quad, procedural grid, distance fade and shadow blobs in the fragment
+// shader), the quadrotor (body, arms, hubs, turning blades, translucent rotor discs), rod, mass,
+// trajectory trail, reference path and a wind arrow, with directional + hemispheric lighting and
+// antialiasing (FXAA-style post pass, or MSAA resolved with a blit). The HUD is drawn on top by
+// Hud. Requires a current GL 3.3+ core context that outlives this object.
+
+#include <Eigen/Core>
+#include <memory>
+
+#include "render/Camera.hpp"
+#include "render/SceneFrame.hpp"
+#include "render/SceneInfo.hpp"
+
+namespace slungsim {
+
+enum class Antialias { None, Fxaa, Msaa };
+
+class SceneRenderer {
+ public:
+  struct Options {
+    int width_px = 1280;
+    int height_px = 720;
+    Antialias antialias = Antialias::Fxaa;
+    int msaa_samples = 4;  ///< used with Antialias::Msaa
+    /// Draw the mass unlit in mass_marker_rgb (tests locate it by colour).
+    bool mass_marker = false;
+    Eigen::Vector3f mass_marker_rgb{1.0f, 0.0f, 1.0f};
+  };
+
+  SceneRenderer(const Options& options, const SceneInfo& scene);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  void render(const SceneFrame& frame, const Camera& camera);
+  /// Triangles submitted in the last render() (meshes + ribbons + ground/sky/post passes).
+  long lastTriangleCount() const;
+  /// Drawn radius of the mass [m].
+  double massRadius_m() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace slungsim

@@ -1,0 +1,187 @@
+#include "render/VideoEncoder.hpp"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/imgutils.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+#include <filesystem>
+#include <stdexcept>
+
+namespace slungsim {
+
+namespace {
+std::string avError(int err) {
+  char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
+  av_strerror(err, buf, sizeof buf);
+  return buf;
+}
+void check(int err, const char* what) {
+  if (err < 0) throw std::runtime_error(std::string("VideoEncoder: ") + what + ": " + avError(err));
+}
+struct CodecCtxDeleter {
+  void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
+};
+struct FrameDeleter {
+  void operator()(AVFrame* f) const { av_frame_free(&f); }
+};
+struct PacketDeleter {
+  void operator()(AVPacket* p) const { av_packet_free(&p); }
+};
+struct SwsDeleter {
+  void operator()(SwsContext* s) const { sws_freeContext(s); }
+};
+struct FormatDeleter {
+  void operator()(AVFormatContext* f) const {
+    if (f->pb) avio_closep(&f->pb);
+    avformat_free_context(f);
+  }
+};
+}  // namespace
+
+struct VideoEncoder::Impl {
+  std::string path, tmp_path;
+  int width, height;
+  std::unique_ptr<AVFormatContext, FormatDeleter> fmt;
+  std::unique_ptr<AVCodecContext, CodecCtxDeleter> codec;
+  std::unique_ptr<AVFrame, FrameDeleter> frame;
+  std::unique_ptr<AVPacket, PacketDeleter> packet;
+  std::unique_ptr<SwsContext, SwsDeleter> sws;
+  AVStream* stream = nullptr;
+  std::int64_t next_pts = 0;
+  bool finished = false;
+
+  void drain() {
+    for (;;) {
+      const int r = avcodec_receive_packet(codec.get(), packet.get());
+      if (r == AVERROR(EAGAIN) || r == AVERROR_EOF) return;
+      check(r, "avcodec_receive_packet");
+      av_packet_rescale_ts(packet.get(), codec->time_base, stream->time_base);
+      packet->stream_index = stream->index;
+      check(av_interleaved_write_frame(fmt.get(), packet.get()), "av_interleaved_write_frame");
+    }
+  }
+};
+
+VideoEncoder::VideoEncoder(std::string path, int width_px, int height_px, double fps,
+                           const Options& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  if (width_px <= 0 || height_px <= 0 || width_px % 2 || height_px % 2) {
+    throw std::invalid_argument(
+        "VideoEncoder: width_px and height_px must be positive and even "
+        "(yuv420p), got " +
+        std::to_string(width_px) + "x" + std::to_string(height_px));
+  }
+  if (!(fps > 0.0 && fps <= 1000.0)) {
+    throw std::invalid_argument("VideoEncoder: fps must be in (0, 1000]");
+  }
+  if (path.empty()) throw std::invalid_argument("VideoEncoder: empty video path");
+  m.path = std::move(path);
+  m.tmp_path = m.path + ".tmp";
+  m.width = width_px;
+  m.height = height_px;
+  av_log_set_level(AV_LOG_ERROR);
+
+  AVFormatContext* raw_fmt = nullptr;
+  check(avformat_alloc_output_context2(&raw_fmt, nullptr, "mp4", m.tmp_path.c_str()),
+        "avformat_alloc_output_context2");
+  m.fmt.reset(raw_fmt);
+  const AVCodec* enc = avcodec_find_encoder_by_name("libx264");
+  if (!enc) enc = avcodec_find_encoder(AV_CODEC_ID_H264);
+  if (!enc) throw std::runtime_error("VideoEncoder: no H.264 encoder in this libavcodec");
+  m.stream = avformat_new_stream(m.fmt.get(), nullptr);
+  if (!m.stream) throw std::runtime_error("VideoEncoder: avformat_new_stream failed");
+  m.codec.reset(avcodec_alloc_context3(enc));
+  if (!m.codec) throw std::runtime_error("VideoEncoder: avcodec_alloc_context3 failed");
+  AVCodecContext* c = m.codec.get();
+  const AVRational rate = av_d2q(fps, 100000);
+  c->width = width_px;
+  c->height = height_px;
+  c->time_base = av_inv_q(rate);
+  c->framerate = rate;
+  c->pix_fmt = AV_PIX_FMT_YUV420P;
+  c->gop_size = std::max(1, static_cast<int>(2.0 * fps));
+  c->thread_count = options.threads;
+  c->color_range = AVCOL_RANGE_MPEG;
+  c->colorspace = AVCOL_SPC_SMPTE170M;
+  c->color_primaries = AVCOL_PRI_BT709;
+  c->color_trc = AVCOL_TRC_BT709;
+  if (m.fmt->oformat->flags & AVFMT_GLOBALHEADER) c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  if (std::string(enc->name) == "libx264") {
+    av_opt_set(c->priv_data, "preset", options.preset.c_str(), 0);
+    av_opt_set(c->priv_data, "crf", std::to_string(options.crf).c_str(), 0);
+  }
+  check(avcodec_open2(c, enc, nullptr), "avcodec_open2 (H.264)");
+  check(avcodec_parameters_from_context(m.stream->codecpar, c), "avcodec_parameters_from_context");
+  m.stream->time_base = c->time_base;
+  m.stream->avg_frame_rate = rate;
+
+  check(avio_open(&m.fmt->pb, m.tmp_path.c_str(), AVIO_FLAG_WRITE),
+        ("avio_open '" + m.tmp_path + "'").c_str());
+  AVDictionary* opts = nullptr;
+  av_dict_set(&opts, "movflags", "+faststart", 0);
+  const int hr = avformat_write_header(m.fmt.get(), &opts);
+  av_dict_free(&opts);
+  check(hr, "avformat_write_header");
+
+  m.frame.reset(av_frame_alloc());
+  m.packet.reset(av_packet_alloc());
+  if (!m.frame || !m.packet) throw std::runtime_error("VideoEncoder: out of memory");
+  m.frame->format = AV_PIX_FMT_YUV420P;
+  m.frame->width = width_px;
+  m.frame->height = height_px;
+  check(av_frame_get_buffer(m.frame.get(), 0), "av_frame_get_buffer");
+  m.sws.reset(sws_getContext(width_px, height_px, AV_PIX_FMT_RGBA, width_px, height_px,
+                             AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr));
+  if (!m.sws) throw std::runtime_error("VideoEncoder: sws_getContext failed");
+}
+
+VideoEncoder::~VideoEncoder() {
+  if (!impl_) return;
+  if (!impl_->finished) {
+    impl_->fmt.reset();  // closes the file
+    std::error_code ec;
+    std::filesystem::remove(impl_->tmp_path, ec);
+  }
+}
+
+void VideoEncoder::encode(const std::uint8_t* rgba) {
+  Impl& m = *impl_;
+  if (m.finished) throw std::logic_error("VideoEncoder: encode() after finish()");
+  check(av_frame_make_writable(m.frame.get()), "av_frame_make_writable");
+  const std::uint8_t* src[1] = {rgba};
+  const int src_stride[1] = {4 * m.width};
+  sws_scale(m.sws.get(), src, src_stride, 0, m.height, m.frame->data, m.frame->linesize);
+  m.frame->pts = m.next_pts++;
+  check(avcodec_send_frame(m.codec.get(), m.frame.get()), "avcodec_send_frame");
+  m.drain();
+}
+
+void VideoEncoder::finish() {
+  Impl& m = *impl_;
+  if (m.finished) return;
+  check(avcodec_send_frame(m.codec.get(), nullptr), "avcodec_send_frame (flush)");
+  m.drain();
+  check(av_write_trailer(m.fmt.get()), "av_write_trailer");
+  check(avio_closep(&m.fmt->pb), "avio_close");
+  std::error_code ec;
+  std::filesystem::rename(m.tmp_path, m.path, ec);
+  if (ec) {
+    throw std::runtime_error("VideoEncoder: cannot rename '" + m.tmp_path + "' to '" + m.path +
+                             "': " + ec.message());
+  }
+  m.finished = true;
+}
+
+int VideoEncoder::framesEncoded() const {
+  return static_cast<int>(impl_->next_pts);
+}
+const std::string& VideoEncoder::path() const {
+  return impl_->path;
+}
+
+}  // namespace slungsim

@@ -1,0 +1,49 @@
+#include "render/Hud.hpp"
+
+#include <gtest/gtest.h>
+
+#include "RenderTestUtil.hpp"
+#include "render/FontAtlas.hpp"
+#include "render/OsmesaContext.hpp"
+
+namespace slungsim {
+namespace {
+
+TEST(FontAtlasTest, RasterisesAsciiAndGreekWithFreeType) {
+  const FontAtlas atlas(Hud::defaultFontPath(), 20);
+  ASSERT_NE(atlas.glyph(U'A'), nullptr);
+  ASSERT_NE(atlas.glyph(U'α'), nullptr);
+  ASSERT_NE(atlas.glyph(U'°'), nullptr);
+  EXPECT_GT(atlas.glyph(U'A')->w, 5);
+  EXPECT_GT(atlas.textWidth_px("speed"), 30);
+  EXPECT_EQ(FontAtlas::decodeUtf8("aα°"), std::u32string(U"aα°"));
+  EXPECT_THROW(FontAtlas("/nonexistent/font.ttf", 20), std::runtime_error);
+}
+
+TEST(HudTest, PanelShowsAlphaInDegrees) {
+  SimSample s = test::makeSample(12.345, {0, 0, 2.5}, 0.1);
+  const auto lines = Hud::panelLines(s);
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_NE(lines[0].find("12.35 s"), std::string::npos);
+  EXPECT_NE(lines[2].find("2.50 m"), std::string::npos);
+  EXPECT_NE(lines[3].find("+5.7°"), std::string::npos) << lines[3];
+  EXPECT_NE(lines[4].find("3.2 m/s"), std::string::npos) << lines[4];
+}
+
+TEST(HudTest, DrawsTextPixels) {
+  OsmesaContext ctx(320, 180);
+  Hud hud(320, 180);
+  const Camera cam =
+      Camera::perspective({0, -3, 1}, {0, 0, 1}, Eigen::Vector3d::UnitZ(), 60.0, 320, 180);
+  // Clear to black through the GL context by drawing nothing but the HUD on a fresh buffer.
+  hud.draw(test::makeSample(1.0, {0, 0, 1}, 0.0), test::makeScene(), cam, "side");
+  Image img;
+  ctx.readFrame(img);
+  int bright = 0;
+  for (int y = 0; y < 60; ++y)
+    for (int x = 0; x < 120; ++x) bright += img.pixel(x, y)[0] > 200;
+  EXPECT_GT(bright, 50) << "no white text in the top-left panel";
+}
+
+}  // namespace
+}  // namespace slungsim

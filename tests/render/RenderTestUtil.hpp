@@ -1,0 +1,71 @@
+#pragma once
+// Shared helpers for the render tests: a plausible sample and a temporary directory.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "engine/SimSample.hpp"
+#include "render/SceneInfo.hpp"
+
+namespace slungsim::test {
+
+inline SimSample makeSample(double t_s, const Eigen::Vector3d& p_W, double alpha_rad,
+                            double rod_length_m = 0.2) {
+  SimSample s;
+  s.t_s = t_s;
+  s.body.p_vehicle_W = p_W;
+  s.body.v_vehicle_W = Eigen::Vector3d(0.8, 0.0, 0.0);
+  s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()));
+  s.body.R_WB = s.q_WB.toRotationMatrix();
+  s.body.p_hinge_W = p_W;
+  s.body.rod_dir_W = Eigen::Vector3d(std::sin(alpha_rad), 0.0, -std::cos(alpha_rad));
+  s.body.p_mass_W = p_W + rod_length_m * s.body.rod_dir_W;
+  s.body.p_rod_mid_W = p_W + 0.5 * rod_length_m * s.body.rod_dir_W;
+  s.body.rod_length_m = rod_length_m;
+  s.alpha_rad = alpha_rad;
+  s.rotor_speed_rad_s = {900.0, 900.0, -900.0, -900.0};
+  s.aero.wind_vehicle_W = Eigen::Vector3d(-3.0, 1.0, 0.0);
+  s.reference.p_W = Eigen::Vector3d(0.0, 0.0, 2.0);
+  return s;
+}
+
+/// A short flight: moving along x at 1 m/s, swinging.
+inline SimSample flightSample(int k, double fps) {
+  const double t = k / fps;
+  return makeSample(t, Eigen::Vector3d(3.0 - t, 0.0, 2.0 + 0.1 * std::sin(t)),
+                    0.3 * std::sin(4.0 * t));
+}
+
+inline SceneInfo makeScene() {
+  SceneInfo info;
+  info.scenario_name = "test-scenario";
+  info.controller_name = "smc";
+  info.rod_length_m = 0.2;
+  info.arm_length_m = 0.16;
+  info.mass_radius_m = 0.03;
+  for (int i = 0; i <= 100; ++i) info.reference_path_W.emplace_back(3.0 - 0.05 * i, 0.0, 2.0);
+  return info;
+}
+
+/// A fresh directory under the system temp dir, removed at scope exit.
+struct TempDir {
+  std::filesystem::path path;
+  explicit TempDir(const std::string& name) {
+    path = std::filesystem::temp_directory_path() /
+           ("slungsim_render_" + name + "_" +
+            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            std::to_string(reinterpret_cast<std::uintptr_t>(this)));
+    std::filesystem::remove_all(path);
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+};
+
+}  // namespace slungsim::test
