@@ -1,128 +1,39 @@
-// slungsim command line: wiring only, no physics here.
+// slungsim command line: wiring only, no physics here. Each subcommand is in its own file.
 
 #include <CLI/CLI.hpp>
-#include <atomic>
 #include <csignal>
-#include <filesystem>
 #include <iostream>
 
+#include "Command.hpp"
 #include "ExitCodes.hpp"
-#include "controllers/ControllerRegistry.hpp"
-#include "worlds/ScenarioLoader.hpp"
-#include "worlds/ScenarioRunner.hpp"
+#include "worlds/ScenarioError.hpp"
+
+namespace slungsim::cli {
+
+std::atomic<bool>& stopRequested() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+
+}  // namespace slungsim::cli
 
 namespace {
-
-using namespace slungsim;
-
-std::atomic<bool> g_stop_requested{false};
-
 extern "C" void onSignal(int) {
-  g_stop_requested.store(true);
+  slungsim::cli::stopRequested().store(true);
 }
-
-int exitCodeFor(RunStatus status) {
-  switch (status) {
-    case RunStatus::Completed:
-      return exit_code::kOk;
-    case RunStatus::Diverged:
-      return exit_code::kDiverged;
-    case RunStatus::RodLimitHit:
-      return exit_code::kRodLimitHit;
-    case RunStatus::Interrupted:
-      return exit_code::kInterrupted;
-  }
-  return exit_code::kInternalError;
-}
-
-void printRunSummary(const Scenario& sc, const RunOutput& out, const std::string& out_dir) {
-  const auto& r = sc.setup.sim.rates;
-  const Metrics& m = out.metrics;
-  std::cerr << "scenario " << sc.name << " | controller " << out.controller_name
-            << (sc.controller.preset.empty() ? "" : " (" + sc.controller.preset + ")")
-            << " | physics " << r.physics_rate_hz << " Hz, control " << r.controlRate_hz()
-            << " Hz, log " << r.logRate_hz() << " Hz\n"
-            << "status " << toString(out.result.status)
-            << (out.result.message.empty() ? "" : " (" + out.result.message + ")") << " | "
-            << out.result.t_end_s << " s simulated in " << out.result.wall_time_s << " s ("
-            << out.result.realTimeFactor() << "x real time)\n"
-            << "final position (" << m.final_position_W_m.x() << ", " << m.final_position_W_m.y()
-            << ", " << m.final_position_W_m.z() << ") m | alpha peak " << m.alpha_peak_rad
-            << " rad, rms " << m.alpha_rms_rad << " rad, settles (<0.05 rad) after "
-            << m.alpha_settling_time_s << " s\n";
-  if (!out_dir.empty()) {
-    std::cerr << "wrote " << out_dir << "/telemetry.csv and " << out_dir << "/summary.json\n";
-  }
-}
-
-Scenario load(const std::string& scenario_arg, const std::vector<std::string>& sets) {
-  return ScenarioLoader::loadFile(ScenarioLoader::resolve(scenario_arg), sets);
-}
-
-int commandRun(const std::string& scenario_arg, const std::vector<std::string>& sets,
-               const std::string& out_dir) {
-  const Scenario sc = load(scenario_arg, sets);
-  RunOptions options;
-  options.out_dir = out_dir;
-  options.stop_requested = &g_stop_requested;
-  const RunOutput out = runScenario(sc, options);
-  printRunSummary(sc, out, out_dir);
-  return exitCodeFor(out.result.status);
-}
-
-int commandValidate(const std::string& scenario_arg, const std::vector<std::string>& sets) {
-  const Scenario sc = load(scenario_arg, sets);
-  (void)buildSimulation(sc);  // the engine's own checks too
-  const auto& r = sc.setup.sim.rates;
-  std::cout << sc.source_path << ": ok (" << sc.name << ", controller " << sc.controller.name
-            << ", " << sc.setup.sim.duration_s << " s, physics " << r.physics_rate_hz
-            << " Hz, control " << r.controlRate_hz() << " Hz = every " << r.control_period_ticks
-            << " ticks, log " << r.logRate_hz() << " Hz)\n";
-  return exit_code::kOk;
-}
-
-int commandList() {
-  std::cout << "controllers:\n";
-  for (const ControllerEntry& e : ControllerRegistry::builtIn().entries()) {
-    std::cout << "  " << e.name << " - " << e.description << "\n";
-    for (const auto& [preset, unused] : e.presets) std::cout << "      preset: " << preset << "\n";
-  }
-  std::cout << "worlds:\n";
-  for (const std::string& path : ScenarioLoader::shippedWorlds()) {
-    try {
-      const Scenario sc = ScenarioLoader::loadFile(path);
-      std::cout << "  " << std::filesystem::path(path).stem().string() << " - " << sc.description
-                << "\n";
-    } catch (const std::exception& e) {
-      std::cout << "  " << path << " - INVALID: " << e.what() << "\n";
-    }
-  }
-  return exit_code::kOk;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
+  using namespace slungsim;
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   CLI::App app{"slungsim - quadrotor with a slung mass on a hinged rod (Bullet physics)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "slungsim 0.1.0");
 
-  std::string scenario_arg, out_dir = "out";
-  std::vector<std::string> sets;
-  CLI::App* run =
-      app.add_subcommand("run", "simulate a scenario; write telemetry.csv, summary.json");
-  run->add_option("scenario", scenario_arg, "scenario file, or the name of a shipped world")
-      ->required();
-  run->add_option("--set", sets, "override a scenario key: key.path=value (repeatable)");
-  run->add_option("--out", out_dir, "output folder")->capture_default_str();
-
-  CLI::App* validate = app.add_subcommand("validate", "check a scenario file without running it");
-  validate->add_option("scenario", scenario_arg, "scenario file or shipped world")->required();
-  validate->add_option("--set", sets, "override a scenario key: key.path=value (repeatable)");
-
-  CLI::App* list = app.add_subcommand("list", "list controllers and shipped worlds");
+  cli::CommandList commands;
+  cli::addRunCommands(app, commands);  // run, validate, list
+  // Further subcommands register here, one line each.
 
   try {
     app.parse(argc, argv);
@@ -131,9 +42,9 @@ int main(int argc, char** argv) {
     return code == 0 ? exit_code::kOk : exit_code::kBadInput;
   }
   try {
-    if (run->parsed()) return commandRun(scenario_arg, sets, out_dir);
-    if (validate->parsed()) return commandValidate(scenario_arg, sets);
-    if (list->parsed()) return commandList();
+    for (const cli::CommandRegistration& c : commands) {
+      if (c.subcommand->parsed()) return c.action();
+    }
   } catch (const ScenarioError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return exit_code::kBadInput;

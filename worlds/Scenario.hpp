@@ -7,6 +7,7 @@
 #include <string>
 
 #include "controllers/ControllerRegistry.hpp"
+#include "engine/AeroParams.hpp"
 #include "engine/Simulation.hpp"
 
 namespace slungsim {
@@ -41,6 +42,7 @@ struct Scenario {
   SimulationSetup setup;
   ControllerChoice controller;
   ReferenceSpec reference;
+  AeroParams aero;  ///< wind and drag (all off by default, as in the paper's model)
 };
 
 std::string_view toString(ReferenceSpec::Kind kind);

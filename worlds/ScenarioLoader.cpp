@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "engine/SlungPayload.hpp"
+#include "worlds/AeroSection.hpp"
 #include "worlds/References.hpp"
 #include "worlds/YamlSection.hpp"
 
@@ -252,6 +253,7 @@ Scenario parse(YAML::Node root_node, const std::string& file,
   readReference(root, sc.reference);
   readNoise(root, sim.input_noise);
   readLimits(root, sim.limits);
+  readAeroSections(root, sc.aero);
   root.finish();
   // Cross-field checks the individual keys cannot make.
   const double ticks = sim.duration_s * sim.rates.physics_rate_hz;

@@ -4,6 +4,9 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "engine/AeroFields.hpp"
+#include "engine/RandomStreams.hpp"
+
 namespace slungsim {
 namespace {
 
@@ -22,8 +25,16 @@ std::unique_ptr<Simulation> buildSimulation(const Scenario& scenario) {
   const PlantModel plant = plantModelFor(scenario.setup);
   auto controller = ControllerRegistry::builtIn().make(
       scenario.controller.name, scenario.controller.preset, scenario.controller.gains, plant);
-  return std::make_unique<Simulation>(scenario.setup, std::move(controller),
-                                      makeReference(scenario.reference));
+  auto sim = std::make_unique<Simulation>(scenario.setup, std::move(controller),
+                                          makeReference(scenario.reference));
+  if (scenario.aero.enabled()) {
+    AeroFields aero = makeAeroFields(scenario.aero, RandomStreams(scenario.setup.sim.seed));
+    if (aero.wind) {
+      sim->addTickHook([wind = aero.wind](double t_s) { wind->advanceTo(t_s); });
+    }
+    for (auto& field : aero.fields) sim->addForceField(std::move(field));
+  }
+  return sim;
 }
 
 RunOutput runScenario(const Scenario& scenario, const RunOptions& options) {

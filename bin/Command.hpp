@@ -1,0 +1,24 @@
+#pragma once
+// Each subcommand lives in its own file and registers itself with the CLI11 app: it adds its
+// options and returns the action to run when it was chosen. main() only wires them together.
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <functional>
+#include <vector>
+
+namespace slungsim::cli {
+
+struct CommandRegistration {
+  CLI::App* subcommand;
+  std::function<int()> action;
+};
+
+/// Set by SIGINT/SIGTERM; long-running commands poll it and stop cleanly.
+std::atomic<bool>& stopRequested();
+
+using CommandList = std::vector<CommandRegistration>;
+
+void addRunCommands(CLI::App& app, CommandList& commands);  ///< run, validate, list
+
+}  // namespace slungsim::cli
