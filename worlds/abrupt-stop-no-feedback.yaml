@@ -18,7 +18,7 @@ initial:
   alpha_rad: 0.1
 controller:
   name: sliding-mode
-  gains: {k_z_N: 0.44, k_x_m_s2: 0.89, k_tau_Nm: 1.53, k_alpha_m_s_rad: 0.0}
+  gains: {k_alpha_m_s_rad: 0.0}   # the paper's "without alpha feedback"; Table 1 gains otherwise
 reference:
   kind: sawtooth-velocity
   position_m: [2, 0, 5]

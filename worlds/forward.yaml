@@ -18,8 +18,8 @@ initial:
   pitch_rad: 0.1
   alpha_rad: 0.1
 controller:
-  name: sliding-mode
-  gains: {k_z_N: 0.44, k_x_m_s2: 0.89, k_tau_Nm: 1.53, k_alpha_m_s_rad: 1.0}
+  name: sliding-mode   # defaults: Table 1 gains k_z 0.44, k_x 0.89, k_tau 1.53; k_alpha 1
+  # (no explicit gains here, so `--set controller.name=pid-cascade` switches the law cleanly)
 reference:
   kind: constant-velocity
   position_m: [2, 0, 5]
