@@ -32,31 +32,40 @@ std::array<double, 4> Mixer::unconstrained(double u, const Eigen::Vector3d& tau)
 std::array<double, 4> Mixer::rotorForces_N(const Command& command) const {
   const double f_max = rotors_.max_thrust_N;
   auto fits = [f_max](const std::array<double, 4>& f) {
-    return std::all_of(f.begin(), f.end(), [f_max](double v) { return v >= 0.0 && v <= f_max; });
+    return std::all_of(f.begin(), f.end(),
+                       [f_max](double v) { return v >= -1e-12 && v <= f_max * (1 + 1e-12); });
   };
-  const double thrust = std::isfinite(command.thrust_N) ? command.thrust_N : 0.0;
+  // Largest s in [0, 1] for which make(s) fits, by bisection (make(0) must fit).
+  auto largestFittingScale = [&](auto make) {
+    if (fits(make(1.0))) return 1.0;
+    double lo = 0.0, hi = 1.0;
+    for (int it = 0; it < 40; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (fits(make(mid)) ? lo : hi) = mid;
+    }
+    return lo;
+  };
+  double thrust = std::isfinite(command.thrust_N) ? command.thrust_N : 0.0;
   Eigen::Vector3d torque = command.torque_B_Nm;
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(torque[i])) torque[i] = 0.0;
   }
   std::array<double, 4> f = unconstrained(thrust, torque);
-  if (!fits(f)) {
-    // Give up yaw first: bisect on the yaw scale in [0, 1].
-    Eigen::Vector3d no_yaw = torque;
-    no_yaw.z() = 0.0;
-    if (fits(unconstrained(thrust, no_yaw))) {
-      double lo = 0.0, hi = 1.0;
-      for (int it = 0; it < 30; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        Eigen::Vector3d t = torque;
-        t.z() *= mid;
-        (fits(unconstrained(thrust, t)) ? lo : hi) = mid;
-      }
-      torque.z() *= lo;
-    } else {
-      torque.z() = 0.0;
-    }
-    f = unconstrained(thrust, torque);
+  if (fits(f)) return f;
+  // 1. Thrust itself must be feasible.
+  thrust = std::clamp(thrust, 0.0, 4.0 * f_max);
+  // 2. Keep thrust, roll and pitch if possible; give up yaw first.
+  const Eigen::Vector3d roll_pitch(torque.x(), torque.y(), 0.0);
+  if (fits(unconstrained(thrust, roll_pitch))) {
+    const double yaw_scale = largestFittingScale([&](double s) {
+      return unconstrained(thrust, Eigen::Vector3d(torque.x(), torque.y(), s * torque.z()));
+    });
+    f = unconstrained(thrust, Eigen::Vector3d(torque.x(), torque.y(), yaw_scale * torque.z()));
+  } else {
+    // 3. Scale roll and pitch together (their direction is kept), yaw off.
+    const double scale =
+        largestFittingScale([&](double s) { return unconstrained(thrust, s * roll_pitch); });
+    f = unconstrained(thrust, scale * roll_pitch);
   }
   for (double& v : f) v = std::clamp(v, 0.0, f_max);
   return f;

@@ -4,8 +4,10 @@
 //   u = f1+f2+f3+f4,  tau_roll = (f1 - f2) d,  tau_pitch = (f3 - f4) d,
 //   tau_yaw = k_yaw (f1 + f2 - f3 - f4)   (rotors 1,2 spin clockwise seen from above, 3,4 counter-
 //   clockwise; the reaction torque per unit force is k_yaw = RotorParams::yaw_moment_per_thrust_m).
-// Saturation to [0, f_max]: yaw authority is given up first (it is scaled down until the forces
-// fit), then each force is clipped. The mixer is part of the vehicle, not of the controller.
+// Saturation to [0, f_max]: the thrust is clamped to [0, 4 f_max]; then yaw authority is given
+// up first (scaled down until the forces fit); if roll and pitch alone still do not fit, they
+// are scaled down together, so the torque keeps its direction and the thrust is kept. The mixer is
+// part of the vehicle, not of the controller.
 
 #include <Eigen/Core>
 #include <array>

@@ -68,7 +68,7 @@ struct DivergenceLimits {
   double max_body_rate_rad_s = 200.0;
 };
 
-struct SimulationParams {
+struct SimulationParams {  // (sensor realism lives in SimulationSetup::sensors)
   double duration_s = 20.0;
   double gravity_m_s2 = 9.81;
   RateParams rates;

@@ -47,8 +47,11 @@ Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller>
       controller_(std::move(controller)),
       reference_(std::move(reference)),
       mixer_(setup.vehicle.rotors),
-      input_noise_rng_(RandomStreams(setup.sim.seed).stream("input_noise")) {
+      input_noise_rng_(RandomStreams(setup.sim.seed).stream("input_noise")),
+      jitter_rng_(RandomStreams(setup.sim.seed).stream("timing_jitter")),
+      sensors_(setup.sensors, RandomStreams(setup.sim.seed).stream("sensor_noise")) {
   validateRates(setup.sim.rates);
+  setup.sensors.validate(setup.sim.rates.control_period_ticks);
   if (!controller_) throw std::invalid_argument("a controller is required");
   if (!reference_) throw std::invalid_argument("a reference trajectory is required");
   if (!(setup.sim.duration_s > 0)) throw std::invalid_argument("duration_s must be > 0");
@@ -95,8 +98,8 @@ void Simulation::controlUpdate() {
   o.q_WB = vehicle_->attitude_WB();
   o.w_B = k.w_B;
   vehicle_->rodAngles(o.alpha_rad, o.alpha_rate_rad_s, o.beta_rad, o.beta_rate_rad_s);
-  held_reference_ = reference_->at(t);
-  Command c = controller_->update(o, held_reference_);
+  const Reference reference = reference_->at(t);
+  Command c = controller_->update(sensors_.measure(o), reference);
   const InputNoiseParams& noise = setup_.sim.input_noise;
   if (noise.thrust_variance_N2 > 0 || noise.torque_variance_Nm2 > 0) {
     std::normal_distribution<double> unit(0.0, 1.0);
@@ -105,7 +108,20 @@ void Simulation::controlUpdate() {
       c.torque_B_Nm[i] += std::sqrt(noise.torque_variance_Nm2) * unit(input_noise_rng_);
     }
   }
+  const int jitter = setup_.sensors.jitter_max_ticks;
+  if (jitter > 0 && !first_command_) {
+    pending_command_ = c;
+    pending_reference_ = reference;
+    pending_apply_tick_ = tick_ + std::uniform_int_distribution<int>(0, jitter)(jitter_rng_);
+    command_pending_ = true;
+  } else {
+    applyCommand(c, reference);
+  }
+}
+
+void Simulation::applyCommand(const Command& c, const Reference& reference) {
   held_command_ = c;
+  held_reference_ = reference;
   rotor_command_N_ = mixer_.rotorForces_N(c);
   if (first_command_) {
     rotor_force_N_ = rotor_command_N_;  // rotors start spun up to the first command
@@ -185,6 +201,10 @@ bool Simulation::step() {
   }
   const double t = time_s();
   if (tick_ % setup_.sim.rates.control_period_ticks == 0) controlUpdate();
+  if (command_pending_ && tick_ >= pending_apply_tick_) {
+    applyCommand(pending_command_, pending_reference_);
+    command_pending_ = false;
+  }
   for (const TickHook& hook : tick_hooks_) hook(t);
   accumulator_.clear();
   if (!fields_.empty()) {

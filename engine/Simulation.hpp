@@ -21,6 +21,7 @@
 #include "engine/Mixer.hpp"
 #include "engine/Params.hpp"
 #include "engine/RunResult.hpp"
+#include "engine/SensorModel.hpp"
 #include "engine/SimSample.hpp"
 #include "engine/VehicleModel.hpp"
 
@@ -32,6 +33,7 @@ struct SimulationSetup {
   PayloadParams payload;
   SimulationParams sim;
   InitialState initial;
+  SensorParams sensors;  ///< measurement noise, bias, latency, jitter (all off by default)
 };
 
 class Simulation {
@@ -70,6 +72,7 @@ class Simulation {
     Observer callback;
   };
   void controlUpdate();
+  void applyCommand(const Command& command, const Reference& reference);
   void notifyObservers(bool final_sample);
   bool checkDivergence(std::string& why) const;
 
@@ -84,12 +87,19 @@ class Simulation {
   std::vector<TickHook> tick_hooks_;
   std::vector<ObserverEntry> observers_;
   std::mt19937_64 input_noise_rng_;
+  std::mt19937_64 jitter_rng_;
+  SensorModel sensors_;
   // State.
   std::int64_t tick_ = 0;
   bool first_command_ = true;
   Command held_command_;
   Reference held_reference_;
   std::array<double, 4> rotor_command_N_{};
+  // A command computed but not yet in effect (timing jitter).
+  bool command_pending_ = false;
+  std::int64_t pending_apply_tick_ = 0;
+  Command pending_command_;
+  Reference pending_reference_;
   std::array<double, 4> rotor_force_N_{};
   ForceAccumulator accumulator_;
   RunResult result_;

@@ -220,6 +220,29 @@ void readNoise(YamlSection& root, InputNoiseParams& n) {
   s.finish();
 }
 
+void readSensors(YamlSection& root, SensorParams& p, int control_period_ticks) {
+  YamlSection s = root.section("sensors");
+  p.alpha_noise_rad = s.number("alpha_noise_rad", p.alpha_noise_rad, NumberRule::nonNegative());
+  p.alpha_bias_rad = s.number("alpha_bias_rad", p.alpha_bias_rad);
+  p.alpha_rate_noise_rad_s =
+      s.number("alpha_rate_noise_rad_s", p.alpha_rate_noise_rad_s, NumberRule::nonNegative());
+  p.alpha_rate_bias_rad_s = s.number("alpha_rate_bias_rad_s", p.alpha_rate_bias_rad_s);
+  p.position_noise_m = s.number("position_noise_m", p.position_noise_m, NumberRule::nonNegative());
+  p.velocity_noise_m_s =
+      s.number("velocity_noise_m_s", p.velocity_noise_m_s, NumberRule::nonNegative());
+  p.attitude_noise_rad =
+      s.number("attitude_noise_rad", p.attitude_noise_rad, NumberRule::nonNegative());
+  p.body_rate_noise_rad_s =
+      s.number("body_rate_noise_rad_s", p.body_rate_noise_rad_s, NumberRule::nonNegative());
+  p.latency_control_periods = s.integer("latency_control_periods", p.latency_control_periods, 0);
+  p.jitter_max_ticks = s.integer("jitter_max_ticks", p.jitter_max_ticks, 0);
+  if (p.jitter_max_ticks >= control_period_ticks) {
+    s.fail("jitter_max_ticks", "expected fewer ticks than the control period (" +
+                                   std::to_string(control_period_ticks) + " ticks)");
+  }
+  s.finish();
+}
+
 void readLimits(YamlSection& root, DivergenceLimits& l) {
   YamlSection s = root.section("limits");
   l.max_distance_m = s.number("max_distance_m", l.max_distance_m, NumberRule::positive());
@@ -253,6 +276,7 @@ Scenario parse(YAML::Node root_node, const std::string& file,
   readReference(root, sc.reference);
   readNoise(root, sim.input_noise);
   readLimits(root, sim.limits);
+  readSensors(root, sc.setup.sensors, sim.rates.control_period_ticks);
   readAeroSections(root, sc.aero);
   root.finish();
   // Cross-field checks the individual keys cannot make.

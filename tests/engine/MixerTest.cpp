@@ -65,6 +65,21 @@ TEST(Mixer, GivesUpYawBeforeRollAndPitchWhenSaturated) {
   EXPECT_GE(back.torque_B_Nm.z(), 0.0);
 }
 
+TEST(Mixer, ScalesRollAndPitchTogetherKeepingThrustWhenTheyCannotFit) {
+  // GIVEN the sliding-mode law's largest pitch request (1.53 pi/2 = 2.4 N m) at hover thrust,
+  // far beyond the 0.55 N m that four 4 N rotors can give around 6.87 N
+  const Mixer mixer(rotors());
+  Command c;
+  c.thrust_N = 6.867;
+  c.torque_B_Nm = {0.1, 2.4, 0.05};
+  const Command back = mixer.wrench(mixer.rotorForces_N(c));
+  // THEN the thrust is kept, the torque keeps its roll:pitch direction and is as large as fits
+  EXPECT_NEAR(back.thrust_N, 6.867, 1e-9);
+  EXPECT_NEAR(back.torque_B_Nm.x() / back.torque_B_Nm.y(), 0.1 / 2.4, 1e-6);
+  EXPECT_NEAR(back.torque_B_Nm.y(), 0.5 * 6.867 * 0.16, 1e-6);  // f4 = 0, f3 = u/2
+  EXPECT_NEAR(back.torque_B_Nm.z(), 0.0, 1e-12);
+}
+
 TEST(Mixer, ClipsInfeasibleThrustAndIgnoresNaN) {
   const Mixer mixer(rotors());
   Command huge;

@@ -1,0 +1,70 @@
+#include "engine/SensorModel.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace slungsim {
+
+void SensorParams::validate(int control_period_ticks) const {
+  auto nonNegative = [](double v, const char* name) {
+    if (!(v >= 0)) throw std::invalid_argument(std::string("sensors.") + name + " must be >= 0");
+  };
+  nonNegative(alpha_noise_rad, "alpha_noise_rad");
+  nonNegative(alpha_rate_noise_rad_s, "alpha_rate_noise_rad_s");
+  nonNegative(position_noise_m, "position_noise_m");
+  nonNegative(velocity_noise_m_s, "velocity_noise_m_s");
+  nonNegative(attitude_noise_rad, "attitude_noise_rad");
+  nonNegative(body_rate_noise_rad_s, "body_rate_noise_rad_s");
+  if (latency_control_periods < 0) {
+    throw std::invalid_argument("sensors.latency_control_periods must be >= 0");
+  }
+  if (jitter_max_ticks < 0 || jitter_max_ticks >= control_period_ticks) {
+    throw std::invalid_argument(
+        "sensors.jitter_max_ticks must be >= 0 and smaller than the control period (" +
+        std::to_string(control_period_ticks) + " ticks)");
+  }
+}
+
+SensorModel::SensorModel(const SensorParams& params, std::mt19937_64 noise_stream)
+    : params_(params), rng_(std::move(noise_stream)) {}
+
+void SensorModel::reset() {
+  pipeline_.clear();
+}
+
+Observation SensorModel::corrupt(const Observation& truth) {
+  if (!params_.anyNoise()) return truth;
+  std::normal_distribution<double> unit(0.0, 1.0);
+  auto gaussian3 = [&](double sigma) {
+    // Always draw, so that changing one sigma does not shift the other channels' samples.
+    const Eigen::Vector3d n(unit(rng_), unit(rng_), unit(rng_));
+    return Eigen::Vector3d(sigma * n);
+  };
+  Observation o = truth;
+  o.p_W += gaussian3(params_.position_noise_m);
+  o.v_W += gaussian3(params_.velocity_noise_m_s);
+  const Eigen::Vector3d tilt = gaussian3(params_.attitude_noise_rad);
+  if (tilt.norm() > 0) {
+    o.q_WB = (o.q_WB * Eigen::Quaterniond(Eigen::AngleAxisd(tilt.norm(), tilt.normalized())))
+                 .normalized();
+  }
+  o.w_B += gaussian3(params_.body_rate_noise_rad_s);
+  const double na = unit(rng_), nb = unit(rng_), nad = unit(rng_), nbd = unit(rng_);
+  o.alpha_rad += params_.alpha_bias_rad + params_.alpha_noise_rad * na;
+  o.beta_rad += params_.alpha_bias_rad + params_.alpha_noise_rad * nb;
+  o.alpha_rate_rad_s += params_.alpha_rate_bias_rad_s + params_.alpha_rate_noise_rad_s * nad;
+  o.beta_rate_rad_s += params_.alpha_rate_bias_rad_s + params_.alpha_rate_noise_rad_s * nbd;
+  return o;
+}
+
+Observation SensorModel::measure(const Observation& truth) {
+  pipeline_.push_back(corrupt(truth));
+  while (static_cast<int>(pipeline_.size()) > params_.latency_control_periods + 1) {
+    pipeline_.pop_front();
+  }
+  // Until the pipeline has filled, the oldest available measurement is used.
+  Observation delayed = pipeline_.front();
+  return delayed;
+}
+
+}  // namespace slungsim
