@@ -1,0 +1,164 @@
+// The slungsim CLI as a user sees it: outputs, exit codes, messages.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "CliTestSupport.hpp"
+
+namespace slungsim {
+namespace {
+
+using testing::readFile;
+using testing::runCli;
+using testing::TempDir;
+using testing::world;
+
+int countLines(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(Cli, RunWritesTelemetryAndSummary) {
+  TempDir dir("run");
+  const auto r = runCli("run " + world("hover") + " --set duration_s=2 --out " + dir.path.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string csv = readFile(dir.path / "telemetry.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  // The columns the issue requires, in this order, at the start of the header.
+  EXPECT_EQ(header.rfind("t,x,y,z,vx,vy,vz,roll,pitch,yaw,p,q,r,alpha,alpha_dot,beta,beta_dot,", 0),
+            0u);
+  for (const char* col : {"thrust", "tau_roll", "tau_pitch", "tau_yaw", "x_ref", "vx_ref", "z_ref",
+                          "wind_x", "wind_y", "wind_z"}) {
+    EXPECT_NE(header.find(std::string(",") + col + ","), std::string::npos) << col;
+  }
+  EXPECT_EQ(countLines(csv), 1 + 201);  // header + 100 Hz over [0, 2] s inclusive
+  const auto summary = nlohmann::json::parse(readFile(dir.path / "summary.json"));
+  EXPECT_EQ(summary["scenario"], "hover");
+  EXPECT_EQ(summary["controller"], "sliding-mode");
+  EXPECT_EQ(summary["status"], "completed");
+  EXPECT_EQ(summary["rates"]["physics_hz"], 1000.0);
+  EXPECT_EQ(summary["rates"]["control_hz"], 250.0);
+  EXPECT_EQ(summary["ticks"], 2000);
+  EXPECT_DOUBLE_EQ(summary["simulated_time_s"].get<double>(), 2.0);
+  for (const char* key : {"wall_time_s", "real_time_factor"}) EXPECT_TRUE(summary.contains(key));
+  for (const char* key : {"final_position_m", "alpha_peak_rad", "alpha_rms_rad",
+                          "alpha_settling_time_s", "tracking_error_rms_m"}) {
+    EXPECT_TRUE(summary["metrics"].contains(key)) << key;
+  }
+  // No temporary files are left behind.
+  for (const auto& e : std::filesystem::directory_iterator(dir.path)) {
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+  }
+}
+
+TEST(Cli, ShippedWorldsAreFoundByName) {
+  TempDir dir("name");
+  const auto r = runCli("run hover --set duration_s=0.1 --out " + dir.path.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+TEST(Cli, BadScenarioValueExitsTwoWithLocationAndWritesNothing) {
+  TempDir dir("bad");
+  const auto r = runCli("run " + world("hover") + " --set payload.mass_kg=-1 --out " +
+                        (dir.path / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("error: --set payload.mass_kg=-1: key 'payload.mass_kg': expected a "
+                          "number > 0, got \"-1\""),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.path / "out"));
+}
+
+TEST(Cli, UnknownKeyInAFileNamesFileLineAndKey) {
+  TempDir dir("unknown");
+  const auto file = dir.path / "w.yaml";
+  std::ofstream(file) << "name: w\nvehicle:\n  mass_kg: 0.6\n  wings: 2\n";
+  const auto r = runCli("validate " + file.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find(file.string() + ":4:3: key 'vehicle.wings': unknown key"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(Cli, MissingFileAndYamlSyntaxErrorExitTwo) {
+  EXPECT_EQ(runCli("run /nonexistent.yaml").exit_code, 2);
+  TempDir dir("syntax");
+  const auto file = dir.path / "broken.yaml";
+  std::ofstream(file) << "name: [unclosed\n";
+  const auto r = runCli("validate " + file.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("YAML syntax error"), std::string::npos) << r.output;
+}
+
+TEST(Cli, ControlRateThatIsNotAWholeNumberOfTicksIsRejected) {
+  const auto r = runCli("validate hover --set rates.control_hz=300");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("key 'rates.control_hz'"), std::string::npos) << r.output;
+}
+
+TEST(Cli, DivergedRunExitsThreeAndKeepsTelemetry) {
+  // GIVEN open-loop thrust of 3x hover: the vehicle accelerates up at ~2 g and passes 20 m/s
+  TempDir dir("diverge");
+  const auto r = runCli(
+      "run free-swing --set controller.gains.hover_thrust_fraction=3 "
+      "--set limits.max_speed_m_s=20 --out " +
+      dir.path.string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("diverged at t = "), std::string::npos) << r.output;
+  const auto summary = nlohmann::json::parse(readFile(dir.path / "summary.json"));
+  EXPECT_EQ(summary["status"], "diverged");
+  // v = 2 g t reaches 20 m/s at ~1.02 s: telemetry covers the run up to there
+  const double t_end = summary["simulated_time_s"].get<double>();
+  EXPECT_NEAR(t_end, 20.0 / (2 * 9.81), 0.05);
+  const std::string csv = readFile(dir.path / "telemetry.csv");
+  EXPECT_GT(countLines(csv), 900);  // 1 kHz log in this world
+}
+
+TEST(Cli, InterruptStopsCleanlyAndKeepsTelemetry) {
+  // GIVEN a long run, WHEN it receives SIGINT after a moment, THEN it exits 130 with telemetry
+  // and a summary saying interrupted
+  TempDir dir("sigint");
+  const std::string cmd = std::string(SLUNGSIM_CLI_PATH) +
+                          " run hover --set duration_s=100000 --out " + dir.path.string();
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >/dev/null 2>&1").c_str(), nullptr);
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const auto summary = nlohmann::json::parse(readFile(dir.path / "summary.json"));
+  EXPECT_EQ(summary["status"], "interrupted");
+  EXPECT_LT(summary["simulated_time_s"].get<double>(), 100000.0);
+  EXPECT_GT(countLines(readFile(dir.path / "telemetry.csv")), 10);
+}
+
+TEST(Cli, ListShowsControllersAndWorlds) {
+  const auto r = runCli("list");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* name : {"sliding-mode", "constant", "hover", "abrupt-stop-no-feedback"}) {
+    EXPECT_NE(r.output.find(name), std::string::npos) << name;
+  }
+}
+
+TEST(Cli, ValidatePrintsTheRates) {
+  const auto r = runCli("validate abrupt-stop");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("physics 1000 Hz, control 250 Hz = every 4 ticks"), std::string::npos)
+      << r.output;
+}
+
+TEST(Cli, UsageErrorExitsTwo) {
+  EXPECT_EQ(runCli("run").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace slungsim
