@@ -1,0 +1,58 @@
+// slungsim reproduce --out DIR: the paper's scenarios, figures and a claims-vs-measured report.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "Command.hpp"
+#include "ExitCodes.hpp"
+#include "worlds/Reproduction.hpp"
+
+namespace slungsim::cli {
+namespace {
+
+constexpr double kQuickHorizon_s = 18.0;  ///< covers the abrupt stop at 15 s and 3 s after it
+
+int commandReproduce(const std::string& out_dir, const std::vector<std::string>& sets,
+                     const std::vector<std::string>& cases, bool quick, double max_duration_s) {
+  ReproductionOptions options;
+  options.out_dir = out_dir;
+  options.overrides = sets;
+  options.only_cases = cases;
+  if (quick) options.max_duration_s = kQuickHorizon_s;
+  if (max_duration_s > 0) options.max_duration_s = max_duration_s;
+  options.stop_requested = &stopRequested();
+  options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+  const ReproductionResult result = Reproduction::run(options);
+  std::cout << Reproduction::claimsTable(result);
+  std::cerr << "report: " << result.report_path << " (" << result.figures.size() << " figures)\n";
+  return result.interrupted ? exit_code::kInterrupted : exit_code::kOk;
+}
+
+}  // namespace
+
+void addReproduceCommand(CLI::App& app, CommandList& commands) {
+  struct Args {
+    std::string out_dir = "repro";
+    std::vector<std::string> sets, cases;
+    bool quick = false;
+    double max_duration_s = 0.0;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* reproduce = app.add_subcommand(
+      "reproduce",
+      "run the paper's scenarios; write runs/, figures/*.png and report.md (claims vs measured)");
+  reproduce->add_option("--out", args->out_dir, "output folder")->capture_default_str();
+  reproduce->add_option("--set", args->sets,
+                        "override applied to every case: key.path=value (repeatable)");
+  reproduce->add_flag("--quick", args->quick, "shortened horizon for CI (every run cut to 18 s)");
+  reproduce
+      ->add_option("--max-duration", args->max_duration_s, "cut every run to this many seconds")
+      ->check(CLI::PositiveNumber);
+  reproduce->add_option("--case", args->cases, "run only these case ids (repeatable)");
+  commands.push_back({reproduce, [args] {
+                        return commandReproduce(args->out_dir, args->sets, args->cases, args->quick,
+                                                args->max_duration_s);
+                      }});
+}
+
+}  // namespace slungsim::cli

@@ -1,0 +1,165 @@
+// GnuplotFigure draws real figures with gnuplot: PNG (signature and IHDR size), SVG by
+// extension, overlays, atomic output, and clear errors for missing columns or gnuplot.
+
+#include "render/GnuplotFigure.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace slungsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+class GnuplotFigureTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("slungsim-figure-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// A tiny synthetic run: a decaying swing, a climb to z_ref = 5; columns in a scrambled order
+  /// so only a lookup by name finds them.
+  std::string writeRun(const std::string& name, double amplitude_rad,
+                       const std::string& header = "alpha,t,x_ref,thrust,z,pitch,x,z_ref") {
+    const fs::path run = dir_ / name;
+    fs::create_directories(run);
+    std::ofstream out(run / "telemetry.csv");
+    out << header << "\n";
+    for (int i = 0; i <= 200; ++i) {
+      const double t = i * 0.05;
+      out << amplitude_rad * std::exp(-0.3 * t) * std::cos(7.5 * t) << "," << t << ",2,"
+          << 6.9 + 0.1 * std::exp(-t) << "," << 5 * (1 - std::exp(-t)) << "," << 0.1 * std::exp(-t)
+          << "," << 2 + std::exp(-t) << ",5\n";
+    }
+    return (run / "telemetry.csv").string();
+  }
+
+  static std::string readBytes(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+  static std::uint32_t bigEndian32(const std::string& b, std::size_t at) {
+    return (std::uint32_t(std::uint8_t(b[at])) << 24) |
+           (std::uint32_t(std::uint8_t(b[at + 1])) << 16) |
+           (std::uint32_t(std::uint8_t(b[at + 2])) << 8) | std::uint32_t(std::uint8_t(b[at + 3]));
+  }
+
+  bool leftoverTemporaries() const {
+    for (const auto& e : fs::directory_iterator(dir_)) {
+      if (e.path().filename().string().find(".tmp") != std::string::npos) return true;
+    }
+    return false;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(GnuplotFigureTest, GivenOneRunWhenWrittenAsPngThenValidPngOfRequestedSize) {
+  // GIVEN a synthetic run and a 640x800 figure
+  GnuplotFigure figure("test");
+  figure.addRun(writeRun("a", 0.3), "run a");
+  figure.setSize(640, 800);
+  // WHEN it is drawn to a .png
+  const fs::path png = dir_ / "fig.png";
+  figure.write(png.string());
+  // THEN the file carries the PNG signature and an IHDR chunk with that size
+  const std::string bytes = readBytes(png);
+  ASSERT_GT(bytes.size(), 33u);
+  const std::array<unsigned char, 8> signature = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  for (std::size_t i = 0; i < signature.size(); ++i) {
+    EXPECT_EQ(static_cast<unsigned char>(bytes[i]), signature[i]) << "signature byte " << i;
+  }
+  EXPECT_EQ(bytes.substr(12, 4), "IHDR");
+  EXPECT_EQ(bigEndian32(bytes, 16), 640u);
+  EXPECT_EQ(bigEndian32(bytes, 20), 800u);
+  EXPECT_FALSE(leftoverTemporaries());
+}
+
+TEST_F(GnuplotFigureTest, GivenSvgExtensionWhenWrittenThenAnSvgDocumentWithTheLegend) {
+  GnuplotFigure figure;
+  figure.addRun(writeRun("a", 0.3), "with feedback");
+  figure.addRun(writeRun("b", 0.1), "without feedback");
+  const fs::path svg = dir_ / "fig.svg";
+  figure.write(svg.string());
+  const std::string text = readBytes(svg);
+  EXPECT_NE(text.find("<svg"), std::string::npos);
+  EXPECT_NE(text.find("with feedback"), std::string::npos);
+  EXPECT_NE(text.find("without feedback"), std::string::npos);
+}
+
+TEST_F(GnuplotFigureTest, GivenScrambledColumnsWhenScriptedThenColumnsAreFoundByName) {
+  GnuplotFigure figure;
+  const std::string csv = writeRun("a", 0.3);
+  figure.addRun(csv, "a");
+  const std::string script = figure.script("x.png", "x.png.tmp");
+  // alpha is column 1, t column 2, z column 5, z_ref column 8 in the scrambled header
+  EXPECT_NE(script.find("using 2:1 "), std::string::npos) << script;
+  EXPECT_NE(script.find("using 2:5 "), std::string::npos);
+  EXPECT_NE(script.find("using 2:8 skip 1 with lines dt 2"), std::string::npos)
+      << "reference dashed";
+  EXPECT_NE(script.find("pngcairo"), std::string::npos);
+}
+
+TEST_F(GnuplotFigureTest, GivenMissingColumnWhenWrittenThenErrorNamesColumnAndNoFile) {
+  GnuplotFigure figure;
+  figure.addRun(writeRun("a", 0.3, "t,x,x_ref,thrust,z,pitch,q,z_ref"), "a");  // no alpha
+  const fs::path png = dir_ / "fig.png";
+  try {
+    figure.write(png.string());
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no column 'alpha'"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(png));
+  EXPECT_FALSE(leftoverTemporaries());
+}
+
+TEST_F(GnuplotFigureTest, GivenNoGnuplotWhenWrittenThenClearErrorAndNoFile) {
+  GnuplotFigure figure;
+  figure.addRun(writeRun("a", 0.3), "a");
+  figure.setGnuplotExecutable((dir_ / "no-such-gnuplot").string());
+  const fs::path png = dir_ / "fig.png";
+  try {
+    figure.write(png.string());
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("gnuplot is needed"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(png));
+  EXPECT_FALSE(leftoverTemporaries());
+}
+
+TEST_F(GnuplotFigureTest, GivenGnuplotFailsWhenWrittenThenItsExitStatusIsReported) {
+  GnuplotFigure figure;
+  figure.addRun(writeRun("a", 0.3), "a");
+  figure.setGnuplotExecutable("false");  // runs, reads nothing, exits 1
+  const fs::path png = dir_ / "fig.png";
+  EXPECT_THROW(figure.write(png.string()), std::runtime_error);
+  EXPECT_FALSE(fs::exists(png));
+}
+
+TEST_F(GnuplotFigureTest, GivenUnknownExtensionWhenWrittenThenInvalidArgument) {
+  GnuplotFigure figure;
+  figure.addRun(writeRun("a", 0.3), "a");
+  EXPECT_THROW(figure.write((dir_ / "fig.bmp").string()), std::invalid_argument);
+  EXPECT_EQ(GnuplotFigure::terminalFor("a/b.PDF"), "pdfcairo");
+}
+
+}  // namespace
+}  // namespace slungsim

@@ -1,0 +1,156 @@
+// `reproduce` on a shortened horizon: it writes the report and valid PNG figures, and the
+// report's numbers come from the runs (changing a parameter changes the reported number).
+
+#include "worlds/Reproduction.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace slungsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kQuick_s = 18.0;  // the abrupt stop is at 15 s in the shipped worlds
+
+fs::path tempDir(const std::string& tag) {
+  const fs::path d =
+      fs::temp_directory_path() / ("slungsim-repro-" + std::to_string(::getpid()) + "-" + tag);
+  fs::remove_all(d);
+  return d;
+}
+
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool isPng(const fs::path& p) {
+  const std::string b = readAll(p);
+  return b.size() > 33 && b.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0 &&
+         b.compare(12, 4, "IHDR") == 0;
+}
+
+std::string threeDecimals(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+TEST(Reproduction, GivenQuickModeWhenRunThenReportFiguresAndRunFoldersExist) {
+  // GIVEN quick mode into a fresh folder
+  ReproductionOptions o;
+  o.out_dir = tempDir("quick").string();
+  o.max_duration_s = kQuick_s;
+  // WHEN every case is reproduced
+  const ReproductionResult r = Reproduction::run(o);
+  // THEN report.md exists, names every claim and links figures that are real PNGs
+  const std::string report = readAll(r.report_path);
+  ASSERT_FALSE(report.empty());
+  EXPECT_NE(report.find("quick mode"), std::string::npos);
+  for (const char* id :
+       {"fig2-hover", "fig2-paper-literal", "fig3-forward", "fig4b-feedback", "abstract-1s",
+        "fig4c-no-feedback", "fig5-comparison-37", "table2-outdoor", "hover-all-controllers"}) {
+    EXPECT_NE(r.claim(id), nullptr) << id;
+    EXPECT_NE(report.find(id), std::string::npos) << id;
+  }
+  ASSERT_GE(r.figures.size(), 6u);
+  for (const std::string& f : r.figures) {
+    EXPECT_TRUE(isPng(f)) << f;
+    EXPECT_NE(report.find("figures/" + fs::path(f).filename().string()), std::string::npos);
+  }
+  for (const CaseOutcome& c : r.cases) {
+    if (!c.ran) continue;
+    EXPECT_TRUE(fs::exists(fs::path(c.run_dir) / "telemetry.csv")) << c.spec.id;
+    EXPECT_TRUE(fs::exists(fs::path(c.run_dir) / "summary.json")) << c.spec.id;
+    EXPECT_LE(c.t_end_s, kQuick_s + 1e-9) << c.spec.id;
+  }
+  // and the abrupt stop was inside the shortened horizon, so the 1 s claim was measured
+  ASSERT_NE(r.claim("abstract-1s"), nullptr);
+  EXPECT_NE(r.claim("abstract-1s")->verdict, Verdict::NotMeasured);
+  fs::remove_all(o.out_dir);
+}
+
+TEST(Reproduction, GivenAlphaGainChangedWhenRunThenTheReportedNumberChangesWithTheRun) {
+  // GIVEN the Fig. 4b case with the default alpha gain and with a quarter of it
+  auto run = [](const std::string& tag, std::vector<std::string> sets) {
+    ReproductionOptions o;
+    o.out_dir = tempDir(tag).string();
+    o.max_duration_s = kQuick_s;
+    o.only_cases = {"abrupt-stop-sm"};
+    o.draw_figures = false;
+    o.overrides = std::move(sets);
+    return Reproduction::run(o);
+  };
+  const ReproductionResult base = run("base", {});
+  const ReproductionResult weak = run("weak", {"controller.gains.k_alpha_m_s_rad=0.25"});
+  // WHEN the reported "alpha 1 s after the peak" is read back from result and report
+  const double a_base = base.claim("abstract-1s")->numbers.at("alpha_1s_after_peak_rad");
+  const double a_weak = weak.claim("abstract-1s")->numbers.at("alpha_1s_after_peak_rad");
+  // THEN it is the run's own metric, it is printed in the report, and weaker feedback leaves
+  // more swing 1 s after the peak
+  ASSERT_FALSE(base.cases.empty());
+  ASSERT_FALSE(base.cases.front().metrics.stops.empty());
+  EXPECT_EQ(a_base, base.cases.front().metrics.stops.front().alpha_after_peak_rad);
+  EXPECT_GT(a_weak, a_base + 0.01);
+  const std::string base_text = "1 s after the peak " + threeDecimals(a_base) + " rad";
+  const std::string weak_text = "1 s after the peak " + threeDecimals(a_weak) + " rad";
+  EXPECT_NE(readAll(base.report_path).find(base_text), std::string::npos) << base_text;
+  EXPECT_NE(readAll(weak.report_path).find(weak_text), std::string::npos) << weak_text;
+  EXPECT_EQ(readAll(weak.report_path).find(base_text), std::string::npos);
+  fs::remove_all(fs::path(base.report_path).parent_path());
+  fs::remove_all(fs::path(weak.report_path).parent_path());
+}
+
+TEST(Reproduction, GivenPayloadMassChangedWhenRunThenTheHoverNumbersChange) {
+  auto run = [](const std::string& tag, std::vector<std::string> sets) {
+    ReproductionOptions o;
+    o.out_dir = tempDir(tag).string();
+    o.max_duration_s = 6.0;
+    o.only_cases = {"hover-sm"};
+    o.draw_figures = false;
+    o.overrides = std::move(sets);
+    return Reproduction::run(o);
+  };
+  const ReproductionResult light = run("light", {});
+  const ReproductionResult heavy = run("heavy", {"payload.mass_kg=0.3"});
+  const double t_light = light.claim("fig2-hover")->numbers.at("tracking_error_rms_m");
+  const double t_heavy = heavy.claim("fig2-hover")->numbers.at("tracking_error_rms_m");
+  EXPECT_NE(t_light, t_heavy);
+  fs::remove_all(fs::path(light.report_path).parent_path());
+  fs::remove_all(fs::path(heavy.report_path).parent_path());
+}
+
+TEST(Reproduction, GivenMissingOptionalWorldWhenRunThenReportSaysSkipped) {
+  // GIVEN a worlds folder with only the hover world
+  const fs::path worlds = tempDir("worlds");
+  fs::create_directories(worlds);
+  fs::copy_file(fs::path(SLUNGSIM_WORLDS_DIR) / "hover.yaml", worlds / "hover.yaml");
+  ReproductionOptions o;
+  o.out_dir = tempDir("skip").string();
+  o.worlds_dir = worlds.string();
+  o.max_duration_s = 2.0;
+  o.only_cases = {"hover-sm", "outdoor-sm"};
+  o.draw_figures = false;
+  // WHEN reproduced
+  const ReproductionResult r = Reproduction::run(o);
+  // THEN the outdoor case is skipped, said so, and its claim is not measured
+  ASSERT_NE(r.caseById("outdoor-sm"), nullptr);
+  EXPECT_FALSE(r.caseById("outdoor-sm")->ran);
+  EXPECT_EQ(r.claim("table2-outdoor")->verdict, Verdict::NotMeasured);
+  EXPECT_NE(r.report_markdown.find("## Skipped"), std::string::npos);
+  EXPECT_NE(r.report_markdown.find("outdoor-sawtooth.yaml is not present"), std::string::npos);
+  fs::remove_all(worlds);
+  fs::remove_all(o.out_dir);
+}
+
+}  // namespace
+}  // namespace slungsim
