@@ -1,0 +1,96 @@
+#include "worlds/DragStudy.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+namespace slungsim {
+namespace {
+
+std::string readFile(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string line; std::getline(ss, line);) out.push_back(line);
+  return out;
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  for (std::string f; std::getline(ss, f, ',');) out.push_back(f);
+  return out;
+}
+
+DragStudyOptions tinyGrid() {
+  DragStudyOptions o;
+  o.cd_area_m2 = {0.0, 0.003};
+  o.wind_speeds_m_s = {5.0};
+  o.gains_m_s_rad = {1.0};
+  o.overrides = {"duration_s=17"};  // 4 s after the stop at 13 s is enough for these tests
+  return o;
+}
+
+TEST(DragStudy, TinyGridWritesOneCsvRowPerCaseWithTheDocumentedColumns) {
+  // GIVEN a 2 (C_d*A) x 1 (wind) x 1 (gain) grid and an output folder
+  const auto dir = std::filesystem::temp_directory_path() / "slungsim-drag-study-test";
+  std::filesystem::remove_all(dir);
+  DragStudyOptions o = tinyGrid();
+  o.out_dir = dir.string();
+  // WHEN the study runs
+  const DragStudyResult r = DragStudy::run(o);
+  // THEN drag_study.csv has the documented header and 2 x 2 excitations = 4 rows
+  const std::vector<std::string> rows = lines(readFile(dir / "drag_study.csv"));
+  ASSERT_EQ(rows.size(), 1u + 4u);
+  const std::vector<std::string> header = split(rows[0]);
+  for (const char* col : {"excitation", "cd_area_m2", "wind_speed_m_s", "k_alpha_m_s_rad",
+                          "decay_rate_1_s", "peak_alpha_rad"}) {
+    EXPECT_NE(std::find(header.begin(), header.end(), col), header.end()) << col;
+  }
+  EXPECT_EQ(header, DragStudy::columns());
+  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(split(rows[i]).size(), header.size());
+  // AND the rows carry the grid values, with the diameter A = pi D^2 / 4 at C_d 0.47
+  ASSERT_EQ(r.cases.size(), 4u);
+  EXPECT_EQ(r.cases[0].excitation, "initial_swing");
+  EXPECT_EQ(r.cases[1].excitation, "abrupt_stop");
+  EXPECT_DOUBLE_EQ(r.cases[2].cd_area_m2, 0.003);
+  const double d = r.cases[2].mass_diameter_m;
+  EXPECT_NEAR(0.47 * std::numbers::pi * d * d / 4.0, 0.003, 1e-12);
+  EXPECT_EQ(r.cases[0].mass_diameter_m, 0.0);
+  // AND the alpha feedback damps the initial swing at a positive rate; the peak is alpha(0)
+  EXPECT_TRUE(r.cases[0].fit.valid);
+  EXPECT_GT(r.cases[0].fit.decay_rate_1_s, 0.5);
+  EXPECT_NEAR(r.cases[0].fit.peak_abs_rad, 0.3, 0.05);
+  // AND a Markdown summary is written next to it
+  EXPECT_NE(readFile(dir / "drag_study.md").find("# Drag-effect study"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(DragStudy, ResultsDoNotDependOnTheNumberOfThreads) {
+  // GIVEN the same tiny grid WHEN run on 1 and on 2 threads THEN the CSV text is identical
+  DragStudyOptions one = tinyGrid();
+  one.threads = 1;
+  DragStudyOptions two = tinyGrid();
+  two.threads = 2;
+  EXPECT_EQ(DragStudy::run(one).csv, DragStudy::run(two).csv);
+}
+
+TEST(DragStudy, RejectsNegativeGridValues) {
+  DragStudyOptions o = tinyGrid();
+  o.cd_area_m2 = {-0.001};
+  EXPECT_THROW(DragStudy::run(o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace slungsim

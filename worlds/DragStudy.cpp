@@ -1,0 +1,270 @@
+#include "worlds/DragStudy.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <future>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/Telemetry.hpp"
+#include "worlds/ScenarioLoader.hpp"
+#include "worlds/ScenarioRunner.hpp"
+
+namespace slungsim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr const char* kInitialSwing = "initial_swing";
+constexpr const char* kAbruptStop = "abrupt_stop";
+
+struct GridPoint {
+  double cd_area_m2, wind_speed_m_s, k_alpha_m_s_rad;
+};
+
+struct PointResult {
+  std::vector<DragStudyCase> cases;
+  bool interrupted = false;
+};
+
+std::string fmt(double v) {
+  return formatNumber(v);
+}
+
+void requireFiniteNonNegative(const std::vector<double>& values, const char* what) {
+  if (values.empty()) throw std::invalid_argument(std::string(what) + ": the list is empty");
+  for (double v : values) {
+    if (!std::isfinite(v) || v < 0.0) {
+      throw std::invalid_argument(std::string(what) + ": expected finite values >= 0, got " +
+                                  fmt(v));
+    }
+  }
+}
+
+PointResult runPoint(const std::string& path, const std::vector<std::string>& user_overrides,
+                     double mass_cd, const GridPoint& p, const DragStudyOptions& options) {
+  const double diameter_m =
+      p.cd_area_m2 > 0.0 ? std::sqrt(4.0 * p.cd_area_m2 / (kPi * mass_cd)) : 0.0;
+  std::vector<std::string> overrides = user_overrides;
+  overrides.push_back("drag.mass_diameter_m=" + fmt(diameter_m));
+  overrides.push_back("wind.mean.speed_m_s=" + fmt(p.wind_speed_m_s));
+  overrides.push_back("controller.gains.k_alpha_m_s_rad=" + fmt(p.k_alpha_m_s_rad));
+  const Scenario sc = ScenarioLoader::loadFile(path, overrides);
+
+  RunOptions run_options;
+  run_options.stop_requested = options.stop_requested;
+  const RunOutput out = runScenario(sc, run_options);
+
+  std::vector<double> t_s, alpha;
+  t_s.reserve(out.telemetry.samples().size());
+  alpha.reserve(out.telemetry.samples().size());
+  for (const SimSample& s : out.telemetry.samples()) {
+    if (!t_s.empty() && !(s.t_s > t_s.back())) continue;  // the final sample may repeat
+    t_s.push_back(s.t_s);
+    alpha.push_back(s.alpha_rad);
+  }
+  const double t_end_s = out.result.t_end_s;
+  const auto reference = makeReference(sc.reference);
+  const std::vector<double> stops = reference->abruptChangeTimes_s();
+  const double swing_end_s = sc.reference.kind == ReferenceSpec::Kind::Setpoint
+                                 ? t_end_s
+                                 : std::min(t_end_s, sc.reference.start_s);
+
+  PointResult result;
+  result.interrupted = out.result.status == RunStatus::Interrupted;
+  auto addCase = [&](const char* excitation, double start_s, double end_s) {
+    DragStudyCase c;
+    c.excitation = excitation;
+    c.cd_area_m2 = p.cd_area_m2;
+    c.mass_cd = mass_cd;
+    c.mass_diameter_m = diameter_m;
+    c.wind_speed_m_s = p.wind_speed_m_s;
+    c.k_alpha_m_s_rad = p.k_alpha_m_s_rad;
+    c.window_start_s = start_s;
+    c.window_end_s = end_s;
+    DecayFitOptions fit = options.fit;
+    fit.start_s = start_s;
+    fit.end_s = end_s;
+    // The initial swing is released from rest at t = 0: that sample is its first turning point.
+    fit.start_is_extremum = std::string(excitation) == kInitialSwing && start_s == 0.0 &&
+                            sc.setup.initial.alpha_rate_rad_s == 0.0;
+    // After the stop the rod typically comes off its pi/4 stop: the first half-cycle is not a
+    // free decay, so require one more peak there (two half-cycles) before quoting a rate.
+    if (std::string(excitation) == kAbruptStop) {
+      fit.min_amplitudes = std::max(fit.min_amplitudes, 3);
+    }
+    c.fit = DecayFit::fit(t_s, alpha, fit);
+    c.status = out.result.status;
+    result.cases.push_back(std::move(c));
+  };
+  addCase(kInitialSwing, 0.0, swing_end_s);
+  if (!stops.empty()) {
+    const double end_s = stops.size() > 1 ? std::min(stops[1], t_end_s) : t_end_s;
+    addCase(kAbruptStop, stops.front(), end_s);
+  }
+  return result;
+}
+
+std::string csvText(const std::vector<DragStudyCase>& cases) {
+  std::ostringstream os;
+  const auto& cols = DragStudy::columns();
+  for (std::size_t i = 0; i < cols.size(); ++i) os << (i ? "," : "") << cols[i];
+  os << "\n";
+  for (const DragStudyCase& c : cases) {
+    os << c.excitation << "," << fmt(c.cd_area_m2) << "," << fmt(c.mass_cd) << ","
+       << fmt(c.mass_diameter_m) << "," << fmt(c.wind_speed_m_s) << "," << fmt(c.k_alpha_m_s_rad)
+       << "," << fmt(c.fit.decay_rate_1_s) << "," << fmt(c.fit.log_decrement_rate_1_s) << ","
+       << fmt(c.fit.damped_period_s) << "," << c.fit.amplitudes_used << ","
+       << fmt(c.fit.peak_abs_rad) << "," << fmt(c.window_start_s) << "," << fmt(c.window_end_s)
+       << "," << toString(c.status) << "\n";
+  }
+  return os.str();
+}
+
+std::string cell(double v, int precision) {
+  if (!std::isfinite(v)) return "n/a";
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(precision);
+  os << v;
+  return os.str();
+}
+
+std::string markdownText(const DragStudyOptions& options, const std::string& path,
+                         const std::vector<DragStudyCase>& cases, double mass_kg,
+                         double rho_kg_m3) {
+  std::ostringstream os;
+  os << "# Drag-effect study\n\n"
+     << "Base scenario `" << path << "`";
+  if (!options.overrides.empty()) {
+    os << " with";
+    for (const std::string& s : options.overrides) os << " `--set " << s << "`";
+  }
+  os << ". Decay rate sigma [1/s] of the slung angle alpha: log-linear least-squares fit to the "
+        "peaks of alpha about its equilibrium while the swing still crosses it "
+        "(worlds/DecayFit.hpp); `n/a` = too few peaks above the noise floor (2 needed for the "
+        "initial swing, released from rest; 3 after the abrupt stop, where the rod first comes "
+        "off its pi/4 stop). Columns: mean wind speed V [m/s] and "
+        "alpha-feedback gain k_alpha [m/(s rad)]. In brackets: the linear estimate of the drag "
+        "damping alone, rho C_dA V / (2 m), for a mass on a fixed hinge in a steady wind.\n\n";
+  std::map<std::string, std::vector<const DragStudyCase*>> by_excitation;
+  for (const DragStudyCase& c : cases) by_excitation[c.excitation].push_back(&c);
+  for (const char* excitation : {kInitialSwing, kAbruptStop}) {
+    const auto it = by_excitation.find(excitation);
+    if (it == by_excitation.end()) continue;
+    os << "## " << excitation << "\n\n| C_d*A [m^2] (D [mm]) |";
+    for (double v : options.wind_speeds_m_s) {
+      for (double k : options.gains_m_s_rad) os << " V=" << fmt(v) << ", k=" << fmt(k) << " |";
+    }
+    os << "\n|---|";
+    for (std::size_t i = 0; i < options.wind_speeds_m_s.size() * options.gains_m_s_rad.size();
+         ++i) {
+      os << "---|";
+    }
+    os << "\n";
+    for (double cda : options.cd_area_m2) {
+      const DragStudyCase* first = nullptr;
+      std::ostringstream row;
+      for (double v : options.wind_speeds_m_s) {
+        for (double k : options.gains_m_s_rad) {
+          for (const DragStudyCase* c : it->second) {
+            if (c->cd_area_m2 == cda && c->wind_speed_m_s == v && c->k_alpha_m_s_rad == k) {
+              if (!first) first = c;
+              row << " " << cell(c->fit.decay_rate_1_s, 3);
+              if (cda > 0.0 && v > 0.0) {
+                row << " (" << cell(rho_kg_m3 * cda * v / (2.0 * mass_kg), 3) << ")";
+              }
+              row << " |";
+            }
+          }
+        }
+      }
+      os << "| " << fmt(cda) << " (" << cell(first ? first->mass_diameter_m * 1000.0 : 0.0, 0)
+         << ") |" << row.str() << "\n";
+    }
+    double peak = 0.0;
+    for (const DragStudyCase* c : it->second) peak = std::max(peak, c->fit.peak_abs_rad);
+    os << "\nLargest |alpha| in these windows: " << cell(peak, 3) << " rad.\n\n";
+  }
+  int failed = 0;
+  for (const DragStudyCase& c : cases) failed += c.status != RunStatus::Completed ? 1 : 0;
+  os << "Cases: " << cases.size() << " (" << failed << " not completed).\n";
+  return os.str();
+}
+
+}  // namespace
+
+const std::vector<std::string>& DragStudy::columns() {
+  static const std::vector<std::string> cols = {
+      "excitation",      "cd_area_m2",      "mass_cd",        "mass_diameter_m",
+      "wind_speed_m_s",  "k_alpha_m_s_rad", "decay_rate_1_s", "decay_rate_logdec_1_s",
+      "damped_period_s", "amplitudes_used", "peak_alpha_rad", "window_start_s",
+      "window_end_s",    "status"};
+  return cols;
+}
+
+std::string DragStudy::defaultScenarioPath() {
+  return std::string(SLUNGSIM_WORLDS_DIR) + "/drag-study.yaml";
+}
+
+DragStudyResult DragStudy::run(const DragStudyOptions& options) {
+  requireFiniteNonNegative(options.cd_area_m2, "drag study C_d*A values");
+  requireFiniteNonNegative(options.wind_speeds_m_s, "drag study wind speeds");
+  requireFiniteNonNegative(options.gains_m_s_rad, "drag study gains");
+  if (options.threads < 1) throw std::invalid_argument("drag study threads must be >= 1");
+  const std::string path = options.scenario_path.empty()
+                               ? defaultScenarioPath()
+                               : ScenarioLoader::resolve(options.scenario_path);
+  // Loading the base once validates the file and the user's overrides before any run.
+  const Scenario base = ScenarioLoader::loadFile(path, options.overrides);
+  const double mass_cd = base.aero.drag.mass_cd;
+  const bool any_drag = std::any_of(options.cd_area_m2.begin(), options.cd_area_m2.end(),
+                                    [](double v) { return v > 0.0; });
+  if (any_drag && !(mass_cd > 0.0)) {
+    throw std::invalid_argument("drag study: drag.mass_cd of the base scenario must be > 0");
+  }
+
+  std::vector<GridPoint> grid;
+  for (double cda : options.cd_area_m2) {
+    for (double v : options.wind_speeds_m_s) {
+      for (double k : options.gains_m_s_rad) grid.push_back({cda, v, k});
+    }
+  }
+  // Each grid point is an independent Simulation; workers take points in turn and store the
+  // result at the point's index, so the output does not depend on the number of threads.
+  std::vector<PointResult> results(grid.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < grid.size(); i = next++) {
+      if (options.stop_requested && options.stop_requested->load()) {
+        results[i].interrupted = true;
+        continue;
+      }
+      results[i] = runPoint(path, options.overrides, mass_cd, grid[i], options);
+    }
+  };
+  const int n_threads = std::min<int>(options.threads, static_cast<int>(grid.size()));
+  std::vector<std::future<void>> futures;
+  for (int i = 1; i < n_threads; ++i) futures.push_back(std::async(std::launch::async, worker));
+  worker();
+  for (auto& f : futures) f.get();  // rethrows a worker's exception
+
+  DragStudyResult out;
+  for (PointResult& r : results) {
+    out.interrupted = out.interrupted || r.interrupted;
+    for (DragStudyCase& c : r.cases) out.cases.push_back(std::move(c));
+  }
+  out.csv = csvText(out.cases);
+  out.markdown = markdownText(options, path, out.cases, base.setup.payload.mass_kg,
+                              base.aero.drag.air_density_kg_m3);
+  if (!options.out_dir.empty()) {
+    std::filesystem::create_directories(options.out_dir);
+    writeFileAtomically(options.out_dir + "/drag_study.csv", out.csv);
+    writeFileAtomically(options.out_dir + "/drag_study.md", out.markdown);
+  }
+  return out;
+}
+
+}  // namespace slungsim
