@@ -167,13 +167,26 @@ void readController(YamlSection& root, ControllerChoice& c) {
   std::vector<std::string> names;
   for (const auto& e : registry.entries()) names.push_back(e.name);
   c.name = s.text("name", c.name, names);
+  // `--set controller.name=X` switches the law: the file's preset and gains belong to the law it
+  // named and are dropped; presets and gains given with --set still apply (and are validated).
+  const bool switched = s.overridden("name");
   const ControllerEntry* entry = registry.find(c.name);
   std::vector<std::string> presets;
   for (const auto& [preset, unused] : entry->presets) presets.push_back(preset);
-  c.preset = s.text("preset", "", presets.empty() ? std::vector<std::string>{"(none)"} : presets);
+  if (switched && !s.overridden("preset")) {
+    s.ignore("preset");
+  } else {
+    c.preset = s.text("preset", "", presets.empty() ? std::vector<std::string>{"(none)"} : presets);
+  }
   YamlSection gains = s.section("gains");
-  for (const GainSpec& spec : entry->gains) {
-    if (gains.has(spec.name)) c.gains[spec.name] = gains.number(spec.name, spec.default_value);
+  for (const std::string& key : gains.keys()) {
+    if (switched && !gains.overridden(key)) {
+      gains.ignore(key);
+      continue;
+    }
+    const auto spec = std::find_if(entry->gains.begin(), entry->gains.end(),
+                                   [&](const GainSpec& g) { return g.name == key; });
+    if (spec != entry->gains.end()) c.gains[key] = gains.number(key, spec->default_value);
   }
   gains.finish();
   s.finish();
@@ -193,21 +206,17 @@ void readReference(YamlSection& root, ReferenceSpec& r) {
                                          : ReferenceSpec::Kind::SawtoothVelocity;
   r.position_W_m = s.vector3("position_m", r.position_W_m);
   r.yaw_rad = s.number("yaw_rad", r.yaw_rad);
-  if (r.kind != ReferenceSpec::Kind::Setpoint) {
-    r.start_s = s.number("start_s", r.start_s, NumberRule::nonNegative());
-  }
-  if (r.kind == ReferenceSpec::Kind::ConstantVelocity) {
-    r.velocity_W_m_s = s.vector3("velocity_m_s", r.velocity_W_m_s);
-    r.duration_s = s.number("duration_s", r.duration_s, NumberRule::positive());
-  }
-  if (r.kind == ReferenceSpec::Kind::SawtoothVelocity) {
-    r.direction_W = s.vector3("direction", r.direction_W);
-    if (!(r.direction_W.norm() > 0)) s.fail("direction", "expected a nonzero vector");
-    r.v_max_m_s = s.number("v_max_m_s", r.v_max_m_s, NumberRule::positive());
-    r.ramp_s = s.number("ramp_s", r.ramp_s, NumberRule::positive());
-    r.hold_s = s.number("hold_s", r.hold_s, NumberRule::nonNegative());
-    r.cycles = s.integer("cycles", r.cycles, 1);
-  }
+  // Every kind's keys are read (and validated) whatever the kind, so a world can be switched to
+  // another kind with --set reference.kind=... without its other keys becoming "unknown".
+  r.start_s = s.number("start_s", r.start_s, NumberRule::nonNegative());
+  r.velocity_W_m_s = s.vector3("velocity_m_s", r.velocity_W_m_s);
+  r.duration_s = s.number("duration_s", r.duration_s, NumberRule::positive());
+  r.direction_W = s.vector3("direction", r.direction_W);
+  if (!(r.direction_W.norm() > 0)) s.fail("direction", "expected a nonzero vector");
+  r.v_max_m_s = s.number("v_max_m_s", r.v_max_m_s, NumberRule::positive());
+  r.ramp_s = s.number("ramp_s", r.ramp_s, NumberRule::positive());
+  r.hold_s = s.number("hold_s", r.hold_s, NumberRule::nonNegative());
+  r.cycles = s.integer("cycles", r.cycles, 1);
   s.finish();
 }
 

@@ -166,6 +166,21 @@ std::map<std::string, double> YamlSection::numberMap(const std::string& key) {
   return out;
 }
 
+std::vector<std::string> YamlSection::keys() const {
+  std::vector<std::string> out;
+  if (!node_ || !node_.IsMap()) return out;
+  for (const auto& kv : node_) out.push_back(kv.first.Scalar());
+  return out;
+}
+
+bool YamlSection::overridden(const std::string& key) const {
+  const std::string path = keyPath(key);
+  for (const auto& [override_path, text] : doc_->overrides) {
+    if (path == override_path || path.rfind(override_path + ".", 0) == 0) return true;
+  }
+  return false;
+}
+
 void YamlSection::finish() const {
   if (!node_ || !node_.IsMap()) return;
   for (const auto& kv : node_) {

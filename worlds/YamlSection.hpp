@@ -59,6 +59,12 @@ class YamlSection {
   std::map<std::string, double> numberMap(const std::string& key);
   /// Throws for every key present but never read.
   void finish() const;
+  /// Keys present in this mapping, in file order.
+  std::vector<std::string> keys() const;
+  /// True if the value at `key` (or a mapping above it) came from a --set override.
+  bool overridden(const std::string& key) const;
+  /// Marks a key as read without reading it (it is deliberately ignored).
+  void ignore(const std::string& key) { used_.insert(key); }
 
   /// Error at `key` (or at this section itself when key is empty).
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;

@@ -102,6 +102,34 @@ TEST(ScenarioLoader, SetOverridesAreValidatedAndNamedInErrors) {
             "--set payload.mass_kg: expected key.path=value");
 }
 
+TEST(ScenarioLoader, SwitchingTheControllerWithSetDropsTheFilesGainsButKeepsSetGains) {
+  // GIVEN a file with sliding-mode gains and a preset
+  const std::string yaml =
+      "controller:\n  name: sliding-mode\n  preset: paper-literal\n  gains: {k_z_N: 0.5}\n";
+  // WHEN --set switches the law, THEN the file's sliding-mode gains and preset are dropped
+  const Scenario sc = ScenarioLoader::loadString(yaml, "t", {"controller.name=pid-cascade"});
+  EXPECT_EQ(sc.controller.name, "pid-cascade");
+  EXPECT_TRUE(sc.controller.preset.empty());
+  EXPECT_TRUE(sc.controller.gains.empty());
+  // ... gains given with --set apply to the new law and are validated against it
+  const Scenario lqr = ScenarioLoader::loadString(
+      yaml, "t", {"controller.name=lqr", "controller.gains.q_ex_1_m2=2"});
+  EXPECT_EQ(lqr.controller.gains.at("q_ex_1_m2"), 2.0);
+  EXPECT_EQ(errorOf(yaml, {"controller.name=lqr", "controller.gains.k_z_N=2"}),
+            "--set controller.gains.k_z_N=2: key 'controller.gains.k_z_N': unknown key (see "
+            "worlds/README.md for the schema)");
+  // ... while without a switch the file's gains must fit its law
+  EXPECT_EQ(ScenarioLoader::loadString(yaml, "t").controller.gains.at("k_z_N"), 0.5);
+}
+
+TEST(ScenarioLoader, ReferenceKindCanBeSwitchedWithSet) {
+  const std::string yaml = "reference:\n  kind: sawtooth-velocity\n  v_max_m_s: 4\n  ramp_s: 2\n";
+  const Scenario sc = ScenarioLoader::loadString(yaml, "t", {"reference.kind=setpoint"});
+  EXPECT_EQ(sc.reference.kind, ReferenceSpec::Kind::Setpoint);
+  EXPECT_EQ(errorOf(yaml, {"reference.ramp_s=0"}),
+            "--set reference.ramp_s=0: key 'reference.ramp_s': expected a number > 0, got \"0\"");
+}
+
 TEST(ScenarioLoader, InitialRodBeyondTheStopIsRejected) {
   const std::string e = errorOf("initial: {alpha_rad: 0.7, pitch_rad: 0.2}\n");
   EXPECT_NE(e.find("key 'initial': the initial rod angle relative to the body is beyond"),
