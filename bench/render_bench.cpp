@@ -1,9 +1,13 @@
 // Render throughput at 1280x720 on llvmpipe (set LP_NUM_THREADS to pin the rasteriser threads).
 // Each iteration renders kFrames frames of a synthetic flight through FlightRecorder (including
 // the HUD and the readback) and, for the encode cases, finishes the MP4; items/s = frames/s.
+// The machine is shared: besides wall-clock fps, `cpu_ms` is the process CPU time per frame over
+// all threads (rasteriser, worker, encoder), which other load disturbs much less; on 2 cores,
+// 2000 / cpu_ms is the fps the work would reach with both cores to itself.
 
 #include <benchmark/benchmark.h>
 
+#include <sys/resource.h>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <filesystem>
@@ -40,16 +44,25 @@ SceneInfo scene() {
   return info;
 }
 
+double processCpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 void run(benchmark::State& state, RenderConfig cfg) {
   cfg.width_px = 1280;
   cfg.height_px = 720;
   long triangles = 0;
+  double cpu_s = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     auto rec = std::make_unique<FlightRecorder>(cfg, scene());
+    const double cpu0 = processCpu_s();
     state.ResumeTiming();
     for (int k = 0; k < kFrames; ++k) rec->addSample(sampleAt(k));
     rec->finish();
+    cpu_s += processCpu_s() - cpu0;
     triangles = rec->lastTriangleCount();
     state.PauseTiming();
     rec.reset();
@@ -59,6 +72,7 @@ void run(benchmark::State& state, RenderConfig cfg) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations() * kFrames),
                                              benchmark::Counter::kIsRate);
   state.counters["triangles"] = static_cast<double>(triangles);
+  state.counters["cpu_ms"] = 1e3 * cpu_s / static_cast<double>(state.iterations() * kFrames);
   if (!cfg.video_path.empty()) std::filesystem::remove(cfg.video_path);
 }
 
@@ -96,6 +110,9 @@ void BM_RenderEncode_FXAA_veryfast(benchmark::State& s) {
 void BM_RenderEncode_FXAA_ultrafast(benchmark::State& s) {
   run(s, withVideo(true, 0, "ultrafast"));
 }
+void BM_RenderEncode_FXAA_superfast(benchmark::State& s) {
+  run(s, withVideo(true, 0, "superfast"));
+}
 void BM_RenderEncode_MSAA4_veryfast(benchmark::State& s) {
   run(s, withVideo(true, 4, "veryfast"));
 }
@@ -118,6 +135,10 @@ BENCHMARK(BM_RenderEncode_FXAA_veryfast)
     ->Iterations(2)
     ->UseRealTime();
 BENCHMARK(BM_RenderEncode_FXAA_ultrafast)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
+BENCHMARK(BM_RenderEncode_FXAA_superfast)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2)
     ->UseRealTime();

@@ -19,6 +19,10 @@ std::atomic<bool>& stopRequested();
 
 using CommandList = std::vector<CommandRegistration>;
 
-void addRunCommands(CLI::App& app, CommandList& commands);  ///< run, validate, list
+void addRunCommands(CLI::App& app, CommandList& commands);       ///< run, validate, list
+void addPlotCommand(CLI::App& app, CommandList& commands);       ///< plot
+void addReproduceCommand(CLI::App& app, CommandList& commands);  ///< reproduce
+void addStudyCommand(CLI::App& app, CommandList& commands);      ///< study drag
+void addRenderCommand(CLI::App& app, CommandList& commands);
 
 }  // namespace slungsim::cli

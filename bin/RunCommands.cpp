@@ -7,26 +7,13 @@
 
 #include "Command.hpp"
 #include "ExitCodes.hpp"
+#include "VideoOptions.hpp"
 #include "controllers/ControllerRegistry.hpp"
 #include "worlds/ScenarioLoader.hpp"
 #include "worlds/ScenarioRunner.hpp"
 
 namespace slungsim::cli {
 namespace {
-
-int exitCodeFor(RunStatus status) {
-  switch (status) {
-    case RunStatus::Completed:
-      return exit_code::kOk;
-    case RunStatus::Diverged:
-      return exit_code::kDiverged;
-    case RunStatus::RodLimitHit:
-      return exit_code::kRodLimitHit;
-    case RunStatus::Interrupted:
-      return exit_code::kInterrupted;
-  }
-  return exit_code::kInternalError;
-}
 
 void printRunSummary(const Scenario& sc, const RunOutput& out, const std::string& out_dir) {
   const auto& r = sc.setup.sim.rates;
@@ -53,12 +40,18 @@ Scenario load(const std::string& scenario_arg, const std::vector<std::string>& s
 }
 
 int commandRun(const std::string& scenario_arg, const std::vector<std::string>& sets,
-               const std::string& out_dir) {
+               const std::string& out_dir, const VideoOptions& video) {
   const Scenario sc = load(scenario_arg, sets);
   RunOptions options;
   options.out_dir = out_dir;
   options.stop_requested = &stopRequested();
+  std::unique_ptr<VideoRecording> recording;  // --video: rendered in the same pass
+  if (!video.video_path.empty()) {
+    recording = std::make_unique<VideoRecording>(sc, video, video.video_path, "");
+    options.observers.push_back(recording->observer());
+  }
   const RunOutput out = runScenario(sc, options);
+  if (recording) recording->finish();
   printRunSummary(sc, out, out_dir);
   return exitCodeFor(out.result.status);
 }
@@ -99,6 +92,7 @@ void addRunCommands(CLI::App& app, CommandList& commands) {
   struct Args {
     std::string scenario, out_dir = "out";
     std::vector<std::string> sets;
+    VideoOptions video;
   };
   auto args = std::make_shared<Args>();
   CLI::App* run =
@@ -107,8 +101,9 @@ void addRunCommands(CLI::App& app, CommandList& commands) {
       ->required();
   run->add_option("--set", args->sets, "override a scenario key: key.path=value (repeatable)");
   run->add_option("--out", args->out_dir, "output folder")->capture_default_str();
+  addVideoOptions(*run, args->video, /*with_video=*/true);
   commands.push_back(
-      {run, [args] { return commandRun(args->scenario, args->sets, args->out_dir); }});
+      {run, [args] { return commandRun(args->scenario, args->sets, args->out_dir, args->video); }});
 
   auto vargs = std::make_shared<Args>();
   CLI::App* validate = app.add_subcommand("validate", "check a scenario file without running it");

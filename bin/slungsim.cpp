@@ -33,6 +33,10 @@ int main(int argc, char** argv) {
 
   cli::CommandList commands;
   cli::addRunCommands(app, commands);  // run, validate, list
+  cli::addPlotCommand(app, commands);
+  cli::addReproduceCommand(app, commands);
+  cli::addStudyCommand(app, commands);
+  cli::addRenderCommand(app, commands);
   // Further subcommands register here, one line each.
 
   try {

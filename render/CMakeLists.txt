@@ -16,3 +16,4 @@ target_link_libraries(slungsim_render
 set(SLUNGSIM_HUD_FONT "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
     "TrueType font for the render HUD")
 target_compile_definitions(slungsim_render PRIVATE SLUNGSIM_HUD_FONT="${SLUNGSIM_HUD_FONT}")
+

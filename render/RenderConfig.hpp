@@ -17,11 +17,11 @@ struct RenderConfig {
   bool hud = true;               ///< text overlay (time, speed, altitude, alpha, wind, names)
   std::string video_path;        ///< empty = no video; H.264 MP4, yuv420p, faststart
   std::string frames_dir;        ///< empty = no PNGs; frame_000000.png, ...
-  std::string video_preset = "veryfast";  ///< libx264 preset
-  int video_crf = 20;                     ///< libx264 constant rate factor (0..51)
-  int video_threads = 2;                  ///< encoder threads (0 = libav's choice)
-  int trail_max_points = 2000;            ///< oldest trail points are dropped beyond this
-  std::string font_path;                  ///< empty = the built-in DejaVuSans path
+  std::string video_preset = "superfast";  ///< libx264 preset (README: >= 60 fps with FXAA)
+  int video_crf = 20;                      ///< libx264 constant rate factor (0..51)
+  int video_threads = 2;                   ///< encoder threads (0 = libav's choice)
+  int trail_max_points = 2000;             ///< oldest trail points are dropped beyond this
+  std::string font_path;                   ///< empty = the built-in DejaVuSans path
 };
 
 }  // namespace slungsim

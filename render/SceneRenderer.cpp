@@ -129,16 +129,24 @@ void main() {
   o_color = vec4(c, v_color.a);
 })";
 
+// Ribbons antialias their own edges: a_across is -1..1 across the (1 px wider) ribbon, and the
+// coverage falls off over the outermost pixel.
 const char* kRibbonVs = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec4 a_color;
+layout(location = 2) in float a_across;
 uniform mat4 u_vp;
 out vec4 v_color;
-void main() { v_color = a_color; gl_Position = u_vp * vec4(a_pos, 1.0); })";
+out float v_across;
+void main() { v_color = a_color; v_across = a_across; gl_Position = u_vp * vec4(a_pos, 1.0); })";
 const char* kRibbonFs = R"(#version 330 core
 in vec4 v_color;
+in float v_across;
 out vec4 o_color;
-void main() { o_color = v_color; })";
+void main() {
+  float edge_px = (1.0 - abs(v_across)) / max(fwidth(v_across), 1e-6);
+  o_color = vec4(v_color.rgb, v_color.a * clamp(edge_px, 0.0, 1.0));
+})";
 
 // The classic cheap FXAA (Lottes' "FXAA PC console"-style edge blur): 5 taps + 4 along the edge.
 const char* kFxaaVs = kFullscreenVs;
@@ -230,6 +238,7 @@ struct SceneRenderer::Impl {
 
   std::vector<MeshInstance> boxes, cylinders, spheres, cones, discs;
   std::vector<float> ribbon_data;
+  static constexpr int kRibbonFloats = 8;  // position, rgba, across
   long triangles = 0;
 
   Impl(const Options& o, const SceneInfo& s) : opt(o), scene(s) {
@@ -242,20 +251,47 @@ struct SceneRenderer::Impl {
     glBindVertexArray(ribbon_vao.get());
     glBindBuffer(GL_ARRAY_BUFFER, ribbon_vbo.get());
     glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float), nullptr);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kRibbonFloats * sizeof(float), nullptr);
     glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 7 * sizeof(float),
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, kRibbonFloats * sizeof(float),
                           reinterpret_cast<void*>(3 * sizeof(float)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, kRibbonFloats * sizeof(float),
+                          reinterpret_cast<void*>(7 * sizeof(float)));
     glBindVertexArray(0);
     createTargets();
   }
 
   void createTargets() {
     if (opt.antialias == Antialias::None) return;
+    if (opt.antialias == Antialias::Fxaa) {
+      // The scene goes straight into the default framebuffer; the region around the meshes is
+      // copied into this texture and filtered back (see resolveFxaa).
+      color_tex = makeTexture();
+      glBindTexture(GL_TEXTURE_2D, color_tex.get());
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, opt.width_px, opt.height_px, 0, GL_RGBA,
+                   GL_UNSIGNED_BYTE, nullptr);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      glBindTexture(GL_TEXTURE_2D, 0);
+      fbo = makeFramebuffer();  // only to blit into color_tex
+      glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_tex.get(),
+                             0);
+      const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      if (status != GL_FRAMEBUFFER_COMPLETE) {
+        throw std::runtime_error("SceneRenderer: FXAA copy framebuffer incomplete (status 0x" +
+                                 std::to_string(status) + ")");
+      }
+      return;
+    }
     fbo = makeFramebuffer();
     depth_rb = makeRenderbuffer();
     glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
-    if (opt.antialias == Antialias::Msaa) {
+    {
       GLint max_samples = 1;
       glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
       const int samples = std::clamp(opt.msaa_samples, 2, std::max(2, max_samples));
@@ -268,19 +304,6 @@ struct SceneRenderer::Impl {
       glBindRenderbuffer(GL_RENDERBUFFER, depth_rb.get());
       glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, opt.width_px,
                                        opt.height_px);
-    } else {
-      color_tex = makeTexture();
-      glBindTexture(GL_TEXTURE_2D, color_tex.get());
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, opt.width_px, opt.height_px, 0, GL_RGBA,
-                   GL_UNSIGNED_BYTE, nullptr);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_tex.get(),
-                             0);
-      glBindRenderbuffer(GL_RENDERBUFFER, depth_rb.get());
-      glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, opt.width_px, opt.height_px);
     }
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb.get());
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
@@ -367,12 +390,14 @@ struct SceneRenderer::Impl {
           cam.isOrthographic() ? cam.forward_W() : Eigen::Vector3d(pts[i] - cam.eye_W());
       Eigen::Vector3d sd = t.cross(view);
       if (sd.norm() < 1e-9) sd = t.unitOrthogonal();
-      return Eigen::Vector3d(sd.normalized() * (0.5 * width_px * cam.metresPerPixel(pts[i])));
+      // 1 px wider than asked: the outermost half pixel on each side is the AA fringe.
+      return Eigen::Vector3d(sd.normalized() *
+                             (0.5 * (width_px + 1.0) * cam.metresPerPixel(pts[i])));
     };
-    auto vtx = [&](const Eigen::Vector3d& p, float a) {
+    auto vtx = [&](const Eigen::Vector3d& p, float a, float across) {
       ribbon_data.insert(ribbon_data.end(),
                          {static_cast<float>(p.x()), static_cast<float>(p.y()),
-                          static_cast<float>(p.z()), rgb.x(), rgb.y(), rgb.z(), a});
+                          static_cast<float>(p.z()), rgb.x(), rgb.y(), rgb.z(), a, across});
     };
     Eigen::Vector3d s0 = side(0);
     for (std::size_t i = 0; i + 1 < n; ++i) {
@@ -380,14 +405,79 @@ struct SceneRenderer::Impl {
       const Eigen::Vector3d s1 = side(i + 1);
       const float a0 = alpha_old + (alpha_new - alpha_old) * static_cast<float>(i) / (n - 1);
       const float a1 = alpha_old + (alpha_new - alpha_old) * static_cast<float>(i + 1) / (n - 1);
-      vtx(pts[i] - s0, a0);
-      vtx(pts[i] + s0, a0);
-      vtx(pts[i + 1] + s1, a1);
-      vtx(pts[i] - s0, a0);
-      vtx(pts[i + 1] + s1, a1);
-      vtx(pts[i + 1] - s1, a1);
+      vtx(pts[i] - s0, a0, -1.0f);
+      vtx(pts[i] + s0, a0, 1.0f);
+      vtx(pts[i + 1] + s1, a1, 1.0f);
+      vtx(pts[i] - s0, a0, -1.0f);
+      vtx(pts[i + 1] + s1, a1, 1.0f);
+      vtx(pts[i + 1] - s1, a1, -1.0f);
       s0 = s1;
     }
+  }
+
+  /// Window rectangle {x, y, w, h} (GL, bottom-up) that contains every mesh instance of this
+  /// frame, grown by `pad_px` and clipped to the viewport; the whole viewport if a mesh may be
+  /// behind the camera. Empty (w = 0) without meshes.
+  std::array<int, 4> meshRect(const Camera& cam, int pad_px) const {
+    const Eigen::Matrix4d vp = cam.viewProjection();
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    bool any = false;
+    for (const auto* list : {&boxes, &cylinders, &spheres, &cones, &discs}) {
+      // Unit primitives lie in [-0.5, 0.5]^3; cones in [-0.5, 0.5]^2 x [0, 1].
+      const double z_lo = list == &cones ? 0.0 : -0.5, z_hi = z_lo + 1.0;
+      for (const MeshInstance& m : *list) {
+        const Eigen::Matrix4d mvp = vp * m.model_W.cast<double>();
+        for (int i = 0; i < 8; ++i) {
+          const Eigen::Vector4d clip =
+              mvp * Eigen::Vector4d((i & 1) ? 0.5 : -0.5, (i & 2) ? 0.5 : -0.5,
+                                    (i & 4) ? z_hi : z_lo, 1.0);
+          if (!(clip.w() > 1e-6) || !clip.allFinite()) return {0, 0, opt.width_px, opt.height_px};
+          const double px = (0.5 * clip.x() / clip.w() + 0.5) * opt.width_px;
+          const double py = (0.5 * clip.y() / clip.w() + 0.5) * opt.height_px;
+          x0 = std::min(x0, px);
+          x1 = std::max(x1, px);
+          y0 = std::min(y0, py);
+          y1 = std::max(y1, py);
+          any = true;
+        }
+      }
+    }
+    if (!any) return {0, 0, 0, 0};
+    const int ix0 = static_cast<int>(std::clamp(std::floor(x0) - pad_px, 0.0, 1.0 * opt.width_px));
+    const int iy0 = static_cast<int>(std::clamp(std::floor(y0) - pad_px, 0.0, 1.0 * opt.height_px));
+    const int ix1 = static_cast<int>(std::clamp(std::ceil(x1) + pad_px, 0.0, 1.0 * opt.width_px));
+    const int iy1 = static_cast<int>(std::clamp(std::ceil(y1) + pad_px, 0.0, 1.0 * opt.height_px));
+    return {ix0, iy0, std::max(ix1 - ix0, 0), std::max(iy1 - iy0, 0)};
+  }
+
+  /// FXAA where it is needed: the ground, backdrop and sky are antialiased in their shaders and
+  /// the ribbons analytically, so only the meshes have hard edges. Their rectangle (plus the
+  /// filter's reach) is copied from the framebuffer into color_tex and filtered back in place.
+  void resolveFxaa(const Camera& cam) {
+    const std::array<int, 4> out = meshRect(cam, 2);
+    if (out[2] == 0 || out[3] == 0) return;
+    const std::array<int, 4> in = meshRect(cam, 2 + 8);  // taps reach <= 5 px
+    // A same-format blit is a plain copy in llvmpipe (glCopyTexSubImage2D took twice as long).
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo.get());
+    glBlitFramebuffer(in[0], in[1], in[0] + in[2], in[1] + in[3], in[0], in[1], in[0] + in[2],
+                      in[1] + in[3], GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindTexture(GL_TEXTURE_2D, color_tex.get());
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(out[0], out[1], out[2], out[3]);
+    fxaa.use();
+    glActiveTexture(GL_TEXTURE0);
+    fxaa.set("u_tex", 0);
+    fxaa.set("u_rcp", Eigen::Vector2f(1.0f / opt.width_px, 1.0f / opt.height_px));
+    glBindVertexArray(empty_vao.get());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glDisable(GL_SCISSOR_TEST);
+    glDepthMask(GL_TRUE);
+    triangles += 1;
   }
 
   void drawPlane(const Camera& cam, const Eigen::Vector3d& origin, const Eigen::Vector3d& u,
@@ -413,7 +503,7 @@ struct SceneRenderer::Impl {
     const Eigen::Vector3f sun = Eigen::Vector3f(0.45f, -0.35f, 0.82f).normalized();
     const Eigen::Vector3f eye = cam.eye_W().cast<float>();
 
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo ? fbo.get() : 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, opt.antialias == Antialias::Msaa ? fbo.get() : 0);
     glViewport(0, 0, opt.width_px, opt.height_px);
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
@@ -498,7 +588,7 @@ struct SceneRenderer::Impl {
                      GL_STREAM_DRAW);
       }
       glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), ribbon_data.data());
-      const auto verts = static_cast<GLsizei>(ribbon_data.size() / 7);
+      const auto verts = static_cast<GLsizei>(ribbon_data.size() / kRibbonFloats);
       glDrawArrays(GL_TRIANGLES, 0, verts);
       triangles += verts / 3;
     }
@@ -516,17 +606,7 @@ struct SceneRenderer::Impl {
                         GL_COLOR_BUFFER_BIT, GL_NEAREST);
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
     } else if (opt.antialias == Antialias::Fxaa) {
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      glDisable(GL_DEPTH_TEST);
-      fxaa.use();
-      glActiveTexture(GL_TEXTURE0);
-      glBindTexture(GL_TEXTURE_2D, color_tex.get());
-      fxaa.set("u_tex", 0);
-      fxaa.set("u_rcp", Eigen::Vector2f(1.0f / opt.width_px, 1.0f / opt.height_px));
-      glBindVertexArray(empty_vao.get());
-      glDrawArrays(GL_TRIANGLES, 0, 3);
-      glBindVertexArray(0);
-      triangles += 1;
+      resolveFxaa(cam);
     }
     const GLenum err = glGetError();
     if (err != GL_NO_ERROR) {

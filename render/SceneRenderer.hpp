@@ -3,8 +3,11 @@
 // pass), ground (one quad, procedural grid, distance fade and shadow blobs in the fragment
 // shader), the quadrotor (body, arms, hubs, turning blades, translucent rotor discs), rod, mass,
 // trajectory trail, reference path and a wind arrow, with directional + hemispheric lighting and
-// antialiasing (FXAA-style post pass, or MSAA resolved with a blit). The HUD is drawn on top by
-// Hud. Requires a current GL 3.3+ core context that outlives this object.
+// antialiasing: ground, backdrop and sky are antialiased in their shaders and the ribbons
+// analytically, so FXAA filters only the screen rectangle of the meshes (copied with a blit and
+// filtered back under a scissor: ~6 % of a 720p frame in the chase view); or MSAA resolved with a
+// blit. The HUD is drawn on top by Hud. Requires a current GL 3.3+ core context that outlives
+// this object.
 
 #include <Eigen/Core>
 #include <memory>

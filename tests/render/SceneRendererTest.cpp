@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
 #include <set>
 
 #include "RenderTestUtil.hpp"
@@ -116,6 +118,50 @@ TEST(SceneRendererAaTest, FxaaAndMsaaRenderTheMassToo) {
     EXPECT_NEAR(c.x, expected->x(), 2.0);
     EXPECT_NEAR(c.y, expected->y(), 2.0);
   }
+}
+
+// FXAA filters only the rectangle around the meshes (ground, sky and ribbons antialias
+// themselves): far from the vehicle the picture equals the unfiltered one, and the vehicle's
+// edges are softened.
+TEST(SceneRendererAaTest, FxaaTouchesOnlyTheVehicleRegion) {
+  const int w = 320, h = 180;
+  OsmesaContext ctx(w, h);
+  const SceneInfo scene = test::makeScene();
+  SceneFrame frame;
+  frame.sample = test::makeSample(0.0, {0.0, 0.0, 1.5}, -0.2);
+  const Camera cam =
+      Camera::perspective({0.0, -1.5, 1.3}, {0.0, 0.0, 1.3}, Eigen::Vector3d::UnitZ(), 60.0, w, h);
+  auto renderWith = [&](Antialias aa) {
+    SceneRenderer::Options opt;
+    opt.width_px = w;
+    opt.height_px = h;
+    opt.antialias = aa;
+    SceneRenderer renderer(opt, scene);
+    renderer.render(frame, cam);
+    Image img;
+    ctx.readFrame(img);
+    return img;
+  };
+  const Image plain = renderWith(Antialias::None);
+  const Image fxaa = renderWith(Antialias::Fxaa);
+  const auto centre = cam.project_px(frame.sample.body.p_vehicle_W);
+  ASSERT_TRUE(centre);
+  const double reach_px = 0.6 * h;  // the vehicle spans well under this at 1.5 m
+  int near_changed = 0, far_changed = 0, far_total = 0;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const bool differs = std::memcmp(plain.pixel(x, y), fxaa.pixel(x, y), 3) != 0;
+      if (std::hypot(x - centre->x(), y - centre->y()) < 0.25 * reach_px) {
+        near_changed += differs;
+      } else if (std::abs(x - centre->x()) > reach_px || std::abs(y - centre->y()) > reach_px) {
+        far_changed += differs;
+        ++far_total;
+      }
+    }
+  }
+  EXPECT_GT(near_changed, 20);
+  ASSERT_GT(far_total, 1000);
+  EXPECT_EQ(far_changed, 0);
 }
 
 }  // namespace

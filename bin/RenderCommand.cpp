@@ -1,0 +1,77 @@
+// slungsim render: simulate a scenario and render it (MP4 and/or PNG frames) in one pass; also
+// writes telemetry.csv and summary.json like `run`.
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "Command.hpp"
+#include "ExitCodes.hpp"
+#include "VideoOptions.hpp"
+#include "worlds/ScenarioLoader.hpp"
+#include "worlds/ScenarioRunner.hpp"
+
+namespace slungsim::cli {
+namespace {
+
+struct RenderArgs {
+  std::string scenario, out_dir = "out";
+  std::vector<std::string> sets;
+  VideoOptions video;
+  bool frames = false;
+  bool no_video = false;
+};
+
+int commandRender(const RenderArgs& a) {
+  const Scenario sc = ScenarioLoader::loadFile(ScenarioLoader::resolve(a.scenario), a.sets);
+  if (a.no_video && !a.frames) {
+    throw std::invalid_argument("--no-video without --frames: nothing to render");
+  }
+  const std::string video_path =
+      a.no_video ? ""
+                 : (a.video.video_path.empty() ? a.out_dir + "/flight.mp4" : a.video.video_path);
+  const std::string frames_dir = a.frames ? a.out_dir + "/frames" : "";
+  std::filesystem::create_directories(a.out_dir);
+
+  VideoRecording recording(sc, a.video, video_path, frames_dir);
+  const auto& rates = sc.setup.sim.rates;
+  std::cerr << "render " << sc.name << ": " << a.video.width_px << "x" << a.video.height_px << ", "
+            << recording.fps() << " fps (every " << recording.periodTicks() << " ticks of "
+            << rates.physics_rate_hz << " Hz physics), camera " << a.video.camera << ", aa "
+            << a.video.antialias << "\n";
+  RunOptions options;
+  options.out_dir = a.out_dir;
+  options.stop_requested = &stopRequested();
+  options.observers.push_back(recording.observer());
+  const RunOutput out = runScenario(sc, options);
+  recording.finish();
+  std::cerr << "status " << toString(out.result.status)
+            << (out.result.message.empty() ? "" : " (" + out.result.message + ")") << " | "
+            << out.result.t_end_s << " s simulated in " << out.result.wall_time_s
+            << " s (incl. rendering)\n"
+            << "wrote " << a.out_dir << "/telemetry.csv and " << a.out_dir << "/summary.json\n";
+  return exitCodeFor(out.result.status);
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app, CommandList& commands) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* render = app.add_subcommand(
+      "render",
+      "simulate a scenario and render it: DIR/flight.mp4 (H.264), optional PNG frames, plus "
+      "telemetry.csv and summary.json");
+  render->add_option("scenario", args->scenario, "scenario file, or the name of a shipped world")
+      ->required();
+  render->add_option("--set", args->sets, "override a scenario key: key.path=value (repeatable)");
+  render->add_option("--out", args->out_dir, "output folder")->capture_default_str();
+  render->add_option("--video", args->video.video_path,
+                     "MP4 file to write (default: DIR/flight.mp4)");
+  render->add_flag("--no-video", args->no_video, "no MP4 (with --frames)");
+  render->add_flag("--frames", args->frames, "also write PNG frames to DIR/frames/");
+  addVideoOptions(*render, args->video, /*with_video=*/false);
+  commands.push_back({render, [args] { return commandRender(*args); }});
+}
+
+}  // namespace slungsim::cli

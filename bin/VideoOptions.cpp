@@ -1,0 +1,171 @@
+#include "VideoOptions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "render/FlightRecorder.hpp"
+#include "render/ProgressBar.hpp"
+
+namespace slungsim::cli {
+
+void addVideoOptions(CLI::App& cmd, VideoOptions& opts, bool with_video) {
+  if (with_video) {
+    cmd.add_option("--video", opts.video_path, "write an H.264 MP4 of the flight to this file");
+  }
+  cmd.add_option("--width", opts.width_px, "video width [px] (even)")->capture_default_str();
+  cmd.add_option("--height", opts.height_px, "video height [px] (even)")->capture_default_str();
+  cmd.add_option("--fps", opts.fps,
+                 "frames per simulated second; must divide the physics rate (at 1000 Hz: 20, "
+                 "25, 40, 50, ...). Default: the whole rate nearest 30 that does (1000 Hz: 25)");
+  cmd.add_option("--camera", opts.camera, "chase | side | side-ortho | fixed")
+      ->check(CLI::IsMember({"chase", "side", "side-ortho", "fixed"}))
+      ->capture_default_str();
+  cmd.add_option("--aa", opts.antialias, "antialiasing: none | fxaa | msaa (4x)")
+      ->check(CLI::IsMember({"none", "fxaa", "msaa"}))
+      ->capture_default_str();
+  cmd.add_option("--x264-preset", opts.preset, "libx264 preset (ultrafast ... veryslow)")
+      ->capture_default_str();
+  cmd.add_flag("!--no-hud", opts.hud, "no text overlay");
+}
+
+double resolveFps(const Scenario& scenario, double fps) {
+  if (fps != 0.0) return fps;
+  const double physics_hz = scenario.setup.sim.rates.physics_rate_hz;
+  double best = 0.0;
+  for (int f = 1; f <= 240; ++f) {
+    const double ratio = physics_hz / f;
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) continue;
+    if (best == 0.0 || std::abs(f - 30.0) < std::abs(best - 30.0)) best = f;
+  }
+  if (best == 0.0) {
+    throw std::invalid_argument("--fps: no whole frame rate divides the physics rate " +
+                                std::to_string(physics_hz) + " Hz; give --fps explicitly");
+  }
+  return best;
+}
+
+int renderPeriodTicks(const Scenario& scenario, double fps) {
+  const double physics_hz = scenario.setup.sim.rates.physics_rate_hz;
+  const double ratio = physics_hz / fps;
+  const double whole = std::round(ratio);
+  if (!(fps > 0.0) || !std::isfinite(fps) || whole < 1 || std::abs(ratio - whole) > 1e-9 * ratio) {
+    std::ostringstream msg;
+    msg << "--fps " << fps << ": the frame period must be a whole number of physics ticks, but "
+        << "the physics rate " << physics_hz << " Hz / " << fps << " fps = " << ratio
+        << " ticks; choose an fps that divides " << physics_hz << " Hz";
+    // Suggest the nearest valid rates.
+    std::vector<double> near;
+    for (int k = 1; k <= 100000 && near.size() < 64; ++k) {
+      const double f = physics_hz / k;
+      if (f < 1.0) break;
+      if (std::abs(f - std::round(f)) < 1e-9 && f <= 240.0) near.push_back(std::round(f));
+    }
+    std::sort(near.begin(), near.end(),
+              [fps](double a, double b) { return std::abs(a - fps) < std::abs(b - fps); });
+    if (!near.empty()) {
+      msg << " (e.g. ";
+      for (std::size_t i = 0; i < std::min<std::size_t>(3, near.size()); ++i) {
+        msg << (i ? ", " : "") << near[i];
+      }
+      msg << ")";
+    }
+    throw std::invalid_argument(msg.str());
+  }
+  return static_cast<int>(whole);
+}
+
+std::int64_t expectedFrames(const Scenario& scenario, int period_ticks) {
+  const auto total = static_cast<std::int64_t>(
+      std::llround(scenario.setup.sim.duration_s * scenario.setup.sim.rates.physics_rate_hz));
+  return (total + period_ticks - 1) / period_ticks + 1;
+}
+
+SceneInfo sceneInfoFor(const Scenario& sc) {
+  SceneInfo info;
+  info.scenario_name = sc.name;
+  info.controller_name =
+      sc.controller.name + (sc.controller.preset.empty() ? "" : " (" + sc.controller.preset + ")");
+  info.rod_length_m = sc.setup.payload.rod_length_m;
+  info.arm_length_m = sc.setup.vehicle.rotors.arm_length_m;
+  info.hinge_offset_m = sc.setup.payload.hinge_offset_m;
+  info.mass_radius_m = sc.setup.payload.bob_radius_m;  // 0 = the renderer's default size
+  const auto reference = makeReference(sc.reference);
+  const double duration = sc.setup.sim.duration_s;
+  const int n = static_cast<int>(std::clamp(duration * 20.0, 2.0, 4000.0));
+  info.reference_path_W.reserve(static_cast<std::size_t>(n) + 1);
+  for (int i = 0; i <= n; ++i) {
+    const Eigen::Vector3d p = reference->at(duration * i / n).p_W;
+    if (p.allFinite()) info.reference_path_W.push_back(p);
+  }
+  return info;
+}
+
+RenderConfig renderConfigFor(const VideoOptions& o, const std::string& video_path,
+                             const std::string& frames_dir) {
+  RenderConfig c;
+  c.width_px = o.width_px;
+  c.height_px = o.height_px;
+  c.fps = o.fps;
+  c.camera = o.camera;
+  c.antialias = o.antialias != "none";
+  c.msaa_samples = o.antialias == "msaa" ? 4 : 0;
+  c.hud = o.hud;
+  c.video_preset = o.preset;
+  c.video_path = video_path;
+  c.frames_dir = frames_dir;
+  return c;
+}
+
+VideoRecording::VideoRecording(const Scenario& scenario, const VideoOptions& opts,
+                               std::string video_path, std::string frames_dir)
+    : fps_(resolveFps(scenario, opts.fps)),
+      period_ticks_(renderPeriodTicks(scenario, fps_)),
+      width_px_(opts.width_px),
+      height_px_(opts.height_px),
+      expected_frames_(expectedFrames(scenario, period_ticks_)),
+      video_path_(std::move(video_path)),
+      frames_dir_(std::move(frames_dir)) {
+  if (!video_path_.empty()) {
+    const std::filesystem::path parent = std::filesystem::path(video_path_).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
+  }
+  VideoOptions resolved = opts;
+  resolved.fps = fps_;
+  recorder_ = std::make_unique<FlightRecorder>(renderConfigFor(resolved, video_path_, frames_dir_),
+                                               sceneInfoFor(scenario));
+  progress_ = std::make_unique<ProgressBar>("render", expected_frames_);
+}
+
+VideoRecording::~VideoRecording() = default;
+
+std::pair<int, Simulation::Observer> VideoRecording::observer() {
+  return {period_ticks_, [this](const SimSample& s) {
+            // The final sample of a run that ends on the render grid is not a new frame.
+            if (s.t_s <= last_t_s_) return;
+            last_t_s_ = s.t_s;
+            recorder_->addSample(s);
+            progress_->update(recorder_->framesRendered());
+          }};
+}
+
+int VideoRecording::finish() {
+  recorder_->finish();
+  progress_->update(recorder_->framesWritten());
+  progress_->finish();
+  const int frames = recorder_->framesWritten();
+  if (!video_path_.empty()) {
+    std::cerr << "wrote " << video_path_ << " (" << frames << " frames, " << width_px_ << "x"
+              << height_px_ << ", " << fps_ << " fps = every " << period_ticks_
+              << " physics ticks)\n";
+  }
+  if (!frames_dir_.empty()) {
+    std::cerr << "wrote " << frames << " PNG frames to " << frames_dir_ << "/\n";
+  }
+  return frames;
+}
+
+}  // namespace slungsim::cli

@@ -1,0 +1,176 @@
+// slungsim render / run --video, end to end through the binary: exit codes, the MP4 (decoded with
+// VideoProbe), PNG frames, the fps check and Ctrl-C.
+//
+// Frame-count rule: one frame every physics_rate / fps ticks from t = 0, plus the final state,
+// so a complete run gives ceil(duration * fps) + 1 frames (1 s at 25 fps: 26).
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "render/VideoProbe.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using slungsim::VideoProbe;
+
+struct CliResult {
+  int exit_code = -1;
+  std::string stderr_text;
+};
+
+class RenderCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           (std::string("slungsim_render_cli_") + info->name() + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// Runs slungsim with `args` (shell words), stdout discarded, stderr captured.
+  CliResult cli(const std::string& args) const {
+    const fs::path err = dir_ / "stderr.txt";
+    const std::string cmd =
+        std::string("'") + SLUNGSIM_CLI_PATH + "' " + args + " >/dev/null 2>'" + err.string() + "'";
+    const int status = std::system(cmd.c_str());
+    CliResult r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream in(err);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    r.stderr_text = ss.str();
+    return r;
+  }
+
+  static int countFiles(const fs::path& dir, const std::string& ext) {
+    int n = 0;
+    if (!fs::is_directory(dir)) return 0;
+    for (const auto& e : fs::directory_iterator(dir)) n += e.path().extension() == ext;
+    return n;
+  }
+
+  static bool anyTmpLeft(const fs::path& dir) {
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
+      if (e.path().extension() == ".tmp") return true;
+    }
+    return false;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(RenderCliTest, RenderWritesAnMp4WithOneFramePerPeriodPlusTheFinalState) {
+  const CliResult r = cli("render hover --set duration_s=1 --out '" + dir_.string() +
+                          "' --width 320 --height 180 --fps 25");
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const fs::path video = dir_ / "flight.mp4";
+  ASSERT_TRUE(fs::exists(video)) << r.stderr_text;
+  const VideoProbe p = VideoProbe::probe(video.string());
+  EXPECT_EQ(p.frames_decoded, 26);  // t = 0, 0.04, ..., 1.0
+  EXPECT_EQ(p.width_px, 320);
+  EXPECT_EQ(p.height_px, 180);
+  EXPECT_NEAR(p.fps, 25.0, 1e-6);
+  EXPECT_EQ(p.codec_name, "h264");
+  EXPECT_EQ(p.pixel_format, "yuv420p");
+  EXPECT_TRUE(p.moov_before_mdat);
+  // It is a run: telemetry and summary too, and nothing half-written.
+  EXPECT_TRUE(fs::exists(dir_ / "telemetry.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "summary.json"));
+  EXPECT_FALSE(fs::exists(dir_ / "frames"));
+  EXPECT_FALSE(anyTmpLeft(dir_));
+}
+
+TEST_F(RenderCliTest, FramesFlagWritesOnePngPerFrame) {
+  const CliResult r = cli("render hover --set duration_s=1 --out '" + dir_.string() +
+                          "' --width 320 --height 180 --fps 25 --frames --no-video --camera side");
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  EXPECT_EQ(countFiles(dir_ / "frames", ".png"), 26);
+  EXPECT_TRUE(fs::exists(dir_ / "frames" / "frame_000000.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "frames" / "frame_000025.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "flight.mp4"));
+  EXPECT_FALSE(anyTmpLeft(dir_));
+}
+
+TEST_F(RenderCliTest, FpsThatDoesNotDivideThePhysicsRateIsBadInput) {
+  const CliResult r = cli("render hover --set duration_s=1 --out '" + dir_.string() +
+                          "' --width 320 --height 180 --fps 7");
+  EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("--fps"), std::string::npos) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("1000 Hz"), std::string::npos) << r.stderr_text;
+  EXPECT_FALSE(fs::exists(dir_ / "flight.mp4"));
+  EXPECT_FALSE(fs::exists(dir_ / "summary.json"));  // rejected before simulating
+
+  const CliResult odd = cli("render hover --set duration_s=1 --out '" + dir_.string() +
+                            "' --width 321 --height 180 --fps 25");
+  EXPECT_EQ(odd.exit_code, 2) << odd.stderr_text;  // yuv420p needs even sizes
+  EXPECT_NE(odd.stderr_text.find("even"), std::string::npos) << odd.stderr_text;
+}
+
+TEST_F(RenderCliTest, RunWithVideoRendersInTheSamePassAtTheDefaultFps) {
+  const fs::path video = dir_ / "sub" / "run.mp4";
+  const CliResult r = cli("run hover --set duration_s=1 --out '" + dir_.string() + "' --video '" +
+                          video.string() + "' --width 320 --height 180 --camera side-ortho");
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  ASSERT_TRUE(fs::exists(video)) << r.stderr_text;
+  const VideoProbe p = VideoProbe::probe(video.string());
+  EXPECT_NEAR(p.fps, 25.0, 1e-6);   // default: the whole rate nearest 30 dividing 1000 Hz
+  EXPECT_EQ(p.frames_decoded, 26);  // 1 s at 25 fps + the final state
+  EXPECT_EQ(p.width_px, 320);
+  EXPECT_EQ(p.height_px, 180);
+  EXPECT_TRUE(fs::exists(dir_ / "summary.json"));
+  EXPECT_FALSE(anyTmpLeft(dir_));
+}
+
+TEST_F(RenderCliTest, InterruptFinishesAValidVideoWithTheFramesSoFar) {
+  const std::string out = dir_.string();
+  std::vector<std::string> words = {
+      SLUNGSIM_CLI_PATH, "render", "hover",    "--set", "duration_s=60", "--out", out,
+      "--width",         "320",    "--height", "180",   "--fps",         "25"};
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 2, (dir_ / "stderr.txt").c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  // Wait until it is rendering (the temporary MP4 exists), then Ctrl-C.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (!fs::exists(dir_ / "flight.mp4.tmp") && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const fs::path video = dir_ / "flight.mp4";
+  ASSERT_TRUE(fs::exists(video));
+  const VideoProbe p = VideoProbe::probe(video.string());
+  EXPECT_GE(p.frames_decoded, 2);
+  EXPECT_LT(p.frames_decoded, 1501);
+  EXPECT_TRUE(fs::exists(dir_ / "summary.json"));
+  EXPECT_FALSE(anyTmpLeft(dir_));
+}
+
+}  // namespace
