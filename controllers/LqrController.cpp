@@ -60,6 +60,18 @@ LqrController::LqrController(const PlantModel& plant, const LqrGains& gains)
   if (!(k.max_position_error_m > 0.0)) {
     throw std::invalid_argument("controller.gains.max_position_error_m must be > 0");
   }
+  if (!(k.max_velocity_error_m_s > 0.0)) {
+    throw std::invalid_argument("controller.gains.max_velocity_error_m_s must be > 0");
+  }
+  if (!(k.max_attitude_error_rad > 0.0)) {
+    throw std::invalid_argument("controller.gains.max_attitude_error_rad must be > 0");
+  }
+  if (!(k.max_alpha_rad > 0.0)) {
+    throw std::invalid_argument("controller.gains.max_alpha_rad must be > 0");
+  }
+  if (!(k.max_alpha_rate_rad_s > 0.0)) {
+    throw std::invalid_argument("controller.gains.max_alpha_rate_rad_s must be > 0");
+  }
   if (!(k.max_tilt_rad > 0.0 && k.max_tilt_rad < M_PI / 2)) {
     throw std::invalid_argument("controller.gains.max_tilt_rad must be in (0, pi/2)");
   }
@@ -72,6 +84,47 @@ LqrController::LqrController(const PlantModel& plant, const LqrGains& gains)
                 .K;
 }
 
+namespace {
+
+/// Rod angles (alpha, beta) and rates measured in the world x-z / y-z planes, re-expressed in
+/// the heading frame (rotated by -psi about z; the heading frame turns at psi_dot). With the
+/// unnormalised rod direction d = (tan alpha, tan beta, -1), a rotation about z keeps d_z = -1,
+/// so the heading-frame angles are atan of the rotated components.
+struct HeadingRodAngles {
+  double alpha_rad, alpha_rate_rad_s, beta_rad, beta_rate_rad_s;
+};
+
+HeadingRodAngles headingRodAngles(const Observation& o, double psi, double psi_rate) {
+  const double c = std::cos(psi), s = std::sin(psi);
+  const double ta = std::tan(o.alpha_rad), tb = std::tan(o.beta_rad);
+  const double ta_dot = o.alpha_rate_rad_s * (1.0 + ta * ta);
+  const double tb_dot = o.beta_rate_rad_s * (1.0 + tb * tb);
+  const double hx = c * ta + s * tb, hy = -s * ta + c * tb;
+  // d/dt (R_z(-psi) d) = R_z(-psi) d_dot - psi_dot e_z x (R_z(-psi) d)
+  const double hx_dot = c * ta_dot + s * tb_dot + psi_rate * hy;
+  const double hy_dot = -s * ta_dot + c * tb_dot - psi_rate * hx;
+  return {std::atan(hx), hx_dot / (1.0 + hx * hx), std::atan(hy), hy_dot / (1.0 + hy * hy)};
+}
+
+/// Attitude-cascade form of one row of the LQR torque law, u = -K x. The torque row is split
+/// into its attitude part (angle, rate) and the rest; the rest defines the attitude at which the
+/// torque would vanish at zero rate, theta_d = -(K_rest x_rest) / K_theta. In the linear region
+/// this is the same law; outside it theta_d is bounded to +-max_tilt and the attitude error to
+/// +-max_attitude_error, so the linear law never asks for more than it was designed about.
+double cascadedTorque(const Eigen::RowVectorXd& k_row, const Eigen::VectorXd& x, int i_angle,
+                      int i_rate, double max_tilt, double max_attitude_error) {
+  double rest = 0.0;
+  for (Eigen::Index j = 0; j < x.size(); ++j) {
+    if (j != i_angle && j != i_rate) rest += k_row(j) * x(j);
+  }
+  const double k_angle = k_row(i_angle);
+  const double angle_d = std::clamp(-rest / k_angle, -max_tilt, max_tilt);
+  const double error = std::clamp(x(i_angle) - angle_d, -max_attitude_error, max_attitude_error);
+  return -k_angle * error - k_row(i_rate) * x(i_rate);
+}
+
+}  // namespace
+
 Command LqrController::update(const Observation& o, const Reference& ref) {
   if (!isFinite(o) || !isFinite(ref)) return hoverFailSafe(plant_);
   const LqrGains& k = gains_;
@@ -81,35 +134,55 @@ Command LqrController::update(const Observation& o, const Reference& ref) {
   const double c_psi = std::cos(psi), s_psi = std::sin(psi);
   const Eigen::Vector3d e_W = o.p_W - ref.p_W;
   const Eigen::Vector3d e_dot_W = o.v_W - ref.v_W;
-  const double lim = k.max_position_error_m;
+  const double lim = k.max_position_error_m, vlim = k.max_velocity_error_m_s;
   const double e_x = std::clamp(c_psi * e_W.x() + s_psi * e_W.y(), -lim, lim);
   const double e_y = std::clamp(-s_psi * e_W.x() + c_psi * e_W.y(), -lim, lim);
   const double e_z = std::clamp(e_W.z(), -lim, lim);
-  const double e_x_dot = c_psi * e_dot_W.x() + s_psi * e_dot_W.y();
-  const double e_y_dot = -s_psi * e_dot_W.x() + c_psi * e_dot_W.y();
+  const double e_x_dot = std::clamp(c_psi * e_dot_W.x() + s_psi * e_dot_W.y(), -vlim, vlim);
+  const double e_y_dot = std::clamp(-s_psi * e_dot_W.x() + c_psi * e_dot_W.y(), -vlim, vlim);
+  const double e_z_dot = std::clamp(e_dot_W.z(), -vlim, vlim);
+  const HeadingRodAngles rod = headingRodAngles(o, psi, rates.yaw_rate_rad_s);
+  const double alim = k.max_alpha_rad, arlim = k.max_alpha_rate_rad_s;
+  const double alpha = std::clamp(rod.alpha_rad, -alim, alim);
+  const double alpha_rate = std::clamp(rod.alpha_rate_rad_s, -arlim, arlim);
+  const double beta = std::clamp(rod.beta_rad, -alim, alim);
+  const double beta_rate = std::clamp(rod.beta_rate_rad_s, -arlim, arlim);
 
   Eigen::VectorXd x_long(K_pitch_.cols()), x_lat(K_roll_.cols());
+  const int i_angle = 2;
+  int i_rate = 0;
   if (k.use_alpha) {
-    x_long << e_x, e_z, theta, o.alpha_rad, e_x_dot, e_dot_W.z(), rates.pitch_rate_rad_s,
-        o.alpha_rate_rad_s;
-    x_lat << e_y, 0.0, -phi, o.beta_rad, e_y_dot, 0.0, -rates.roll_rate_rad_s, o.beta_rate_rad_s;
+    x_long << e_x, e_z, theta, alpha, e_x_dot, e_z_dot, rates.pitch_rate_rad_s, alpha_rate;
+    x_lat << e_y, 0.0, -phi, beta, e_y_dot, 0.0, -rates.roll_rate_rad_s, beta_rate;
+    i_rate = 6;
   } else {
-    x_long << e_x, e_z, theta, e_x_dot, e_dot_W.z(), rates.pitch_rate_rad_s;
+    x_long << e_x, e_z, theta, e_x_dot, e_z_dot, rates.pitch_rate_rad_s;
     x_lat << e_y, 0.0, -phi, e_y_dot, 0.0, -rates.roll_rate_rad_s;
+    i_rate = 5;
   }
-  const Eigen::Vector2d u_long = -K_pitch_ * x_long;
-  const Eigen::Vector2d u_lat = -K_roll_ * x_lat;
+  const double du = -K_pitch_.row(0).dot(x_long);
+  const double tau_pitch = cascadedTorque(K_pitch_.row(1), x_long, i_angle, i_rate, k.max_tilt_rad,
+                                          k.max_attitude_error_rad);
+  const double tau_roll_like = cascadedTorque(K_roll_.row(1), x_lat, i_angle, i_rate,
+                                              k.max_tilt_rad, k.max_attitude_error_rad);
 
   Command cmd;
-  const double torque_max_Nm = plant_.max_rotor_thrust_N * plant_.arm_length_m;
-  cmd.torque_B_Nm.y() = std::clamp(u_long(1), -torque_max_Nm, torque_max_Nm);
-  cmd.torque_B_Nm.x() = std::clamp(-u_lat(1), -torque_max_Nm, torque_max_Nm);
+  const double f_max = plant_.max_rotor_thrust_N, d = plant_.arm_length_m;
+  const double torque_max_Nm = f_max * d;
+  cmd.torque_B_Nm.y() = std::clamp(tau_pitch, -torque_max_Nm, torque_max_Nm);
+  cmd.torque_B_Nm.x() = std::clamp(-tau_roll_like, -torque_max_Nm, torque_max_Nm);
   cmd.torque_B_Nm.z() =
       -k.kp_yaw_Nm_rad * wrapPi(psi - ref.yaw_rad) - k.kd_yaw_Nm_s_rad * rates.yaw_rate_rad_s;
   const double m_tot = plant_.totalMass_kg();
   const double tilt_cos = std::max(std::cos(theta) * std::cos(phi), std::cos(k.max_tilt_rad));
-  cmd.thrust_N = std::clamp((m_tot * (plant_.gravity_m_s2 + ref.a_W.z()) + u_long(0)) / tilt_cos,
-                            0.0, 4.0 * plant_.max_rotor_thrust_N);
+  // Attitude priority: the mixer keeps the collective and scales roll/pitch when a rotor
+  // saturates, so leave each rotor pair the room its differential torque needs
+  // (f = u/4 + |tau|/(2 d) <= f_max); a saturated collective would otherwise remove all
+  // attitude authority.
+  const double tau_need = std::max(std::abs(cmd.torque_B_Nm.x()), std::abs(cmd.torque_B_Nm.y()));
+  const double u_max = std::max(0.0, 4.0 * f_max - 2.0 * tau_need / d);
+  const double u = (m_tot * (plant_.gravity_m_s2 + ref.a_W.z()) + du) / tilt_cos;
+  cmd.thrust_N = std::clamp(u, 0.0, u_max);
   return cmd;
 }
 
@@ -136,12 +209,20 @@ void registerLqrController(ControllerRegistry& registry) {
         {"max_position_error_m", d.max_position_error_m, "position error clamp"},
         {"kp_yaw_Nm_rad", d.kp_yaw_Nm_rad, "yaw hold proportional gain"},
         {"kd_yaw_Nm_s_rad", d.kd_yaw_Nm_s_rad, "yaw hold rate gain"},
-        {"max_tilt_rad", d.max_tilt_rad, "thrust tilt compensation limit"},
+        {"max_velocity_error_m_s", d.max_velocity_error_m_s, "velocity error clamp"},
+        {"max_tilt_rad", d.max_tilt_rad,
+         "limit of the attitude the LQR drives toward (and of the thrust tilt compensation)"},
+        {"max_attitude_error_rad", d.max_attitude_error_rad,
+         "clamp on the attitude error of the torque law"},
     };
     if (use_alpha) {
       entry.gains.push_back({"q_alpha_1_rad2", d.q_alpha_1_rad2, "Q weight on alpha (beta)"});
       entry.gains.push_back(
           {"q_alpha_rate_s2_rad2", d.q_alpha_rate_s2_rad2, "Q weight on alpha (beta) rate"});
+      entry.gains.push_back(
+          {"max_alpha_rad", d.max_alpha_rad, "clamp on the alpha (beta) the LQR sees"});
+      entry.gains.push_back({"max_alpha_rate_rad_s", d.max_alpha_rate_rad_s,
+                             "clamp on the alpha (beta) rate the LQR sees"});
     }
     entry.make = [use_alpha](const PlantModel& plant,
                              const GainValues& v) -> std::unique_ptr<Controller> {
@@ -158,10 +239,14 @@ void registerLqrController(ControllerRegistry& registry) {
       g.max_position_error_m = v.at("max_position_error_m");
       g.kp_yaw_Nm_rad = v.at("kp_yaw_Nm_rad");
       g.kd_yaw_Nm_s_rad = v.at("kd_yaw_Nm_s_rad");
+      g.max_velocity_error_m_s = v.at("max_velocity_error_m_s");
       g.max_tilt_rad = v.at("max_tilt_rad");
+      g.max_attitude_error_rad = v.at("max_attitude_error_rad");
       if (use_alpha) {
         g.q_alpha_1_rad2 = v.at("q_alpha_1_rad2");
         g.q_alpha_rate_s2_rad2 = v.at("q_alpha_rate_s2_rad2");
+        g.max_alpha_rad = v.at("max_alpha_rad");
+        g.max_alpha_rate_rad_s = v.at("max_alpha_rate_rad_s");
       }
       return std::make_unique<LqrController>(plant, g);
     };

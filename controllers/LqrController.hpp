@@ -8,8 +8,17 @@
 // Lateral axis: a second design of the same model with the roll inertia, mirrored: the
 // pitch-like coordinate is -phi (positive roll accelerates toward -y) and beta takes alpha's
 // place; tau_x = -tau_pitch-like. Yaw: PD. Errors are taken in the heading frame.
-// Thrust: ((M+m)(g + a_z,ref) + du) / (cos(theta) cos(phi)), clamped to [0, 4 f_max]; position
-// errors are clamped to +-max_position_error_m so that huge errors give bounded commands.
+// Large-signal handling (the gain is designed about hover; outside small errors the linear law
+// is kept in the region it was designed for):
+//  * position errors clamped to +-max_position_error_m, velocity errors to
+//    +-max_velocity_error_m_s, alpha/beta and their rates to +-max_alpha_rad,
+//    +-max_alpha_rate_rad_s (taken in the heading frame);
+//  * the torque row is applied in attitude-cascade form: theta_d = -(K_rest x_rest)/K_theta
+//    (identical to u = -K x in the linear region), theta_d clamped to +-max_tilt_rad and
+//    (theta - theta_d) to +-max_attitude_error_rad;
+//  * thrust ((M+m)(g + a_z,ref) + du) / max(cos(theta) cos(phi), cos(max_tilt_rad)), clamped to
+//    [0, 4 f_max - 2 |tau|_max / d] so the rotor carrying the roll/pitch torque never saturates
+//    (the mixer keeps thrust and scales roll/pitch, so a saturated collective = no attitude).
 // Fail-safe on non-finite input: hover thrust, zero torque.
 
 #include <Eigen/Dense>
@@ -33,7 +42,13 @@ struct LqrGains {
   double max_position_error_m = 1.0;
   double kp_yaw_Nm_rad = 0.2;
   double kd_yaw_Nm_s_rad = 0.05;
-  double max_tilt_rad = 0.7853981633974483;  ///< limit of the thrust tilt compensation
+  double max_velocity_error_m_s = 2.0;  ///< clamp on each velocity error component
+  /// Limit of the attitude (pitch, -roll) the torque law drives toward, and of the thrust tilt
+  /// compensation.
+  double max_tilt_rad = 0.5;
+  double max_attitude_error_rad = 0.3;  ///< clamp on (angle - desired angle) in the torque law
+  double max_alpha_rad = 0.5;           ///< clamp on the alpha (beta) the LQR sees
+  double max_alpha_rate_rad_s = 5.0;    ///< clamp on the alpha (beta) rate the LQR sees
 };
 
 class LqrController final : public Controller {

@@ -110,6 +110,54 @@ TEST_P(LqrControllerTest, GainIsComputedFromThePlant) {
   EXPECT_LT(d.relative_residual, 1e-8);
 }
 
+TEST_P(LqrControllerTest, TiltSetPointIsLimited) {
+  // GIVEN an 8 m/s velocity error (the abrupt stop): unbounded, the law would ask for ~2 rad
+  //       (velocity clamp widened so that the tilt limit, not the velocity clamp, binds)
+  LqrGains g = variant(GetParam());
+  g.max_velocity_error_m_s = 100.0;
+  LqrController c(nominalPlant(), g);
+  Observation o = levelAt(2.0, 5.0);
+  o.v_W.x() = 8.0;
+  // WHEN already pitched back at the tilt limit, at rest in attitude
+  o.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(-g.max_tilt_rad, Eigen::Vector3d::UnitY()));
+  // THEN the torque law holds that attitude instead of pitching further back
+  EXPECT_NEAR(c.update(o, setpoint(2.0, 5.0)).torque_B_Nm.y(), 0.0, 1e-9);
+  // AND beyond the limit it pitches forward again
+  o.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(-g.max_tilt_rad - 0.2, Eigen::Vector3d::UnitY()));
+  EXPECT_GT(c.update(o, setpoint(2.0, 5.0)).torque_B_Nm.y(), 0.0);
+}
+
+TEST_P(LqrControllerTest, CollectiveLeavesTorqueHeadroom) {
+  // GIVEN far below the target, falling fast and with a pitch error (thrust and torque demanded)
+  const PlantModel plant = nominalPlant();
+  LqrController c(plant, variant(GetParam()));
+  Observation o = levelAt(2.0, -100.0);
+  o.v_W.z() = -30.0;
+  o.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitY()));
+  const Command cmd = c.update(o, setpoint(2.0, 5.0));
+  // THEN the rotor carrying the differential torque is not pushed past f_max
+  const double tau = std::abs(cmd.torque_B_Nm.y());
+  EXPECT_GT(tau, 0.0);
+  EXPECT_LE(cmd.thrust_N / 4.0 + tau / (2.0 * plant.arm_length_m), plant.max_rotor_thrust_N + 1e-9);
+}
+
+TEST(LqrControllerAlphaTest, RodAngleIsTakenInTheHeadingFrame) {
+  // GIVEN the vehicle yawed by +90 deg and the rod swung toward world +y (beta > 0), i.e.
+  //       toward the vehicle's heading
+  LqrController c(nominalPlant(), variant(true));
+  Observation yawed = levelAt(2.0, 5.0);
+  yawed.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+  yawed.beta_rad = 0.2;
+  Reference r = setpoint(2.0, 5.0);
+  r.yaw_rad = M_PI / 2;
+  // AND the same swing forward (alpha > 0) at zero yaw
+  Observation level = levelAt(2.0, 5.0);
+  level.alpha_rad = 0.2;
+  // THEN the pitch torque is the same (the swing is longitudinal in the heading frame)
+  EXPECT_NEAR(c.update(yawed, r).torque_B_Nm.y(),
+              c.update(level, setpoint(2.0, 5.0)).torque_B_Nm.y(), 1e-9);
+}
+
 INSTANTIATE_TEST_SUITE_P(Variants, LqrControllerTest, ::testing::Values(true, false),
                          [](const auto& info) { return info.param ? "WithAlpha" : "NoAlpha"; });
 
