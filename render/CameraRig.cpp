@@ -97,7 +97,11 @@ Camera CameraRig::update(const SimSample& s) {
     const double dt = std::max(s.t_s - last_t_s_, 0.0);
     const double a_p = 1.0 - std::exp(-dt / kPositionTimeConstant_s);
     const double a_y = 1.0 - std::exp(-dt / kYawTimeConstant_s);
-    target_W_ += a_p * (aim - target_W_);
+    // Velocity lead: a first-order filter on (p + v tau) follows a constant velocity with no
+    // lag, so a fast vehicle (8 m/s in the abrupt stop) stays in frame; the smoothing still
+    // takes out jerks.
+    const Eigen::Vector3d lead_aim = aim + kPositionTimeConstant_s * s.body.v_vehicle_W;
+    target_W_ += a_p * (lead_aim - target_W_);
     yaw_rad_ = wrapPi(yaw_rad_ + a_y * wrapPi(yaw - yaw_rad_));
   }
   last_t_s_ = s.t_s;

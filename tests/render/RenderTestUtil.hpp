@@ -33,11 +33,13 @@ inline SimSample makeSample(double t_s, const Eigen::Vector3d& p_W, double alpha
   return s;
 }
 
-/// A short flight: moving along x at 1 m/s, swinging.
+/// A short flight: moving along -x at 1 m/s, swinging (velocity consistent with positions).
 inline SimSample flightSample(int k, double fps) {
   const double t = k / fps;
-  return makeSample(t, Eigen::Vector3d(3.0 - t, 0.0, 2.0 + 0.1 * std::sin(t)),
-                    0.3 * std::sin(4.0 * t));
+  SimSample s = makeSample(t, Eigen::Vector3d(3.0 - t, 0.0, 2.0 + 0.1 * std::sin(t)),
+                           0.3 * std::sin(4.0 * t));
+  s.body.v_vehicle_W = Eigen::Vector3d(-1.0, 0.0, 0.1 * std::cos(t));  // d/dt of the position
+  return s;
 }
 
 inline SceneInfo makeScene() {
