@@ -114,18 +114,22 @@ DecayEstimate DecayFit::fit(const std::vector<double>& t_s, const std::vector<do
   }
   out.equilibrium_rad = c;
 
-  // Peaks about the equilibrium while the swing crosses it, keeps its trend and is above the
-  // noise floor.
+  // Amplitudes: at each interior turning point, its distance from the mean of its two
+  // neighbours, a_k = |x_k - (x_{k-1} + x_{k+1}) / 2|, while the swing crosses the equilibrium,
+  // keeps its trend and is above the noise floor. For A e^{-sigma t} cos(w t + phi) + c + d t
+  // this is A_k (1 + cosh(sigma T / 2)): it decays exactly as e^{-sigma t} and is immune to a
+  // constant or linearly moving equilibrium (after an abrupt stop the vehicle is still braking
+  // and returning, and the swing centre moves with it).
   std::vector<double> tau, ln_a;
   int trend = 0;  // -1 decaying, +1 growing
-  for (std::size_t k = 0; k < ext.size(); ++k) {
-    const double dev = ext[k].value - c;
-    const double a = std::abs(dev);
+  for (std::size_t k = 1; k + 1 < ext.size(); ++k) {
+    const double dev_prev = ext[k - 1].value - c, dev = ext[k].value - c,
+                 dev_next = ext[k + 1].value - c;
+    if (dev * dev_prev >= 0.0 || dev * dev_next >= 0.0) break;  // no longer swinging through c
+    const double a = std::abs(ext[k].value - 0.5 * (ext[k - 1].value + ext[k + 1].value));
     if (tau.empty()) {
       out.first_amplitude_rad = a;
     } else {
-      const double prev_dev = ext[k - 1].value - c;
-      if (dev * prev_dev >= 0.0) break;  // no longer swinging through the equilibrium
       const int step = a < std::exp(ln_a.back()) ? -1 : +1;
       if (trend == 0) trend = step;
       if (step != trend) break;

@@ -6,8 +6,11 @@
 //  2. estimates the equilibrium c the swing decays to (e.g. the drag angle in a steady wind) from
 //     the last three extrema by Aitken's delta-squared formula, exact for a damped sinusoid plus
 //     a constant (fewer extrema: the mean of the last quarter of the window),
-//  3. takes the peaks p_k = |x(t_k) - c| while the swing still crosses c (successive extrema on
-//     opposite sides), keeps the trend (decaying or growing) and stays above a noise floor,
+//  3. takes at each interior turning point the amplitude p_k = |x_k - (x_{k-1} + x_{k+1})/2|
+//     (its distance from the mean of its neighbours) while the swing still crosses c, keeps the
+//     trend (decaying or growing) and stays above a noise floor; for a damped sinusoid this is
+//     proportional to its envelope and immune to a constant or linearly moving equilibrium (the
+//     swing after an abrupt stop, while the vehicle still brakes and returns),
 //  4. fits ln p_k = b - sigma t_k by least squares: sigma is the decay rate [1/s].
 // Cross-check: the logarithmic decrement, the mean of ln(p_k / p_{k+1}) / (t_{k+1} - t_k).
 // For A e^{-sigma t} cos(w t + phi) + c both give sigma exactly (up to sampling).

@@ -102,7 +102,7 @@ PointResult runPoint(const std::string& path, const std::vector<std::string>& us
   addCase(kInitialSwing, 0.0, swing_end_s);
   if (!stops.empty()) {
     const double end_s = stops.size() > 1 ? std::min(stops[1], t_end_s) : t_end_s;
-    addCase(kAbruptStop, stops.front(), end_s);
+    addCase(kAbruptStop, std::min(stops.front() + options.stop_fit_delay_s, end_s), end_s);
   }
   return result;
 }

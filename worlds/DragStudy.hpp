@@ -29,6 +29,9 @@ struct DragStudyOptions {
   int threads = 2;      ///< worker threads; results do not depend on it
   const std::atomic<bool>* stop_requested = nullptr;
   DecayFitOptions fit;  ///< start_s / end_s are set per excitation
+  /// The abrupt-stop fit starts this long after the stop: until the vehicle has finished braking
+  /// and overshooting, its motion drives the swing and the peaks are not a free decay.
+  double stop_fit_delay_s = 2.0;
 };
 
 struct DragStudyCase {
