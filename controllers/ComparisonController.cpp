@@ -6,6 +6,7 @@
 
 #include "controllers/ControllerRegistry.hpp"
 #include "controllers/ControllerUtil.hpp"
+#include "controllers/SlidingModeLaws.hpp"
 
 namespace slungsim {
 
@@ -28,7 +29,6 @@ Command ComparisonController::update(const Observation& o, const Reference& ref)
   if (!isFinite(o) || !isFinite(ref)) return hoverFailSafe(plant_);
   const ComparisonGains& k = gains_;
   const double g = plant_.gravity_m_s2;
-  const double m_tot = plant_.totalMass_kg();
   const EulerZYX euler = eulerZYX(o.q_WB);
   const EulerRatesZYX rates = eulerRatesZYX(euler, o.w_B);
   const double phi = euler.roll_rad, theta = euler.pitch_rad, psi = euler.yaw_rad;
@@ -37,11 +37,10 @@ Command ComparisonController::update(const Observation& o, const Reference& ref)
   const Eigen::Vector3d e_W = o.p_W - ref.p_W;
   const Eigen::Vector3d e_dot_W = o.v_W - ref.v_W;
   const double c_psi = std::cos(psi), s_psi = std::sin(psi);
-  const double e_x = c_psi * e_W.x() + s_psi * e_W.y();
-  const double e_x_dot = c_psi * e_dot_W.x() + s_psi * e_dot_W.y();
-  const double e_y = -s_psi * e_W.x() + c_psi * e_W.y();
-  const double e_y_dot = -s_psi * e_dot_W.x() + c_psi * e_dot_W.y();
-  const double a_left_ref = -s_psi * ref.a_W.x() + c_psi * ref.a_W.y();
+  const HeadingXY e_H = toHeadingFrame(e_W.x(), e_W.y(), c_psi, s_psi);
+  const HeadingXY e_dot_H = toHeadingFrame(e_dot_W.x(), e_dot_W.y(), c_psi, s_psi);
+  const HeadingXY a_ref_H = toHeadingFrame(ref.a_W.x(), ref.a_W.y(), c_psi, s_psi);
+  const double e_x = e_H.forward, e_x_dot = e_dot_H.forward;
 
   Command cmd;
   const double torque_max_Nm = plant_.max_rotor_thrust_N * plant_.arm_length_m;
@@ -56,26 +55,19 @@ Command ComparisonController::update(const Observation& o, const Reference& ref)
   const double tau_pitch = k.inertia_scaled ? plant_.inertia_B_kgm2.y() * law : law;
   cmd.torque_B_Nm.y() = std::clamp(tau_pitch, -torque_max_Nm, torque_max_Nm);
 
-  // Lateral: sliding-mode structure (as SlidingModeController, without beta feedback).
-  const double s_y = e_y_dot + k.lambda_y_1_s * e_y;
-  const double a_left = -k.k_y_m_s2 * std::atan(s_y) + a_left_ref - e_y_dot;
-  const double phi_d =
-      std::clamp(-std::atan(a_left * std::cos(theta) / g), -k.max_tilt_rad, k.max_tilt_rad);
-  cmd.torque_B_Nm.x() = std::clamp(
-      -k.k_tau_roll_Nm * std::atan(rates.roll_rate_rad_s + k.lambda_phi_1_s * (phi - phi_d)),
-      -torque_max_Nm, torque_max_Nm);
+  // Lateral: the sliding-mode laws of SlidingModeLaws.hpp (as SlidingModeController, without
+  // beta feedback; the roll projection uses the measured pitch).
+  const double a_left =
+      slidingModeAcceleration(e_H.left, e_dot_H.left, a_ref_H.left, k.k_y_m_s2, k.lambda_y_1_s);
+  const double phi_d = desiredRollFromAcceleration(a_left, theta, g, k.max_tilt_rad);
+  cmd.torque_B_Nm.x() = std::clamp(slidingModeAttitudeTorque(phi, rates.roll_rate_rad_s, phi_d,
+                                                             k.k_tau_roll_Nm, k.lambda_phi_1_s),
+                                   -torque_max_Nm, torque_max_Nm);
   cmd.torque_B_Nm.z() =
-      -k.kp_yaw_Nm_rad * wrapPi(psi - ref.yaw_rad) - k.kd_yaw_Nm_s_rad * rates.yaw_rate_rad_s;
+      yawHoldTorque(psi, rates.yaw_rate_rad_s, ref.yaw_rad, k.kp_yaw_Nm_rad, k.kd_yaw_Nm_s_rad);
 
-  // Vertical law (paper Sec. 2.3), same as the sliding-mode controller.
-  const double ez = o.p_W.z() - ref.p_W.z();
-  const double ez_dot = o.v_W.z() - ref.v_W.z();
-  const double s_z = ez_dot + k.lambda_z_1_s * ez;
-  const double rate_gain = k.vertical_rate_scaled_by_mass ? m_tot : 1.0;
-  const double r1 = -rate_gain * ez_dot - k.k_z_N * std::atan(s_z);
-  const double tilt_cos = std::max(std::cos(theta) * std::cos(phi), std::cos(k.max_tilt_rad));
-  cmd.thrust_N =
-      std::clamp((m_tot * (g + ref.a_W.z()) + r1) / tilt_cos, 0.0, 4.0 * plant_.max_rotor_thrust_N);
+  // Vertical law (paper Sec. 2.3), shared with the sliding-mode controller.
+  cmd.thrust_N = paperVerticalThrust(plant_, verticalSlidingModeGains(k), o, ref, euler);
   return cmd;
 }
 

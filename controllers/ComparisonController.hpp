@@ -19,8 +19,8 @@
 //    dynamics make it slowly unstable). Hurwitz needs c_v > c_p. Defaults place the surface
 //    polynomial s^3 + lambda_a s^2 + g c_v s + lambda_a g c_p at (s + 3)(s^2 + 2*0.9*1.2 s + 1.44).
 //    The preset "paper-literal" sets c_p = c_v = 1.
-// Vertical axis: the paper's vertical sliding-mode law (as in SlidingModeController, copied).
-// Lateral axis: the sliding-mode structure without beta feedback; yaw: PD.
+// Vertical axis: the paper's vertical sliding-mode law (SlidingModeLaws.hpp, shared with
+// SlidingModeController). Lateral axis: the sliding-mode structure without beta feedback; yaw: PD.
 
 #include "controllers/Controller.hpp"
 

@@ -1,7 +1,9 @@
 #pragma once
-// Small helpers for the baseline controllers (comparison-37, pid-cascade, lqr): input checks and
-// ZYX Euler-angle rates. Kept separate from SlidingModeController, whose copies are file-local.
+// Small helpers shared by all controllers (sliding-mode, comparison-37, pid-cascade, lqr): input
+// checks, the fail-safe command, ZYX Euler-angle rates, heading-frame rotation, yaw hold and the
+// thrust tilt compensation. The sliding-mode laws themselves are in SlidingModeLaws.hpp.
 
+#include <algorithm>
 #include <cmath>
 
 #include "controllers/Attitude.hpp"
@@ -9,10 +11,16 @@
 
 namespace slungsim {
 
-inline bool isFinite(const Observation& o) {
+/// Every measured quantity finite (the time stamp is not checked; see isFinite).
+inline bool isFiniteMeasurement(const Observation& o) {
   return o.p_W.allFinite() && o.v_W.allFinite() && o.q_WB.coeffs().allFinite() &&
          o.w_B.allFinite() && std::isfinite(o.alpha_rad) && std::isfinite(o.alpha_rate_rad_s) &&
-         std::isfinite(o.beta_rad) && std::isfinite(o.beta_rate_rad_s) && std::isfinite(o.t_s);
+         std::isfinite(o.beta_rad) && std::isfinite(o.beta_rate_rad_s);
+}
+
+/// Every measured quantity and the time stamp finite.
+inline bool isFinite(const Observation& o) {
+  return isFiniteMeasurement(o) && std::isfinite(o.t_s);
 }
 
 inline bool isFinite(const Reference& r) {
@@ -39,6 +47,27 @@ inline Command hoverFailSafe(const PlantModel& plant) {
   Command c;
   c.thrust_N = plant.totalMass_kg() * plant.gravity_m_s2;
   return c;
+}
+
+/// A horizontal world-frame vector in the heading frame (rotated by -psi about z).
+struct HeadingXY {
+  double forward = 0.0, left = 0.0;
+};
+
+inline HeadingXY toHeadingFrame(double x_W, double y_W, double cos_psi, double sin_psi) {
+  return {cos_psi * x_W + sin_psi * y_W, -sin_psi * x_W + cos_psi * y_W};
+}
+
+/// Yaw hold, PD: tau_z = -kp wrap(psi - psi_ref) - kd psidot.
+inline double yawHoldTorque(double yaw_rad, double yaw_rate_rad_s, double yaw_ref_rad,
+                            double kp_Nm_rad, double kd_Nm_s_rad) {
+  return -kp_Nm_rad * wrapPi(yaw_rad - yaw_ref_rad) - kd_Nm_s_rad * yaw_rate_rad_s;
+}
+
+/// cos(theta) cos(phi), the factor that turns the collective into its vertical component, held
+/// at cos(max_tilt) or above so the compensation stays bounded.
+inline double tiltCompensationCos(const EulerZYX& e, double max_tilt_rad) {
+  return std::max(std::cos(e.pitch_rad) * std::cos(e.roll_rad), std::cos(max_tilt_rad));
 }
 
 }  // namespace slungsim

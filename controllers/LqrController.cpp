@@ -135,11 +135,13 @@ Command LqrController::update(const Observation& o, const Reference& ref) {
   const Eigen::Vector3d e_W = o.p_W - ref.p_W;
   const Eigen::Vector3d e_dot_W = o.v_W - ref.v_W;
   const double lim = k.max_position_error_m, vlim = k.max_velocity_error_m_s;
-  const double e_x = std::clamp(c_psi * e_W.x() + s_psi * e_W.y(), -lim, lim);
-  const double e_y = std::clamp(-s_psi * e_W.x() + c_psi * e_W.y(), -lim, lim);
+  const HeadingXY e_H = toHeadingFrame(e_W.x(), e_W.y(), c_psi, s_psi);
+  const HeadingXY e_dot_H = toHeadingFrame(e_dot_W.x(), e_dot_W.y(), c_psi, s_psi);
+  const double e_x = std::clamp(e_H.forward, -lim, lim);
+  const double e_y = std::clamp(e_H.left, -lim, lim);
   const double e_z = std::clamp(e_W.z(), -lim, lim);
-  const double e_x_dot = std::clamp(c_psi * e_dot_W.x() + s_psi * e_dot_W.y(), -vlim, vlim);
-  const double e_y_dot = std::clamp(-s_psi * e_dot_W.x() + c_psi * e_dot_W.y(), -vlim, vlim);
+  const double e_x_dot = std::clamp(e_dot_H.forward, -vlim, vlim);
+  const double e_y_dot = std::clamp(e_dot_H.left, -vlim, vlim);
   const double e_z_dot = std::clamp(e_dot_W.z(), -vlim, vlim);
   const HeadingRodAngles rod = headingRodAngles(o, psi, rates.yaw_rate_rad_s);
   const double alim = k.max_alpha_rad, arlim = k.max_alpha_rate_rad_s;
@@ -172,9 +174,9 @@ Command LqrController::update(const Observation& o, const Reference& ref) {
   cmd.torque_B_Nm.y() = std::clamp(tau_pitch, -torque_max_Nm, torque_max_Nm);
   cmd.torque_B_Nm.x() = std::clamp(-tau_roll_like, -torque_max_Nm, torque_max_Nm);
   cmd.torque_B_Nm.z() =
-      -k.kp_yaw_Nm_rad * wrapPi(psi - ref.yaw_rad) - k.kd_yaw_Nm_s_rad * rates.yaw_rate_rad_s;
+      yawHoldTorque(psi, rates.yaw_rate_rad_s, ref.yaw_rad, k.kp_yaw_Nm_rad, k.kd_yaw_Nm_s_rad);
   const double m_tot = plant_.totalMass_kg();
-  const double tilt_cos = std::max(std::cos(theta) * std::cos(phi), std::cos(k.max_tilt_rad));
+  const double tilt_cos = tiltCompensationCos(euler, k.max_tilt_rad);
   // Attitude priority: the mixer keeps the collective and scales roll/pitch when a rotor
   // saturates, so leave each rotor pair the room its differential torque needs
   // (f = u/4 + |tau|/(2 d) <= f_max); a saturated collective would otherwise remove all

@@ -4,23 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "controllers/Attitude.hpp"
 #include "controllers/ControllerRegistry.hpp"
+#include "controllers/ControllerUtil.hpp"
+#include "controllers/SlidingModeLaws.hpp"
 
 namespace slungsim {
-namespace {
-
-bool allFinite(const Observation& o) {
-  return o.p_W.allFinite() && o.v_W.allFinite() && o.q_WB.coeffs().allFinite() &&
-         o.w_B.allFinite() && std::isfinite(o.alpha_rad) && std::isfinite(o.alpha_rate_rad_s) &&
-         std::isfinite(o.beta_rad) && std::isfinite(o.beta_rate_rad_s);
-}
-
-bool allFinite(const Reference& r) {
-  return r.p_W.allFinite() && r.v_W.allFinite() && r.a_W.allFinite() && std::isfinite(r.yaw_rad);
-}
-
-}  // namespace
 
 SlidingModeController::SlidingModeController(const PlantModel& plant, const SlidingModeGains& gains)
     : plant_(plant), gains_(gains) {
@@ -38,23 +26,15 @@ void SlidingModeController::reset() {
 }
 
 Command SlidingModeController::update(const Observation& o, const Reference& ref) {
-  const double g = plant_.gravity_m_s2;
-  const double m_tot = plant_.totalMass_kg();
-  if (!allFinite(o) || !allFinite(ref)) {
-    // Fail safe: level hover thrust, no torque, and leave the integrators untouched.
-    Command hold;
-    hold.thrust_N = m_tot * g;
-    return hold;
-  }
+  // Fail safe: level hover thrust, no torque, and leave the integrators untouched. (The time
+  // stamp is not used by this law and is not checked.)
+  if (!isFiniteMeasurement(o) || !isFinite(ref)) return hoverFailSafe(plant_);
   const SlidingModeGains& k = gains_;
+  const double g = plant_.gravity_m_s2;
   const double dt = plant_.control_period_s;
   const EulerZYX euler = eulerZYX(o.q_WB);
+  const EulerRatesZYX rates = eulerRatesZYX(euler, o.w_B);
   const double phi = euler.roll_rad, theta = euler.pitch_rad, psi = euler.yaw_rad;
-  // Euler-angle rates from body rates (ZYX).
-  const double p = o.w_B.x(), q = o.w_B.y(), r = o.w_B.z();
-  const double phi_dot = p + (q * std::sin(phi) + r * std::cos(phi)) * std::tan(theta);
-  const double theta_dot = q * std::cos(phi) - r * std::sin(phi);
-  const double psi_dot = (q * std::sin(phi) + r * std::cos(phi)) / std::cos(theta);
 
   // alpha / beta feedback absorbed into the desired trajectory (paper Sec. 2.4).
   alpha_integral_rad_s_ += o.alpha_rad * dt;
@@ -71,36 +51,26 @@ Command SlidingModeController::update(const Observation& o, const Reference& ref
   // Horizontal laws produce desired accelerations in the world frame, then in the heading frame.
   const Eigen::Vector3d e = o.p_W - p_d;
   const Eigen::Vector3d e_dot = o.v_W - v_d;
-  const double s_x = e_dot.x() + k.lambda_x_1_s * e.x();
-  const double s_y = e_dot.y() + k.lambda_y_1_s * e.y();
-  const double theta1_W = -k.k_x_m_s2 * std::atan(s_x) + a_d.x() - e_dot.x();
-  const double phi1_W = -k.k_y_m_s2 * std::atan(s_y) + a_d.y() - e_dot.y();
-  const double c_psi = std::cos(psi), s_psi = std::sin(psi);
-  const double a_forward = c_psi * theta1_W + s_psi * phi1_W;
-  const double a_left = -s_psi * theta1_W + c_psi * phi1_W;
-  const double theta_d = std::clamp(std::atan(a_forward / g), -k.max_tilt_rad, k.max_tilt_rad);
-  // Thrust direction (cos(phi) sin(theta), -sin(phi), cos(phi) cos(theta)): a_left/g =
-  // -tan(phi)/cos(theta).
-  const double phi_d =
-      std::clamp(-std::atan(a_left * std::cos(theta_d) / g), -k.max_tilt_rad, k.max_tilt_rad);
+  const double theta1_W =
+      slidingModeAcceleration(e.x(), e_dot.x(), a_d.x(), k.k_x_m_s2, k.lambda_x_1_s);
+  const double phi1_W =
+      slidingModeAcceleration(e.y(), e_dot.y(), a_d.y(), k.k_y_m_s2, k.lambda_y_1_s);
+  const HeadingXY a_H = toHeadingFrame(theta1_W, phi1_W, std::cos(psi), std::sin(psi));
+  const double theta_d = desiredPitchFromAcceleration(a_H.forward, g, k.max_tilt_rad);
+  const double phi_d = desiredRollFromAcceleration(a_H.left, theta_d, g, k.max_tilt_rad);
   last_theta_d_rad_ = theta_d;
   last_phi_d_rad_ = phi_d;
 
   Command cmd;
-  cmd.torque_B_Nm.y() = -k.k_tau_Nm * std::atan(theta_dot + k.lambda_theta_1_s * (theta - theta_d));
-  cmd.torque_B_Nm.x() = -k.k_tau_roll_Nm * std::atan(phi_dot + k.lambda_phi_1_s * (phi - phi_d));
-  cmd.torque_B_Nm.z() = -k.kp_yaw_Nm_rad * wrapPi(psi - ref.yaw_rad) - k.kd_yaw_Nm_s_rad * psi_dot;
+  cmd.torque_B_Nm.y() = slidingModeAttitudeTorque(theta, rates.pitch_rate_rad_s, theta_d,
+                                                  k.k_tau_Nm, k.lambda_theta_1_s);
+  cmd.torque_B_Nm.x() = slidingModeAttitudeTorque(phi, rates.roll_rate_rad_s, phi_d,
+                                                  k.k_tau_roll_Nm, k.lambda_phi_1_s);
+  cmd.torque_B_Nm.z() =
+      yawHoldTorque(psi, rates.yaw_rate_rad_s, ref.yaw_rad, k.kp_yaw_Nm_rad, k.kd_yaw_Nm_s_rad);
 
   // Vertical law (paper Sec. 2.3).
-  const double ez = o.p_W.z() - ref.p_W.z();
-  const double ez_dot = o.v_W.z() - ref.v_W.z();
-  const double s_z = ez_dot + k.lambda_z_1_s * ez;
-  const double rate_gain = k.vertical_rate_scaled_by_mass ? m_tot : 1.0;
-  const double r1 = -rate_gain * ez_dot - k.k_z_N * std::atan(s_z);
-  const double tilt_cos =
-      std::max(std::cos(theta) * std::cos(phi), std::cos(k.max_tilt_rad));  // valid |tilt|<pi/4
-  const double thrust_max = 4.0 * plant_.max_rotor_thrust_N;
-  cmd.thrust_N = std::clamp((m_tot * (g + ref.a_W.z()) + r1) / tilt_cos, 0.0, thrust_max);
+  cmd.thrust_N = paperVerticalThrust(plant_, verticalSlidingModeGains(k), o, ref, euler);
   return cmd;
 }
 
