@@ -219,7 +219,7 @@ bool Simulation::step() {
     rotor_force_N_[i] += blend * (rotor_command_N_[i] - rotor_force_N_[i]);
   }
   vehicle_->applyRotorForces(rotor_force_N_);
-  for (const PointForce& f : accumulator_.forces) vehicle_->applyPointForce(f);
+  vehicle_->applyPointForces(accumulator_.forces);
   vehicle_->step();
   ++tick_;
 

@@ -208,16 +208,19 @@ void VehicleModel::applyRotorForces(const std::array<double, 4>& f) {
   b.body->addBaseTorque(toBt(torque_W));
 }
 
-void VehicleModel::applyPointForce(const PointForce& pf) {
+void VehicleModel::applyPointForces(const std::vector<PointForce>& forces) {
+  if (forces.empty()) return;
   Bullet& b = *bullet_;
-  const BodyKinematics k = kinematics();
-  if (pf.body == BodyId::Vehicle) {
-    b.body->addBaseForce(toBt(pf.force_W));
-    b.body->addBaseTorque(toBt((pf.point_W - k.p_vehicle_W).cross(pf.force_W)));
-  } else {
-    const Eigen::Vector3d com_W = k.p_hinge_W + k.rod_dir_W * bullet_->mass_props.com_distance_m;
-    b.body->addLinkForce(b.rod_link, toBt(pf.force_W));
-    b.body->addLinkTorque(b.rod_link, toBt((pf.point_W - com_W).cross(pf.force_W)));
+  const BodyKinematics k = kinematics();  // once for all forces of this tick
+  const Eigen::Vector3d link_com_W = k.p_hinge_W + k.rod_dir_W * bullet_->mass_props.com_distance_m;
+  for (const PointForce& pf : forces) {
+    if (pf.body == BodyId::Vehicle) {
+      b.body->addBaseForce(toBt(pf.force_W));
+      b.body->addBaseTorque(toBt((pf.point_W - k.p_vehicle_W).cross(pf.force_W)));
+    } else {
+      b.body->addLinkForce(b.rod_link, toBt(pf.force_W));
+      b.body->addLinkTorque(b.rod_link, toBt((pf.point_W - link_com_W).cross(pf.force_W)));
+    }
   }
 }
 

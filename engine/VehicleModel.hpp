@@ -38,8 +38,9 @@ class VehicleModel {
   /// Rotor forces along +z_B at the rotor positions plus the rotors' reaction torque about z_B.
   /// Accumulates until the next step().
   void applyRotorForces(const std::array<double, 4>& rotor_forces_N);
-  /// A force at a world point on the vehicle body or on the payload link.
-  void applyPointForce(const PointForce& force);
+  /// Forces at world points on the vehicle body or on the payload link (each gives its moment
+  /// about the body's centre of mass). Accumulates until the next step().
+  void applyPointForces(const std::vector<PointForce>& forces);
   /// Advances exactly one physics step of dt (one Bullet internal step); clears applied forces.
   void step();
 
