@@ -111,17 +111,15 @@ void Simulation::controlUpdate() {
   const int jitter = setup_.sensors.jitter_max_ticks;
   if (jitter > 0 && !first_command_) {
     pending_command_ = c;
-    pending_reference_ = reference;
     pending_apply_tick_ = tick_ + std::uniform_int_distribution<int>(0, jitter)(jitter_rng_);
     command_pending_ = true;
   } else {
-    applyCommand(c, reference);
+    applyCommand(c);
   }
 }
 
-void Simulation::applyCommand(const Command& c, const Reference& reference) {
+void Simulation::applyCommand(const Command& c) {
   held_command_ = c;
-  held_reference_ = reference;
   rotor_command_N_ = mixer_.rotorForces_N(c);
   if (first_command_) {
     rotor_force_N_ = rotor_command_N_;  // rotors start spun up to the first command
@@ -148,7 +146,7 @@ SimSample Simulation::sample() const {
     s.rotor_speed_rad_s[i] =
         Mixer::kSpinDirection[i] * (kf > 0 ? std::sqrt(std::max(0.0, rotor_force_N_[i]) / kf) : 0);
   }
-  s.reference = held_reference_;
+  s.reference = reference_->at(s.t_s);  // the reference at this sample's time, not the held one
   s.aero = accumulator_.aero;
   return s;
 }
@@ -202,7 +200,7 @@ bool Simulation::step() {
   const double t = time_s();
   if (tick_ % setup_.sim.rates.control_period_ticks == 0) controlUpdate();
   if (command_pending_ && tick_ >= pending_apply_tick_) {
-    applyCommand(pending_command_, pending_reference_);
+    applyCommand(pending_command_);
     command_pending_ = false;
   }
   for (const TickHook& hook : tick_hooks_) hook(t);

@@ -72,7 +72,7 @@ class Simulation {
     Observer callback;
   };
   void controlUpdate();
-  void applyCommand(const Command& command, const Reference& reference);
+  void applyCommand(const Command& command);
   void notifyObservers(bool final_sample);
   bool checkDivergence(std::string& why) const;
 
@@ -93,13 +93,11 @@ class Simulation {
   std::int64_t tick_ = 0;
   bool first_command_ = true;
   Command held_command_;
-  Reference held_reference_;
   std::array<double, 4> rotor_command_N_{};
   // A command computed but not yet in effect (timing jitter).
   bool command_pending_ = false;
   std::int64_t pending_apply_tick_ = 0;
   Command pending_command_;
-  Reference pending_reference_;
   std::array<double, 4> rotor_force_N_{};
   ForceAccumulator accumulator_;
   RunResult result_;

@@ -39,6 +39,22 @@ TEST(PaperScenario, HoverConvergesToTheSetpointWithinOneCentimetreBy20s) {
   EXPECT_GT(checked, 400);
 }
 
+TEST(PaperScenario, LateralAndYawLoopsBringThe3dVehicleBackToStraightFlight) {
+  // GIVEN the hover world started 1 m to the left, rolled 0.1 rad and yawed 0.3 rad
+  const Scenario sc = ScenarioLoader::loadFile(
+      world("hover"), {"initial.position_m=[3,1,0]", "initial.roll_rad=0.1", "initial.yaw_rad=0.3",
+                       "duration_s=25"});
+  const RunOutput out = runScenario(sc);
+  ASSERT_EQ(out.result.status, RunStatus::Completed);
+  // THEN after 25 s y is back within 1 cm, roll and yaw within 1 mrad (the paper flies x-z only;
+  // the lateral sliding-mode law and the yaw PD keep the 3-D vehicle in that plane)
+  const SimSample& end = out.telemetry.samples().back();
+  EXPECT_LT(std::abs(end.body.p_vehicle_W.y()), 0.01);
+  EXPECT_LT(std::abs(end.roll_rad), 1e-3);
+  EXPECT_LT(std::abs(end.yaw_rad), 1e-3);
+  EXPECT_LT((end.body.p_vehicle_W - Eigen::Vector3d(2, 0, 5)).norm(), 0.01);
+}
+
 Scenario swingInHover(double k_alpha) {
   return ScenarioLoader::loadFile(
       world("hover"),
