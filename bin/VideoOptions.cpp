@@ -13,23 +13,34 @@
 namespace slungsim::cli {
 
 void addVideoOptions(CLI::App& cmd, VideoOptions& opts, bool with_video) {
+  CLI::Option* video = nullptr;
   if (with_video) {
-    cmd.add_option("--video", opts.video_path, "write an H.264 MP4 of the flight to this file");
+    video =
+        cmd.add_option("--video", opts.video_path, "write an H.264 MP4 of the flight to this file");
   }
-  cmd.add_option("--width", opts.width_px, "video width [px] (even)")->capture_default_str();
-  cmd.add_option("--height", opts.height_px, "video height [px] (even)")->capture_default_str();
-  cmd.add_option("--fps", opts.fps,
-                 "frames per simulated second; must divide the physics rate (at 1000 Hz: 20, "
-                 "25, 40, 50, ...). Default: the whole rate nearest 30 that does (1000 Hz: 25)");
-  cmd.add_option("--camera", opts.camera, "chase | side | side-ortho | fixed")
-      ->check(CLI::IsMember({"chase", "side", "side-ortho", "fixed"}))
-      ->capture_default_str();
-  cmd.add_option("--aa", opts.antialias, "antialiasing: none | fxaa | msaa (4x)")
-      ->check(CLI::IsMember({"none", "fxaa", "msaa"}))
-      ->capture_default_str();
-  cmd.add_option("--x264-preset", opts.preset, "libx264 preset (ultrafast ... veryslow)")
-      ->capture_default_str();
-  cmd.add_flag("!--no-hud", opts.hud, "no text overlay");
+  std::vector<CLI::Option*> options;
+  options.push_back(
+      cmd.add_option("--width", opts.width_px, "video width [px] (even)")->capture_default_str());
+  options.push_back(cmd.add_option("--height", opts.height_px, "video height [px] (even)")
+                        ->capture_default_str());
+  options.push_back(cmd.add_option(
+      "--fps", opts.fps,
+      "frames per simulated second; must divide the physics rate (at 1000 Hz: 20, "
+      "25, 40, 50, ...). Default: the whole rate nearest 30 that does (1000 Hz: 25)"));
+  options.push_back(cmd.add_option("--camera", opts.camera, "chase | side | side-ortho | fixed")
+                        ->check(CLI::IsMember({"chase", "side", "side-ortho", "fixed"}))
+                        ->capture_default_str());
+  options.push_back(cmd.add_option("--aa", opts.antialias, "antialiasing: none | fxaa | msaa (4x)")
+                        ->check(CLI::IsMember({"none", "fxaa", "msaa"}))
+                        ->capture_default_str());
+  options.push_back(
+      cmd.add_option("--x264-preset", opts.preset, "libx264 preset (ultrafast ... veryslow)")
+          ->capture_default_str());
+  options.push_back(cmd.add_flag("!--no-hud", opts.hud, "no text overlay"));
+  // On `run`, video settings without --video would be silently ignored: make that a usage error.
+  if (video != nullptr) {
+    for (CLI::Option* option : options) option->needs(video);
+  }
 }
 
 double resolveFps(const Scenario& scenario, double fps) {

@@ -156,6 +156,13 @@ TEST(Cli, ValidatePrintsTheRates) {
       << r.output;
 }
 
+TEST(Cli, VideoSettingsOnRunWithoutVideoAreAUsageError) {
+  // GIVEN `run` with a camera but no --video, THEN it is rejected rather than silently ignored
+  const auto r = runCli("run hover --camera side");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--camera requires --video"), std::string::npos) << r.output;
+}
+
 TEST(Cli, UsageErrorExitsTwo) {
   EXPECT_EQ(runCli("run").exit_code, 2);
 }
