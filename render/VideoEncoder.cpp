@@ -10,27 +10,15 @@ extern "C" {
 
 #include <filesystem>
 #include <stdexcept>
+#include "render/AvHandles.hpp"
 
 namespace slungsim {
 
 namespace {
-std::string avError(int err) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
-  av_strerror(err, buf, sizeof buf);
-  return buf;
-}
 void check(int err, const char* what) {
-  if (err < 0) throw std::runtime_error(std::string("VideoEncoder: ") + what + ": " + avError(err));
+  if (err < 0)
+    throw std::runtime_error(std::string("VideoEncoder: ") + what + ": " + av::errorText(err));
 }
-struct CodecCtxDeleter {
-  void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
-};
-struct FrameDeleter {
-  void operator()(AVFrame* f) const { av_frame_free(&f); }
-};
-struct PacketDeleter {
-  void operator()(AVPacket* p) const { av_packet_free(&p); }
-};
 struct SwsDeleter {
   void operator()(SwsContext* s) const { sws_freeContext(s); }
 };
@@ -46,9 +34,9 @@ struct VideoEncoder::Impl {
   std::string path, tmp_path;
   int width, height;
   std::unique_ptr<AVFormatContext, FormatDeleter> fmt;
-  std::unique_ptr<AVCodecContext, CodecCtxDeleter> codec;
-  std::unique_ptr<AVFrame, FrameDeleter> frame;
-  std::unique_ptr<AVPacket, PacketDeleter> packet;
+  std::unique_ptr<AVCodecContext, av::CodecContextDeleter> codec;
+  std::unique_ptr<AVFrame, av::FrameDeleter> frame;
+  std::unique_ptr<AVPacket, av::PacketDeleter> packet;
   std::unique_ptr<SwsContext, SwsDeleter> sws;
   AVStream* stream = nullptr;
   std::int64_t next_pts = 0;

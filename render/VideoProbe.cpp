@@ -10,22 +10,11 @@ extern "C" {
 #include <fstream>
 #include <memory>
 #include <stdexcept>
+#include "render/AvHandles.hpp"
 
 namespace slungsim {
 
 namespace {
-struct InputDeleter {
-  void operator()(AVFormatContext* f) const { avformat_close_input(&f); }
-};
-struct CodecCtxDeleter {
-  void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
-};
-struct FrameDeleter {
-  void operator()(AVFrame* f) const { av_frame_free(&f); }
-};
-struct PacketDeleter {
-  void operator()(AVPacket* p) const { av_packet_free(&p); }
-};
 
 /// True if the top-level 'moov' box comes before 'mdat'.
 bool moovFirst(const std::string& path) {
@@ -57,7 +46,7 @@ VideoProbe VideoProbe::probe(const std::string& path) {
   if (avformat_open_input(&raw, path.c_str(), nullptr, nullptr) < 0) {
     throw std::runtime_error("VideoProbe: cannot open '" + path + "'");
   }
-  std::unique_ptr<AVFormatContext, InputDeleter> fmt(raw);
+  std::unique_ptr<AVFormatContext, av::InputDeleter> fmt(raw);
   if (avformat_find_stream_info(fmt.get(), nullptr) < 0) {
     throw std::runtime_error("VideoProbe: no stream info in '" + path + "'");
   }
@@ -65,7 +54,7 @@ VideoProbe VideoProbe::probe(const std::string& path) {
   const int si = av_find_best_stream(fmt.get(), AVMEDIA_TYPE_VIDEO, -1, -1, &dec, 0);
   if (si < 0 || !dec) throw std::runtime_error("VideoProbe: no video stream in '" + path + "'");
   AVStream* st = fmt->streams[si];
-  std::unique_ptr<AVCodecContext, CodecCtxDeleter> ctx(avcodec_alloc_context3(dec));
+  std::unique_ptr<AVCodecContext, av::CodecContextDeleter> ctx(avcodec_alloc_context3(dec));
   avcodec_parameters_to_context(ctx.get(), st->codecpar);
   if (avcodec_open2(ctx.get(), dec, nullptr) < 0) {
     throw std::runtime_error("VideoProbe: cannot open decoder for '" + path + "'");
@@ -74,8 +63,8 @@ VideoProbe VideoProbe::probe(const std::string& path) {
   out.codec_name = dec->name;
   out.fps = av_q2d(st->avg_frame_rate);
   out.moov_before_mdat = moovFirst(path);
-  std::unique_ptr<AVPacket, PacketDeleter> pkt(av_packet_alloc());
-  std::unique_ptr<AVFrame, FrameDeleter> frame(av_frame_alloc());
+  std::unique_ptr<AVPacket, av::PacketDeleter> pkt(av_packet_alloc());
+  std::unique_ptr<AVFrame, av::FrameDeleter> frame(av_frame_alloc());
   auto receive = [&] {
     while (avcodec_receive_frame(ctx.get(), frame.get()) == 0) {
       ++out.frames_decoded;
