@@ -19,18 +19,22 @@ double peakBetween(const std::vector<SimSample>& s, double from_s, double to_s, 
   return peak;
 }
 
-/// First time after which |alpha| stays below the threshold within [from, to]; kNever if the
-/// last sample in range is still above it.
-double settlingTime(const std::vector<SimSample>& s, double from_s, double to_s, double threshold) {
-  double last_above = from_s;
-  bool any = false, still_above_at_end = false;
+/// Time from `from_s` after which |alpha| stays below the threshold within [from, to]. kNever if
+/// it has not stayed below for at least `dwell_s` by the end of the window (a swing that is
+/// merely crossing zero at the end of the run has not settled).
+double settlingTime(const std::vector<SimSample>& s, double from_s, double to_s, double threshold,
+                    double dwell_s) {
+  double last_above = -1.0, last_t = from_s;
+  bool any = false;
   for (const SimSample& x : s) {
     if (x.t_s < from_s || x.t_s > to_s) continue;
     any = true;
-    still_above_at_end = std::abs(x.alpha_rad) >= threshold;
-    if (still_above_at_end) last_above = x.t_s;
+    last_t = x.t_s;
+    if (std::abs(x.alpha_rad) >= threshold) last_above = x.t_s;
   }
-  if (!any || still_above_at_end) return Metrics::kNever;
+  if (!any) return Metrics::kNever;
+  if (last_above < 0) return 0.0;  // below the threshold throughout
+  if (last_t - last_above < dwell_s) return Metrics::kNever;
   return last_above - from_s;
 }
 
@@ -76,7 +80,8 @@ Metrics computeMetrics(const std::vector<SimSample>& s, const std::vector<double
   m.final_tracking_error_m = (s.back().body.p_vehicle_W - s.back().reference.p_W).norm();
   m.final_position_W_m = s.back().body.p_vehicle_W;
   const double t0 = s.front().t_s, t1 = s.back().t_s;
-  m.alpha_settling_time_s = settlingTime(s, t0, t1, opt.settle_threshold_rad);
+  m.alpha_settling_time_s =
+      settlingTime(s, t0, t1, opt.settle_threshold_rad, opt.settle_dwell_s);
   m.alpha_after_peak_rad =
       peakBetween(s, m.alpha_peak_time_s + opt.after_peak_delay_s,
                   m.alpha_peak_time_s + opt.after_peak_delay_s + opt.after_peak_window_s, nullptr);
@@ -84,7 +89,10 @@ Metrics computeMetrics(const std::vector<SimSample>& s, const std::vector<double
     const double stop = stop_times_s[k];
     if (stop > t1) break;
     double window_end = stop + opt.stop_window_s;
-    if (k + 1 < stop_times_s.size()) window_end = std::min(window_end, stop_times_s[k + 1]);
+    if (k + 1 < stop_times_s.size()) {
+      // The window ends just before the next stop: that stop's swing is not this one's.
+      window_end = std::min(window_end, stop_times_s[k + 1] - 1e-9);
+    }
     StopResponse r;
     r.stop_time_s = stop;
     r.peak_time_s = stop;
@@ -92,7 +100,8 @@ Metrics computeMetrics(const std::vector<SimSample>& s, const std::vector<double
     r.alpha_after_peak_rad =
         peakBetween(s, r.peak_time_s + opt.after_peak_delay_s,
                     r.peak_time_s + opt.after_peak_delay_s + opt.after_peak_window_s, nullptr);
-    r.settling_time_s = settlingTime(s, stop, window_end, opt.settle_threshold_rad);
+    r.settling_time_s =
+        settlingTime(s, stop, window_end, opt.settle_threshold_rad, opt.settle_dwell_s);
     m.stops.push_back(r);
   }
   return m;
