@@ -49,7 +49,7 @@ TEST(FreeSwing, PointMassPeriodMatchesRecoilClosedFormWithinPointOnePercent) {
 }
 
 TEST(FreeSwing, AmplitudeDoesNotDecayOverTwentySeconds) {
-  // GIVEN a free swing of 0.05 rad (Bullet's default damping of 0.04 would decay it to ~45 %)
+  // GIVEN a free swing of 0.05 rad (with Bullet's default 0.04 damping it decays to 68 % in 20 s, measured)
   SimulationSetup setup = testing::freeSwingSetup(0.05);
   setup.sim.duration_s = 20.0;
   const auto run = testing::runOpenLoop(setup, {});
