@@ -49,7 +49,8 @@ TEST(FreeSwing, PointMassPeriodMatchesRecoilClosedFormWithinPointOnePercent) {
 }
 
 TEST(FreeSwing, AmplitudeDoesNotDecayOverTwentySeconds) {
-  // GIVEN a free swing of 0.05 rad (with Bullet's default 0.04 damping it decays to 68 % in 20 s, measured)
+  // GIVEN a free swing of 0.05 rad (with Bullet's default 0.04 damping it decays to 68 % in 20 s,
+  // measured)
   SimulationSetup setup = testing::freeSwingSetup(0.05);
   setup.sim.duration_s = 20.0;
   const auto run = testing::runOpenLoop(setup, {});
