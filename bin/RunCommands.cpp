@@ -67,9 +67,27 @@ int commandValidate(const std::string& scenario_arg, const std::vector<std::stri
   return exit_code::kOk;
 }
 
-int commandList() {
-  std::cout << "controllers:\n";
-  for (const ControllerEntry& e : ControllerRegistry::builtIn().entries()) {
+int commandList(const std::string& gains_of) {
+  const auto& registry = ControllerRegistry::builtIn();
+  if (!gains_of.empty()) {
+    const ControllerEntry* e = registry.find(gains_of);
+    if (e == nullptr) {
+      std::cerr << "error: unknown controller '" << gains_of << "' (see slungsim list)\n";
+      return exit_code::kBadInput;
+    }
+    std::cout << e->name << " - " << e->description << "\ngains (controller.gains.<name>):\n";
+    for (const GainSpec& g : e->gains) {
+      std::cout << "  " << g.name << " = " << g.default_value << "  - " << g.description << "\n";
+    }
+    for (const auto& [preset, values] : e->presets) {
+      std::cout << "preset " << preset << ":";
+      for (const auto& [name, value] : values) std::cout << " " << name << "=" << value;
+      std::cout << "\n";
+    }
+    return exit_code::kOk;
+  }
+  std::cout << "controllers (slungsim list --gains NAME shows a gain table):\n";
+  for (const ControllerEntry& e : registry.entries()) {
     std::cout << "  " << e.name << " - " << e.description << "\n";
     for (const auto& [preset, unused] : e.presets) std::cout << "      preset: " << preset << "\n";
   }
@@ -112,8 +130,10 @@ void addRunCommands(CLI::App& app, CommandList& commands) {
                        "override a scenario key: key.path=value (repeatable)");
   commands.push_back({validate, [vargs] { return commandValidate(vargs->scenario, vargs->sets); }});
 
+  auto gains_of = std::make_shared<std::string>();
   CLI::App* list = app.add_subcommand("list", "list controllers and shipped worlds");
-  commands.push_back({list, [] { return commandList(); }});
+  list->add_option("--gains", *gains_of, "show the gain table (defaults, meaning) of a controller");
+  commands.push_back({list, [gains_of] { return commandList(*gains_of); }});
 }
 
 }  // namespace slungsim::cli

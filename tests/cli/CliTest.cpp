@@ -149,6 +149,17 @@ TEST(Cli, ListShowsControllersAndWorlds) {
   }
 }
 
+TEST(Cli, ListShowsAControllersGainTableWithItsDefaults) {
+  const auto r = runCli("list --gains sliding-mode");
+  EXPECT_EQ(r.exit_code, 0);
+  // Table 1 values and the documented default slopes
+  for (const char* line : {"k_z_N = 0.44", "k_x_m_s2 = 0.89", "k_tau_Nm = 1.53",
+                           "lambda_theta_1_s = 20", "k_alpha_m_s_rad = 1"}) {
+    EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
+  }
+  EXPECT_EQ(runCli("list --gains nope").exit_code, 2);
+}
+
 TEST(Cli, ValidatePrintsTheRates) {
   const auto r = runCli("validate abrupt-stop");
   EXPECT_EQ(r.exit_code, 0) << r.output;
