@@ -33,6 +33,16 @@ int commandRender(const RenderArgs& a) {
                  : (a.video.video_path.empty() ? a.out_dir + "/flight.mp4" : a.video.video_path);
   const std::string frames_dir = a.frames ? a.out_dir + "/frames" : "";
   std::filesystem::create_directories(a.out_dir);
+  if (!frames_dir.empty() && std::filesystem::is_directory(frames_dir)) {
+    // Frames of an earlier (longer) render would otherwise trail this one's: remove our own
+    // frame_*.png files only, nothing else the folder may hold.
+    for (const auto& entry : std::filesystem::directory_iterator(frames_dir)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") {
+        std::filesystem::remove(entry.path());
+      }
+    }
+  }
 
   VideoRecording recording(sc, a.video, video_path, frames_dir);
   const auto& rates = sc.setup.sim.rates;

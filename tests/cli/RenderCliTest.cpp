@@ -106,6 +106,14 @@ TEST_F(RenderCliTest, FramesFlagWritesOnePngPerFrame) {
   EXPECT_TRUE(fs::exists(dir_ / "frames" / "frame_000025.png"));
   EXPECT_FALSE(fs::exists(dir_ / "flight.mp4"));
   EXPECT_FALSE(anyTmpLeft(dir_));
+  // A shorter re-render into the same folder leaves no stale frames of the first one, and does
+  // not touch other files there.
+  std::ofstream(dir_ / "frames" / "notes.txt") << "mine\n";
+  const CliResult again = cli("render hover --set duration_s=0.4 --out '" + dir_.string() +
+                              "' --width 320 --height 180 --fps 25 --frames --no-video");
+  ASSERT_EQ(again.exit_code, 0) << again.stderr_text;
+  EXPECT_EQ(countFiles(dir_ / "frames", ".png"), 11);
+  EXPECT_TRUE(fs::exists(dir_ / "frames" / "notes.txt"));
 }
 
 TEST_F(RenderCliTest, FpsThatDoesNotDivideThePhysicsRateIsBadInput) {
