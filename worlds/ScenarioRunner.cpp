@@ -45,7 +45,17 @@ RunOutput runScenario(const Scenario& scenario, const RunOptions& options) {
   out.telemetry.reserve(static_cast<std::size_t>(sim->totalTicks() / rates.log_period_ticks + 2));
   sim->addObserver(rates.log_period_ticks, [&out](const SimSample& s) { out.telemetry.record(s); });
   for (const auto& [period, observer] : options.observers) sim->addObserver(period, observer);
-  out.result = sim->run(options.stop_requested);
+  try {
+    out.result = sim->run(options.stop_requested);
+  } catch (...) {
+    // An observer (e.g. the video recorder) failed mid-run: keep the telemetry up to that point
+    // (complete rows, atomically written), then report the error.
+    if (!options.out_dir.empty() && !out.telemetry.samples().empty()) {
+      std::filesystem::create_directories(options.out_dir);
+      out.telemetry.writeCsv(options.out_dir + "/telemetry.csv");
+    }
+    throw;
+  }
   const auto reference = makeReference(scenario.reference);
   out.metrics = computeMetrics(out.telemetry.samples(), reference->abruptChangeTimes_s(),
                                scenario.setup.vehicle.rotors.max_thrust_N, options.metrics);
