@@ -80,8 +80,7 @@ Metrics computeMetrics(const std::vector<SimSample>& s, const std::vector<double
   m.final_tracking_error_m = (s.back().body.p_vehicle_W - s.back().reference.p_W).norm();
   m.final_position_W_m = s.back().body.p_vehicle_W;
   const double t0 = s.front().t_s, t1 = s.back().t_s;
-  m.alpha_settling_time_s =
-      settlingTime(s, t0, t1, opt.settle_threshold_rad, opt.settle_dwell_s);
+  m.alpha_settling_time_s = settlingTime(s, t0, t1, opt.settle_threshold_rad, opt.settle_dwell_s);
   m.alpha_after_peak_rad =
       peakBetween(s, m.alpha_peak_time_s + opt.after_peak_delay_s,
                   m.alpha_peak_time_s + opt.after_peak_delay_s + opt.after_peak_window_s, nullptr);

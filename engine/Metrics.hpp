@@ -12,9 +12,9 @@ namespace slungsim {
 struct MetricsOptions {
   double settle_threshold_rad = 0.05;  ///< |alpha| below this counts as settled
   double settle_dwell_s = 1.0;  ///< ... once it has stayed below for this long (> a swing period)
-  double after_peak_delay_s = 1.0;     ///< "alpha 1 s after the peak" (the paper's claim)
-  double after_peak_window_s = 0.5;    ///< envelope = max |alpha| over [delay, delay + window]
-  double stop_window_s = 5.0;          ///< swing peak is searched this long after each stop
+  double after_peak_delay_s = 1.0;   ///< "alpha 1 s after the peak" (the paper's claim)
+  double after_peak_window_s = 0.5;  ///< envelope = max |alpha| over [delay, delay + window]
+  double stop_window_s = 5.0;        ///< swing peak is searched this long after each stop
 };
 
 /// The swing after one abrupt velocity change of the reference.
