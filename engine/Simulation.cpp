@@ -92,7 +92,7 @@ void Simulation::controlUpdate() {
   const double t = time_s();
   Observation o;
   o.t_s = t;
-  const BodyKinematics k = vehicle_->kinematics();
+  const BodyKinematics& k = vehicle_->kinematics();
   o.p_W = k.p_vehicle_W;
   o.v_W = k.v_vehicle_W;
   o.q_WB = vehicle_->attitude_WB();
@@ -164,7 +164,7 @@ void Simulation::notifyObservers(bool final_sample) {
 }
 
 bool Simulation::checkDivergence(std::string& why) const {
-  const BodyKinematics k = vehicle_->kinematics();
+  const BodyKinematics& k = vehicle_->kinematics();
   const HingeState h = vehicle_->hinges();
   std::ostringstream msg;
   if (!k.p_vehicle_W.allFinite() || !k.v_vehicle_W.allFinite() || !k.w_B.allFinite() ||
@@ -206,7 +206,7 @@ bool Simulation::step() {
   for (const TickHook& hook : tick_hooks_) hook(t);
   accumulator_.clear();
   if (!fields_.empty()) {
-    const BodyKinematics k = vehicle_->kinematics();
+    const BodyKinematics& k = vehicle_->kinematics();
     for (const auto& field : fields_) field->accumulate(t, k, accumulator_);
   }
   notifyObservers(false);

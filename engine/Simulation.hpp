@@ -64,6 +64,7 @@ class Simulation {
   const VehicleModel& vehicle() const { return *vehicle_; }
   const SimulationSetup& setup() const { return setup_; }
   const Controller& controller() const { return *controller_; }
+  const ReferenceTrajectory& reference() const { return *reference_; }
   PlantModel plantModel() const;
 
  private:

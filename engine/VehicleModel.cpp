@@ -188,11 +188,12 @@ void VehicleModel::setInitialState(const InitialState& s) {
   }
   b.body->clearForcesAndTorques();
   b.world->forwardKinematics();
+  kinematics_.reset();
 }
 
 void VehicleModel::applyRotorForces(const std::array<double, 4>& f) {
   Bullet& b = *bullet_;
-  const Eigen::Matrix3d R_WB = attitude_WB().toRotationMatrix();
+  const Eigen::Matrix3d& R_WB = kinematics().R_WB;
   const auto rotors_B = Mixer::rotorPositions_B(vehicle_.rotors.arm_length_m);
   Eigen::Vector3d force_W = Eigen::Vector3d::Zero(), torque_W = Eigen::Vector3d::Zero();
   for (int i = 0; i < 4; ++i) {
@@ -211,7 +212,7 @@ void VehicleModel::applyRotorForces(const std::array<double, 4>& f) {
 void VehicleModel::applyPointForces(const std::vector<PointForce>& forces) {
   if (forces.empty()) return;
   Bullet& b = *bullet_;
-  const BodyKinematics k = kinematics();  // once for all forces of this tick
+  const BodyKinematics& k = kinematics();  // once for all forces of this tick
   const Eigen::Vector3d link_com_W = k.p_hinge_W + k.rod_dir_W * bullet_->mass_props.com_distance_m;
   for (const PointForce& pf : forces) {
     if (pf.body == BodyId::Vehicle) {
@@ -233,6 +234,7 @@ void VehicleModel::step() {
   }
   // maxSubSteps = 0: exactly one internal step of dt, no interpolation.
   b.world->stepSimulation(dt_s_, 0, dt_s_);
+  kinematics_.reset();
 }
 
 Eigen::Quaterniond VehicleModel::attitude_WB() const {
@@ -252,9 +254,10 @@ HingeState VehicleModel::hinges() const {
   return h;
 }
 
-BodyKinematics VehicleModel::kinematics() const {
+const BodyKinematics& VehicleModel::kinematics() const {
+  if (kinematics_) return *kinematics_;
   const Bullet& b = *bullet_;
-  BodyKinematics k;
+  BodyKinematics& k = kinematics_.emplace();
   const Eigen::Matrix3d R_WB = attitude_WB().toRotationMatrix();
   k.R_WB = R_WB;
   k.p_vehicle_W = toEigen(b.body->getBasePos());
@@ -281,7 +284,7 @@ BodyKinematics VehicleModel::kinematics() const {
 
 void VehicleModel::rodAngles(double& alpha, double& alpha_rate, double& beta,
                              double& beta_rate) const {
-  const BodyKinematics k = kinematics();
+  const BodyKinematics& k = kinematics();
   const Eigen::Vector3d d = k.rod_dir_W;
   const Eigen::Vector3d d_dot = k.w_rod_W.cross(d);
   // alpha = atan2(d_x, -d_z), beta = atan2(d_y, -d_z): angles from the down-vertical.
@@ -295,7 +298,7 @@ void VehicleModel::rodAngles(double& alpha, double& alpha_rate, double& beta,
 
 Eigen::Vector3d VehicleModel::linearMomentum_W() const {
   const Bullet& b = *bullet_;
-  const BodyKinematics k = kinematics();
+  const BodyKinematics& k = kinematics();
   const double lc = b.mass_props.com_distance_m;
   const Eigen::Vector3d v_hinge_W =
       k.v_vehicle_W + (k.R_WB * k.w_B).cross(k.p_hinge_W - k.p_vehicle_W);
@@ -307,7 +310,7 @@ Eigen::Vector3d VehicleModel::linearMomentum_W() const {
 
 double VehicleModel::mechanicalEnergy_J() const {
   const Bullet& b = *bullet_;
-  const BodyKinematics k = kinematics();
+  const BodyKinematics& k = kinematics();
   const HingeState h = hinges();
   const double lc = b.mass_props.com_distance_m;
   const Eigen::Vector3d w_W = k.R_WB * k.w_B;

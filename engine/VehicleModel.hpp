@@ -10,6 +10,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 
 #include "engine/ForceField.hpp"
 #include "engine/Params.hpp"
@@ -44,7 +45,9 @@ class VehicleModel {
   /// Advances exactly one physics step of dt (one Bullet internal step); clears applied forces.
   void step();
 
-  BodyKinematics kinematics() const;
+  /// Positions and velocities of the bodies in the current state. Computed once per state
+  /// (the loop, the force fields and the telemetry all ask for it every tick).
+  const BodyKinematics& kinematics() const;
   HingeState hinges() const;
   /// Absolute rod angles and rates from the current state (MODEL.md convention).
   void rodAngles(double& alpha_rad, double& alpha_rate_rad_s, double& beta_rad,
@@ -65,6 +68,7 @@ class VehicleModel {
   double gravity_m_s2_;
   double dt_s_;
   std::unique_ptr<Bullet> bullet_;
+  mutable std::optional<BodyKinematics> kinematics_;  ///< cache; reset when the state changes
 };
 
 }  // namespace slungsim

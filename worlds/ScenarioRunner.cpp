@@ -56,8 +56,7 @@ RunOutput runScenario(const Scenario& scenario, const RunOptions& options) {
     }
     throw;
   }
-  const auto reference = makeReference(scenario.reference);
-  out.metrics = computeMetrics(out.telemetry.samples(), reference->abruptChangeTimes_s(),
+  out.metrics = computeMetrics(out.telemetry.samples(), sim->reference().abruptChangeTimes_s(),
                                scenario.setup.vehicle.rotors.max_thrust_N, options.metrics);
   if (!options.out_dir.empty()) {
     std::filesystem::create_directories(options.out_dir);
