@@ -68,7 +68,8 @@ struct DivergenceLimits {
   double max_body_rate_rad_s = 200.0;
 };
 
-struct SimulationParams {  // (sensor realism lives in SimulationSetup::sensors)
+/// Run-wide settings; sensor realism lives in SimulationSetup::sensors (engine/SensorModel.hpp).
+struct SimulationParams {
   double duration_s = 20.0;
   double gravity_m_s2 = 9.81;
   RateParams rates;

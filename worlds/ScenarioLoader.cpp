@@ -50,14 +50,27 @@ void applyOverride(YAML::Node& root, const std::string& assignment, YamlDocument
   // must use reset().
   YAML::Node node;
   node.reset(root);
+  // A numeric segment indexes an existing list; the list itself is given as a whole value.
+  auto element = [&](const YAML::Node& list, std::size_t i) {
+    std::string parent = parts[0];
+    for (std::size_t j = 1; j < i; ++j) parent += "." + parts[j];
+    if (!list.IsSequence()) {
+      throw ScenarioError(origin, key,
+                          "'" + parent + "' is not a list here; set the whole list, e.g. --set " +
+                              parent + "=[{...}]");
+    }
+    const std::size_t index = std::stoul(parts[i]);
+    if (index >= list.size()) {
+      throw ScenarioError(origin, key,
+                          "list index " + parts[i] + " out of range ('" + parent + "' has " +
+                              std::to_string(list.size()) + " elements)");
+    }
+    return index;
+  };
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
     YAML::Node next;
-    if (node.IsSequence() && isIndex(parts[i])) {
-      const std::size_t index = std::stoul(parts[i]);
-      if (index >= node.size()) {
-        throw ScenarioError(origin, key, "list index " + parts[i] + " out of range");
-      }
-      next.reset(node[index]);
+    if (i > 0 && isIndex(parts[i])) {
+      next.reset(node[element(node, i)]);
     } else {
       if (!node.IsMap() && !node.IsNull() && node.IsDefined()) {
         throw ScenarioError(origin, key, "'" + parts[i - 1] + "' is not a mapping");
@@ -70,10 +83,8 @@ void applyOverride(YAML::Node& root, const std::string& assignment, YamlDocument
     }
     node.reset(next);
   }
-  if (node.IsSequence() && isIndex(parts.back())) {
-    const std::size_t index = std::stoul(parts.back());
-    if (index >= node.size()) throw ScenarioError(origin, key, "list index out of range");
-    node[index] = value;
+  if (parts.size() > 1 && isIndex(parts.back())) {
+    node[element(node, parts.size() - 1)] = value;
   } else {
     if (node.IsDefined() && !node.IsNull() && !node.IsMap()) {
       throw ScenarioError(origin, key, "parent is not a mapping");

@@ -122,6 +122,22 @@ TEST(ScenarioLoader, SwitchingTheControllerWithSetDropsTheFilesGainsButKeepsSetG
   EXPECT_EQ(ScenarioLoader::loadString(yaml, "t").controller.gains.at("k_z_N"), 0.5);
 }
 
+TEST(ScenarioLoader, SetIndexesExistingListsAndNamesMissingOnes) {
+  const std::string yaml = "wind:\n  gusts:\n    - {onset_s: 1, duration_s: 2}\n";
+  // An element of an existing list can be overridden ...
+  EXPECT_EQ(ScenarioLoader::loadString(yaml, "t", {"wind.gusts.0.onset_s=4"})
+                .aero.wind.gusts.at(0)
+                .onset_s,
+            4.0);
+  // ... an index past its end, or into a list the file does not have, is a clear error
+  EXPECT_EQ(errorOf(yaml, {"wind.gusts.3.onset_s=4"}),
+            "--set wind.gusts.3.onset_s=4: key 'wind.gusts.3.onset_s': list index 3 out of range "
+            "('wind.gusts' has 1 elements)");
+  EXPECT_EQ(errorOf("name: t\n", {"wind.gusts.0.onset_s=4"}),
+            "--set wind.gusts.0.onset_s=4: key 'wind.gusts.0.onset_s': 'wind.gusts' is not a list "
+            "here; set the whole list, e.g. --set wind.gusts=[{...}]");
+}
+
 TEST(ScenarioLoader, ReferenceKindCanBeSwitchedWithSet) {
   const std::string yaml = "reference:\n  kind: sawtooth-velocity\n  v_max_m_s: 4\n  ramp_s: 2\n";
   const Scenario sc = ScenarioLoader::loadString(yaml, "t", {"reference.kind=setpoint"});
