@@ -9,6 +9,13 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# Rebuilds (the sanitizer and fuzz builds, a second build directory, CI on this machine) reuse
+# objects through ccache when it is installed; scripts/setup.sh installs it.
+find_program(SLUNGSIM_CCACHE ccache)
+if(SLUNGSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SLUNGSIM_CCACHE})
+endif()
+
 option(SLUNGSIM_WERROR "Treat warnings as errors" OFF)
 add_compile_options(-Wall -Wextra)
 if(SLUNGSIM_WERROR)
