@@ -45,6 +45,7 @@ int commandRun(const std::string& scenario_arg, const std::vector<std::string>& 
   RunOptions options;
   options.out_dir = out_dir;
   options.stop_requested = &stopRequested();
+  options.keep_samples = false;  // streamed to disk: memory does not grow with the duration
   std::unique_ptr<VideoRecording> recording;  // --video: rendered in the same pass
   if (!video.video_path.empty()) {
     recording = std::make_unique<VideoRecording>(sc, video, video.video_path, "");

@@ -1,7 +1,9 @@
 // slungsim command line: wiring only, no physics here. Each subcommand is in its own file.
 
+#include <signal.h>
 #include <CLI/CLI.hpp>
-#include <csignal>
+
+#include <atomic>
 #include <iostream>
 
 #include "Command.hpp"
@@ -21,12 +23,23 @@ namespace {
 extern "C" void onSignal(int) {
   slungsim::cli::stopRequested().store(true);
 }
+
+/// First thing in main: from here on SIGINT/SIGTERM only ask the running command to stop (it
+/// finishes the tick, writes what it has and exits 130). sigaction, not signal(): the handler
+/// stays installed and interrupted system calls are restarted.
+void installStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = onSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
+  installStopHandlers();
   using namespace slungsim;
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
   CLI::App app{"slungsim - quadrotor with a slung mass on a hinged rod (Bullet physics)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "slungsim 0.1.0");

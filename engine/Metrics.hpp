@@ -1,5 +1,6 @@
 #pragma once
-// Swing, tracking and effort metrics computed from the logged samples of a run.
+// Swing, tracking and effort metrics of a run, from its logged samples (streamed through
+// MetricsAccumulator while the run goes, or computed afterwards from a vector of samples).
 
 #include <limits>
 #include <vector>

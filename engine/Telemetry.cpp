@@ -1,13 +1,7 @@
 #include "engine/Telemetry.hpp"
 
-#include <unistd.h>
-
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <stdexcept>
 
 namespace slungsim {
 
@@ -71,98 +65,80 @@ std::string formatNumber(double value) {
   return std::string(buffer, result.ptr);
 }
 
-std::string Telemetry::csv() const {
-  std::string out;
-  out.reserve(samples_.size() * 400 + 512);
-  const auto& names = columns();
+void appendCsvHeader(std::string& out) {
+  const auto& names = Telemetry::columns();
   for (size_t i = 0; i < names.size(); ++i) {
     out += names[i];
     out += i + 1 < names.size() ? ',' : '\n';
   }
-  for (const SimSample& s : samples_) {
-    const BodyKinematics& b = s.body;
-    const double row[] = {s.t_s,
-                          b.p_vehicle_W.x(),
-                          b.p_vehicle_W.y(),
-                          b.p_vehicle_W.z(),
-                          b.v_vehicle_W.x(),
-                          b.v_vehicle_W.y(),
-                          b.v_vehicle_W.z(),
-                          s.roll_rad,
-                          s.pitch_rad,
-                          s.yaw_rad,
-                          b.w_B.x(),
-                          b.w_B.y(),
-                          b.w_B.z(),
-                          s.alpha_rad,
-                          s.alpha_rate_rad_s,
-                          s.beta_rad,
-                          s.beta_rate_rad_s,
-                          s.hinge_alpha_rad,
-                          s.command.thrust_N,
-                          s.command.torque_B_Nm.x(),
-                          s.command.torque_B_Nm.y(),
-                          s.command.torque_B_Nm.z(),
-                          s.rotor_thrust_N[0],
-                          s.rotor_thrust_N[1],
-                          s.rotor_thrust_N[2],
-                          s.rotor_thrust_N[3],
-                          s.reference.p_W.x(),
-                          s.reference.p_W.y(),
-                          s.reference.p_W.z(),
-                          s.reference.v_W.x(),
-                          s.reference.v_W.y(),
-                          s.reference.v_W.z(),
-                          b.p_mass_W.x(),
-                          b.p_mass_W.y(),
-                          b.p_mass_W.z(),
-                          s.aero.wind_vehicle_W.x(),
-                          s.aero.wind_vehicle_W.y(),
-                          s.aero.wind_vehicle_W.z(),
-                          s.aero.wind_mass_W.x(),
-                          s.aero.wind_mass_W.y(),
-                          s.aero.wind_mass_W.z(),
-                          s.aero.drag_vehicle_W.x(),
-                          s.aero.drag_vehicle_W.y(),
-                          s.aero.drag_vehicle_W.z(),
-                          s.aero.drag_mass_W.x(),
-                          s.aero.drag_mass_W.y(),
-                          s.aero.drag_mass_W.z()};
-    static_assert(sizeof(row) / sizeof(row[0]) == 47);
-    for (size_t i = 0; i < std::size(row); ++i) {
-      out += formatNumber(row[i]);
-      out += i + 1 < std::size(row) ? ',' : '\n';
-    }
+}
+
+void appendCsvRow(std::string& out, const SimSample& s) {
+  const BodyKinematics& b = s.body;
+  const double row[] = {s.t_s,
+                        b.p_vehicle_W.x(),
+                        b.p_vehicle_W.y(),
+                        b.p_vehicle_W.z(),
+                        b.v_vehicle_W.x(),
+                        b.v_vehicle_W.y(),
+                        b.v_vehicle_W.z(),
+                        s.roll_rad,
+                        s.pitch_rad,
+                        s.yaw_rad,
+                        b.w_B.x(),
+                        b.w_B.y(),
+                        b.w_B.z(),
+                        s.alpha_rad,
+                        s.alpha_rate_rad_s,
+                        s.beta_rad,
+                        s.beta_rate_rad_s,
+                        s.hinge_alpha_rad,
+                        s.command.thrust_N,
+                        s.command.torque_B_Nm.x(),
+                        s.command.torque_B_Nm.y(),
+                        s.command.torque_B_Nm.z(),
+                        s.rotor_thrust_N[0],
+                        s.rotor_thrust_N[1],
+                        s.rotor_thrust_N[2],
+                        s.rotor_thrust_N[3],
+                        s.reference.p_W.x(),
+                        s.reference.p_W.y(),
+                        s.reference.p_W.z(),
+                        s.reference.v_W.x(),
+                        s.reference.v_W.y(),
+                        s.reference.v_W.z(),
+                        b.p_mass_W.x(),
+                        b.p_mass_W.y(),
+                        b.p_mass_W.z(),
+                        s.aero.wind_vehicle_W.x(),
+                        s.aero.wind_vehicle_W.y(),
+                        s.aero.wind_vehicle_W.z(),
+                        s.aero.wind_mass_W.x(),
+                        s.aero.wind_mass_W.y(),
+                        s.aero.wind_mass_W.z(),
+                        s.aero.drag_vehicle_W.x(),
+                        s.aero.drag_vehicle_W.y(),
+                        s.aero.drag_vehicle_W.z(),
+                        s.aero.drag_mass_W.x(),
+                        s.aero.drag_mass_W.y(),
+                        s.aero.drag_mass_W.z()};
+  static_assert(sizeof(row) / sizeof(row[0]) == 47);
+  for (size_t i = 0; i < std::size(row); ++i) {
+    out += formatNumber(row[i]);
+    out += i + 1 < std::size(row) ? ',' : '\n';
   }
+}
+
+std::string Telemetry::csv() const {
+  std::string out;
+  out.reserve(samples_.size() * 400 + 512);
+  appendCsvHeader(out);
+  for (const SimSample& s : samples_) appendCsvRow(out, s);
   return out;
 }
 
 void Telemetry::writeCsv(const std::string& path) const {
   writeFileAtomically(path, csv());
-}
-
-void writeFileAtomically(const std::string& path, const std::string& contents) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  if (target.has_parent_path()) fs::create_directories(target.parent_path());
-  const fs::path tmp = target.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      fs::remove(tmp);
-      throw std::runtime_error("write failed for " + tmp.string());
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp);
-    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path + ": " + ec.message());
-  }
 }
 
 }  // namespace slungsim

@@ -1,5 +1,6 @@
 #pragma once
-// Telemetry: an observer that keeps every logged SimSample, and an atomic CSV writer.
+// Telemetry: an in-memory recorder of logged SimSamples and the CSV row format. A run that must
+// keep bounded memory streams rows through TelemetryCsvWriter instead of keeping them.
 // Columns (SI units, radians, MODEL.md conventions) are listed in telemetryColumns() and in the
 // README; numbers are written in the shortest form that reads back to the same double, so a
 // file is bit-for-bit reproducible.
@@ -7,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/OutputFiles.hpp"
 #include "engine/SimSample.hpp"
 
 namespace slungsim {
@@ -29,8 +31,10 @@ class Telemetry {
   std::vector<SimSample> samples_;
 };
 
-/// Atomic whole-file write used by every output (CSV, JSON, Markdown).
-void writeFileAtomically(const std::string& path, const std::string& contents);
+/// The CSV header line (with its newline).
+void appendCsvHeader(std::string& out);
+/// One CSV row for `sample` (with its newline), in columns() order.
+void appendCsvRow(std::string& out, const SimSample& sample);
 /// Shortest round-trip decimal text of a double ("nan"/"inf" for non-finite values).
 std::string formatNumber(double value);
 

@@ -1,11 +1,16 @@
 #include "worlds/ScenarioRunner.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "engine/AeroFields.hpp"
+#include "engine/MetricsAccumulator.hpp"
+#include "engine/OutputFiles.hpp"
 #include "engine/RandomStreams.hpp"
+#include "engine/TelemetryCsvWriter.hpp"
 
 namespace slungsim {
 namespace {
@@ -37,32 +42,78 @@ std::unique_ptr<Simulation> buildSimulation(const Scenario& scenario) {
   return sim;
 }
 
+namespace {
+
+/// The run's output files: telemetry streamed to a temporary while the run goes, the summary
+/// written at the end, both renamed into the folder together (OutputFiles.hpp).
+class RunOutputFiles {
+ public:
+  explicit RunOutputFiles(const std::string& dir) : dir_(dir) {
+    std::filesystem::create_directories(dir_);
+    removeStaleTemporaries(dir_);
+    telemetry_ = std::make_unique<TelemetryCsvWriter>(dir_ + "/telemetry.csv");
+  }
+  TelemetryCsvWriter& telemetry() { return *telemetry_; }
+
+  /// Telemetry and summary as one set.
+  void commit(const std::string& summary_json) {
+    const std::string summary_path = dir_ + "/summary.json";
+    const std::string summary_tmp = temporaryPathFor(summary_path);
+    telemetry_->finish();
+    try {
+      writeTemporaryFile(summary_tmp, summary_json);
+    } catch (...) {
+      ::unlink(summary_tmp.c_str());
+      throw;  // the telemetry temporary is removed by its writer
+    }
+    const std::string telemetry_tmp = telemetry_->temporaryPath();
+    telemetry_->releaseTemporary();  // commitTogether renames it, or removes it on failure
+    commitTogether(dir_, {{telemetry_tmp, telemetry_->path()}, {summary_tmp, summary_path}});
+  }
+
+  /// After a failure mid-run: the complete rows so far, without a summary. Never throws.
+  void commitTelemetryOnly() noexcept {
+    try {
+      if (!telemetry_->failed() && telemetry_->rows() > 0) telemetry_->commit();
+    } catch (...) {
+      // the original error is the one to report
+    }
+  }
+
+ private:
+  std::string dir_;
+  std::unique_ptr<TelemetryCsvWriter> telemetry_;
+};
+
+}  // namespace
+
 RunOutput runScenario(const Scenario& scenario, const RunOptions& options) {
   std::unique_ptr<Simulation> sim = buildSimulation(scenario);
   RunOutput out;
   out.controller_name = std::string(sim->controller().name());
-  const auto& rates = scenario.setup.sim.rates;
-  out.telemetry.reserve(static_cast<std::size_t>(sim->totalTicks() / rates.log_period_ticks + 2));
-  sim->addObserver(rates.log_period_ticks, [&out](const SimSample& s) { out.telemetry.record(s); });
+  std::unique_ptr<RunOutputFiles> files;
+  if (!options.out_dir.empty()) files = std::make_unique<RunOutputFiles>(options.out_dir);
+  MetricsAccumulator metrics(sim->reference().abruptChangeTimes_s(),
+                             scenario.setup.vehicle.rotors.max_thrust_N, options.metrics);
+  const bool keep = options.keep_samples;
+  TelemetryCsvWriter* csv = files ? &files->telemetry() : nullptr;
+  sim->addObserver(scenario.setup.sim.rates.log_period_ticks,
+                   [&out, &metrics, csv, keep](const SimSample& s) {
+                     metrics.add(s);
+                     if (keep) out.telemetry.record(s);
+                     if (csv) csv->write(s);
+                   });
   for (const auto& [period, observer] : options.observers) sim->addObserver(period, observer);
   try {
     out.result = sim->run(options.stop_requested);
   } catch (...) {
-    // An observer (e.g. the video recorder) failed mid-run: keep the telemetry up to that point
-    // (complete rows, atomically written), then report the error.
-    if (!options.out_dir.empty() && !out.telemetry.samples().empty()) {
-      std::filesystem::create_directories(options.out_dir);
-      out.telemetry.writeCsv(options.out_dir + "/telemetry.csv");
-    }
+    // An observer (e.g. the video recorder, or the telemetry file on a full disk) failed mid-run:
+    // keep the telemetry up to that point (complete rows) if it can be kept, then report.
+    if (files) files->commitTelemetryOnly();
     throw;
   }
-  out.metrics = computeMetrics(out.telemetry.samples(), sim->reference().abruptChangeTimes_s(),
-                               scenario.setup.vehicle.rotors.max_thrust_N, options.metrics);
-  if (!options.out_dir.empty()) {
-    std::filesystem::create_directories(options.out_dir);
-    out.telemetry.writeCsv(options.out_dir + "/telemetry.csv");
-    writeFileAtomically(options.out_dir + "/summary.json", summaryJson(scenario, out));
-  }
+  out.metrics = metrics.result();
+  if (files) files->commit(summaryJson(scenario, out));
   return out;
 }
 

@@ -1,6 +1,9 @@
 #pragma once
 // Builds a Simulation from a Scenario, runs it with telemetry, computes the metrics and writes
-// DIR/telemetry.csv and DIR/summary.json atomically. Used by the CLI, studies and reproduce.
+// DIR/telemetry.csv and DIR/summary.json. Used by the CLI, studies and reproduce. Telemetry is
+// streamed to a temporary while the run goes and the metrics are accumulated sample by sample,
+// so with keep_samples = false memory stays bounded for any duration; the two files are renamed
+// into DIR together under a lock on DIR (a complete, consistent set; engine/OutputFiles.hpp).
 
 #include <atomic>
 #include <functional>
@@ -17,6 +20,9 @@ namespace slungsim {
 
 struct RunOptions {
   std::string out_dir;  ///< empty: write nothing
+  /// Keep every logged sample in RunOutput::telemetry (for analysis in code). The CLI turns it
+  /// off: memory then does not grow with the duration.
+  bool keep_samples = true;
   const std::atomic<bool>* stop_requested = nullptr;
   /// Extra observers (e.g. a video recorder) with their period in ticks.
   std::vector<std::pair<int, Simulation::Observer>> observers;
@@ -25,7 +31,7 @@ struct RunOptions {
 
 struct RunOutput {
   RunResult result;
-  Telemetry telemetry;
+  Telemetry telemetry;  ///< the logged samples when RunOptions::keep_samples
   Metrics metrics;
   std::string controller_name;
 };

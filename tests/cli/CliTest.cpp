@@ -1,20 +1,23 @@
 // The slungsim CLI as a user sees it: outputs, exit codes, messages.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <array>
 #include <chrono>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "CliTestSupport.hpp"
 
 namespace slungsim {
 namespace {
 
+using testing::fileSize;
 using testing::readFile;
 using testing::runCli;
 using testing::TempDir;
+using testing::waitFor;
 using testing::world;
 
 int countLines(const std::string& text) {
@@ -118,8 +121,8 @@ TEST(Cli, DivergedRunExitsThreeAndKeepsTelemetry) {
 }
 
 TEST(Cli, InterruptStopsCleanlyAndKeepsTelemetry) {
-  // GIVEN a long run, WHEN it receives SIGINT after a moment, THEN it exits 130 with telemetry
-  // and a summary saying interrupted
+  // GIVEN a long run, WHEN it receives SIGINT while it is simulating, THEN it exits 130 with
+  // telemetry and a summary saying interrupted
   TempDir dir("sigint");
   const std::string cmd = std::string(SLUNGSIM_CLI_PATH) +
                           " run hover --set duration_s=100000 --out " + dir.path.string();
@@ -129,16 +132,56 @@ TEST(Cli, InterruptStopsCleanlyAndKeepsTelemetry) {
     execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >/dev/null 2>&1").c_str(), nullptr);
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  // The event: telemetry rows reach the run's temporary file, so the loop is running (and the
+  // handlers, installed first thing in main, are in place) however loaded the machine is.
+  const auto streaming = dir.path / ("telemetry.csv.tmp" + std::to_string(pid));
+  const bool running = waitFor(
+      dir.path, [&] { return fileSize(streaming) > 0; }, std::chrono::minutes(5), pid);
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
+  ASSERT_TRUE(running) << "the run never started streaming telemetry";
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
   const auto summary = nlohmann::json::parse(readFile(dir.path / "summary.json"));
   EXPECT_EQ(summary["status"], "interrupted");
   EXPECT_LT(summary["simulated_time_s"].get<double>(), 100000.0);
-  EXPECT_GT(countLines(readFile(dir.path / "telemetry.csv")), 10);
+  const std::string csv = readFile(dir.path / "telemetry.csv");
+  EXPECT_GT(countLines(csv), 10);
+  // Whole rows only, ending at the summary's time.
+  ASSERT_FALSE(csv.empty());
+  EXPECT_EQ(csv.back(), '\n');
+  const std::string last_row = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
+  EXPECT_DOUBLE_EQ(std::stod(last_row), summary["simulated_time_s"].get<double>());
+  EXPECT_FALSE(std::filesystem::exists(streaming));
+}
+
+TEST(Cli, SignalRightAfterStartIsHandledNotFatal) {
+  // GIVEN a run that gets SIGTERM as soon as it exists (before or while main starts), THEN it
+  // either never ran (killed before main: no output) or stops cleanly with exit 130: never a
+  // half-written output. Run a few times: the signal lands at different points of start-up.
+  for (int trial = 0; trial < 5; ++trial) {
+    TempDir dir("sigearly");
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      execl(SLUNGSIM_CLI_PATH, SLUNGSIM_CLI_PATH, "run", "hover", "--set", "duration_s=100000",
+            "--out", dir.path.c_str(), nullptr);
+      _exit(127);
+    }
+    kill(pid, SIGTERM);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (WIFSIGNALED(status)) {
+      EXPECT_FALSE(std::filesystem::exists(dir.path / "summary.json"));
+      EXPECT_FALSE(std::filesystem::exists(dir.path / "telemetry.csv"));
+      continue;
+    }
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+    const auto summary = nlohmann::json::parse(readFile(dir.path / "summary.json"));
+    EXPECT_EQ(summary["status"], "interrupted");
+  }
 }
 
 TEST(Cli, ListShowsControllersAndWorlds) {
@@ -176,6 +219,71 @@ TEST(Cli, VideoSettingsOnRunWithoutVideoAreAUsageError) {
 
 TEST(Cli, UsageErrorExitsTwo) {
   EXPECT_EQ(runCli("run").exit_code, 2);
+}
+
+/// The last data row's x, y, z of a telemetry CSV.
+std::array<double, 3> lastPosition(const std::string& csv) {
+  const std::string row = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
+  std::array<double, 3> p{};
+  size_t at = row.find(',') + 1;  // skip t
+  for (double& v : p) {
+    size_t used = 0;
+    v = std::stod(row.substr(at), &used);
+    at += used + 1;
+  }
+  return p;
+}
+
+TEST(Cli, ConcurrentRunsIntoOneFolderLeaveOneConsistentSet) {
+  // GIVEN two runs with different seeds (noisy inputs, so the seeds give different flights)
+  // started together into one --out, many times, THEN the folder always holds the telemetry and
+  // the summary of the same run: the summary's final position is the telemetry's last row.
+  TempDir dir("concurrent");
+  for (int trial = 0; trial < 12; ++trial) {
+    std::vector<pid_t> pids;
+    for (int seed : {1, 2}) {
+      const pid_t pid = fork();
+      ASSERT_GE(pid, 0);
+      if (pid == 0) {
+        const std::string seed_set = "seed=" + std::to_string(seed + 10 * trial);
+        int devnull = ::open("/dev/null", O_WRONLY);
+        ::dup2(devnull, 2);
+        execl(SLUNGSIM_CLI_PATH, SLUNGSIM_CLI_PATH, "run", "hover", "--set", "duration_s=0.5",
+              "--set", "input_noise.thrust_variance_N2=0.5", "--set", seed_set.c_str(), "--out",
+              dir.path.c_str(), nullptr);
+        _exit(127);
+      }
+      pids.push_back(pid);
+    }
+    for (pid_t pid : pids) {
+      int status = 0;
+      waitpid(pid, &status, 0);
+      ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    }
+    const auto summary = nlohmann::json::parse(readFile(dir.path / "summary.json"));
+    const auto p = lastPosition(readFile(dir.path / "telemetry.csv"));
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(summary["metrics"]["final_position_m"][i].get<double>(), p[i]) << trial;
+    }
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path)) {
+      EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+    }
+  }
+}
+
+TEST(Cli, ARunRemovesStaleTemporariesOfDeadProcesses) {
+  // GIVEN temporaries left by a process that was killed (its pid no longer exists)
+  TempDir dir("stale");
+  const pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  waitpid(dead, nullptr, 0);
+  const auto stale = dir.path / ("telemetry.csv.tmp" + std::to_string(dead));
+  std::ofstream(stale) << "t,x\n0,";
+  // WHEN a run writes into that folder, THEN they are gone and the outputs are complete
+  const auto r = runCli("run hover --set duration_s=0.2 --out " + dir.path.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(stale));
+  EXPECT_TRUE(std::filesystem::exists(dir.path / "summary.json"));
 }
 
 }  // namespace

@@ -1,13 +1,17 @@
 #pragma once
 // Runs the slungsim binary as a user would and captures exit code and output.
 
+#include <poll.h>
+#include <sys/inotify.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 
@@ -49,6 +53,39 @@ struct TempDir {
   }
   ~TempDir() { std::filesystem::remove_all(path); }
 };
+
+/// Waits, without polling on a timer, until `ready()` is true: re-checks after every change to
+/// the files of `dir` (inotify) or to the process `pid` (its exit). Returns false on timeout or
+/// when `pid` (if > 0) exits first. Tests wait for events this way, never for a fixed time.
+inline bool waitFor(const std::filesystem::path& dir, const std::function<bool()>& ready,
+                    std::chrono::milliseconds timeout, pid_t pid = 0) {
+  const int fd = inotify_init1(IN_CLOEXEC | IN_NONBLOCK);
+  if (fd < 0) return false;
+  inotify_add_watch(fd, dir.c_str(), IN_CREATE | IN_MODIFY | IN_MOVED_TO | IN_CLOSE_WRITE);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  bool ok = false;
+  while (!(ok = ready())) {
+    if (pid > 0 && ::waitpid(pid, nullptr, WNOHANG | WNOWAIT | __WALL) == pid) break;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) break;
+    pollfd p{fd, POLLIN, 0};
+    // Wake on a file event; re-check the child at least every 100 ms (it may exit quietly).
+    if (::poll(&p, 1, static_cast<int>(std::min<long>(left.count(), 100))) > 0) {
+      std::array<char, 4096> events{};
+      while (::read(fd, events.data(), events.size()) > 0) {
+      }
+    }
+  }
+  ::close(fd);
+  return ok;
+}
+
+inline std::uintmax_t fileSize(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  return ec ? 0 : size;
+}
 
 inline std::string world(const std::string& name) {
   return std::string(SLUNGSIM_SOURCE_DIR) + "/worlds/" + name + ".yaml";

@@ -1,0 +1,123 @@
+// The streaming metrics against a direct implementation of their definitions (Metrics.hpp):
+// every window is searched over the whole sample vector, as a reader would compute them by hand.
+#include "engine/MetricsAccumulator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace slungsim {
+namespace {
+
+double peakIn(const std::vector<SimSample>& s, double from, double to, double* when) {
+  double peak = 0.0;
+  for (const SimSample& x : s) {
+    if (x.t_s >= from && x.t_s <= to && std::abs(x.alpha_rad) > peak) {
+      peak = std::abs(x.alpha_rad);
+      if (when) *when = x.t_s;
+    }
+  }
+  return peak;
+}
+
+double settleIn(const std::vector<SimSample>& s, double from, double to, const MetricsOptions& o) {
+  double last_above = -1.0, last_t = 0.0;
+  bool any = false;
+  for (const SimSample& x : s) {
+    if (x.t_s < from || x.t_s > to) continue;
+    any = true;
+    last_t = x.t_s;
+    if (std::abs(x.alpha_rad) >= o.settle_threshold_rad) last_above = x.t_s;
+  }
+  if (!any) return Metrics::kNever;
+  if (last_above < 0) return 0.0;
+  return last_t - last_above < o.settle_dwell_s ? Metrics::kNever : last_above - from;
+}
+
+/// A decaying swing excited anew at each stop, with noise: many turning points and windows.
+std::vector<SimSample> swingWithStops(const std::vector<double>& stops, double duration_s,
+                                      unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, 0.004);
+  std::vector<SimSample> out;
+  for (int k = 0; k * 0.01 <= duration_s + 1e-9; ++k) {
+    SimSample s;
+    s.t_s = 0.01 * k;
+    double a = 0.3 * std::exp(-0.5 * s.t_s) * std::cos(6.0 * s.t_s);
+    for (double stop : stops) {
+      if (s.t_s >= stop)
+        a += 0.5 * std::exp(-1.2 * (s.t_s - stop)) * std::sin(6.5 * (s.t_s - stop));
+    }
+    s.alpha_rad = a + noise(rng);
+    s.body.p_vehicle_W = {std::sin(s.t_s), 0.1 * s.t_s, 5.0 + noise(rng)};
+    s.reference.p_W = {0.0, 0.1 * s.t_s, 5.0};
+    s.command.thrust_N = 1.5 + noise(rng);
+    s.command.torque_B_Nm = {noise(rng), noise(rng), 0.0};
+    s.rotor_thrust_N = {0.4, 0.4, k % 7 == 0 ? 0.0 : 0.4, 0.4};
+    out.push_back(s);
+  }
+  return out;
+}
+
+TEST(MetricsAccumulator, EqualsTheDefinitionsBitForBitAtEveryPrefix) {
+  const MetricsOptions o;
+  const std::vector<double> stops = {2.0, 4.5, 5.2, 9.0, 14.0, 30.0};  // one after the end
+  const std::vector<SimSample> all = swingWithStops(stops, 16.0, 7);
+  MetricsAccumulator acc(stops, 4.0, o);
+  std::vector<SimSample> prefix;
+  for (size_t i = 0; i < all.size(); ++i) {
+    acc.add(all[i]);
+    prefix.push_back(all[i]);
+    if (i % 97 != 0 && i + 1 != all.size()) continue;
+    const Metrics m = acc.result();
+    double peak_t = 0.0;
+    const double peak = peakIn(prefix, -1e9, 1e9, &peak_t);
+    ASSERT_EQ(m.alpha_peak_rad, peak) << i;
+    ASSERT_EQ(m.alpha_peak_time_s, peak_t) << i;
+    ASSERT_EQ(m.alpha_after_peak_rad,
+              peakIn(prefix, peak_t + o.after_peak_delay_s,
+                     peak_t + o.after_peak_delay_s + o.after_peak_window_s, nullptr))
+        << i;
+    ASSERT_EQ(m.alpha_settling_time_s, settleIn(prefix, prefix.front().t_s, prefix.back().t_s, o));
+    size_t expected_stops = 0;
+    for (size_t k = 0; k < stops.size() && stops[k] <= prefix.back().t_s; ++k) {
+      ++expected_stops;
+      const double end =
+          std::min(stops[k] + o.stop_window_s, k + 1 < stops.size() ? stops[k + 1] - 1e-9 : 1e300);
+      double when = stops[k];
+      const double p = peakIn(prefix, stops[k], end, &when);
+      ASSERT_LT(k, m.stops.size());
+      EXPECT_EQ(m.stops[k].peak_alpha_rad, p) << "stop " << k << " at sample " << i;
+      EXPECT_EQ(m.stops[k].peak_time_s, when);
+      EXPECT_EQ(m.stops[k].alpha_after_peak_rad,
+                peakIn(prefix, when + o.after_peak_delay_s,
+                       when + o.after_peak_delay_s + o.after_peak_window_s, nullptr))
+          << "stop " << k << " at sample " << i;
+      EXPECT_EQ(m.stops[k].settling_time_s, settleIn(prefix, stops[k], end, o));
+    }
+    ASSERT_EQ(m.stops.size(), expected_stops);
+    double sum = 0.0, thrust = 0.0, saturated = 0.0;
+    for (size_t j = 0; j < prefix.size(); ++j) {
+      sum += prefix[j].alpha_rad * prefix[j].alpha_rad;
+      if (j + 1 < prefix.size()) {
+        const double dt = prefix[j + 1].t_s - prefix[j].t_s;
+        thrust += prefix[j].command.thrust_N * prefix[j].command.thrust_N * dt;
+        if (j % 7 == 0) saturated += dt;
+      }
+    }
+    EXPECT_EQ(m.alpha_rms_rad, std::sqrt(sum / static_cast<double>(prefix.size())));
+    EXPECT_EQ(m.thrust_effort_N2s, thrust);
+    EXPECT_EQ(m.thrust_saturation_time_s, saturated);
+  }
+}
+
+TEST(MetricsAccumulator, NoSamplesGivesDefaultMetrics) {
+  const Metrics m = MetricsAccumulator({1.0}, 4.0).result();
+  EXPECT_EQ(m.alpha_peak_rad, 0.0);
+  EXPECT_TRUE(m.stops.empty());
+}
+
+}  // namespace
+}  // namespace slungsim
