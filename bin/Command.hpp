@@ -24,5 +24,6 @@ void addPlotCommand(CLI::App& app, CommandList& commands);       ///< plot
 void addReproduceCommand(CLI::App& app, CommandList& commands);  ///< reproduce
 void addStudyCommand(CLI::App& app, CommandList& commands);      ///< study drag
 void addRenderCommand(CLI::App& app, CommandList& commands);
+void addSweepCommand(CLI::App& app, CommandList& commands);  ///< sweep, sweep merge, sweep slurm
 
 }  // namespace slungsim::cli

@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   cli::addReproduceCommand(app, commands);
   cli::addStudyCommand(app, commands);
   cli::addRenderCommand(app, commands);
+  cli::addSweepCommand(app, commands);
   // Further subcommands register here, one line each.
 
   try {

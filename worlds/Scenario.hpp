@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "controllers/ControllerRegistry.hpp"
 #include "engine/AeroParams.hpp"
@@ -38,7 +39,8 @@ struct ReferenceSpec {
 struct Scenario {
   std::string name;
   std::string description;
-  std::string source_path;  ///< file it was loaded from (empty if built in code)
+  std::string source_path;             ///< file it was loaded from (empty if built in code)
+  std::vector<std::string> overrides;  ///< the --set key=value texts applied, in order
   SimulationSetup setup;
   ControllerChoice controller;
   ReferenceSpec reference;

@@ -282,6 +282,7 @@ Scenario parse(YAML::Node root_node, const std::string& file,
   YamlSection root(root_node, "", doc);
   Scenario sc;
   sc.source_path = file;
+  sc.overrides = overrides;
   sc.name = root.text("name", fs::path(file).stem().string());
   sc.description = root.text("description", "");
   SimulationParams& sim = sc.setup.sim;

@@ -48,17 +48,24 @@ namespace {
 /// written at the end, both renamed into the folder together (OutputFiles.hpp).
 class RunOutputFiles {
  public:
-  explicit RunOutputFiles(const std::string& dir) : dir_(dir) {
+  RunOutputFiles(const std::string& dir, bool with_telemetry) : dir_(dir) {
     std::filesystem::create_directories(dir_);
     removeStaleTemporaries(dir_);
-    telemetry_ = std::make_unique<TelemetryCsvWriter>(dir_ + "/telemetry.csv");
+    if (with_telemetry) {
+      telemetry_ = std::make_unique<TelemetryCsvWriter>(dir_ + "/telemetry.csv");
+    }
   }
-  TelemetryCsvWriter& telemetry() { return *telemetry_; }
+  /// Null when the run keeps no telemetry file.
+  TelemetryCsvWriter* telemetry() { return telemetry_.get(); }
 
   /// Telemetry and summary as one set.
   void commit(const std::string& summary_json) {
     const std::string summary_path = dir_ + "/summary.json";
     const std::string summary_tmp = temporaryPathFor(summary_path);
+    if (!telemetry_) {
+      writeFileAtomically(summary_path, summary_json);
+      return;
+    }
     telemetry_->finish();
     try {
       writeTemporaryFile(summary_tmp, summary_json);
@@ -74,7 +81,7 @@ class RunOutputFiles {
   /// After a failure mid-run: the complete rows so far, without a summary. Never throws.
   void commitTelemetryOnly() noexcept {
     try {
-      if (!telemetry_->failed() && telemetry_->rows() > 0) telemetry_->commit();
+      if (telemetry_ && !telemetry_->failed() && telemetry_->rows() > 0) telemetry_->commit();
     } catch (...) {
       // the original error is the one to report
     }
@@ -92,11 +99,13 @@ RunOutput runScenario(const Scenario& scenario, const RunOptions& options) {
   RunOutput out;
   out.controller_name = std::string(sim->controller().name());
   std::unique_ptr<RunOutputFiles> files;
-  if (!options.out_dir.empty()) files = std::make_unique<RunOutputFiles>(options.out_dir);
+  if (!options.out_dir.empty()) {
+    files = std::make_unique<RunOutputFiles>(options.out_dir, options.write_telemetry);
+  }
   MetricsAccumulator metrics(sim->reference().abruptChangeTimes_s(),
                              scenario.setup.vehicle.rotors.max_thrust_N, options.metrics);
   const bool keep = options.keep_samples;
-  TelemetryCsvWriter* csv = files ? &files->telemetry() : nullptr;
+  TelemetryCsvWriter* csv = files ? files->telemetry() : nullptr;
   sim->addObserver(scenario.setup.sim.rates.log_period_ticks,
                    [&out, &metrics, csv, keep](const SimSample& s) {
                      metrics.add(s);
@@ -113,11 +122,12 @@ RunOutput runScenario(const Scenario& scenario, const RunOptions& options) {
     throw;
   }
   out.metrics = metrics.result();
-  if (files) files->commit(summaryJson(scenario, out));
+  if (files) files->commit(summaryJson(scenario, out, options.labels));
   return out;
 }
 
-std::string summaryJson(const Scenario& sc, const RunOutput& out) {
+std::string summaryJson(const Scenario& sc, const RunOutput& out,
+                        const std::vector<std::pair<std::string, std::string>>& labels) {
   const auto& rates = sc.setup.sim.rates;
   const Metrics& m = out.metrics;
   nlohmann::ordered_json j;
@@ -127,6 +137,12 @@ std::string summaryJson(const Scenario& sc, const RunOutput& out) {
   j["controller_preset"] = sc.controller.preset;
   j["reference"] = std::string(toString(sc.reference.kind));
   j["seed"] = sc.setup.sim.seed;
+  j["overrides"] = sc.overrides;
+  if (!labels.empty()) {
+    nlohmann::ordered_json l;
+    for (const auto& [key, value] : labels) l[key] = value;
+    j["labels"] = l;
+  }
   j["rates"] = {{"physics_hz", rates.physics_rate_hz},
                 {"control_hz", rates.controlRate_hz()},
                 {"log_hz", rates.logRate_hz()},

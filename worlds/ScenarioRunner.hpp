@@ -23,6 +23,10 @@ struct RunOptions {
   /// Keep every logged sample in RunOutput::telemetry (for analysis in code). The CLI turns it
   /// off: memory then does not grow with the duration.
   bool keep_samples = true;
+  /// Write DIR/telemetry.csv (the summary is always written when out_dir is set).
+  bool write_telemetry = true;
+  /// Extra key/values recorded in summary.json under "labels" (a sweep's run id, ...).
+  std::vector<std::pair<std::string, std::string>> labels;
   const std::atomic<bool>* stop_requested = nullptr;
   /// Extra observers (e.g. a video recorder) with their period in ticks.
   std::vector<std::pair<int, Simulation::Observer>> observers;
@@ -43,6 +47,7 @@ std::unique_ptr<Simulation> buildSimulation(const Scenario& scenario);
 RunOutput runScenario(const Scenario& scenario, const RunOptions& options = {});
 
 /// summary.json text for a finished run.
-std::string summaryJson(const Scenario& scenario, const RunOutput& output);
+std::string summaryJson(const Scenario& scenario, const RunOutput& output,
+                        const std::vector<std::pair<std::string, std::string>>& labels = {});
 
 }  // namespace slungsim

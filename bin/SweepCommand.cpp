@@ -1,0 +1,177 @@
+// slungsim sweep FILE | sweep merge DIR... | sweep slurm FILE: experiments (studies/).
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "Command.hpp"
+#include "ExitCodes.hpp"
+#include "engine/OutputFiles.hpp"
+#include "studies/Experiment.hpp"
+#include "studies/SlurmScript.hpp"
+#include "studies/SweepResults.hpp"
+#include "studies/SweepRunner.hpp"
+
+namespace slungsim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SweepArgs {
+  std::string file, out_dir, shard = "0/1";
+  int jobs = 1;
+  bool resume = false, dry_run = false;
+};
+
+void printDryRun(const Experiment& e, const std::vector<SweepRun>& runs, int k, int n) {
+  std::cout << "experiment " << e.name << " | base " << e.base << " | " << runs.size()
+            << " runs | hash " << experimentHash(e, runs) << "\n";
+  for (const SweepRun& r : runs) {
+    if (static_cast<int>(r.index % n) != k) continue;
+    std::cout << r.index << " " << r.id;
+    for (const auto& [key, value] : r.values) std::cout << " " << key << "=" << value;
+    if (r.has_seed) std::cout << " seed=" << r.seed;
+    std::cout << "\n";
+  }
+}
+
+/// "37/200 runs | 4.1 runs/s | ETA 40 s", redrawn in place; only on a terminal.
+std::function<void(std::size_t, std::size_t)> progressLine() {
+  if (!::isatty(STDERR_FILENO)) return {};
+  const auto start = std::chrono::steady_clock::now();
+  return [start](std::size_t done, std::size_t total) {
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double rate = s > 0 ? static_cast<double>(done) / s : 0.0;
+    std::cerr << "\rsweep: " << done << "/" << total << " runs | " << std::fixed
+              << std::setprecision(1) << rate << " runs/s | ETA "
+              << (rate > 0 ? static_cast<double>(total - done) / rate : 0.0) << " s   "
+              << std::defaultfloat << std::flush;
+    if (done == total) std::cerr << "\n";
+  };
+}
+
+int commandSweep(const SweepArgs& a) {
+  const auto [k, n] = parseShard(a.shard, [](const char* name) { return std::getenv(name); });
+  if (a.jobs < 1 || a.jobs > 1024) throw std::invalid_argument("--jobs must be in [1, 1024]");
+  const Experiment e = ExperimentLoader::loadFile(a.file);
+  const std::vector<SweepRun> runs = expandRuns(e);
+  validateRuns(e, runs);  // every run, before anything is written
+  if (a.dry_run) {
+    printDryRun(e, runs, k, n);
+    return exit_code::kOk;
+  }
+  if (a.out_dir.empty())
+    throw std::invalid_argument("--out DIR is required (except with --dry-run)");
+  SweepOptions options;
+  options.out_dir = a.out_dir;
+  options.jobs = a.jobs;
+  options.shard_index = k;
+  options.shard_count = n;
+  options.resume = a.resume;
+  options.stop_requested = &stopRequested();
+  options.on_progress = progressLine();
+  std::cerr << "sweep " << e.name << ": " << runs.size() << " runs";
+  if (n > 1) std::cerr << ", shard " << k << "/" << n;
+  std::cerr << ", " << a.jobs << " jobs -> " << a.out_dir << "\n";
+  const SweepReport r = runSweep(e, runs, options);
+  std::cerr << "ran " << r.ran << ", skipped " << r.skipped << " complete, " << r.remaining
+            << " remaining of " << r.in_shard << " in " << r.wall_time_s << " s";
+  for (const auto& [status, count] : r.statuses) std::cerr << " | " << status << " " << count;
+  std::cerr << "\n";
+  if (r.wrote_results) {
+    std::cerr << "wrote " << a.out_dir << "/results.csv\n";
+  } else if (!r.interrupted) {
+    std::cerr << "shard complete; merge the shards with: slungsim sweep merge " << a.out_dir
+              << "\n";
+  }
+  if (r.interrupted) {
+    std::cerr << "interrupted: every completed run is kept; finish with --resume\n";
+    return exit_code::kInterrupted;
+  }
+  return exit_code::kOk;
+}
+
+int commandMerge(const std::vector<std::string>& dirs, std::string out_dir) {
+  if (out_dir.empty()) out_dir = dirs.front();
+  const MergeReport r = mergeSweeps(dirs, out_dir);
+  for (const std::string& id : r.duplicated) {
+    std::cerr << "duplicated: run " << id << " is complete in more than one folder (first kept)\n";
+  }
+  if (!r.missing.empty()) {
+    std::cerr << "error: " << r.missing.size() << " runs are missing (no results.csv written):";
+    for (const std::string& id : r.missing) std::cerr << " " << id;
+    std::cerr << "\n";
+    return exit_code::kInternalError;
+  }
+  std::cerr << "wrote " << r.results_path << "\n";
+  return exit_code::kOk;
+}
+
+int commandSlurm(const std::string& file, SlurmOptions o) {
+  const Experiment e = ExperimentLoader::loadFile(file);
+  const std::vector<SweepRun> runs = expandRuns(e);
+  validateRuns(e, runs);
+  checkSlurmOptions(o);
+  o.slungsim_path = fs::canonical("/proc/self/exe").string();
+  o.experiment_path = fs::absolute(file).lexically_normal().string();
+  o.out_dir = fs::absolute(o.out_dir).lexically_normal().string();
+  o.name = e.name;
+  fs::create_directories(fs::path(o.out_dir) / "logs");
+  writeFileAtomically(o.out_dir + "/sweep.sbatch", slurmArrayScript(o));
+  writeFileAtomically(o.out_dir + "/merge.sbatch", slurmMergeScript(o));
+  std::cerr << "wrote " << o.out_dir << "/sweep.sbatch (" << o.tasks << " array tasks for "
+            << runs.size() << " runs) and merge.sbatch; submit with:\n";
+  std::cout << slurmSubmitCommand(o) << "\n";
+  return exit_code::kOk;
+}
+
+}  // namespace
+
+void addSweepCommand(CLI::App& app, CommandList& commands) {
+  auto a = std::make_shared<SweepArgs>();
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "run an experiment file (grid, zip, random draws, seeds) in parallel or as shards");
+  sweep->require_subcommand(0, 1);
+  sweep->add_option("experiment", a->file, "experiment file (YAML)");
+  sweep->add_option("--out", a->out_dir, "output folder");
+  sweep->add_option("--jobs", a->jobs, "runs at once")->capture_default_str();
+  sweep->add_option("--shard", a->shard, "K/N: only runs with index % N == K; or 'slurm'")
+      ->capture_default_str();
+  sweep->add_flag("--resume", a->resume, "skip runs whose summary is complete");
+  sweep->add_flag("--dry-run", a->dry_run, "check every run and print the run list; run nothing");
+
+  auto m = std::make_shared<std::pair<std::vector<std::string>, std::string>>();
+  CLI::App* merge = sweep->add_subcommand("merge", "merge shard folders into one results.csv");
+  merge->add_option("dirs", m->first, "sweep folders of one experiment")->required();
+  merge->add_option("--out", m->second, "where results.csv goes (default: the first folder)");
+
+  auto s = std::make_shared<std::pair<std::string, SlurmOptions>>();
+  CLI::App* slurm = sweep->add_subcommand("slurm", "write a Slurm job-array script for a sweep");
+  slurm->add_option("experiment", s->first, "experiment file (YAML)")->required();
+  slurm->add_option("--out", s->second.out_dir, "output folder (on the cluster's shared FS)")
+      ->required();
+  slurm->add_option("--tasks", s->second.tasks, "array tasks (shards)")->required();
+  slurm->add_option("--partition", s->second.partition, "Slurm partition");
+  slurm->add_option("--time", s->second.time_limit, "time limit per task, HH:MM:SS");
+  slurm->add_option("--cpus-per-task", s->second.cpus_per_task, "CPUs (= --jobs) per task")
+      ->capture_default_str();
+
+  commands.push_back({sweep, [a, m, s, sweep, merge, slurm] {
+                        if (merge->parsed()) return commandMerge(m->first, m->second);
+                        if (slurm->parsed()) return commandSlurm(s->first, s->second);
+                        if (a->file.empty()) {
+                          throw std::invalid_argument("sweep needs an experiment file");
+                        }
+                        (void)sweep;
+                        return commandSweep(*a);
+                      }});
+}
+
+}  // namespace slungsim::cli

@@ -1,0 +1,227 @@
+#include "studies/SweepRunner.hpp"
+
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/OutputFiles.hpp"
+#include "studies/SweepResults.hpp"
+#include "worlds/ScenarioError.hpp"
+#include "worlds/ScenarioLoader.hpp"
+#include "worlds/ScenarioRunner.hpp"
+
+namespace slungsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path runDir(const std::string& out_dir, const SweepRun& run) {
+  return fs::path(out_dir) / "runs" / run.id;
+}
+
+/// The experiment key behind the override that an error names ("--set grid.key=..."), so the
+/// message can point into the experiment file.
+std::string experimentLocation(const Experiment& e, const ScenarioError& error) {
+  auto it = e.key_locations.find(error.key());
+  if (it != e.key_locations.end()) return it->second;
+  for (const auto& [key, where] : e.key_locations) {
+    if (error.location().find("--set " + key + "=") == 0) return where;
+  }
+  return e.source_path;
+}
+
+void describeRun(std::ostringstream& out, const SweepRun& run) {
+  out << "run " << run.index << " (" << run.id << ":";
+  for (const auto& [key, value] : run.values) out << " " << key << "=" << value;
+  if (run.has_seed) out << " seed=" << run.seed;
+  out << ")";
+}
+
+/// The folder holds this experiment (or nothing yet); writes its manifest.
+void prepareFolder(const std::string& out_dir, const SweepManifest& manifest) {
+  const fs::path exp = fs::path(out_dir) / "experiment.json";
+  if (fs::exists(exp)) {
+    const SweepManifest there = readManifest(exp.string());
+    if (there.hash != manifest.hash) {
+      throw ScenarioError(out_dir, "",
+                          "already holds another experiment ('" + there.name + "', hash " +
+                              there.hash + "); this one is '" + manifest.name + "', hash " +
+                              manifest.hash + ": use another --out");
+    }
+  }
+  fs::create_directories(fs::path(out_dir) / "runs");
+  writeFileAtomically(exp.string(), manifestJson(manifest));
+  writeFileAtomically((fs::path(out_dir) / "manifest.csv").string(), manifestCsv(manifest));
+}
+
+}  // namespace
+
+void validateRuns(const Experiment& e, const std::vector<SweepRun>& runs) {
+  std::map<std::string, std::size_t> ids;
+  for (const SweepRun& run : runs) {
+    if (auto [it, fresh] = ids.emplace(run.id, run.index); !fresh) {
+      std::ostringstream why;
+      describeRun(why, run);
+      throw ScenarioError(e.source_path, "",
+                          why.str() + " is identical to run " + std::to_string(it->second) +
+                              ": a value is listed twice");
+    }
+    try {
+      const Scenario sc = ScenarioLoader::loadFile(e.base_path, run.overrides);
+      (void)buildSimulation(sc);  // the engine's own checks too
+    } catch (const ScenarioError& error) {
+      std::ostringstream why;
+      describeRun(why, run);
+      throw ScenarioError(experimentLocation(e, error), error.key(),
+                          why.str() + ": " + error.what());
+    } catch (const std::invalid_argument& error) {
+      std::ostringstream why;
+      describeRun(why, run);
+      throw ScenarioError(e.source_path, "", why.str() + ": invalid parameter: " + error.what());
+    }
+  }
+}
+
+bool runIsComplete(const std::string& out_dir, const SweepRun& run, const std::string& hash) {
+  const fs::path summary = runDir(out_dir, run) / "summary.json";
+  std::error_code ec;
+  if (!fs::is_regular_file(summary, ec)) return false;
+  try {
+    const auto j = nlohmann::json::parse(readText(summary));
+    const auto& labels = j.at("labels");
+    return labels.at("run_id") == run.id && labels.at("experiment_hash") == hash &&
+           j.at("status").is_string();
+  } catch (const std::exception&) {
+    return false;  // unreadable or from something else: run it again
+  }
+}
+
+std::pair<int, int> parseShard(const std::string& text,
+                               const std::function<const char*(const char*)>& env) {
+  auto whole = [](const std::string& s, const char* what) {
+    if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) {
+      throw std::invalid_argument(std::string(what) + " must be a whole number, got '" + s + "'");
+    }
+    return std::stoi(s);
+  };
+  int k = 0, n = 0;
+  if (text == "slurm") {
+    const char* id = env("SLURM_ARRAY_TASK_ID");
+    if (id == nullptr) {
+      throw std::invalid_argument(
+          "--shard slurm: SLURM_ARRAY_TASK_ID is not set (not an array job)");
+    }
+    const char* min = env("SLURM_ARRAY_TASK_MIN");
+    const char* max = env("SLURM_ARRAY_TASK_MAX");
+    const char* count = env("SLURM_ARRAY_TASK_COUNT");
+    const int lo = min ? whole(min, "SLURM_ARRAY_TASK_MIN") : 0;
+    k = whole(id, "SLURM_ARRAY_TASK_ID") - lo;
+    if (count) {
+      n = whole(count, "SLURM_ARRAY_TASK_COUNT");
+    } else if (max) {
+      n = whole(max, "SLURM_ARRAY_TASK_MAX") - lo + 1;
+    } else {
+      throw std::invalid_argument("--shard slurm: SLURM_ARRAY_TASK_COUNT is not set");
+    }
+  } else {
+    const auto slash = text.find('/');
+    if (slash == std::string::npos) {
+      throw std::invalid_argument("--shard takes K/N (0 <= K < N) or 'slurm', got '" + text + "'");
+    }
+    k = whole(text.substr(0, slash), "shard K");
+    n = whole(text.substr(slash + 1), "shard N");
+  }
+  if (n < 1 || k < 0 || k >= n) {
+    throw std::invalid_argument("shard " + std::to_string(k) + "/" + std::to_string(n) +
+                                " does not exist: K must be in [0, N) and N >= 1");
+  }
+  return {k, n};
+}
+
+SweepReport runSweep(const Experiment& e, const std::vector<SweepRun>& runs,
+                     const SweepOptions& options) {
+  if (options.jobs < 1) throw std::invalid_argument("--jobs must be >= 1");
+  const auto start = std::chrono::steady_clock::now();
+  const SweepManifest manifest = makeManifest(e, runs);
+  prepareFolder(options.out_dir, manifest);
+
+  std::vector<const SweepRun*> todo;
+  SweepReport report;
+  for (const SweepRun& run : runs) {
+    if (static_cast<int>(run.index % options.shard_count) != options.shard_index) continue;
+    ++report.in_shard;
+    if (options.resume && runIsComplete(options.out_dir, run, manifest.hash)) {
+      ++report.skipped;
+    } else {
+      todo.push_back(&run);
+    }
+  }
+  std::mutex mutex;
+  std::size_t done = report.skipped;
+  auto runOne = [&](const SweepRun& run) {
+    if (options.stop_requested && options.stop_requested->load()) return;
+    const Scenario sc = ScenarioLoader::loadFile(e.base_path, run.overrides);
+    RunOptions ro;
+    ro.out_dir = runDir(options.out_dir, run).string();
+    ro.keep_samples = false;
+    ro.write_telemetry = e.keep_telemetry;
+    ro.labels = {{"experiment", e.name},
+                 {"experiment_hash", manifest.hash},
+                 {"run_id", run.id},
+                 {"run_index", std::to_string(run.index)}};
+    // No stop flag: a run in flight finishes, so every run folder is a whole run.
+    const RunOutput out = runScenario(sc, ro);
+    const std::lock_guard<std::mutex> lock(mutex);
+    ++report.ran;
+    ++report.statuses[std::string(toString(out.result.status))];
+    ++done;
+    if (options.on_progress) options.on_progress(done, report.in_shard);
+  };
+  tbb::task_arena arena(options.jobs);
+  arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, todo.size(), 1),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+          for (std::size_t i = r.begin(); i < r.end(); ++i) runOne(*todo[i]);
+        },
+        tbb::simple_partitioner());
+  });
+  report.remaining = report.in_shard - report.skipped - report.ran;
+  report.interrupted = report.remaining > 0;
+
+  // The table, once this folder holds every run of the experiment.
+  std::vector<std::string> summaries;
+  bool complete = true;
+  for (const SweepRun& run : runs) {
+    if (!runIsComplete(options.out_dir, run, manifest.hash)) {
+      complete = false;
+      break;
+    }
+    summaries.push_back(readText(runDir(options.out_dir, run) / "summary.json"));
+  }
+  if (complete) {
+    writeFileAtomically((fs::path(options.out_dir) / "results.csv").string(),
+                        resultsCsv(manifest, summaries));
+    report.wrote_results = true;
+  }
+  report.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+}  // namespace slungsim

@@ -1,0 +1,58 @@
+#pragma once
+// Runs an experiment's runs (or one shard of them) into an output folder:
+//   DIR/experiment.json   name, source, base, hash, run count, swept keys
+//   DIR/manifest.csv      id, index, every swept value, seed
+//   DIR/runs/ID/          summary.json (+ telemetry.csv when the experiment keeps it)
+//   DIR/results.csv       one row per run (SweepResults.hpp), once every run is complete
+// Runs go to a fixed number of worker threads (oneTBB). A diverged or rod-limit run is a row
+// with its status. A stop request (Ctrl-C) lets the runs in flight finish and starts no more;
+// every completed run stays valid and `resume` completes the rest.
+
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "studies/Experiment.hpp"
+
+namespace slungsim {
+
+struct SweepOptions {
+  std::string out_dir;
+  int jobs = 1;
+  int shard_index = 0;  ///< runs with index % shard_count == shard_index
+  int shard_count = 1;
+  bool resume = false;  ///< skip runs whose summary is complete
+  const std::atomic<bool>* stop_requested = nullptr;
+  /// Called (from one thread at a time) after every finished run.
+  std::function<void(std::size_t done, std::size_t total)> on_progress;
+};
+
+struct SweepReport {
+  std::size_t in_shard = 0;  ///< runs this shard owns
+  std::size_t ran = 0, skipped = 0, remaining = 0;
+  std::map<std::string, std::size_t> statuses;  ///< status -> count, over the runs made now
+  bool interrupted = false;
+  bool wrote_results = false;  ///< results.csv (whole experiment complete in this folder)
+  double wall_time_s = 0.0;
+};
+
+/// Loads every run's scenario with its overrides and builds its simulation, without running.
+/// Throws ScenarioError naming the experiment file's key and the run for the first bad one.
+void validateRuns(const Experiment& experiment, const std::vector<SweepRun>& runs);
+
+/// Throws ScenarioError if DIR holds a different experiment, std::runtime_error on I/O failure.
+SweepReport runSweep(const Experiment& experiment, const std::vector<SweepRun>& runs,
+                     const SweepOptions& options);
+
+/// True if DIR/runs/ID/summary.json is complete and belongs to this experiment and run.
+bool runIsComplete(const std::string& out_dir, const SweepRun& run, const std::string& hash);
+
+/// Parses "K/N" (0 <= K < N) or "slurm" (SLURM_ARRAY_TASK_ID, _COUNT, _MIN, _MAX from `env`).
+/// Throws std::invalid_argument with the reason.
+std::pair<int, int> parseShard(const std::string& text,
+                               const std::function<const char*(const char*)>& env);
+
+}  // namespace slungsim
