@@ -1,32 +1,63 @@
 #include "engine/SensorModel.hpp"
 
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace slungsim {
 
-void SensorParams::validate(int control_period_ticks) const {
-  auto nonNegative = [](double v, const char* name) {
-    if (!(v >= 0)) throw std::invalid_argument(std::string("sensors.") + name + " must be >= 0");
-  };
-  nonNegative(alpha_noise_rad, "alpha_noise_rad");
-  nonNegative(alpha_rate_noise_rad_s, "alpha_rate_noise_rad_s");
-  nonNegative(position_noise_m, "position_noise_m");
-  nonNegative(velocity_noise_m_s, "velocity_noise_m_s");
-  nonNegative(attitude_noise_rad, "attitude_noise_rad");
-  nonNegative(body_rate_noise_rad_s, "body_rate_noise_rad_s");
-  if (latency_control_periods < 0) {
-    throw std::invalid_argument("sensors.latency_control_periods must be >= 0");
+namespace {
+
+std::string str(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+void SensorParams::validateLatency(int latency_control_periods) {
+  if (latency_control_periods < 0 || latency_control_periods > kMaxLatencyControlPeriods) {
+    throw std::invalid_argument("sensors.latency_control_periods must be in [0, " +
+                                std::to_string(kMaxLatencyControlPeriods) + "], got " +
+                                std::to_string(latency_control_periods));
   }
+}
+
+void SensorParams::validate(int control_period_ticks) const {
+  auto sigma = [](double v, const char* name) {
+    if (!(v >= 0) || !std::isfinite(v)) {
+      throw std::invalid_argument(std::string("sensors.") + name +
+                                  " must be finite and >= 0, got " + str(v));
+    }
+  };
+  auto bias = [](double v, const char* name) {
+    if (!std::isfinite(v)) {
+      throw std::invalid_argument(std::string("sensors.") + name + " must be finite, got " +
+                                  str(v));
+    }
+  };
+  sigma(alpha_noise_rad, "alpha_noise_rad");
+  bias(alpha_bias_rad, "alpha_bias_rad");
+  sigma(alpha_rate_noise_rad_s, "alpha_rate_noise_rad_s");
+  bias(alpha_rate_bias_rad_s, "alpha_rate_bias_rad_s");
+  sigma(position_noise_m, "position_noise_m");
+  sigma(velocity_noise_m_s, "velocity_noise_m_s");
+  sigma(attitude_noise_rad, "attitude_noise_rad");
+  sigma(body_rate_noise_rad_s, "body_rate_noise_rad_s");
+  validateLatency(latency_control_periods);
   if (jitter_max_ticks < 0 || jitter_max_ticks >= control_period_ticks) {
     throw std::invalid_argument(
         "sensors.jitter_max_ticks must be >= 0 and smaller than the control period (" +
-        std::to_string(control_period_ticks) + " ticks)");
+        std::to_string(control_period_ticks) + " ticks), got " + std::to_string(jitter_max_ticks));
   }
 }
 
 SensorModel::SensorModel(const SensorParams& params, std::mt19937_64 noise_stream)
-    : params_(params), rng_(std::move(noise_stream)) {}
+    : params_(params), rng_(std::move(noise_stream)) {
+  SensorParams::validateLatency(params.latency_control_periods);
+}
 
 void SensorModel::reset() {
   pipeline_.clear();
@@ -59,9 +90,10 @@ Observation SensorModel::corrupt(const Observation& truth) {
 
 Observation SensorModel::measure(const Observation& truth) {
   pipeline_.push_back(corrupt(truth));
-  while (static_cast<int>(pipeline_.size()) > params_.latency_control_periods + 1) {
-    pipeline_.pop_front();
-  }
+  // latency is in [0, kMaxLatencyControlPeriods] (checked at construction): no overflow, and the
+  // pipeline keeps at least the measurement just pushed.
+  const std::size_t keep = static_cast<std::size_t>(params_.latency_control_periods) + 1;
+  while (pipeline_.size() > keep) pipeline_.pop_front();
   // Until the pipeline has filled, the oldest available measurement is used.
   Observation delayed = pipeline_.front();
   return delayed;

@@ -11,6 +11,10 @@
 
 namespace slungsim {
 
+/// Largest accepted sensors.latency_control_periods (4 s at the default 250 Hz control rate).
+/// The scenario schema uses the same bound.
+inline constexpr int kMaxLatencyControlPeriods = 1000;
+
 struct SensorParams {
   double alpha_noise_rad = 0.0;         ///< sigma on alpha and beta
   double alpha_bias_rad = 0.0;          ///< constant bias on alpha and beta
@@ -20,19 +24,24 @@ struct SensorParams {
   double velocity_noise_m_s = 0.0;     ///< sigma per axis
   double attitude_noise_rad = 0.0;     ///< sigma of a small rotation about each body axis
   double body_rate_noise_rad_s = 0.0;  ///< sigma per axis (gyro-like)
-  int latency_control_periods = 0;     ///< controller sees the measurement of k periods ago
-  int jitter_max_ticks = 0;            ///< command takes effect 0..J physics ticks late (uniform)
+  int latency_control_periods = 0;  ///< controller sees the measurement of k periods ago [0, 1000]
+  int jitter_max_ticks = 0;         ///< command takes effect 0..J physics ticks late (uniform)
   bool anyNoise() const {
     return alpha_noise_rad > 0 || alpha_bias_rad != 0 || alpha_rate_noise_rad_s > 0 ||
            alpha_rate_bias_rad_s != 0 || position_noise_m > 0 || velocity_noise_m_s > 0 ||
            attitude_noise_rad > 0 || body_rate_noise_rad_s > 0;
   }
-  /// Throws std::invalid_argument naming the field (`sensors.<name>`).
+  /// Throws std::invalid_argument naming the field (`sensors.<name>`), its allowed range and
+  /// the value: sigmas finite and >= 0, biases finite, latency in [0, kMaxLatencyControlPeriods],
+  /// jitter in [0, control_period_ticks).
   void validate(int control_period_ticks) const;
+  /// The latency part of validate(), which the SensorModel checks on its own.
+  static void validateLatency(int latency_control_periods);
 };
 
 class SensorModel {
  public:
+  /// Throws std::invalid_argument for a latency outside [0, kMaxLatencyControlPeriods].
   SensorModel(const SensorParams& params, std::mt19937_64 noise_stream);
   /// The measurement the controller gets at this control tick, given the true observation.
   Observation measure(const Observation& truth);

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "SimulationTestSupport.hpp"
 #include "engine/RandomStreams.hpp"
@@ -76,6 +78,50 @@ TEST(SensorModel, RejectsJitterLongerThanAControlPeriod) {
   EXPECT_THROW(p.validate(4), std::invalid_argument);
   p.jitter_max_ticks = 3;
   EXPECT_NO_THROW(p.validate(4));
+}
+
+TEST(SensorModel, RejectsLatencyOutsideItsRangeNamingTheKeyAndTheRange) {
+  // GIVEN latencies outside [0, 1000] (INT_MAX used to overflow latency + 1 and then read the
+  // front of an empty pipeline), THEN both the model and validate() throw, naming key and range.
+  for (const int latency : {std::numeric_limits<int>::max(), kMaxLatencyControlPeriods + 1, -1,
+                            std::numeric_limits<int>::min()}) {
+    SensorParams p;
+    p.latency_control_periods = latency;
+    try {
+      SensorModel sensors(p, RandomStreams(1).stream("sensor_noise"));
+      ADD_FAILURE() << "accepted latency " << latency;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("sensors.latency_control_periods"), std::string::npos);
+      EXPECT_NE(std::string(e.what()).find("[0, 1000]"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(std::to_string(latency)), std::string::npos);
+    }
+    EXPECT_THROW(p.validate(4), std::invalid_argument);
+  }
+}
+
+TEST(SensorModel, LargestLatencyDelaysByExactlyThatManyPeriods) {
+  SensorParams p;
+  p.latency_control_periods = kMaxLatencyControlPeriods;
+  EXPECT_NO_THROW(p.validate(4));
+  SensorModel sensors(p, RandomStreams(1).stream("sensor_noise"));
+  for (int k = 0; k < kMaxLatencyControlPeriods + 50; ++k) {
+    const Observation m = sensors.measure(truthAt(k));
+    ASSERT_EQ(m.t_s, truthAt(std::max(0, k - kMaxLatencyControlPeriods)).t_s) << "call " << k;
+  }
+}
+
+TEST(SensorModel, RejectsNonFiniteSigmasAndBiases) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (double SensorParams::*field :
+       {&SensorParams::alpha_noise_rad, &SensorParams::alpha_bias_rad,
+        &SensorParams::alpha_rate_bias_rad_s, &SensorParams::attitude_noise_rad}) {
+    for (const double bad : {inf, -inf, nan}) {
+      SensorParams p;
+      p.*field = bad;
+      EXPECT_THROW(p.validate(4), std::invalid_argument) << bad;
+    }
+  }
 }
 
 TEST(SensorModel, SensorNoiseDoesNotChangeTheInputNoiseSamples) {
