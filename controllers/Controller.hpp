@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
+#include <stdexcept>
 #include <string_view>
 #include <vector>
 
@@ -66,8 +68,25 @@ class ReferenceTrajectory {
  public:
   virtual ~ReferenceTrajectory() = default;
   virtual Reference at(double t_s) const = 0;
-  /// Times at which the reference velocity changes abruptly (used by metrics: swing after stop).
-  virtual std::vector<double> abruptChangeTimes_s() const { return {}; }
+  /// Times in [0, until_s] at which the reference velocity changes abruptly (used by metrics:
+  /// swing after stop), ascending; of changes closer than min_spacing_s (e.g. one log period:
+  /// what the metrics can tell apart) only the first is kept. The count is therefore bounded by
+  /// the horizon, never by a user's cycle count. Throws std::invalid_argument for a non-finite
+  /// until_s or a negative/non-finite min_spacing_s.
+  virtual std::vector<double> abruptChangeTimes_s(double until_s, double min_spacing_s) const {
+    checkHorizon(until_s, min_spacing_s);
+    return {};
+  }
+
+ protected:
+  static void checkHorizon(double until_s, double min_spacing_s) {
+    if (!std::isfinite(until_s)) {
+      throw std::invalid_argument("abruptChangeTimes_s: until_s must be finite");
+    }
+    if (!(min_spacing_s >= 0) || !std::isfinite(min_spacing_s)) {
+      throw std::invalid_argument("abruptChangeTimes_s: min_spacing_s must be finite and >= 0");
+    }
+  }
 };
 
 }  // namespace slungsim

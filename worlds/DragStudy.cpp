@@ -67,7 +67,8 @@ PointResult runPoint(const std::string& path, const std::vector<std::string>& us
   }
   const double t_end_s = out.result.t_end_s;
   const auto reference = makeReference(sc.reference);
-  const std::vector<double> stops = reference->abruptChangeTimes_s();
+  const std::vector<double> stops = reference->abruptChangeTimes_s(
+      sc.setup.sim.duration_s, 1.0 / sc.setup.sim.rates.logRate_hz());
   const double swing_end_s = sc.reference.kind == ReferenceSpec::Kind::Setpoint
                                  ? t_end_s
                                  : std::min(t_end_s, sc.reference.start_s);

@@ -23,7 +23,9 @@ ConstantVelocityReference::ConstantVelocityReference(const Eigen::Vector3d& star
       start_s_(start_s),
       duration_s_(duration_s),
       yaw_rad_(yaw_rad) {
-  if (start_s < 0) throw std::invalid_argument("reference.start_s must be >= 0");
+  if (!(start_s >= 0) || !std::isfinite(start_s)) {
+    throw std::invalid_argument("reference.start_s must be finite and >= 0");
+  }
   if (!(duration_s > 0)) throw std::invalid_argument("reference.duration_s must be > 0");
 }
 
@@ -37,9 +39,12 @@ Reference ConstantVelocityReference::at(double t_s) const {
   return r;
 }
 
-std::vector<double> ConstantVelocityReference::abruptChangeTimes_s() const {
-  if (std::isinf(duration_s_)) return {};
-  return {start_s_ + duration_s_};
+std::vector<double> ConstantVelocityReference::abruptChangeTimes_s(double until_s,
+                                                                   double min_spacing_s) const {
+  checkHorizon(until_s, min_spacing_s);
+  const double stop_s = start_s_ + duration_s_;
+  if (!(stop_s <= until_s)) return {};  // never stops (infinite duration) or after the horizon
+  return {stop_s};
 }
 
 SawtoothVelocityReference::SawtoothVelocityReference(const Eigen::Vector3d& start_W_m,
@@ -54,10 +59,17 @@ SawtoothVelocityReference::SawtoothVelocityReference(const Eigen::Vector3d& star
       start_s_(start_s),
       yaw_rad_(yaw_rad) {
   if (!(direction_W.norm() > 0)) throw std::invalid_argument("reference.direction must be nonzero");
-  if (!(ramp_s > 0)) throw std::invalid_argument("reference.ramp_s must be > 0");
-  if (hold_s < 0) throw std::invalid_argument("reference.hold_s must be >= 0");
+  if (!std::isfinite(v_max_m_s)) throw std::invalid_argument("reference.v_max_m_s must be finite");
+  if (!(ramp_s > 0) || !std::isfinite(ramp_s)) {
+    throw std::invalid_argument("reference.ramp_s must be finite and > 0");
+  }
+  if (!(hold_s >= 0) || !std::isfinite(hold_s)) {
+    throw std::invalid_argument("reference.hold_s must be finite and >= 0");
+  }
   if (cycles < 1) throw std::invalid_argument("reference.cycles must be >= 1");
-  if (start_s < 0) throw std::invalid_argument("reference.start_s must be >= 0");
+  if (!(start_s >= 0) || !std::isfinite(start_s)) {
+    throw std::invalid_argument("reference.start_s must be finite and >= 0");
+  }
   direction_W_ = direction_W.normalized();
 }
 
@@ -90,10 +102,23 @@ Reference SawtoothVelocityReference::at(double t_s) const {
   return r;
 }
 
-std::vector<double> SawtoothVelocityReference::abruptChangeTimes_s() const {
+std::vector<double> SawtoothVelocityReference::abruptChangeTimes_s(double until_s,
+                                                                   double min_spacing_s) const {
+  checkHorizon(until_s, min_spacing_s);
+  const double period_s = ramp_s_ + hold_s_;
+  const double first_s = start_s_ + ramp_s_;
+  if (!(first_s <= until_s)) return {};
+  // Cycle indices in double (exact below 2^53): the last cycle stopping within the horizon, and a
+  // stride so that kept stops are at least min_spacing_s apart. Count <= horizon / spacing + 1.
+  const double last =
+      std::min(static_cast<double>(cycles_) - 1.0, std::floor((until_s - first_s) / period_s));
+  const double stride = std::max(1.0, std::ceil(min_spacing_s / period_s));
   std::vector<double> times;
-  for (int k = 0; k < cycles_; ++k) {
-    times.push_back(start_s_ + k * (ramp_s_ + hold_s_) + ramp_s_);
+  times.reserve(static_cast<std::size_t>(std::floor(last / stride)) + 1);
+  for (double k = 0; k <= last; k += stride) {
+    const double t_s = start_s_ + k * period_s + ramp_s_;  // as before: start + k (r + h) + r
+    if (t_s > until_s) break;
+    times.push_back(t_s);
   }
   return times;
 }

@@ -24,7 +24,7 @@ class ConstantVelocityReference final : public ReferenceTrajectory {
   ConstantVelocityReference(const Eigen::Vector3d& start_W_m, const Eigen::Vector3d& v_W_m_s,
                             double start_s, double duration_s, double yaw_rad);
   Reference at(double t_s) const override;
-  std::vector<double> abruptChangeTimes_s() const override;
+  std::vector<double> abruptChangeTimes_s(double until_s, double min_spacing_s) const override;
 
  private:
   Eigen::Vector3d start_W_m_, v_W_m_s_;
@@ -33,13 +33,14 @@ class ConstantVelocityReference final : public ReferenceTrajectory {
 
 /// Sawtooth velocity along a unit direction: after start_s, each cycle ramps the speed from 0 to
 /// v_max over ramp_s, drops to 0 at once, then holds for hold_s; `cycles` times, then hovers.
+/// Every member function is O(1) in `cycles` (or bounded by the horizon it is given).
 class SawtoothVelocityReference final : public ReferenceTrajectory {
  public:
   SawtoothVelocityReference(const Eigen::Vector3d& start_W_m, const Eigen::Vector3d& direction_W,
                             double v_max_m_s, double ramp_s, double hold_s, int cycles,
                             double start_s, double yaw_rad);
   Reference at(double t_s) const override;
-  std::vector<double> abruptChangeTimes_s() const override;
+  std::vector<double> abruptChangeTimes_s(double until_s, double min_spacing_s) const override;
 
  private:
   Eigen::Vector3d start_W_m_, direction_W_;

@@ -56,7 +56,9 @@ RunOutput runScenario(const Scenario& scenario, const RunOptions& options) {
     }
     throw;
   }
-  out.metrics = computeMetrics(out.telemetry.samples(), sim->reference().abruptChangeTimes_s(),
+  const auto stops =
+      sim->reference().abruptChangeTimes_s(scenario.setup.sim.duration_s, 1.0 / rates.logRate_hz());
+  out.metrics = computeMetrics(out.telemetry.samples(), stops,
                                scenario.setup.vehicle.rotors.max_thrust_N, options.metrics);
   if (!options.out_dir.empty()) {
     std::filesystem::create_directories(options.out_dir);
