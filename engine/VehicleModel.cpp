@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "engine/Mixer.hpp"
 #include "engine/SlungPayload.hpp"
@@ -138,6 +139,15 @@ VehicleModel::~VehicleModel() {
 
 void VehicleModel::setInitialState(const InitialState& s) {
   Bullet& b = *bullet_;
+  auto finite = [](bool ok, const char* name) {
+    if (!ok) throw std::invalid_argument(std::string(name) + " must be finite");
+  };
+  finite(s.p_W_m.allFinite(), "initial.position_m");
+  finite(s.v_W_m_s.allFinite(), "initial.velocity_m_s");
+  finite(s.w_B_rad_s.allFinite(), "initial.body_rate_rad_s");
+  finite(std::isfinite(s.roll_rad), "initial.roll_rad");
+  finite(std::isfinite(s.pitch_rad), "initial.pitch_rad");
+  finite(std::isfinite(s.yaw_rad), "initial.yaw_rad");
   const Eigen::Quaterniond q_WB = Eigen::AngleAxisd(s.yaw_rad, Eigen::Vector3d::UnitZ()) *
                                   Eigen::AngleAxisd(s.pitch_rad, Eigen::Vector3d::UnitY()) *
                                   Eigen::AngleAxisd(s.roll_rad, Eigen::Vector3d::UnitX());
@@ -149,42 +159,12 @@ void VehicleModel::setInitialState(const InitialState& s) {
   const Eigen::Vector3d w_W = R_WB * s.w_B_rad_s;
   b.body->setBaseOmega(toBt(w_W));
 
-  // Absolute rod direction from (alpha, beta): d ~ (tan a, tan b, -1).
-  auto direction = [](double a, double be) {
-    return Eigen::Vector3d(std::tan(a), std::tan(be), -1.0).normalized();
-  };
-  if (std::abs(s.alpha_rad) >= M_PI / 2 || std::abs(s.beta_rad) >= M_PI / 2) {
-    throw std::invalid_argument("initial.alpha_rad and initial.beta_rad must be in (-pi/2, pi/2)");
-  }
-  const double beta0 = b.has_beta ? s.beta_rad : 0.0;
-  const Eigen::Vector3d d_B = R_WB.transpose() * direction(s.alpha_rad, beta0);
-  // d_B = Ry(qa) Rx(qb) (0,0,-1) = (-cos qb sin qa, sin qb, -cos qb cos qa).
-  const double qa = std::atan2(-d_B.x(), -d_B.z());
-  const double qb = b.has_beta ? std::asin(std::clamp(d_B.y(), -1.0, 1.0)) : 0.0;
-  b.body->setJointPos(b.alpha_link, qa);
-  if (b.has_beta) b.body->setJointPos(b.rod_link, qb);
-
-  // Joint rates: least squares so that d_dot matches the requested absolute rates.
-  const double eps = 1e-6;
-  const double beta_rate0 = b.has_beta ? s.beta_rate_rad_s : 0.0;
-  const Eigen::Vector3d d_W = direction(s.alpha_rad, beta0);
-  const Eigen::Vector3d d_dot_W =
-      (direction(s.alpha_rad + eps * s.alpha_rate_rad_s, beta0 + eps * beta_rate0) -
-       direction(s.alpha_rad - eps * s.alpha_rate_rad_s, beta0 - eps * beta_rate0)) /
-      (2 * eps);
-  const Eigen::Vector3d axis_a_W = R_WB * Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d axis_b_W = R_WB * rotY(qa) * Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d rhs = d_dot_W - w_W.cross(d_W);
+  const HingeState h = hingeStateFor(s, payload_, R_WB, w_W);
+  b.body->setJointPos(b.alpha_link, h.alpha_q_rad);
+  b.body->setJointVel(b.alpha_link, h.alpha_qd_rad_s);
   if (b.has_beta) {
-    Eigen::Matrix<double, 3, 2> J;
-    J.col(0) = axis_a_W.cross(d_W);
-    J.col(1) = axis_b_W.cross(d_W);
-    const Eigen::Vector2d qd = J.colPivHouseholderQr().solve(rhs);
-    b.body->setJointVel(b.alpha_link, qd[0]);
-    b.body->setJointVel(b.rod_link, qd[1]);
-  } else {
-    const Eigen::Vector3d j = axis_a_W.cross(d_W);
-    b.body->setJointVel(b.alpha_link, j.dot(rhs) / j.squaredNorm());
+    b.body->setJointPos(b.rod_link, h.beta_q_rad);
+    b.body->setJointVel(b.rod_link, h.beta_qd_rad_s);
   }
   b.body->clearForcesAndTorques();
   b.world->forwardKinematics();
@@ -285,15 +265,11 @@ const BodyKinematics& VehicleModel::kinematics() const {
 void VehicleModel::rodAngles(double& alpha, double& alpha_rate, double& beta,
                              double& beta_rate) const {
   const BodyKinematics& k = kinematics();
-  const Eigen::Vector3d d = k.rod_dir_W;
-  const Eigen::Vector3d d_dot = k.w_rod_W.cross(d);
-  // alpha = atan2(d_x, -d_z), beta = atan2(d_y, -d_z): angles from the down-vertical.
-  alpha = std::atan2(d.x(), -d.z());
-  beta = std::atan2(d.y(), -d.z());
-  const double nxz = d.x() * d.x() + d.z() * d.z();
-  const double nyz = d.y() * d.y() + d.z() * d.z();
-  alpha_rate = nxz > 0 ? (-d_dot.x() * d.z() + d.x() * d_dot.z()) / nxz : 0.0;
-  beta_rate = nyz > 0 ? (-d_dot.y() * d.z() + d.y() * d_dot.z()) / nyz : 0.0;
+  const RodAngles r = rodAnglesOf(k.rod_dir_W, k.w_rod_W.cross(k.rod_dir_W));
+  alpha = r.alpha_rad;
+  alpha_rate = r.alpha_rate_rad_s;
+  beta = r.beta_rad;
+  beta_rate = r.beta_rate_rad_s;
 }
 
 Eigen::Vector3d VehicleModel::linearMomentum_W() const {

@@ -14,15 +14,10 @@
 
 #include "engine/ForceField.hpp"
 #include "engine/Params.hpp"
+#include "engine/RodAngles.hpp"
 #include "engine/SimSample.hpp"
 
 namespace slungsim {
-
-/// Joint-space state of the payload hinges (relative to the vehicle body).
-struct HingeState {
-  double alpha_q_rad = 0.0, alpha_qd_rad_s = 0.0;  ///< rotation about body y (Bullet's sign)
-  double beta_q_rad = 0.0, beta_qd_rad_s = 0.0;    ///< rotation about the gimbal x axis
-};
 
 class VehicleModel {
  public:
@@ -33,7 +28,9 @@ class VehicleModel {
   VehicleModel& operator=(const VehicleModel&) = delete;
 
   /// Places the vehicle and sets the hinge angles so the rod has the requested ABSOLUTE angles
-  /// (alpha in world x-z, beta in world y-z) and rates.
+  /// (alpha in world x-z, beta in world y-z) and rates, exactly, for any attitude and body rate
+  /// (engine/RodAngles.hpp). Throws std::invalid_argument naming the fields for a non-finite
+  /// state or a rod state that cannot be realised (e.g. beta != 0 without the beta joint).
   void setInitialState(const InitialState& initial);
 
   /// Rotor forces along +z_B at the rotor positions plus the rotors' reaction torque about z_B.
