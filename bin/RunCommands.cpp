@@ -30,6 +30,11 @@ void printRunSummary(const Scenario& sc, const RunOutput& out, const std::string
             << ", " << m.final_position_W_m.z() << ") m | alpha peak " << m.alpha_peak_rad
             << " rad, rms " << m.alpha_rms_rad << " rad, settles (<0.05 rad) after "
             << m.alpha_settling_time_s << " s\n";
+  if (out.result.controller_failsafe_count > 0) {
+    std::cerr << "warning: the controller fell back to its fail-safe (hover thrust, no torque) on "
+              << "non-finite input at " << out.result.controller_failsafe_count
+              << " control updates, first at t = " << out.result.first_failsafe_time_s << " s\n";
+  }
   if (!out_dir.empty()) {
     std::cerr << "wrote " << out_dir << "/telemetry.csv and " << out_dir << "/summary.json\n";
   }

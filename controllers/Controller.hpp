@@ -37,6 +37,9 @@ struct Reference {
 struct Command {
   double thrust_N = 0.0;
   Eigen::Vector3d torque_B_Nm = Eigen::Vector3d::Zero();  ///< (roll, pitch, yaw) torques
+  /// True when the law could not act on its input (non-finite observation or reference) and
+  /// returned its fail-safe instead; the Simulation counts these events (RunResult).
+  bool fail_safe = false;
 };
 
 /// What a controller may know about the plant it flies (nominal model values, SI units).

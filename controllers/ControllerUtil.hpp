@@ -42,10 +42,12 @@ inline EulerRatesZYX eulerRatesZYX(const EulerZYX& e, const Eigen::Vector3d& w_B
   return rates;
 }
 
-/// The fail-safe command used on non-finite input: level hover thrust, no torque.
+/// The fail-safe command used on non-finite input: level hover thrust, no torque, marked as a
+/// fail-safe event (Command::fail_safe) so that the run reports it.
 inline Command hoverFailSafe(const PlantModel& plant) {
   Command c;
   c.thrust_N = plant.totalMass_kg() * plant.gravity_m_s2;
+  c.fail_safe = true;
   return c;
 }
 

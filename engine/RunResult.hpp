@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -16,6 +17,10 @@ struct RunResult {
   double t_end_s = 0.0;
   std::int64_t ticks = 0;
   double wall_time_s = 0.0;
+  /// Control updates at which the controller fell back to its fail-safe (Command::fail_safe),
+  /// and the simulated time of the first one (NaN when there was none).
+  std::int64_t controller_failsafe_count = 0;
+  double first_failsafe_time_s = std::numeric_limits<double>::quiet_NaN();
   double realTimeFactor() const { return wall_time_s > 0 ? t_end_s / wall_time_s : 0.0; }
 };
 

@@ -100,6 +100,10 @@ void Simulation::controlUpdate() {
   vehicle_->rodAngles(o.alpha_rad, o.alpha_rate_rad_s, o.beta_rad, o.beta_rate_rad_s);
   const Reference reference = reference_->at(t);
   Command c = controller_->update(sensors_.measure(o), reference);
+  if (c.fail_safe) {
+    if (result_.controller_failsafe_count == 0) result_.first_failsafe_time_s = t;
+    ++result_.controller_failsafe_count;
+  }
   const InputNoiseParams& noise = setup_.sim.input_noise;
   if (noise.thrust_variance_N2 > 0 || noise.torque_variance_Nm2 > 0) {
     std::normal_distribution<double> unit(0.0, 1.0);

@@ -117,6 +117,8 @@ std::string summaryJson(const Scenario& sc, const RunOutput& out) {
   }
   metrics["abrupt_stops"] = stops;
   j["metrics"] = metrics;
+  j["warnings"] = {{"controller_failsafe", out.result.controller_failsafe_count},
+                   {"first_failsafe_time_s", number(out.result.first_failsafe_time_s)}};
   return j.dump(2) + "\n";
 }
 

@@ -174,6 +174,30 @@ TEST(Cli, VideoSettingsOnRunWithoutVideoAreAUsageError) {
   EXPECT_NE(r.output.find("--camera requires --video"), std::string::npos) << r.output;
 }
 
+TEST(Cli, ControllerFailSafesAreCountedInTheSummaryAndWarned) {
+  // GIVEN a run whose attitude sensor feeds NaN (a tilt sigma that overflows the rotation)
+  TempDir dir("failsafe");
+  const auto r = runCli("run " + world("hover") +
+                        " --set duration_s=0.2 --set sensors.attitude_noise_rad=1e308 --out " +
+                        dir.path.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // THEN summary.json counts every control update (0.2 s at 250 Hz) as a fail-safe, first at 0
+  const auto summary = nlohmann::json::parse(readFile(dir.path / "summary.json"));
+  EXPECT_EQ(summary["warnings"]["controller_failsafe"], 50) << summary.dump(2);
+  EXPECT_EQ(summary["warnings"]["first_failsafe_time_s"], 0.0);
+  // AND the run prints a warning
+  EXPECT_NE(r.output.find("warning: the controller fell back to its fail-safe"), std::string::npos)
+      << r.output;
+  // AND a clean run has a zero count, a null time and no warning
+  const auto clean =
+      runCli("run " + world("hover") + " --set duration_s=0.2 --out " + dir.path.string());
+  ASSERT_EQ(clean.exit_code, 0) << clean.output;
+  const auto quiet = nlohmann::json::parse(readFile(dir.path / "summary.json"));
+  EXPECT_EQ(quiet["warnings"]["controller_failsafe"], 0);
+  EXPECT_TRUE(quiet["warnings"]["first_failsafe_time_s"].is_null());
+  EXPECT_EQ(clean.output.find("warning"), std::string::npos) << clean.output;
+}
+
 TEST(Cli, UsageErrorExitsTwo) {
   EXPECT_EQ(runCli("run").exit_code, 2);
 }

@@ -65,9 +65,12 @@ TEST(ComparisonControllerTest, NaNInputGivesHover) {
   const Command cmd = c.update(withNaN(levelAt(1.0, 4.0)), setpoint(2.0, 5.0));
   EXPECT_DOUBLE_EQ(cmd.thrust_N, hoverThrust_N(plant));
   EXPECT_EQ(cmd.torque_B_Nm, Eigen::Vector3d::Zero());
+  EXPECT_TRUE(cmd.fail_safe);  // one fail-safe event, reported to the run
   Reference bad = setpoint(2.0, 5.0);
   bad.v_W.z() = NAN;
   EXPECT_DOUBLE_EQ(c.update(levelAt(1.0, 4.0), bad).thrust_N, hoverThrust_N(plant));
+  EXPECT_TRUE(c.update(levelAt(1.0, 4.0), bad).fail_safe);
+  EXPECT_FALSE(c.update(levelAt(1.0, 4.0), setpoint(2.0, 5.0)).fail_safe);
 }
 
 TEST(ComparisonControllerTest, ResetGivesFreshOutput) {

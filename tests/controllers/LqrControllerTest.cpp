@@ -70,6 +70,8 @@ TEST_P(LqrControllerTest, NaNInputGivesHover) {
   const Command cmd = c.update(withNaN(levelAt(1.0, 4.0)), setpoint(2.0, 5.0));
   EXPECT_DOUBLE_EQ(cmd.thrust_N, hoverThrust_N(plant));
   EXPECT_EQ(cmd.torque_B_Nm, Eigen::Vector3d::Zero());
+  EXPECT_TRUE(cmd.fail_safe);  // one fail-safe event, reported to the run
+  EXPECT_FALSE(c.update(levelAt(1.0, 4.0), setpoint(2.0, 5.0)).fail_safe);
 }
 
 TEST_P(LqrControllerTest, ResetGivesFreshOutput) {

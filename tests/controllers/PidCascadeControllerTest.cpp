@@ -74,10 +74,12 @@ TEST(PidCascadeControllerTest, NaNInputGivesHoverAndLeavesStateUntouched) {
   const Command fs = with_nan.update(withNaN(o), setpoint(2.0, 5.0));
   EXPECT_DOUBLE_EQ(fs.thrust_N, hoverThrust_N(plant));
   EXPECT_EQ(fs.torque_B_Nm, Eigen::Vector3d::Zero());
+  EXPECT_TRUE(fs.fail_safe);  // one fail-safe event, reported to the run
   // AND integrators and derivative memory are not poisoned
   const Command a = with_nan.update(o, setpoint(2.0, 5.0));
   const Command b = clean.update(o, setpoint(2.0, 5.0));
   EXPECT_TRUE(with_nan.velocityIntegral_m_s2().allFinite());
+  EXPECT_FALSE(a.fail_safe);
   EXPECT_DOUBLE_EQ(a.thrust_N, b.thrust_N);
   EXPECT_EQ(a.torque_B_Nm, b.torque_B_Nm);
 }

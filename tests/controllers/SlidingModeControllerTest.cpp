@@ -62,9 +62,12 @@ TEST(SlidingModeControllerTest, NaNInputGivesHoverAndDoesNotPoisonTheIntegral) {
   // THEN the documented fail-safe: hover thrust (M+m) g, zero torque
   EXPECT_DOUBLE_EQ(fail_safe.thrust_N, hoverThrust_N(plant));
   EXPECT_EQ(fail_safe.torque_B_Nm, Eigen::Vector3d::Zero());
+  // AND it says so (one fail-safe event for the run to count); valid updates do not
+  EXPECT_TRUE(fail_safe.fail_safe);
   // AND the next valid update matches the controller that never saw it (state untouched)
   const Command a = with_nan.update(o, setpoint(2.0, 5.0));
   const Command b = clean.update(o, setpoint(2.0, 5.0));
+  EXPECT_FALSE(a.fail_safe);
   EXPECT_DOUBLE_EQ(a.thrust_N, b.thrust_N);
   EXPECT_EQ(a.torque_B_Nm, b.torque_B_Nm);
   EXPECT_DOUBLE_EQ(with_nan.lastDesiredX_m(), clean.lastDesiredX_m());

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "SimulationTestSupport.hpp"
+#include "controllers/SlidingModeController.hpp"
 #include "engine/RandomStreams.hpp"
 
 namespace slungsim {
@@ -122,6 +123,30 @@ TEST(SensorModel, RejectsNonFiniteSigmasAndBiases) {
       EXPECT_THROW(p.validate(4), std::invalid_argument) << bad;
     }
   }
+}
+
+TEST(SensorModel, NonFiniteMeasurementsAreCountedAsControllerFailSafes) {
+  // GIVEN the sliding-mode law flying 0.2 s (50 control updates at 250 Hz)
+  SimulationSetup setup = testing::freeSwingSetup(0.1);
+  setup.sim.duration_s = 0.2;
+  auto run = [&setup]() {
+    Simulation sim(
+        setup, std::make_unique<SlidingModeController>(plantModelFor(setup), SlidingModeGains{}),
+        std::make_shared<testing::HoldStill>());
+    return sim.run();
+  };
+  // THEN clean measurements give no fail-safe event
+  const RunResult clean = run();
+  EXPECT_EQ(clean.controller_failsafe_count, 0);
+  EXPECT_TRUE(std::isnan(clean.first_failsafe_time_s));
+  // WHEN the attitude sensor feeds NaN (a tilt sigma of 1e308 rad overflows the rotation)
+  setup.sensors.attitude_noise_rad = 1e308;
+  const RunResult nan = run();
+  // THEN every control update is counted as a fail-safe, the first at t = 0, and the run
+  // itself completes (the fail-safe hovers)
+  EXPECT_EQ(nan.status, RunStatus::Completed) << nan.message;
+  EXPECT_EQ(nan.controller_failsafe_count, 50);
+  EXPECT_EQ(nan.first_failsafe_time_s, 0.0);
 }
 
 TEST(SensorModel, SensorNoiseDoesNotChangeTheInputNoiseSamples) {
