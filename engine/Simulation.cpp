@@ -12,6 +12,8 @@
 namespace slungsim {
 namespace {
 
+constexpr double kMaxTicks = 9007199254740992.0;  // 2^53: every tick count exact in a double
+
 void validateRates(const RateParams& r) {
   if (!(r.physics_rate_hz > 0) || !std::isfinite(r.physics_rate_hz)) {
     throw std::invalid_argument("rates.physics_hz must be > 0");
@@ -54,7 +56,15 @@ Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller>
   setup.sensors.validate(setup.sim.rates.control_period_ticks);
   if (!controller_) throw std::invalid_argument("a controller is required");
   if (!reference_) throw std::invalid_argument("a reference trajectory is required");
-  if (!(setup.sim.duration_s > 0)) throw std::invalid_argument("duration_s must be > 0");
+  // The tick count must be an exact integer (llround of anything larger is unspecified).
+  const double ticks = setup.sim.duration_s * setup.sim.rates.physics_rate_hz;
+  if (!(setup.sim.duration_s > 0) || !(ticks <= kMaxTicks)) {
+    std::ostringstream msg;
+    msg << "duration_s must be > 0 and at most 2^53 physics ticks, got " << setup.sim.duration_s
+        << " s at rates.physics_hz = " << setup.sim.rates.physics_rate_hz << " (" << ticks
+        << " ticks)";
+    throw std::invalid_argument(msg.str());
+  }
   if (setup.vehicle.rotors.motor_time_constant_s < 0) {
     throw std::invalid_argument("vehicle.rotors.motor_time_constant_s must be >= 0");
   }
