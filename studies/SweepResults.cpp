@@ -162,6 +162,7 @@ std::string resultsCsv(const SweepManifest& m, const std::vector<std::string>& s
   for (std::size_t i = 0; i < parsed.size(); ++i) {
     std::vector<std::pair<std::string, Json>> flat;
     flatten(parsed[i]["metrics"], "", flat);
+    if (parsed[i].contains("warnings")) flatten(parsed[i]["warnings"], "warnings_", flat);
     for (auto& [name, value] : flat) {
       if (seen.insert(name).second) metric_columns.push_back(name);
       rows[i][name] = value;

@@ -102,8 +102,11 @@ RunOutput runScenario(const Scenario& scenario, const RunOptions& options) {
   if (!options.out_dir.empty()) {
     files = std::make_unique<RunOutputFiles>(options.out_dir, options.write_telemetry);
   }
-  MetricsAccumulator metrics(sim->reference().abruptChangeTimes_s(),
-                             scenario.setup.vehicle.rotors.max_thrust_N, options.metrics);
+  const auto& rates = scenario.setup.sim.rates;
+  // Stops within the run only, no closer than one log period (what the metrics can resolve).
+  MetricsAccumulator metrics(
+      sim->reference().abruptChangeTimes_s(scenario.setup.sim.duration_s, 1.0 / rates.logRate_hz()),
+      scenario.setup.vehicle.rotors.max_thrust_N, options.metrics);
   const bool keep = options.keep_samples;
   TelemetryCsvWriter* csv = files ? files->telemetry() : nullptr;
   sim->addObserver(scenario.setup.sim.rates.log_period_ticks,
@@ -182,6 +185,8 @@ std::string summaryJson(const Scenario& sc, const RunOutput& out,
   }
   metrics["abrupt_stops"] = stops;
   j["metrics"] = metrics;
+  j["warnings"] = {{"controller_failsafe", out.result.controller_failsafe_count},
+                   {"first_failsafe_time_s", number(out.result.first_failsafe_time_s)}};
   return j.dump(2) + "\n";
 }
 

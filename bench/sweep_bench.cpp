@@ -1,0 +1,124 @@
+// Experiments at scale (README, "Performance"): a 200-run sweep of 10 s runs with --jobs 1 and
+// --jobs 2 against the same runs simulated back to back without any sweep machinery (the
+// baseline, measured in the same process), the per-run overhead of the sweep (load, build,
+// write) and the peak RSS of a long run and of a 1,000-run sweep as child processes.
+//   usage: bench/sweep_bench [--runs 200] [--rss-runs 1000] [--long-s 10000]
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "studies/Experiment.hpp"
+#include "studies/SweepRunner.hpp"
+#include "worlds/ScenarioLoader.hpp"
+#include "worlds/ScenarioRunner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace slungsim;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// `count` 10 s hover runs that differ by a seed of noisy inputs.
+std::string experimentYaml(int count) {
+  return "name: bench\nbase: hover\nset:\n  duration_s: 10\n  input_noise.thrust_variance_N2: "
+         "0.01\nseeds: " +
+         std::to_string(count) + "\n";
+}
+
+/// Peak RSS [MB] of the CLI run with `args` as a child process.
+double childPeakRssMb(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    freopen("/dev/null", "w", stderr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1.0;
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 200, rss_runs = 1000;
+  double long_s = 10000;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--runs")) runs = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--rss-runs")) rss_runs = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--long-s")) long_s = std::atof(argv[i + 1]);
+  }
+  const fs::path scratch =
+      fs::temp_directory_path() / ("slungsim-sweep-bench-" + std::to_string(getpid()));
+  fs::create_directories(scratch);
+  const std::string file = (scratch / "bench.yaml").string();
+  std::ofstream(file) << experimentYaml(runs);
+  const Experiment e = ExperimentLoader::loadFile(file);
+  const std::vector<SweepRun> list = expandRuns(e);
+
+  // Baseline: the same scenarios simulated back to back, loaded once, nothing written.
+  std::vector<Scenario> scenarios;
+  for (const SweepRun& r : list)
+    scenarios.push_back(ScenarioLoader::loadFile(e.base_path, r.overrides));
+  RunOptions quiet;
+  quiet.keep_samples = false;
+  auto t0 = Clock::now();
+  for (const Scenario& sc : scenarios) (void)runScenario(sc, quiet);
+  const double simulate_s = secondsSince(t0);
+
+  double wall_s[3] = {0, 0, 0};
+  for (int jobs : {1, 2}) {
+    SweepOptions o;
+    o.out_dir = (scratch / ("jobs" + std::to_string(jobs))).string();
+    o.jobs = jobs;
+    t0 = Clock::now();
+    validateRuns(e, list);
+    (void)runSweep(e, list, o);
+    wall_s[jobs] = secondsSince(t0);
+  }
+  const double overhead_ms = (wall_s[1] - simulate_s) / runs * 1e3;
+  std::printf("sweep of %d runs x 10 s simulated (hover, noisy inputs, summaries only)\n", runs);
+  std::printf("  baseline: simulate back to back, nothing written  %8.2f s  (%.1f ms/run)\n",
+              simulate_s, simulate_s / runs * 1e3);
+  std::printf("  sweep --jobs 1 (validate + run + write + table)     %8.2f s\n", wall_s[1]);
+  std::printf(
+      "  sweep --jobs 2                                      %8.2f s  (%.3f x jobs 1, "
+      "efficiency %.2f)\n",
+      wall_s[2], wall_s[2] / wall_s[1], wall_s[1] / (2 * wall_s[2]));
+  std::printf("  per-run overhead of the sweep (jobs 1 - baseline)   %8.2f ms/run\n", overhead_ms);
+
+  const std::string cli = (fs::path(argv[0]).parent_path().parent_path() / "slungsim").string();
+  const double baseline_rss = childPeakRssMb({cli, "--version"});
+  const double long_rss =
+      childPeakRssMb({cli, "run", "hover", "--set", "duration_s=" + std::to_string(long_s), "--out",
+                      (scratch / "long").string()});
+  std::ofstream(file) << experimentYaml(rss_runs).replace(
+      experimentYaml(rss_runs).find("duration_s: 10"), 14, "duration_s: 1");
+  const double sweep_rss =
+      childPeakRssMb({cli, "sweep", file, "--jobs", "2", "--out", (scratch / "rss").string()});
+  std::printf("peak RSS (child processes)\n");
+  std::printf("  slungsim --version (shared libraries only)          %8.1f MB\n", baseline_rss);
+  std::printf("  run hover, %.0f s with telemetry at 100 Hz          %8.1f MB\n", long_s, long_rss);
+  std::printf("  sweep of %d runs (1 s each), --jobs 2              %8.1f MB\n", rss_runs,
+              sweep_rss);
+  fs::remove_all(scratch);
+  return 0;
+}
