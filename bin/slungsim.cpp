@@ -8,6 +8,7 @@
 
 #include "Command.hpp"
 #include "ExitCodes.hpp"
+#include "engine/BuildInfo.hpp"
 #include "worlds/ScenarioError.hpp"
 
 namespace slungsim::cli {
@@ -42,7 +43,9 @@ int main(int argc, char** argv) {
   using namespace slungsim;
   CLI::App app{"slungsim - quadrotor with a slung mass on a hinged rod (Bullet physics)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "slungsim 0.1.0");
+  app.set_version_flag("--version", std::string("slungsim ") + slungsimVersion() + " (" +
+                                        gitRevision() + ", " + buildType() + ", Bullet " +
+                                        std::to_string(bulletVersion()) + " double)");
 
   cli::CommandList commands;
   cli::addRunCommands(app, commands);  // run, validate, list

@@ -1,5 +1,7 @@
 #include "engine/VehicleModel.hpp"
 
+#include "engine/BuildInfo.hpp"
+
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -305,6 +307,11 @@ double VehicleModel::mechanicalEnergy_J() const {
   const double potential = gravity_m_s2_ * (vehicle_.mass_kg * k.p_vehicle_W.z() +
                                             b.mass_props.link_mass_kg * p_com_W.z());
   return kinetic + potential;
+}
+
+// BuildInfo's Bullet version lives here: this is the one file that includes Bullet.
+int bulletVersion() {
+  return btGetVersion();
 }
 
 }  // namespace slungsim

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/AeroFields.hpp"
+#include "engine/BuildInfo.hpp"
 #include "engine/MetricsAccumulator.hpp"
 #include "engine/OutputFiles.hpp"
 #include "engine/RandomStreams.hpp"
@@ -141,6 +142,12 @@ std::string summaryJson(const Scenario& sc, const RunOutput& out,
   j["reference"] = std::string(toString(sc.reference.kind));
   j["seed"] = sc.setup.sim.seed;
   j["overrides"] = sc.overrides;
+  j["build"] = {{"slungsim_version", slungsimVersion()},
+                {"git_revision", gitRevision()},
+                {"build_type", buildType()},
+                {"compiler", compilerId()},
+                {"bullet_version", bulletVersion()},
+                {"bullet_precision", "double"}};
   if (!labels.empty()) {
     nlohmann::ordered_json l;
     for (const auto& [key, value] : labels) l[key] = value;
