@@ -23,6 +23,18 @@ struct RenderArgs {
   bool no_video = false;
 };
 
+/// Removes this command's own frame_*.png files from an earlier (longer) render, which would
+/// otherwise trail this one's; nothing else the folder may hold.
+void removeOldFrames(const std::string& frames_dir) {
+  if (frames_dir.empty() || !std::filesystem::is_directory(frames_dir)) return;
+  for (const auto& entry : std::filesystem::directory_iterator(frames_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") {
+      std::filesystem::remove(entry.path());
+    }
+  }
+}
+
 int commandRender(const RenderArgs& a) {
   const Scenario sc = ScenarioLoader::loadFile(ScenarioLoader::resolve(a.scenario), a.sets);
   if (a.no_video && !a.frames) {
@@ -32,17 +44,10 @@ int commandRender(const RenderArgs& a) {
       a.no_video ? ""
                  : (a.video.video_path.empty() ? a.out_dir + "/flight.mp4" : a.video.video_path);
   const std::string frames_dir = a.frames ? a.out_dir + "/frames" : "";
+  // Every option is checked before the output folder exists or a frame is deleted.
+  validateVideoOptions(sc, a.video, !video_path.empty());
   std::filesystem::create_directories(a.out_dir);
-  if (!frames_dir.empty() && std::filesystem::is_directory(frames_dir)) {
-    // Frames of an earlier (longer) render would otherwise trail this one's: remove our own
-    // frame_*.png files only, nothing else the folder may hold.
-    for (const auto& entry : std::filesystem::directory_iterator(frames_dir)) {
-      const std::string name = entry.path().filename().string();
-      if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") {
-        std::filesystem::remove(entry.path());
-      }
-    }
-  }
+  removeOldFrames(frames_dir);
 
   VideoRecording recording(sc, a.video, video_path, frames_dir);
   const auto& rates = sc.setup.sim.rates;

@@ -1,6 +1,7 @@
 #include "VideoOptions.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -12,6 +13,71 @@
 
 namespace slungsim::cli {
 
+namespace {
+
+const std::vector<std::string> kCameras = {"chase", "side", "side-ortho", "fixed"};
+const std::vector<std::string> kAntialias = {"none", "fxaa", "msaa"};
+constexpr int kMinSize_px = 16;
+constexpr int kMaxSize_px = 8192;
+constexpr double kMaxFps = 1000.0;
+
+[[noreturn]] void badOption(const std::string& option, const std::string& rule,
+                            const std::string& value) {
+  throw std::invalid_argument(option + ": expected " + rule + ", got " + value);
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : " | ") + n;
+  return out;
+}
+
+void requireMember(const std::string& option, const std::string& value,
+                   const std::vector<std::string>& allowed) {
+  if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
+    badOption(option, "one of " + joined(allowed), "'" + value + "'");
+  }
+}
+
+void requireSize(const std::string& option, int value_px, bool even) {
+  if (value_px < kMinSize_px || value_px > kMaxSize_px) {
+    badOption(
+        option,
+        "a size in " + std::to_string(kMinSize_px) + ".." + std::to_string(kMaxSize_px) + " px",
+        std::to_string(value_px));
+  }
+  if (even && value_px % 2 != 0) {
+    badOption(option, "an even number of pixels (H.264 yuv420p video)", std::to_string(value_px));
+  }
+}
+
+std::string numberText(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+const std::vector<std::string>& x264Presets() {
+  static const std::vector<std::string> presets = {"ultrafast", "superfast", "veryfast", "faster",
+                                                   "fast",      "medium",    "slow",     "slower",
+                                                   "veryslow",  "placebo"};
+  return presets;
+}
+
+void validateVideoOptions(const Scenario& scenario, const VideoOptions& opts, bool writes_video) {
+  requireSize("--width", opts.width_px, writes_video);
+  requireSize("--height", opts.height_px, writes_video);
+  requireMember("--camera", opts.camera, kCameras);
+  requireMember("--aa", opts.antialias, kAntialias);
+  requireMember("--x264-preset", opts.preset, x264Presets());
+  if (opts.fps != 0.0 && !(opts.fps > 0.0 && opts.fps <= kMaxFps)) {
+    badOption("--fps", "0 (auto) or a number in (0, 1000]", numberText(opts.fps));
+  }
+  (void)renderPeriodTicks(scenario, resolveFps(scenario, opts.fps));
+}
+
 void addVideoOptions(CLI::App& cmd, VideoOptions& opts, bool with_video) {
   CLI::Option* video = nullptr;
   if (with_video) {
@@ -19,22 +85,25 @@ void addVideoOptions(CLI::App& cmd, VideoOptions& opts, bool with_video) {
         cmd.add_option("--video", opts.video_path, "write an H.264 MP4 of the flight to this file");
   }
   std::vector<CLI::Option*> options;
-  options.push_back(
-      cmd.add_option("--width", opts.width_px, "video width [px] (even)")->capture_default_str());
-  options.push_back(cmd.add_option("--height", opts.height_px, "video height [px] (even)")
+  options.push_back(cmd.add_option("--width", opts.width_px, "video width [px] (even, 16..8192)")
+                        ->check(CLI::Range(kMinSize_px, kMaxSize_px))
+                        ->capture_default_str());
+  options.push_back(cmd.add_option("--height", opts.height_px, "video height [px] (even, 16..8192)")
+                        ->check(CLI::Range(kMinSize_px, kMaxSize_px))
                         ->capture_default_str());
   options.push_back(cmd.add_option(
       "--fps", opts.fps,
-      "frames per simulated second; must divide the physics rate (at 1000 Hz: 20, "
+      "frames per simulated second, at most 1000; must divide the physics rate (at 1000 Hz: 20, "
       "25, 40, 50, ...). Default: the whole rate nearest 30 that does (1000 Hz: 25)"));
-  options.push_back(cmd.add_option("--camera", opts.camera, "chase | side | side-ortho | fixed")
-                        ->check(CLI::IsMember({"chase", "side", "side-ortho", "fixed"}))
+  options.push_back(cmd.add_option("--camera", opts.camera, joined(kCameras))
+                        ->check(CLI::IsMember(kCameras))
                         ->capture_default_str());
   options.push_back(cmd.add_option("--aa", opts.antialias, "antialiasing: none | fxaa | msaa (4x)")
-                        ->check(CLI::IsMember({"none", "fxaa", "msaa"}))
+                        ->check(CLI::IsMember(kAntialias))
                         ->capture_default_str());
   options.push_back(
-      cmd.add_option("--x264-preset", opts.preset, "libx264 preset (ultrafast ... veryslow)")
+      cmd.add_option("--x264-preset", opts.preset, "libx264 preset: " + joined(x264Presets()))
+          ->check(CLI::IsMember(x264Presets()))
           ->capture_default_str());
   options.push_back(cmd.add_flag("!--no-hud", opts.hud, "no text overlay"));
   // On `run`, video settings without --video would be silently ignored: make that a usage error.
@@ -61,9 +130,14 @@ double resolveFps(const Scenario& scenario, double fps) {
 
 int renderPeriodTicks(const Scenario& scenario, double fps) {
   const double physics_hz = scenario.setup.sim.rates.physics_rate_hz;
+  if (!(fps > 0.0 && fps <= kMaxFps)) {
+    badOption("--fps", "a number in (0, 1000]", numberText(fps));
+  }
   const double ratio = physics_hz / fps;
   const double whole = std::round(ratio);
-  if (!(fps > 0.0) || !std::isfinite(fps) || whole < 1 || std::abs(ratio - whole) > 1e-9 * ratio) {
+  // A tiny fps makes the ratio overflow an int (1e-300 fps: inf ticks): no whole period either.
+  const bool fits = std::isfinite(ratio) && whole >= 1 && whole <= INT_MAX;
+  if (!fits || std::abs(ratio - whole) > 1e-9 * ratio) {
     std::ostringstream msg;
     msg << "--fps " << fps << ": the frame period must be a whole number of physics ticks, but "
         << "the physics rate " << physics_hz << " Hz / " << fps << " fps = " << ratio
@@ -140,6 +214,7 @@ VideoRecording::VideoRecording(const Scenario& scenario, const VideoOptions& opt
       expected_frames_(expectedFrames(scenario, period_ticks_)),
       video_path_(std::move(video_path)),
       frames_dir_(std::move(frames_dir)) {
+  validateVideoOptions(scenario, opts, !video_path_.empty());
   if (!video_path_.empty()) {
     const std::filesystem::path parent = std::filesystem::path(video_path_).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent);

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "engine/RunResult.hpp"
 #include "engine/Simulation.hpp"
@@ -36,6 +37,15 @@ struct VideoOptions {
 /// Adds --width --height --fps --camera --aa --x264-preset --no-hud (and --video when
 /// `with_video`) to `cmd`, bound to `opts`.
 void addVideoOptions(CLI::App& cmd, VideoOptions& opts, bool with_video);
+
+/// The libx264 presets `--x264-preset` accepts, fastest first.
+const std::vector<std::string>& x264Presets();
+
+/// Checks every option against its rule before anything is created or simulated: --width and
+/// --height in 16..8192 (even when a video is written), --fps finite, 0 (auto) or in (0, 1000]
+/// and a whole number of physics ticks, --camera / --aa / --x264-preset from their lists.
+/// Throws std::invalid_argument naming the option, the rule and the value (exit 2).
+void validateVideoOptions(const Scenario& scenario, const VideoOptions& opts, bool writes_video);
 
 /// The frame rate to use: `fps`, or for 0 the whole number of frames per second nearest 30
 /// whose period is a whole number of physics ticks (1000 Hz: 25 fps; 960 or 1200 Hz: 30 fps).

@@ -26,6 +26,7 @@ void validate(const RenderConfig& c) {
   if (!c.video_path.empty() && (c.width_px % 2 || c.height_px % 2)) {
     bad("width_px/height_px", "must be even for H.264 yuv420p video");
   }
+  if (c.video_crf < 0 || c.video_crf > 51) bad("video_crf", "expected 0..51 (libx264)");
   if (c.msaa_samples < 0 || c.msaa_samples > 16) bad("msaa_samples", "expected 0..16");
   if (c.trail_max_points < 2) bad("trail_max_points", "expected >= 2");
   parseCameraMode(c.camera);

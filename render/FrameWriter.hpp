@@ -1,6 +1,7 @@
 #pragma once
-// Writes images as 8-bit RGB PNG (libpng). Each file is written to NAME.tmp and renamed, so a
-// killed render never leaves a truncated PNG under the final name. Output bytes depend only on
+// Writes images as 8-bit RGB PNG (libpng). Each file is written to NAME.tmp<pid> and renamed, so a
+// killed render never leaves a truncated PNG under the final name; on any failure (a full disk)
+// the temporary is removed. Output bytes depend only on
 // the pixels (no timestamps), so the same frame gives identical files.
 
 #include <string>

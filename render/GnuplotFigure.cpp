@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +15,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 extern char** environ;
 
@@ -90,6 +92,29 @@ std::string readAll(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// Whether `path` holds a whole figure of this terminal: gnuplot's cairo terminals exit 0 even
+/// when the disk fills up and the file is cut short, so the ending is checked (PNG: the IEND
+/// chunk; SVG: the closing tag; PDF: the %%EOF marker).
+bool figureIsComplete(const std::string& path, const std::string& terminal) {
+  const std::string bytes = readAll(path);
+  auto endsWith = [&bytes](std::string_view tail) {
+    return bytes.size() >= tail.size() &&
+           std::string_view(bytes).substr(bytes.size() - tail.size()) == tail;
+  };
+  if (terminal == "pngcairo") {
+    static constexpr char kIend[] = "\0\0\0\0IEND\xae\x42\x60\x82";
+    return bytes.rfind("\x89PNG\r\n\x1a\n", 0) == 0 &&
+           endsWith(std::string_view(kIend, sizeof kIend - 1));
+  }
+  std::string_view trimmed(bytes);
+  while (!trimmed.empty() && std::isspace(static_cast<unsigned char>(trimmed.back()))) {
+    trimmed.remove_suffix(1);
+  }
+  const std::string_view marker = terminal == "svg" ? "</svg>" : "%%EOF";
+  return trimmed.size() >= marker.size() &&
+         trimmed.substr(trimmed.size() - marker.size()) == marker;
 }
 
 /// A temporary file that is removed when this goes out of scope.
@@ -277,8 +302,12 @@ void GnuplotFigure::write(const std::string& figure_path) const {
   }
   std::error_code ec;
   if (!fs::exists(tmp_figure, ec) || fs::file_size(tmp_figure, ec) == 0) {
-    throw std::runtime_error("gnuplot wrote no output for " + figure_path + ": " +
-                             readAll(log_file.path));
+    throw std::runtime_error("gnuplot wrote no output for " + figure_path + " (is the disk full?)" +
+                             ": " + readAll(log_file.path));
+  }
+  if (!figureIsComplete(tmp_figure, terminalFor(figure_path))) {
+    throw std::runtime_error("gnuplot wrote an incomplete figure " + tmp_figure + " for " +
+                             figure_path + " (is the disk full?): " + readAll(log_file.path));
   }
   fs::rename(tmp_figure, target, ec);
   if (ec) {

@@ -8,6 +8,8 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <stdexcept>
 #include "render/AvHandles.hpp"
@@ -28,10 +30,24 @@ struct FormatDeleter {
     avformat_free_context(f);
   }
 };
+
+/// Removes the temporary file unless it was renamed into place. A member of Impl declared
+/// before the format context, so it runs after the file is closed, also when the constructor
+/// throws half-way (a full disk in avformat_write_header).
+struct TempFileGuard {
+  std::string path;
+  bool renamed = false;
+  ~TempFileGuard() {
+    if (renamed || path.empty()) return;
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+  }
+};
 }  // namespace
 
 struct VideoEncoder::Impl {
   std::string path, tmp_path;
+  TempFileGuard tmp_guard;
   int width, height;
   std::unique_ptr<AVFormatContext, FormatDeleter> fmt;
   std::unique_ptr<AVCodecContext, av::CodecContextDeleter> codec;
@@ -49,7 +65,17 @@ struct VideoEncoder::Impl {
       check(r, "avcodec_receive_packet");
       av_packet_rescale_ts(packet.get(), codec->time_base, stream->time_base);
       packet->stream_index = stream->index;
-      check(av_interleaved_write_frame(fmt.get(), packet.get()), "av_interleaved_write_frame");
+      checkWrite("av_interleaved_write_frame", av_interleaved_write_frame(fmt.get(), packet.get()));
+    }
+  }
+
+  /// A write error (full disk, I/O) names the file; avio buffers writes and keeps the first
+  /// failure in pb->error, so that is checked too.
+  void checkWrite(const char* what, int err) const {
+    if (err >= 0 && fmt->pb != nullptr) err = fmt->pb->error;
+    if (err < 0) {
+      throw std::runtime_error("VideoEncoder: cannot write '" + tmp_path + "' (" + what +
+                               "): " + av::errorText(err));
     }
   }
 };
@@ -69,7 +95,8 @@ VideoEncoder::VideoEncoder(std::string path, int width_px, int height_px, double
   }
   if (path.empty()) throw std::invalid_argument("VideoEncoder: empty video path");
   m.path = std::move(path);
-  m.tmp_path = m.path + ".tmp";
+  m.tmp_path = m.path + ".tmp" + std::to_string(::getpid());  // unique per process
+  m.tmp_guard.path = m.tmp_path;
   m.width = width_px;
   m.height = height_px;
   av_log_set_level(AV_LOG_ERROR);
@@ -114,7 +141,7 @@ VideoEncoder::VideoEncoder(std::string path, int width_px, int height_px, double
   av_dict_set(&opts, "movflags", "+faststart", 0);
   const int hr = avformat_write_header(m.fmt.get(), &opts);
   av_dict_free(&opts);
-  check(hr, "avformat_write_header");
+  m.checkWrite("avformat_write_header", hr);
 
   m.frame.reset(av_frame_alloc());
   m.packet.reset(av_packet_alloc());
@@ -128,14 +155,7 @@ VideoEncoder::VideoEncoder(std::string path, int width_px, int height_px, double
   if (!m.sws) throw std::runtime_error("VideoEncoder: sws_getContext failed");
 }
 
-VideoEncoder::~VideoEncoder() {
-  if (!impl_) return;
-  if (!impl_->finished) {
-    impl_->fmt.reset();  // closes the file
-    std::error_code ec;
-    std::filesystem::remove(impl_->tmp_path, ec);
-  }
-}
+VideoEncoder::~VideoEncoder() = default;  // Impl closes the file, then its guard removes it
 
 void VideoEncoder::encode(const std::uint8_t* rgba) {
   Impl& m = *impl_;
@@ -154,14 +174,15 @@ void VideoEncoder::finish() {
   if (m.finished) return;
   check(avcodec_send_frame(m.codec.get(), nullptr), "avcodec_send_frame (flush)");
   m.drain();
-  check(av_write_trailer(m.fmt.get()), "av_write_trailer");
-  check(avio_closep(&m.fmt->pb), "avio_close");
+  m.checkWrite("av_write_trailer", av_write_trailer(m.fmt.get()));
+  m.checkWrite("avio_close", avio_closep(&m.fmt->pb));
   std::error_code ec;
   std::filesystem::rename(m.tmp_path, m.path, ec);
   if (ec) {
     throw std::runtime_error("VideoEncoder: cannot rename '" + m.tmp_path + "' to '" + m.path +
                              "': " + ec.message());
   }
+  m.tmp_guard.renamed = true;
   m.finished = true;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // H.264 (libx264 through libavcodec) in an MP4 (libavformat): yuv420p, +faststart, constant
-// frame rate. The file is written as PATH.tmp and renamed to PATH by finish(); destroying an
+// frame rate. The file is written as PATH.tmp<pid> (unique per process, so two renders into one
+// folder do not share it) and renamed to PATH by finish(); destroying an
 // unfinished encoder deletes the temporary, so a killed or failed render never leaves a
 // truncated MP4 under the final name.
 

@@ -1,7 +1,12 @@
 #include "worlds/DragStudy.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <future>
 #include <limits>
@@ -194,6 +199,58 @@ std::string markdownText(const DragStudyOptions& options, const std::string& pat
   return os.str();
 }
 
+/// Temporaries of writeFilesTogether(); those not renamed into place are removed.
+struct PendingFiles {
+  std::vector<std::string> tmp_paths;
+  std::size_t renamed = 0;
+  ~PendingFiles() {
+    for (std::size_t i = renamed; i < tmp_paths.size(); ++i) {
+      std::error_code ec;
+      std::filesystem::remove(tmp_paths[i], ec);
+    }
+  }
+};
+
+void writeTemporary(const std::string& tmp, const std::string& contents) {
+  auto fail = [&tmp](const char* what) {
+    throw std::runtime_error(std::string("cannot ") + what + " " + tmp + ": " +
+                             std::strerror(errno));
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail("create");
+  for (std::size_t done = 0; done < contents.size();) {
+    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = errno;
+      ::close(fd);
+      errno = error;
+      fail("write");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0) fail("close");
+}
+
+/// Writes each {path, contents} to PATH.tmp<pid> and renames them only when every one is
+/// complete: a full disk leaves neither a truncated file nor half of the set under final names.
+void writeFilesTogether(const std::vector<std::pair<std::string, std::string>>& files) {
+  PendingFiles pending;
+  for (const auto& [path, contents] : files) {
+    pending.tmp_paths.push_back(path + ".tmp" + std::to_string(::getpid()));
+    writeTemporary(pending.tmp_paths.back(), contents);
+  }
+  for (const auto& [path, contents] : files) {
+    std::error_code ec;
+    std::filesystem::rename(pending.tmp_paths[pending.renamed], path, ec);
+    if (ec) {
+      throw std::runtime_error("cannot rename " + pending.tmp_paths[pending.renamed] + " to " +
+                               path + ": " + ec.message());
+    }
+    ++pending.renamed;
+  }
+}
+
 }  // namespace
 
 const std::vector<std::string>& DragStudy::columns() {
@@ -261,8 +318,8 @@ DragStudyResult DragStudy::run(const DragStudyOptions& options) {
                               base.aero.drag.air_density_kg_m3);
   if (!options.out_dir.empty()) {
     std::filesystem::create_directories(options.out_dir);
-    writeFileAtomically(options.out_dir + "/drag_study.csv", out.csv);
-    writeFileAtomically(options.out_dir + "/drag_study.md", out.markdown);
+    writeFilesTogether({{options.out_dir + "/drag_study.csv", out.csv},
+                        {options.out_dir + "/drag_study.md", out.markdown}});
   }
   return out;
 }

@@ -1,6 +1,7 @@
 #include "render/FlightRecorder.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <iterator>
@@ -58,7 +59,7 @@ TEST(FlightRecorderTest, Mp4DecodesToExpectedFramesAndSize) {
     rec.finish();
     EXPECT_EQ(rec.framesWritten(), n);
   }
-  EXPECT_FALSE(std::filesystem::exists(cfg.video_path + ".tmp"));
+  EXPECT_TRUE(test::temporariesIn(dir.path).empty());
   const VideoProbe probe = VideoProbe::probe(cfg.video_path);
   EXPECT_EQ(probe.frames_decoded, n);
   EXPECT_EQ(probe.width_px, 320);
@@ -76,9 +77,11 @@ TEST(FlightRecorderTest, UnfinishedRecorderLeavesNoVideo) {
   {
     FlightRecorder rec(cfg, test::makeScene());
     for (int k = 0; k < 5; ++k) rec.addSample(test::flightSample(k, cfg.fps));
+    // The temporary is this process's own (two renders into one folder must not share it).
+    EXPECT_TRUE(std::filesystem::exists(cfg.video_path + ".tmp" + std::to_string(::getpid())));
   }
   EXPECT_FALSE(std::filesystem::exists(cfg.video_path));
-  EXPECT_FALSE(std::filesystem::exists(cfg.video_path + ".tmp"));
+  EXPECT_TRUE(test::temporariesIn(dir.path).empty());
 }
 
 TEST(FlightRecorderTest, RejectsBadConfig) {
@@ -91,6 +94,9 @@ TEST(FlightRecorderTest, RejectsBadConfig) {
   EXPECT_THROW(FlightRecorder(cfg, test::makeScene()), std::invalid_argument);
   cfg = smallConfig();
   cfg.fps = 0.0;
+  EXPECT_THROW(FlightRecorder(cfg, test::makeScene()), std::invalid_argument);
+  cfg = smallConfig();
+  cfg.video_crf = 52;  // libx264 takes 0..51
   EXPECT_THROW(FlightRecorder(cfg, test::makeScene()), std::invalid_argument);
 }
 

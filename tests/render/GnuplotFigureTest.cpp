@@ -154,6 +154,32 @@ TEST_F(GnuplotFigureTest, GivenGnuplotFailsWhenWrittenThenItsExitStatusIsReporte
   EXPECT_FALSE(fs::exists(png));
 }
 
+// A full disk: gnuplot's cairo terminals exit 0 with the figure cut short (measured on a 64 KiB
+// tmpfs). A stand-in gnuplot does the same on purpose here.
+TEST_F(GnuplotFigureTest, GivenGnuplotCutsTheFigureShortWhenWrittenThenErrorAndNoFile) {
+  const fs::path fake = dir_ / "short-gnuplot";
+  {
+    std::ofstream sh(fake);
+    sh << "#!/bin/sh\n"
+       << "out=$(sed -n \"s/^set output '\\(.*\\)'$/\\1/p\" | head -n 1)\n"
+       << "printf '\\211PNG\\r\\n\\032\\nhalf a figure' > \"$out\"\n";
+  }
+  fs::permissions(fake, fs::perms::owner_all);
+  GnuplotFigure figure;
+  figure.addRun(writeRun("a", 0.3), "a");
+  figure.setGnuplotExecutable(fake.string());
+  const fs::path png = dir_ / "fig.png";
+  try {
+    figure.write(png.string());
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("incomplete"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(png.string()), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(png));
+  EXPECT_FALSE(leftoverTemporaries());
+}
+
 TEST_F(GnuplotFigureTest, GivenUnknownExtensionWhenWrittenThenInvalidArgument) {
   GnuplotFigure figure;
   figure.addRun(writeRun("a", 0.3), "a");

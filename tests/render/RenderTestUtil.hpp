@@ -2,11 +2,14 @@
 // Shared helpers for the render tests: a plausible sample and a temporary directory.
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "engine/SimSample.hpp"
 #include "render/SceneInfo.hpp"
@@ -68,6 +71,40 @@ struct TempDir {
     std::error_code ec;
     std::filesystem::remove_all(path, ec);
   }
+};
+
+/// Files in `dir` (recursively) whose name holds ".tmp": temporaries left behind.
+inline std::vector<std::string> temporariesIn(const std::filesystem::path& dir) {
+  std::vector<std::string> found;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    if (e.path().filename().string().find(".tmp") != std::string::npos) {
+      found.push_back(e.path().string());
+    }
+  }
+  return found;
+}
+
+/// While alive, writes beyond `bytes` into any regular file fail with EFBIG (RLIMIT_FSIZE, with
+/// SIGXFSZ ignored): a full disk, without root or a special file system.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(rlim_t bytes) {
+    getrlimit(RLIMIT_FSIZE, &saved_);
+    old_handler_ = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit limit = saved_;
+    limit.rlim_cur = bytes;
+    setrlimit(RLIMIT_FSIZE, &limit);
+  }
+  ~FileSizeLimit() {
+    setrlimit(RLIMIT_FSIZE, &saved_);
+    std::signal(SIGXFSZ, old_handler_);
+  }
+  FileSizeLimit(const FileSizeLimit&) = delete;
+  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+
+ private:
+  rlimit saved_{};
+  void (*old_handler_)(int) = nullptr;
 };
 
 }  // namespace slungsim::test
