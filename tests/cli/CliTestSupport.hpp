@@ -1,15 +1,24 @@
 #pragma once
 // Runs the slungsim binary as a user would and captures exit code and output.
 
+#include <fcntl.h>
+#include <poll.h>
+#include <spawn.h>
+#include <sys/inotify.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
+#include <vector>
+
+extern char** environ;
 
 namespace slungsim::testing {
 
@@ -49,6 +58,68 @@ struct TempDir {
   }
   ~TempDir() { std::filesystem::remove_all(path); }
 };
+
+/// Waits until `ready()` holds, re-checking it each time an entry of `dir` is created, written,
+/// closed or renamed (inotify), never on a fixed interval. `dir` must exist. Returns false if
+/// `timeout` passes first.
+inline bool waitForPath(const std::filesystem::path& dir, const std::function<bool()>& ready,
+                        std::chrono::milliseconds timeout) {
+  const int fd = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+  if (fd < 0) return ready();
+  inotify_add_watch(
+      fd, dir.c_str(),
+      IN_CREATE | IN_MODIFY | IN_CLOSE_WRITE | IN_MOVED_TO | IN_MOVED_FROM | IN_DELETE);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  bool ok = ready();  // after the watch: no event between this check and poll() is lost
+  while (!ok) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) break;
+    pollfd p{fd, POLLIN, 0};
+    if (poll(&p, 1, static_cast<int>(left.count())) > 0) {
+      alignas(inotify_event) char events[4096];
+      while (read(fd, events, sizeof events) > 0) {
+      }
+    }
+    ok = ready();
+  }
+  close(fd);
+  return ok;
+}
+
+/// Size of `path` in bytes, or -1 if it does not exist.
+inline long long fileSize(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  return ec ? -1 : static_cast<long long>(size);
+}
+
+/// Starts slungsim with `args` (one word each) without waiting, stdout to /dev/null and stderr to
+/// `stderr_path`. Returns the pid (-1 if it could not start).
+inline pid_t spawnCli(const std::vector<std::string>& args,
+                      const std::filesystem::path& stderr_path) {
+  std::vector<std::string> words = {SLUNGSIM_CLI_PATH};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
+
+/// Waits for a process started by spawnCli(); its exit code, or -1 if it did not exit normally.
+inline int waitExitCode(pid_t pid) {
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
 
 inline std::string world(const std::string& name) {
   return std::string(SLUNGSIM_SOURCE_DIR) + "/worlds/" + name + ".yaml";

@@ -16,17 +16,19 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "cli/CliTestSupport.hpp"
 #include "render/VideoProbe.hpp"
-
-extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
 using slungsim::VideoProbe;
+using slungsim::testing::fileSize;
+using slungsim::testing::spawnCli;
+using slungsim::testing::waitExitCode;
+using slungsim::testing::waitForPath;
 
 struct CliResult {
   int exit_code = -1;
@@ -66,9 +68,10 @@ class RenderCliTest : public ::testing::Test {
     return n;
   }
 
+  /// Any temporary (NAME.tmp<pid>) left in `dir`?
   static bool anyTmpLeft(const fs::path& dir) {
     for (const auto& e : fs::recursive_directory_iterator(dir)) {
-      if (e.path().extension() == ".tmp") return true;
+      if (e.path().filename().string().find(".tmp") != std::string::npos) return true;
     }
     return false;
   }
@@ -147,31 +150,19 @@ TEST_F(RenderCliTest, RunWithVideoRendersInTheSamePassAtTheDefaultFps) {
 }
 
 TEST_F(RenderCliTest, InterruptFinishesAValidVideoWithTheFramesSoFar) {
-  const std::string out = dir_.string();
-  std::vector<std::string> words = {
-      SLUNGSIM_CLI_PATH, "render", "hover",    "--set", "duration_s=60", "--out", out,
-      "--width",         "320",    "--height", "180",   "--fps",         "25"};
-  std::vector<char*> argv;
-  for (std::string& w : words) argv.push_back(w.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 2, (dir_ / "stderr.txt").c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
-  // Wait until it is rendering (the temporary MP4 exists), then Ctrl-C.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (!fs::exists(dir_ / "flight.mp4.tmp") && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const pid_t pid = spawnCli({"render", "hover", "--set", "duration_s=60", "--out", dir_.string(),
+                              "--width", "320", "--height", "180", "--fps", "25"},
+                             dir_ / "stderr.txt");
+  ASSERT_GT(pid, 0);
+  // Ctrl-C once frames are being encoded: the encoder's own temporary has received data (avio
+  // flushes in 32 KiB blocks, about 50 frames at this size).
+  const fs::path tmp = dir_ / ("flight.mp4.tmp" + std::to_string(pid));
+  const bool encoding = waitForPath(
+      dir_, [&] { return fileSize(tmp) > 4096; }, std::chrono::seconds(60));
   ::kill(pid, SIGINT);
-  int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const int exit_code = waitExitCode(pid);
+  ASSERT_TRUE(encoding) << "no encoded frames in " << tmp << " after 60 s";
+  EXPECT_EQ(exit_code, 130);
   const fs::path video = dir_ / "flight.mp4";
   ASSERT_TRUE(fs::exists(video));
   const VideoProbe p = VideoProbe::probe(video.string());
@@ -179,6 +170,65 @@ TEST_F(RenderCliTest, InterruptFinishesAValidVideoWithTheFramesSoFar) {
   EXPECT_LT(p.frames_decoded, 1501);
   EXPECT_TRUE(fs::exists(dir_ / "summary.json"));
   EXPECT_FALSE(anyTmpLeft(dir_));
+}
+
+// Two renders into one --out used to share flight.mp4.tmp (10/10 broken videos): each process
+// now has its own temporary, so both finish and the last rename leaves a whole video.
+TEST_F(RenderCliTest, TwoConcurrentRendersIntoOneFolderBothLeaveAValidVideo) {
+  const std::vector<std::string> args = {"render",   "hover",       "--set",   "duration_s=1",
+                                         "--out",    dir_.string(), "--width", "320",
+                                         "--height", "180",         "--fps",   "25"};
+  const pid_t a = spawnCli(args, dir_ / "stderr_a.txt");
+  const pid_t b = spawnCli(args, dir_ / "stderr_b.txt");
+  ASSERT_GT(a, 0);
+  ASSERT_GT(b, 0);
+  const int exit_a = waitExitCode(a);
+  const int exit_b = waitExitCode(b);
+  std::ifstream err_a(dir_ / "stderr_a.txt"), err_b(dir_ / "stderr_b.txt");
+  std::stringstream text;
+  text << err_a.rdbuf() << err_b.rdbuf();
+  EXPECT_EQ(exit_a, 0) << text.str();
+  EXPECT_EQ(exit_b, 0) << text.str();
+  const VideoProbe p = VideoProbe::probe((dir_ / "flight.mp4").string());
+  EXPECT_EQ(p.frames_decoded, 26);
+  EXPECT_EQ(p.codec_name, "h264");
+  EXPECT_TRUE(fs::exists(dir_ / "telemetry.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "summary.json"));
+  EXPECT_FALSE(anyTmpLeft(dir_));
+}
+
+// Every bad video option is a usage error (exit 2) found before the output folder is created
+// or anything is simulated.
+TEST_F(RenderCliTest, EveryBadVideoOptionIsBadInputBeforeAnythingIsCreated) {
+  const fs::path out = dir_ / "out";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--fps 1e-300", "--fps"},
+      {"--fps -25", "--fps"},
+      {"--fps nan", "--fps"},
+      {"--fps inf", "--fps"},
+      {"--fps 5000", "--fps"},
+      {"--fps 7", "--fps"},
+      {"--x264-preset bogus", "--x264-preset"},
+      {"--width 0", "--width"},
+      {"--width 100000", "--width"},
+      {"--height -180", "--height"},
+      {"--width 321", "--width"},
+      {"--height 15", "--height"},
+      {"--camera drone", "--camera"},
+      {"--aa ssaa", "--aa"},
+      {"--width abc", "--width"}};
+  for (const auto& [option, name] : cases) {
+    const CliResult r =
+        cli("render hover --set duration_s=0.2 --out '" + out.string() + "' " + option);
+    EXPECT_EQ(r.exit_code, 2) << option << ": " << r.stderr_text;
+    EXPECT_NE(r.stderr_text.find(name), std::string::npos) << option << ": " << r.stderr_text;
+    EXPECT_FALSE(fs::exists(out)) << option << " created the output folder";
+  }
+  // The same rules on run --video: nothing written, no simulation.
+  const CliResult r = cli("run hover --set duration_s=0.2 --out '" + out.string() + "' --video '" +
+                          (out / "v.mp4").string() + "' --fps 1e-300");
+  EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace
