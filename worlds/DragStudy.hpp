@@ -25,7 +25,7 @@ struct DragStudyOptions {
   std::vector<double> cd_area_m2 = {0.0, 5e-4, 1e-3, 2e-3, 5e-3};  ///< payload C_d*A [m^2]
   std::vector<double> wind_speeds_m_s = {0.0, 5.0, 10.0};          ///< mean wind [m/s]
   std::vector<double> gains_m_s_rad = {0.0, 1.0};                  ///< k_alpha
-  std::string out_dir;  ///< empty = write nothing; else DIR/drag_study.csv and DIR/drag_study.md
+  std::string out_dir;  ///< empty = none; else DIR/drag_study.csv + .md, renamed in together
   int threads = 2;      ///< worker threads; results do not depend on it
   const std::atomic<bool>* stop_requested = nullptr;
   DecayFitOptions fit;  ///< start_s / end_s are set per excitation

@@ -230,11 +230,13 @@ TEST_F(FaultInjectionTest, StudyDragOnAFullDiskExitsOneAndLeavesNoPartialPair) {
   });
 }
 
-// The quick reproduction writes ~20 MB of runs, then figures, then report.md: run out of space
-// in the figures and at the very end (running out in the first run is the `run` case above).
+// One quick case of the reproduction writes its run (~1 MB), then two figures, then report.md:
+// run out of space in the figures and at the very end (in the run is the `run` case above).
 TEST_F(FaultInjectionTest, ReproduceOnAFullDiskExitsOneAndLeavesNothingIncomplete) {
   expectEveryFullDiskFailsCleanly(
-      [](const fs::path& root) { return "reproduce --quick --out " + quoted(root / "out"); },
+      [](const fs::path& root) {
+        return "reproduce --quick --case hover-sm --out " + quoted(root / "out");
+      },
       [](const fs::path& ref_out) {
         const std::size_t runs = pagesOf(ref_out / "runs");
         const std::size_t figures = pagesOf(ref_out / "figures");
