@@ -1,7 +1,9 @@
 #pragma once
 // Runs the slungsim binary as a user would and captures exit code and output.
 
+#include <fcntl.h>
 #include <poll.h>
+#include <spawn.h>
 #include <sys/inotify.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,6 +16,9 @@
 #include <functional>
 #include <sstream>
 #include <string>
+#include <vector>
+
+extern char** environ;
 
 namespace slungsim::testing {
 
@@ -54,37 +59,75 @@ struct TempDir {
   ~TempDir() { std::filesystem::remove_all(path); }
 };
 
-/// Waits, without polling on a timer, until `ready()` is true: re-checks after every change to
-/// the files of `dir` (inotify) or to the process `pid` (its exit). Returns false on timeout or
-/// when `pid` (if > 0) exits first. Tests wait for events this way, never for a fixed time.
+/// Waits until `ready()` holds, re-checking it each time an entry of `dir` is created, written,
+/// closed or renamed (inotify), never on a fixed interval. `dir` must exist. Returns false if
+/// `timeout` passes first, or if the process `pid` (when > 0) exits first (checked at least every
+/// 100 ms: a process may exit without touching `dir`).
 inline bool waitFor(const std::filesystem::path& dir, const std::function<bool()>& ready,
                     std::chrono::milliseconds timeout, pid_t pid = 0) {
-  const int fd = inotify_init1(IN_CLOEXEC | IN_NONBLOCK);
-  if (fd < 0) return false;
-  inotify_add_watch(fd, dir.c_str(), IN_CREATE | IN_MODIFY | IN_MOVED_TO | IN_CLOSE_WRITE);
+  const int fd = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+  if (fd < 0) return ready();
+  inotify_add_watch(
+      fd, dir.c_str(),
+      IN_CREATE | IN_MODIFY | IN_CLOSE_WRITE | IN_MOVED_TO | IN_MOVED_FROM | IN_DELETE);
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  bool ok = false;
-  while (!(ok = ready())) {
-    if (pid > 0 && ::waitpid(pid, nullptr, WNOHANG | WNOWAIT | __WALL) == pid) break;
+  bool ok = ready();  // after the watch: no event between this check and poll() is lost
+  while (!ok) {
+    if (pid > 0) {
+      siginfo_t info{};  // has it exited? (WNOWAIT: leave it to the caller to reap)
+      if (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+          info.si_pid == pid) {
+        break;
+      }
+    }
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
         deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) break;
     pollfd p{fd, POLLIN, 0};
-    // Wake on a file event; re-check the child at least every 100 ms (it may exit quietly).
-    if (::poll(&p, 1, static_cast<int>(std::min<long>(left.count(), 100))) > 0) {
-      std::array<char, 4096> events{};
-      while (::read(fd, events.data(), events.size()) > 0) {
+    const long wait_ms = pid > 0 ? std::min<long>(left.count(), 100) : left.count();
+    if (poll(&p, 1, static_cast<int>(wait_ms)) > 0) {
+      alignas(inotify_event) char events[4096];
+      while (read(fd, events, sizeof events) > 0) {
       }
     }
+    ok = ready();
   }
-  ::close(fd);
+  close(fd);
   return ok;
 }
 
-inline std::uintmax_t fileSize(const std::filesystem::path& path) {
+/// Size of `path` in bytes, or -1 if it does not exist.
+inline long long fileSize(const std::filesystem::path& path) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
-  return ec ? 0 : size;
+  return ec ? -1 : static_cast<long long>(size);
+}
+
+/// Starts slungsim with `args` (one word each) without waiting, stdout to /dev/null and stderr to
+/// `stderr_path`. Returns the pid (-1 if it could not start).
+inline pid_t spawnCli(const std::vector<std::string>& args,
+                      const std::filesystem::path& stderr_path) {
+  std::vector<std::string> words = {SLUNGSIM_CLI_PATH};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
+
+/// Waits for a process started by spawnCli(); its exit code, or -1 if it did not exit normally.
+inline int waitExitCode(pid_t pid) {
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 inline std::string world(const std::string& name) {
