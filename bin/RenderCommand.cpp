@@ -58,6 +58,7 @@ int commandRender(const RenderArgs& a) {
   RunOptions options;
   options.out_dir = a.out_dir;
   options.stop_requested = &stopRequested();
+  options.keep_samples = false;  // streamed to disk: memory does not grow with the duration
   options.observers.push_back(recording.observer());
   const RunOutput out = runScenario(sc, options);
   recording.finish();
