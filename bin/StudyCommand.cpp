@@ -1,4 +1,4 @@
-// slungsim study drag: the drag-effect study (worlds/DragStudy.hpp).
+// slungsim study drag: the drag-effect study (studies/DragStudy.hpp).
 
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -6,7 +6,7 @@
 
 #include "Command.hpp"
 #include "ExitCodes.hpp"
-#include "worlds/DragStudy.hpp"
+#include "studies/DragStudy.hpp"
 
 namespace slungsim::cli {
 namespace {

@@ -1,5 +1,8 @@
 #include "engine/RunResult.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace slungsim {
 
 std::string_view toString(RunStatus status) {
@@ -14,6 +17,14 @@ std::string_view toString(RunStatus status) {
       return "interrupted";
   }
   return "unknown";
+}
+
+RunStatus runStatusFromString(std::string_view text) {
+  for (RunStatus s : {RunStatus::Completed, RunStatus::Diverged, RunStatus::RodLimitHit,
+                      RunStatus::Interrupted}) {
+    if (toString(s) == text) return s;
+  }
+  throw std::invalid_argument("unknown run status '" + std::string(text) + "'");
 }
 
 }  // namespace slungsim

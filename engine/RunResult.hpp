@@ -10,6 +10,8 @@ namespace slungsim {
 enum class RunStatus { Completed, Diverged, RodLimitHit, Interrupted };
 
 std::string_view toString(RunStatus status);
+/// The inverse of toString; throws std::invalid_argument for any other text.
+RunStatus runStatusFromString(std::string_view text);
 
 struct RunResult {
   RunStatus status = RunStatus::Completed;

@@ -1,8 +1,8 @@
 #pragma once
 // The drag-effect study (issue 3): how much does drag on the slung mass damp the swing, compared
 // with the paper's alpha feedback? For every (payload C_d*A, wind speed, alpha-feedback gain) the
-// base scenario is re-loaded with --set style overrides and run once (runScenario); that run
-// holds both excitations (worlds/drag-study.yaml):
+// base scenario is run once with --set style overrides, as one sweep (studies/SweepRunner.hpp,
+// the runs in DIR/sweep); that run holds both excitations (worlds/drag-study.yaml):
 //   "initial_swing": the swing from alpha(0), over [0, reference start) (the hover before the
 //   ramp); "abrupt_stop":   the swing after the reference's first abrupt stop, to the end of the
 //   run.
@@ -15,7 +15,8 @@
 #include <vector>
 
 #include "engine/RunResult.hpp"
-#include "worlds/DecayFit.hpp"
+#include "studies/DecayFit.hpp"
+#include "studies/Experiment.hpp"
 
 namespace slungsim {
 
@@ -57,6 +58,10 @@ class DragStudy {
  public:
   /// Throws ScenarioError / std::invalid_argument for a bad scenario, override or grid value.
   static DragStudyResult run(const DragStudyOptions& options);
+  /// The study's runs as an experiment (the default options give
+  /// studies/experiments/drag-study.yaml): C_d*A as the sphere diameter at `mass_cd`, then wind
+  /// speed, then gain, every run keeping its telemetry.
+  static Experiment experiment(const DragStudyOptions& options, double mass_cd);
   /// The CSV columns, in file order.
   static const std::vector<std::string>& columns();
   static std::string defaultScenarioPath();

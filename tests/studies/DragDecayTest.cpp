@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "worlds/DecayFit.hpp"
-#include "worlds/DragStudy.hpp"
+#include "studies/DecayFit.hpp"
+#include "studies/DragStudy.hpp"
 #include "worlds/ScenarioLoader.hpp"
 #include "worlds/ScenarioRunner.hpp"
 

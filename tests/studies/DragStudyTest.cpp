@@ -1,6 +1,10 @@
-#include "worlds/DragStudy.hpp"
+#include "studies/DragStudy.hpp"
 
 #include <gtest/gtest.h>
+
+#include "engine/Telemetry.hpp"
+#include "worlds/ScenarioLoader.hpp"
+#include "worlds/ScenarioRunner.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -90,6 +94,58 @@ TEST(DragStudy, RejectsNegativeGridValues) {
   DragStudyOptions o = tinyGrid();
   o.cd_area_m2 = {-0.001};
   EXPECT_THROW(DragStudy::run(o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace slungsim
+
+namespace slungsim {
+namespace {
+
+TEST(DragStudy, ItsRunsAreTheShippedExperimentFile) {
+  // The study's default grid, built in code, is run for run the shipped experiment file.
+  const Experiment in_code = DragStudy::experiment(DragStudyOptions{}, 0.47);
+  const Experiment shipped = ExperimentLoader::loadFile(std::string(SLUNGSIM_SOURCE_DIR) +
+                                                        "/studies/experiments/drag-study.yaml");
+  const auto a = expandRuns(in_code), b = expandRuns(shipped);
+  ASSERT_EQ(a.size(), 30u);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].id, b[i].id) << i;
+    EXPECT_EQ(a[i].overrides, b[i].overrides) << i;
+  }
+  EXPECT_EQ(in_code.keep_telemetry, shipped.keep_telemetry);
+}
+
+TEST(DragStudy, OnTheSweepEngineItFitsTheSameNumbersAsFromTheRunInMemory) {
+  // GIVEN one study point run through the sweep (telemetry written, read back for the fit)
+  DragStudyOptions o = tinyGrid();
+  o.cd_area_m2 = {0.003};
+  const DragStudyResult study = DragStudy::run(o);
+  ASSERT_EQ(study.cases.size(), 2u);
+  // WHEN the same run is made directly, its samples kept in memory (how the study fitted before)
+  std::vector<std::string> overrides = o.overrides;
+  overrides.push_back("drag.mass_diameter_m=" + formatNumber(study.cases[0].mass_diameter_m));
+  overrides.push_back("wind.mean.speed_m_s=5");
+  overrides.push_back("controller.gains.k_alpha_m_s_rad=1");
+  const RunOutput direct =
+      runScenario(ScenarioLoader::loadFile(DragStudy::defaultScenarioPath(), overrides));
+  std::vector<double> t, a;
+  for (const SimSample& s : direct.telemetry.samples()) {
+    if (!t.empty() && !(s.t_s > t.back())) continue;
+    t.push_back(s.t_s);
+    a.push_back(s.alpha_rad);
+  }
+  // THEN the initial-swing fit over the study's window is the same to the last bit
+  DecayFitOptions fit;
+  fit.start_s = study.cases[0].window_start_s;
+  fit.end_s = study.cases[0].window_end_s;
+  fit.start_is_extremum = true;  // released from rest at t = 0
+  const DecayEstimate expected = DecayFit::fit(t, a, fit);
+  ASSERT_TRUE(expected.valid);
+  EXPECT_EQ(study.cases[0].fit.decay_rate_1_s, expected.decay_rate_1_s);
+  EXPECT_EQ(study.cases[0].fit.peak_abs_rad, expected.peak_abs_rad);
+  EXPECT_EQ(study.cases[0].fit.amplitudes_used, expected.amplitudes_used);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "worlds/DragStudy.hpp"
+#include "studies/DragStudy.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -8,13 +8,15 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <future>
+#include <fstream>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
 #include "engine/Telemetry.hpp"
+#include "studies/SweepRunner.hpp"
 #include "worlds/ScenarioLoader.hpp"
 #include "worlds/ScenarioRunner.hpp"
 
@@ -38,6 +40,11 @@ std::string fmt(double v) {
   return formatNumber(v);
 }
 
+/// The sphere diameter that gives `cd_area_m2` at drag coefficient `mass_cd`.
+double diameterFor(double cd_area_m2, double mass_cd) {
+  return cd_area_m2 > 0.0 ? std::sqrt(4.0 * cd_area_m2 / (kPi * mass_cd)) : 0.0;
+}
+
 void requireFiniteNonNegative(const std::vector<double>& values, const char* what) {
   if (values.empty()) throw std::invalid_argument(std::string(what) + ": the list is empty");
   for (double v : values) {
@@ -48,29 +55,48 @@ void requireFiniteNonNegative(const std::vector<double>& values, const char* wha
   }
 }
 
-PointResult runPoint(const std::string& path, const std::vector<std::string>& user_overrides,
-                     double mass_cd, const GridPoint& p, const DragStudyOptions& options) {
-  const double diameter_m =
-      p.cd_area_m2 > 0.0 ? std::sqrt(4.0 * p.cd_area_m2 / (kPi * mass_cd)) : 0.0;
-  std::vector<std::string> overrides = user_overrides;
-  overrides.push_back("drag.mass_diameter_m=" + fmt(diameter_m));
-  overrides.push_back("wind.mean.speed_m_s=" + fmt(p.wind_speed_m_s));
-  overrides.push_back("controller.gains.k_alpha_m_s_rad=" + fmt(p.k_alpha_m_s_rad));
-  const Scenario sc = ScenarioLoader::loadFile(path, overrides);
+/// alpha(t) of a finished run, from its telemetry.csv (numbers read back to the same doubles).
+struct Series {
+  std::vector<double> t_s, alpha_rad;
+};
 
-  RunOptions run_options;
-  run_options.stop_requested = options.stop_requested;
-  const RunOutput out = runScenario(sc, run_options);
-
-  std::vector<double> t_s, alpha;
-  t_s.reserve(out.telemetry.samples().size());
-  alpha.reserve(out.telemetry.samples().size());
-  for (const SimSample& s : out.telemetry.samples()) {
-    if (!t_s.empty() && !(s.t_s > t_s.back())) continue;  // the final sample may repeat
-    t_s.push_back(s.t_s);
-    alpha.push_back(s.alpha_rad);
+Series readAlpha(const std::filesystem::path& csv_path) {
+  std::ifstream in(csv_path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + csv_path.string());
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream names(line);
+  for (std::string name; std::getline(names, name, ',');) header.push_back(name);
+  const auto column = [&](const char* name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::runtime_error(csv_path.string() + ": no column " + name);
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t t_col = column("t"), a_col = column("alpha");
+  Series out;
+  while (std::getline(in, line)) {
+    double t = 0.0, a = 0.0;
+    std::size_t col = 0, at = 0;
+    while (at <= line.size() && col <= std::max(t_col, a_col)) {
+      const std::size_t end = std::min(line.find(',', at), line.size());
+      if (col == t_col) t = std::strtod(line.c_str() + at, nullptr);
+      if (col == a_col) a = std::strtod(line.c_str() + at, nullptr);
+      at = end + 1;
+      ++col;
+    }
+    if (!out.t_s.empty() && !(t > out.t_s.back())) continue;  // the final sample may repeat
+    out.t_s.push_back(t);
+    out.alpha_rad.push_back(a);
   }
-  const double t_end_s = out.result.t_end_s;
+  return out;
+}
+
+PointResult analysePoint(const Scenario& sc, const Series& series, RunStatus status, double t_end_s,
+                         double mass_cd, const GridPoint& p, const DragStudyOptions& options) {
+  const double diameter_m = diameterFor(p.cd_area_m2, mass_cd);
+  const std::vector<double>& t_s = series.t_s;
+  const std::vector<double>& alpha = series.alpha_rad;
   const auto reference = makeReference(sc.reference);
   const std::vector<double> stops = reference->abruptChangeTimes_s(
       sc.setup.sim.duration_s, 1.0 / sc.setup.sim.rates.logRate_hz());
@@ -79,7 +105,7 @@ PointResult runPoint(const std::string& path, const std::vector<std::string>& us
                                  : std::min(t_end_s, sc.reference.start_s);
 
   PointResult result;
-  result.interrupted = out.result.status == RunStatus::Interrupted;
+  result.interrupted = status == RunStatus::Interrupted;
   auto addCase = [&](const char* excitation, double start_s, double end_s) {
     DragStudyCase c;
     c.excitation = excitation;
@@ -102,7 +128,7 @@ PointResult runPoint(const std::string& path, const std::vector<std::string>& us
       fit.min_amplitudes = std::max(fit.min_amplitudes, 3);
     }
     c.fit = DecayFit::fit(t_s, alpha, fit);
-    c.status = out.result.status;
+    c.status = status;
     result.cases.push_back(std::move(c));
   };
   addCase(kInitialSwing, 0.0, swing_end_s);
@@ -150,7 +176,7 @@ std::string markdownText(const DragStudyOptions& options, const std::string& pat
   }
   os << ". Decay rate sigma [1/s] of the slung angle alpha: log-linear least-squares fit to the "
         "peaks of alpha about its equilibrium while the swing still crosses it "
-        "(worlds/DecayFit.hpp); `n/a` = too few peaks above the noise floor (2 needed for the "
+        "(studies/DecayFit.hpp); `n/a` = too few peaks above the noise floor (2 needed for the "
         "initial swing, released from rest; 3 after the abrupt stop, where the rod first comes "
         "off its pi/4 stop). Columns: mean wind speed V [m/s] and "
         "alpha-feedback gain k_alpha [m/(s rad)]. In brackets: the linear estimate of the drag "
@@ -267,6 +293,24 @@ std::string DragStudy::defaultScenarioPath() {
   return std::string(SLUNGSIM_WORLDS_DIR) + "/drag-study.yaml";
 }
 
+Experiment DragStudy::experiment(const DragStudyOptions& options, double mass_cd) {
+  Experiment e;
+  e.name = "drag-study";
+  e.source_path = "slungsim study drag";
+  e.base = options.scenario_path.empty() ? "drag-study" : options.scenario_path;
+  e.base_path = options.scenario_path.empty() ? defaultScenarioPath()
+                                              : ScenarioLoader::resolve(options.scenario_path);
+  e.fixed_set = options.overrides;
+  SweptKey diameter{"drag.mass_diameter_m", {}}, wind{"wind.mean.speed_m_s", {}},
+      gain{"controller.gains.k_alpha_m_s_rad", {}};
+  for (double cda : options.cd_area_m2) diameter.values.push_back(fmt(diameterFor(cda, mass_cd)));
+  for (double v : options.wind_speeds_m_s) wind.values.push_back(fmt(v));
+  for (double k : options.gains_m_s_rad) gain.values.push_back(fmt(k));
+  e.grid = {diameter, wind, gain};
+  e.keep_telemetry = true;
+  return e;
+}
+
 DragStudyResult DragStudy::run(const DragStudyOptions& options) {
   requireFiniteNonNegative(options.cd_area_m2, "drag study C_d*A values");
   requireFiniteNonNegative(options.wind_speeds_m_s, "drag study wind speeds");
@@ -290,24 +334,45 @@ DragStudyResult DragStudy::run(const DragStudyOptions& options) {
       for (double k : options.gains_m_s_rad) grid.push_back({cda, v, k});
     }
   }
-  // Each grid point is an independent Simulation; workers take points in turn and store the
-  // result at the point's index, so the output does not depend on the number of threads.
-  std::vector<PointResult> results(grid.size());
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < grid.size(); i = next++) {
-      if (options.stop_requested && options.stop_requested->load()) {
-        results[i].interrupted = true;
-        continue;
-      }
-      results[i] = runPoint(path, options.overrides, mass_cd, grid[i], options);
+  // The runs are a sweep (studies/SweepRunner.hpp) in DIR/sweep: one run per grid point, in the
+  // grid's order, each keeping its telemetry for the fit. Without a DIR, a temporary folder.
+  const Experiment e = experiment(options, mass_cd);
+  const std::vector<SweepRun> runs = expandRuns(e);
+  validateRuns(e, runs);
+  const bool scratch = options.out_dir.empty();
+  const std::filesystem::path sweep_dir =
+      scratch ? std::filesystem::temp_directory_path() /
+                    ("slungsim-drag-study-" + std::to_string(::getpid()))
+              : std::filesystem::path(options.out_dir) / "sweep";
+  struct RemoveScratch {
+    std::filesystem::path dir;
+    ~RemoveScratch() {
+      std::error_code ec;
+      if (!dir.empty()) std::filesystem::remove_all(dir, ec);
     }
-  };
-  const int n_threads = std::min<int>(options.threads, static_cast<int>(grid.size()));
-  std::vector<std::future<void>> futures;
-  for (int i = 1; i < n_threads; ++i) futures.push_back(std::async(std::launch::async, worker));
-  worker();
-  for (auto& f : futures) f.get();  // rethrows a worker's exception
+  } remove_scratch{scratch ? sweep_dir : std::filesystem::path()};
+  SweepOptions sweep;
+  sweep.out_dir = sweep_dir.string();
+  sweep.jobs = options.threads;
+  sweep.stop_requested = options.stop_requested;
+  (void)runSweep(e, runs, sweep);
+
+  const std::string hash = experimentHash(e, runs);
+  std::vector<PointResult> results(grid.size());
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const SweepRun& run = runs[i];
+    if (!runIsComplete(sweep.out_dir, run, hash)) {
+      results[i].interrupted = true;
+      continue;
+    }
+    const std::filesystem::path dir = sweep_dir / "runs" / run.id;
+    const auto summary = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
+    const Scenario sc = ScenarioLoader::loadFile(path, run.overrides);
+    results[i] =
+        analysePoint(sc, readAlpha(dir / "telemetry.csv"),
+                     runStatusFromString(summary.at("status").get<std::string>()),
+                     summary.at("simulated_time_s").get<double>(), mass_cd, grid[i], options);
+  }
 
   DragStudyResult out;
   for (PointResult& r : results) {

@@ -1,4 +1,4 @@
-#include "worlds/DecayFit.hpp"
+#include "studies/DecayFit.hpp"
 
 #include <algorithm>
 #include <cmath>
