@@ -1,0 +1,32 @@
+#pragma once
+// Checks and wording for text the user typed: UTF-8 validity, printable echoes of bad bytes, and
+// "did you mean ..." suggestions by edit distance (worlds, key paths, gain names, cases).
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace slungsim {
+
+/// True if `text` is well-formed UTF-8 (no overlongs, no surrogates, <= U+10FFFF).
+bool isValidUtf8(std::string_view text);
+/// Offset of the first byte that does not start a valid UTF-8 sequence, or npos.
+std::size_t firstInvalidUtf8(std::string_view text);
+
+/// `text` with every byte that is not printable ASCII or part of valid UTF-8 written as \xHH,
+/// so a message that echoes user input stays valid UTF-8 itself.
+std::string printable(std::string_view text);
+
+/// Levenshtein distance (insertions, deletions, substitutions).
+std::size_t editDistance(std::string_view a, std::string_view b);
+
+/// The candidate closest to `word`, if it is close enough to be a likely typo; else "".
+std::string closestMatch(std::string_view word, const std::vector<std::string>& candidates);
+
+/// "; did you mean 'x'?" for the closest candidate, or "" when none is close.
+std::string didYouMean(std::string_view word, const std::vector<std::string>& candidates);
+
+/// "a, b, c".
+std::string joinNames(const std::vector<std::string>& names);
+
+}  // namespace slungsim
