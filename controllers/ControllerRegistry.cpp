@@ -1,9 +1,47 @@
 #include "controllers/ControllerRegistry.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace slungsim {
+namespace {
+
+std::string formatGain(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  return buffer;
+}
+
+}  // namespace
+
+bool GainDomain::accepts(double v) const {
+  if (!std::isfinite(v)) return false;
+  if (flag) return v == 0.0 || v == 1.0;
+  return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+}
+
+std::string GainDomain::expectation() const {
+  if (flag) return "0 or 1";
+  return "a number in " + std::string(lo_open ? "(" : "[") + formatGain(lo) + ", " +
+         formatGain(hi) + (hi_open ? ")" : "]");
+}
+
+const GainSpec* ControllerEntry::gain(const std::string& gain_name) const {
+  auto it = std::find_if(gains.begin(), gains.end(),
+                         [&](const GainSpec& g) { return g.name == gain_name; });
+  return it == gains.end() ? nullptr : &*it;
+}
+
+void ControllerEntry::restrict(const std::vector<std::string>& names, const GainDomain& domain) {
+  for (const std::string& n : names) {
+    auto it =
+        std::find_if(gains.begin(), gains.end(), [&](const GainSpec& g) { return g.name == n; });
+    if (it == gains.end()) throw std::invalid_argument("controller '" + name + "': no gain " + n);
+    it->domain = domain;
+  }
+}
 
 GainValues ControllerEntry::resolveGains(const std::string& preset,
                                          const GainValues& explicit_values) const {
@@ -20,6 +58,12 @@ GainValues ControllerEntry::resolveGains(const std::string& preset,
         }
         throw std::invalid_argument("controller '" + name + "' has no gain '" + key + "' (" +
                                     origin + "); known gains: " + known);
+      }
+      const GainSpec* spec = gain(key);
+      if (!spec->domain.accepts(value)) {
+        throw std::invalid_argument("controller '" + name + "' gain '" + key + "' (" + origin +
+                                    "): expected " + spec->domain.expectation() + ", got " +
+                                    formatGain(value));
       }
       values[key] = value;
     }

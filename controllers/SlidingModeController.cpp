@@ -124,6 +124,8 @@ void registerSlidingModeController(ControllerRegistry& registry) {
     g.max_tilt_rad = v.at("max_tilt_rad");
     return std::make_unique<SlidingModeController>(plant, g);
   };
+  entry.restrict({"max_tilt_rad"}, GainDomain::open(0.0, M_PI / 2));
+  entry.restrict({"vertical_rate_scaled_by_mass"}, GainDomain::zeroOrOne());
   registry.add(std::move(entry));
 }
 
