@@ -8,7 +8,9 @@
 
 #include "engine/SlungPayload.hpp"
 #include "worlds/AeroSection.hpp"
+#include "worlds/InputText.hpp"
 #include "worlds/References.hpp"
+#include "worlds/ScenarioText.hpp"
 #include "worlds/YamlSection.hpp"
 
 namespace slungsim {
@@ -16,92 +18,24 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> splitPath(const std::string& path) {
-  std::vector<std::string> parts;
-  std::stringstream in(path);
-  std::string part;
-  while (std::getline(in, part, '.')) parts.push_back(part);
-  return parts;
-}
-
-bool isIndex(const std::string& s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
-
-/// Applies one "a.b.c=value" override; `value` is parsed as YAML (numbers, bools, lists).
-void applyOverride(YAML::Node& root, const std::string& assignment, YamlDocument& doc) {
-  const auto eq = assignment.find('=');
-  const std::string origin = "--set " + assignment;
-  if (eq == std::string::npos || eq == 0) {
-    throw ScenarioError(origin, "", "expected key.path=value");
-  }
-  const std::string key = assignment.substr(0, eq);
-  const std::vector<std::string> parts = splitPath(key);
-  if (std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); })) {
-    throw ScenarioError(origin, key, "empty path segment");
-  }
-  YAML::Node value;
-  try {
-    value = YAML::Load(assignment.substr(eq + 1));
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(origin, key, std::string("value is not valid YAML: ") + e.msg);
-  }
-  // yaml-cpp's Node::operator= assigns through to the referenced node; rebinding the cursor
-  // must use reset().
-  YAML::Node node;
-  node.reset(root);
-  // A numeric segment indexes an existing list; the list itself is given as a whole value.
-  auto element = [&](const YAML::Node& list, std::size_t i) {
-    std::string parent = parts[0];
-    for (std::size_t j = 1; j < i; ++j) parent += "." + parts[j];
-    if (!list.IsSequence()) {
-      throw ScenarioError(origin, key,
-                          "'" + parent + "' is not a list here; set the whole list, e.g. --set " +
-                              parent + "=[{...}]");
-    }
-    const std::size_t index = std::stoul(parts[i]);
-    if (index >= list.size()) {
-      throw ScenarioError(origin, key,
-                          "list index " + parts[i] + " out of range ('" + parent + "' has " +
-                              std::to_string(list.size()) + " elements)");
-    }
-    return index;
-  };
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node next;
-    if (i > 0 && isIndex(parts[i])) {
-      next.reset(node[element(node, i)]);
-    } else {
-      if (!node.IsMap() && !node.IsNull() && node.IsDefined()) {
-        throw ScenarioError(origin, key, "'" + parts[i - 1] + "' is not a mapping");
-      }
-      next.reset(node[parts[i]]);
-      if (!next.IsDefined() || next.IsNull()) {
-        node[parts[i]] = YAML::Node(YAML::NodeType::Map);
-        next.reset(node[parts[i]]);
-      }
-    }
-    node.reset(next);
-  }
-  if (parts.size() > 1 && isIndex(parts.back())) {
-    node[element(node, parts.size() - 1)] = value;
-  } else {
-    if (node.IsDefined() && !node.IsNull() && !node.IsMap()) {
-      throw ScenarioError(origin, key, "parent is not a mapping");
-    }
-    node[parts.back()] = value;
-  }
-  doc.overrides[key] = origin;
-}
+// Limits on the work one run may ask for (documented in worlds/README.md).
+constexpr double kMaxDuration_s = 1e7;
+constexpr double kMaxPhysicsRate_hz = 1e6;
+constexpr double kMaxTicks = 1e9;
+constexpr int kMaxLatencyPeriods = 1000;
+constexpr int kMaxSawtoothCycles = 1000000;
+const NumberRule kTilt = NumberRule::open(-M_PI / 2, M_PI / 2);
+const NumberRule kHeading = NumberRule::between(-2 * M_PI, 2 * M_PI);
 
 void readRates(YamlSection& root, SimulationParams& sim) {
   YamlSection r = root.section("rates");
-  sim.rates.physics_rate_hz = r.number("physics_hz", 1000.0, NumberRule::positive());
+  sim.rates.physics_rate_hz =
+      r.number("physics_hz", 1000.0, NumberRule::positive(kMaxPhysicsRate_hz));
   auto ticks = [&](const std::string& key, double fallback_hz) {
-    const double hz = r.number(key, fallback_hz, NumberRule::positive());
+    const double hz = r.number(key, fallback_hz, NumberRule::positive(sim.rates.physics_rate_hz));
     const double ratio = sim.rates.physics_rate_hz / hz;
     const double whole = std::round(ratio);
-    if (whole < 1 || std::abs(ratio - whole) > 1e-9 * ratio) {
+    if (whole < 1 || whole > kMaxTicks || std::abs(ratio - whole) > 1e-9 * ratio) {
       std::ostringstream msg;
       msg << "expected a rate that is physics_hz (" << sim.rates.physics_rate_hz
           << " Hz) divided by a whole number of ticks, got " << hz << " Hz (" << ratio << " ticks)";
@@ -117,10 +51,7 @@ void readRates(YamlSection& root, SimulationParams& sim) {
 void readVehicle(YamlSection& root, VehicleParams& v) {
   YamlSection s = root.section("vehicle");
   v.mass_kg = s.number("mass_kg", v.mass_kg, NumberRule::positive());
-  v.inertia_B_kgm2 = s.vector3("inertia_kgm2", v.inertia_B_kgm2);
-  if (!(v.inertia_B_kgm2.array() > 0).all()) {
-    s.fail("inertia_kgm2", "expected three numbers > 0 (Ixx, Iyy, Izz)");
-  }
+  v.inertia_B_kgm2 = s.vector3("inertia_kgm2", v.inertia_B_kgm2, NumberRule::positive());
   YamlSection r = s.section("rotors");
   RotorParams& p = v.rotors;
   p.arm_length_m = r.number("arm_length_m", p.arm_length_m, NumberRule::positive());
@@ -148,8 +79,7 @@ void readPayload(YamlSection& root, PayloadParams& p) {
   YamlSection lim = s.section("alpha_limit");
   p.alpha_limit_enabled = lim.boolean("enabled", p.alpha_limit_enabled);
   p.alpha_limit_rad =
-      lim.number("angle_rad", p.alpha_limit_rad,
-                 {[](double v) { return v > 0 && v <= M_PI; }, "a number in (0, pi]"});
+      lim.number("angle_rad", p.alpha_limit_rad, {0.0, M_PI, /*lo_open=*/true, /*hi_open=*/false});
   p.alpha_limit_fatal = lim.boolean("fatal", p.alpha_limit_fatal);
   lim.finish();
   s.finish();
@@ -157,19 +87,28 @@ void readPayload(YamlSection& root, PayloadParams& p) {
 
 void readInitial(YamlSection& root, InitialState& i) {
   YamlSection s = root.section("initial");
-  const NumberRule below_half_pi{[](double v) { return std::abs(v) < M_PI / 2; },
-                                 "a number in (-pi/2, pi/2)"};
   i.p_W_m = s.vector3("position_m", i.p_W_m);
   i.v_W_m_s = s.vector3("velocity_m_s", i.v_W_m_s);
-  i.roll_rad = s.number("roll_rad", i.roll_rad, below_half_pi);
-  i.pitch_rad = s.number("pitch_rad", i.pitch_rad, below_half_pi);
-  i.yaw_rad = s.number("yaw_rad", i.yaw_rad);
+  i.roll_rad = s.number("roll_rad", i.roll_rad, kTilt);
+  i.pitch_rad = s.number("pitch_rad", i.pitch_rad, kTilt);
+  i.yaw_rad = s.number("yaw_rad", i.yaw_rad, kHeading);
   i.w_B_rad_s = s.vector3("body_rate_rad_s", i.w_B_rad_s);
-  i.alpha_rad = s.number("alpha_rad", i.alpha_rad, below_half_pi);
+  i.alpha_rad = s.number("alpha_rad", i.alpha_rad, kTilt);
   i.alpha_rate_rad_s = s.number("alpha_rate_rad_s", i.alpha_rate_rad_s);
-  i.beta_rad = s.number("beta_rad", i.beta_rad, below_half_pi);
+  i.beta_rad = s.number("beta_rad", i.beta_rad, kTilt);
   i.beta_rate_rad_s = s.number("beta_rate_rad_s", i.beta_rate_rad_s);
   s.finish();
+}
+
+/// A gain, checked against its domain in the controller's gain table at the gain's key.
+double readGain(YamlSection& gains, const GainSpec& spec) {
+  const GainDomain& d = spec.domain;
+  const double v = gains.number(spec.name, spec.default_value, {d.lo, d.hi, d.lo_open, d.hi_open});
+  if (!d.accepts(v)) {
+    gains.fail(spec.name,
+               "expected " + d.expectation() + ", got \"" + gains.written(spec.name) + "\"");
+  }
+  return v;
 }
 
 void readController(YamlSection& root, ControllerChoice& c) {
@@ -195,10 +134,11 @@ void readController(YamlSection& root, ControllerChoice& c) {
       gains.ignore(key);
       continue;
     }
-    const auto spec = std::find_if(entry->gains.begin(), entry->gains.end(),
-                                   [&](const GainSpec& g) { return g.name == key; });
-    if (spec != entry->gains.end()) c.gains[key] = gains.number(key, spec->default_value);
+    if (const GainSpec* spec = entry->gain(key)) c.gains[key] = readGain(gains, *spec);
   }
+  std::vector<std::string> gain_names;
+  for (const GainSpec& g : entry->gains) gain_names.push_back(g.name);
+  gains.addKnownKeys(gain_names);
   gains.finish();
   s.finish();
   try {
@@ -216,18 +156,20 @@ void readReference(YamlSection& root, ReferenceSpec& r) {
            : kind == "constant-velocity" ? ReferenceSpec::Kind::ConstantVelocity
                                          : ReferenceSpec::Kind::SawtoothVelocity;
   r.position_W_m = s.vector3("position_m", r.position_W_m);
-  r.yaw_rad = s.number("yaw_rad", r.yaw_rad);
+  r.yaw_rad = s.number("yaw_rad", r.yaw_rad, kHeading);
   // Every kind's keys are read (and validated) whatever the kind, so a world can be switched to
   // another kind with --set reference.kind=... without its other keys becoming "unknown".
-  r.start_s = s.number("start_s", r.start_s, NumberRule::nonNegative());
+  r.start_s = s.number("start_s", r.start_s, NumberRule::nonNegative(kMaxDuration_s));
   r.velocity_W_m_s = s.vector3("velocity_m_s", r.velocity_W_m_s);
-  r.duration_s = s.number("duration_s", r.duration_s, NumberRule::positive());
+  NumberRule until_stop = NumberRule::positive(kMaxDuration_s);
+  until_stop.allow_infinity = true;  // .inf: never stops
+  r.duration_s = s.number("duration_s", r.duration_s, until_stop);
   r.direction_W = s.vector3("direction", r.direction_W);
   if (!(r.direction_W.norm() > 0)) s.fail("direction", "expected a nonzero vector");
   r.v_max_m_s = s.number("v_max_m_s", r.v_max_m_s, NumberRule::positive());
   r.ramp_s = s.number("ramp_s", r.ramp_s, NumberRule::positive());
   r.hold_s = s.number("hold_s", r.hold_s, NumberRule::nonNegative());
-  r.cycles = s.integer("cycles", r.cycles, 1);
+  r.cycles = s.integer("cycles", r.cycles, 1, kMaxSawtoothCycles);
   s.finish();
 }
 
@@ -254,12 +196,11 @@ void readSensors(YamlSection& root, SensorParams& p, int control_period_ticks) {
       s.number("attitude_noise_rad", p.attitude_noise_rad, NumberRule::nonNegative());
   p.body_rate_noise_rad_s =
       s.number("body_rate_noise_rad_s", p.body_rate_noise_rad_s, NumberRule::nonNegative());
-  p.latency_control_periods = s.integer("latency_control_periods", p.latency_control_periods, 0);
-  p.jitter_max_ticks = s.integer("jitter_max_ticks", p.jitter_max_ticks, 0);
-  if (p.jitter_max_ticks >= control_period_ticks) {
-    s.fail("jitter_max_ticks", "expected fewer ticks than the control period (" +
-                                   std::to_string(control_period_ticks) + " ticks)");
-  }
+  p.latency_control_periods =
+      s.integer("latency_control_periods", p.latency_control_periods, 0, kMaxLatencyPeriods);
+  // Fewer ticks than the control period (rates.control_hz).
+  p.jitter_max_ticks =
+      s.integer("jitter_max_ticks", p.jitter_max_ticks, 0, control_period_ticks - 1);
   s.finish();
 }
 
@@ -272,12 +213,59 @@ void readLimits(YamlSection& root, DivergenceLimits& l) {
   s.finish();
 }
 
+/// A run may not ask for more than kMaxTicks physics steps, and must be a whole number of them.
+void checkRunLength(YamlSection& root, const SimulationParams& sim) {
+  const double ticks = sim.duration_s * sim.rates.physics_rate_hz;
+  YamlSection rates = root.section("rates");
+  const bool blame_rate = !root.has("duration_s") && rates.has("physics_hz");
+  auto fail = [&](const std::string& message) {
+    if (blame_rate) rates.fail("physics_hz", message);
+    root.fail("duration_s", message);
+  };
+  if (ticks > kMaxTicks) {
+    fail("expected duration_s x rates.physics_hz <= " + numberText(kMaxTicks) +
+         " physics ticks, got " + numberText(sim.duration_s) + " s x " +
+         numberText(sim.rates.physics_rate_hz) + " Hz = " + numberText(ticks) + " ticks");
+  }
+  if (std::abs(ticks - std::round(ticks)) > 1e-6 * std::max(1.0, ticks)) {
+    fail("expected a whole number of physics ticks, got " + numberText(sim.duration_s) + " s x " +
+         numberText(sim.rates.physics_rate_hz) + " Hz = " + numberText(ticks) + " ticks");
+  }
+}
+
+/// The start must lie inside the hinge stop, and a locked beta hinge cannot start deflected.
+void checkInitialAngles(YamlSection& root, const SimulationSetup& setup) {
+  const PayloadParams& p = setup.payload;
+  const InitialState& i = setup.initial;
+  YamlSection initial = root.section("initial");
+  const double relative_rad = i.alpha_rad + i.pitch_rad;
+  if (p.alpha_limit_enabled && std::abs(relative_rad) >= p.alpha_limit_rad) {
+    const std::string message =
+        "expected |initial.alpha_rad + initial.pitch_rad| < payload.alpha_limit.angle_rad (" +
+        numberText(p.alpha_limit_rad) + " rad; the rod would start beyond its stop), got " +
+        numberText(i.alpha_rad) + " + " + numberText(i.pitch_rad) + " = " +
+        numberText(relative_rad) + " rad";
+    if (initial.has("alpha_rad")) initial.fail("alpha_rad", message);
+    if (initial.has("pitch_rad")) initial.fail("pitch_rad", message);
+    root.section("payload").section("alpha_limit").fail("angle_rad", message);
+  }
+  if (!p.beta_enabled) {
+    for (const std::string key : {"beta_rad", "beta_rate_rad_s"}) {
+      const double v = key == "beta_rad" ? i.beta_rad : i.beta_rate_rad_s;
+      if (v != 0.0) {
+        initial.fail(key,
+                     "expected 0 while payload.beta_enabled is false (the beta hinge is "
+                     "locked), got \"" +
+                         initial.written(key) + "\"");
+      }
+    }
+  }
+}
+
 Scenario parse(YAML::Node root_node, const std::string& file,
                const std::vector<std::string>& overrides) {
   auto doc = std::make_shared<YamlDocument>();
   doc->file = file;
-  if (!root_node || root_node.IsNull()) root_node = YAML::Node(YAML::NodeType::Map);
-  if (!root_node.IsMap()) throw ScenarioError(file, "", "expected a mapping at the top level");
   for (const std::string& o : overrides) applyOverride(root_node, o, *doc);
   YamlSection root(root_node, "", doc);
   Scenario sc;
@@ -285,9 +273,9 @@ Scenario parse(YAML::Node root_node, const std::string& file,
   sc.name = root.text("name", fs::path(file).stem().string());
   sc.description = root.text("description", "");
   SimulationParams& sim = sc.setup.sim;
-  sim.duration_s = root.number("duration_s", sim.duration_s, NumberRule::positive());
-  sim.gravity_m_s2 = root.number("gravity_m_s2", sim.gravity_m_s2, NumberRule::nonNegative());
-  sim.seed = static_cast<std::uint64_t>(root.integer("seed", 1, 0));
+  sim.duration_s = root.number("duration_s", sim.duration_s, NumberRule::positive(kMaxDuration_s));
+  sim.gravity_m_s2 = root.number("gravity_m_s2", sim.gravity_m_s2, NumberRule::nonNegative(100));
+  sim.seed = root.unsignedInteger("seed", 1);
   readRates(root, sim);
   readVehicle(root, sc.setup.vehicle);
   readPayload(root, sc.setup.payload);
@@ -300,16 +288,8 @@ Scenario parse(YAML::Node root_node, const std::string& file,
   readAeroSections(root, sc.aero);
   root.finish();
   // Cross-field checks the individual keys cannot make.
-  const double ticks = sim.duration_s * sim.rates.physics_rate_hz;
-  if (std::abs(ticks - std::round(ticks)) > 1e-6 * std::max(1.0, ticks)) {
-    root.fail("duration_s", "expected a whole number of physics ticks");
-  }
-  if (sc.setup.payload.alpha_limit_enabled &&
-      std::abs(sc.setup.initial.alpha_rad + sc.setup.initial.pitch_rad) >=
-          sc.setup.payload.alpha_limit_rad) {
-    root.fail("initial",
-              "the initial rod angle relative to the body is beyond payload.alpha_limit");
-  }
+  checkRunLength(root, sim);
+  checkInitialAngles(root, sc.setup);
   return sc;
 }
 
@@ -317,19 +297,15 @@ Scenario parse(YAML::Node root_node, const std::string& file,
 
 Scenario ScenarioLoader::loadString(const std::string& yaml, const std::string& name,
                                     const std::vector<std::string>& overrides) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError(
-        name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), "",
-        "YAML syntax error: " + e.msg);
-  }
-  return parse(root, name, overrides);
+  return parse(parseScenarioText(yaml, name), name, overrides);
 }
 
 Scenario ScenarioLoader::loadFile(const std::string& path,
                                   const std::vector<std::string>& overrides) {
+  if (!isValidUtf8(path)) {
+    // The path lands in summary.json and in messages, which are UTF-8.
+    throw ScenarioError(printable(path), "", "the scenario path is not valid UTF-8");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in || fs::is_directory(path)) {
     throw ScenarioError(path, "", "cannot open scenario file (no such file or not readable)");
@@ -350,9 +326,17 @@ std::vector<std::string> ScenarioLoader::shippedWorlds() {
 
 std::string ScenarioLoader::resolve(const std::string& argument) {
   if (fs::exists(argument)) return argument;
+  const bool is_name = argument.find('/') == std::string::npos &&
+                       fs::path(argument).extension() != ".yaml" && !argument.empty();
   const fs::path shipped = fs::path(SLUNGSIM_WORLDS_DIR) / (argument + ".yaml");
-  if (argument.find('/') == std::string::npos && fs::exists(shipped)) return shipped.string();
-  return argument;  // loadFile reports it missing
+  if (is_name && fs::exists(shipped)) return shipped.string();
+  if (!is_name) return argument;  // loadFile reports it missing
+  std::vector<std::string> names;
+  for (const std::string& path : shippedWorlds()) names.push_back(fs::path(path).stem().string());
+  throw ScenarioError(printable(argument), "",
+                      "no such file, and no shipped world of that name" +
+                          didYouMean(argument, names) + " (shipped worlds: " + joinNames(names) +
+                          ")");
 }
 
 std::string_view toString(ReferenceSpec::Kind kind) {

@@ -1,21 +1,100 @@
 #include "worlds/YamlSection.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
-namespace slungsim {
+#include "worlds/InputText.hpp"
 
-NumberRule NumberRule::between(double lo, double hi) {
-  std::ostringstream words;
-  words << "a number in [" << lo << ", " << hi << "]";
-  return {[lo, hi](double v) { return v >= lo && v <= hi; }, words.str()};
+namespace slungsim {
+namespace {
+
+std::string mark(const std::string& file, const YAML::Mark& m) {
+  return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+/// A YAML scalar as a finite double, or +inf for the YAML infinity spellings; nullopt otherwise.
+std::optional<double> parseNumber(const std::string& s) {
+  if (s == ".inf" || s == ".Inf" || s == ".INF" || s == "+.inf" || s == "inf") return INFINITY;
+  if (s == "-.inf" || s == "-.Inf" || s == "-.INF" || s == "-inf") return -INFINITY;
+  std::istringstream in(s);
+  double value = 0;
+  in >> value;
+  if (in.fail() || !in.eof() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+/// Decimal digits with an optional sign, as an integer type T; nullopt if not an integer or out
+/// of T's range (`out_of_range` tells which).
+template <typename T>
+std::optional<T> parseWhole(const std::string& s, bool& out_of_range) {
+  out_of_range = false;
+  std::string digits = s;
+  if (!digits.empty() && digits[0] == '+') digits.erase(0, 1);
+  const bool negative = !digits.empty() && digits[0] == '-';
+  const std::size_t first_digit = negative ? 1 : 0;
+  if (digits.size() <= first_digit || !std::all_of(digits.begin() + first_digit, digits.end(),
+                                                   [](char c) { return c >= '0' && c <= '9'; })) {
+    return std::nullopt;
+  }
+  T value{};
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  if (ec == std::errc::result_out_of_range || (negative && std::is_unsigned_v<T>)) {
+    out_of_range = true;
+    return std::nullopt;
+  }
+  if (ec != std::errc() || end != digits.data() + digits.size()) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+std::string numberText(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  return buffer;
+}
+
+bool NumberRule::accepts(double v) const {
+  if (std::isnan(v)) return false;
+  if (std::isinf(v)) return allow_infinity && v > 0;
+  return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+}
+
+std::string NumberRule::expectation() const {
+  std::string words = "a number in " + std::string(lo_open ? "(" : "[") + numberText(lo) + ", " +
+                      numberText(hi) + (hi_open ? ")" : "]");
+  return allow_infinity ? words + " or .inf" : words;
 }
 
 YamlSection::YamlSection(YAML::Node node, std::string path, std::shared_ptr<const YamlDocument> doc)
     : node_(std::move(node)), path_(std::move(path)), doc_(std::move(doc)) {
+  if (node_ && node_.IsDefined() && node_.IsNull() && !path_.empty()) {
+    fail("", "expected a mapping of keys, got null (remove the key to use the defaults)");
+  }
   if (node_ && node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
     fail("", "expected a mapping of keys, got " + describe(node_));
+  }
+  rejectDuplicateKeys();
+}
+
+void YamlSection::rejectDuplicateKeys() const {
+  if (!node_ || !node_.IsMap()) return;
+  std::map<std::string, YAML::Mark> seen;
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) {
+      throw ScenarioError(location(kv.first, path_), path_,
+                          "expected plain keys, got a key that is " + describe(kv.first));
+    }
+    const std::string key = kv.first.Scalar();
+    const auto [it, inserted] = seen.emplace(key, kv.first.Mark());
+    if (!inserted) {
+      throw ScenarioError(location(kv.first, keyPath(key)), keyPath(printable(key)),
+                          "duplicate key (first given at " + mark(doc_->file, it->second) +
+                              "); give each key once");
+    }
   }
 }
 
@@ -30,36 +109,49 @@ std::string YamlSection::location(const YAML::Node& node, const std::string& key
   for (const auto& [path, text] : doc_->overrides) {
     if (key_path.rfind(path + ".", 0) == 0) return text;  // inside an overridden mapping
   }
-  if (node && node.Mark().line >= 0) {
-    return doc_->file + ":" + std::to_string(node.Mark().line + 1) + ":" +
-           std::to_string(node.Mark().column + 1);
+  if (node && node.Mark().line >= 0) return mark(doc_->file, node.Mark());
+  for (const auto& [path, text] : doc_->overrides) {
+    if (path.rfind(key_path + ".", 0) == 0) return text;  // a mapping an override created
   }
-  if (node_ && node_.Mark().line >= 0) {
-    return doc_->file + ":" + std::to_string(node_.Mark().line + 1) + ":" +
-           std::to_string(node_.Mark().column + 1);
-  }
+  if (node_ && node_.Mark().line >= 0) return mark(doc_->file, node_.Mark());
   return doc_->file;
 }
 
 void YamlSection::fail(const std::string& key, const std::string& message) const {
-  throw ScenarioError(location(key.empty() ? node_ : child(key), keyPath(key)), keyPath(key),
-                      message);
+  YAML::Node at = key.empty() ? node_ : child(key);
+  if (!key.empty() && at.IsDefined() && at.IsNull()) at = keyNode(key);  // `key:` with no value
+  throw ScenarioError(location(at, keyPath(key)), keyPath(key), message);
+}
+
+YAML::Node YamlSection::keyNode(const std::string& key) const {
+  if (node_ && node_.IsMap()) {
+    for (const auto& kv : node_) {
+      if (kv.first.IsScalar() && kv.first.Scalar() == key) return kv.first;
+    }
+  }
+  return YAML::Node(YAML::NodeType::Undefined);
 }
 
 std::string YamlSection::describe(const YAML::Node& node) {
   if (!node || !node.IsDefined()) return "nothing";
   if (node.IsNull()) return "null";
-  if (node.IsScalar()) return "\"" + node.Scalar() + "\"";
+  if (node.IsScalar()) return "\"" + printable(node.Scalar()) + "\"";
   if (node.IsSequence()) return "a list";
   return "a mapping";
 }
 
+std::string YamlSection::written(const std::string& key) const {
+  const YAML::Node n = child(key);
+  return n && n.IsScalar() ? printable(n.Scalar()) : std::string();
+}
+
 YAML::Node YamlSection::child(const std::string& key) const {
-  if (!node_ || !node_.IsMap()) return YAML::Node();
+  const YAML::Node absent(YAML::NodeType::Undefined);
+  if (!node_ || !node_.IsMap()) return absent;
   for (const auto& kv : node_) {
-    if (kv.first.Scalar() == key) return kv.second;
+    if (kv.first.IsScalar() && kv.first.Scalar() == key) return kv.second;
   }
-  return YAML::Node();
+  return absent;
 }
 
 bool YamlSection::has(const std::string& key) const {
@@ -67,101 +159,113 @@ bool YamlSection::has(const std::string& key) const {
   return n && n.IsDefined() && !n.IsNull();
 }
 
-double YamlSection::number(const std::string& key, double fallback, const NumberRule& rule) {
+YAML::Node YamlSection::value(const std::string& key, const std::string& expected) {
   used_.insert(key);
-  if (!has(key)) return fallback;
   const YAML::Node n = child(key);
-  double value = 0;
-  bool ok = n.IsScalar();
-  if (ok) {
-    const std::string& s = n.Scalar();
-    std::istringstream in(s);
-    in >> value;
-    ok = !in.fail() && in.eof() && std::isfinite(value);
-    if (!ok && (s == ".inf" || s == "inf")) {
-      value = INFINITY;
-      ok = true;
-    }
+  if (n && n.IsDefined() && n.IsNull()) {
+    fail(key, "expected " + expected + ", got null (remove the key to use the default)");
   }
-  if (!ok || !rule.accepts(value))
-    fail(key, "expected " + rule.expectation + ", got " + describe(n));
-  return value;
+  return n;
 }
 
-int YamlSection::integer(const std::string& key, int fallback, int min_value) {
-  const NumberRule rule{[min_value](double v) { return v >= min_value && std::floor(v) == v; },
-                        "a whole number >= " + std::to_string(min_value)};
-  return static_cast<int>(number(key, fallback, rule));
+double YamlSection::number(const std::string& key, double fallback, const NumberRule& rule) {
+  const YAML::Node n = value(key, rule.expectation());
+  if (!n) return fallback;
+  const std::optional<double> v = n.IsScalar() ? parseNumber(n.Scalar()) : std::nullopt;
+  if (!v || !rule.accepts(*v)) {
+    fail(key, "expected " + rule.expectation() + ", got " + describe(n));
+  }
+  return *v;
+}
+
+int YamlSection::integer(const std::string& key, int fallback, int min_value, int max_value) {
+  const std::string expected =
+      "a whole number in [" + std::to_string(min_value) + ", " + std::to_string(max_value) + "]";
+  const YAML::Node n = value(key, expected);
+  if (!n) return fallback;
+  bool out_of_range = false;
+  const std::optional<long long> v =
+      n.IsScalar() ? parseWhole<long long>(n.Scalar(), out_of_range) : std::nullopt;
+  if (!v || *v < min_value || *v > max_value) {
+    fail(key, "expected " + expected + ", got " + describe(n));
+  }
+  return static_cast<int>(*v);
+}
+
+std::uint64_t YamlSection::unsignedInteger(const std::string& key, std::uint64_t fallback) {
+  const std::string expected = "a whole number in [0, 18446744073709551615]";
+  const YAML::Node n = value(key, expected);
+  if (!n) return fallback;
+  bool out_of_range = false;
+  const std::optional<std::uint64_t> v =
+      n.IsScalar() ? parseWhole<std::uint64_t>(n.Scalar(), out_of_range) : std::nullopt;
+  if (!v) fail(key, "expected " + expected + ", got " + describe(n));
+  return *v;
 }
 
 bool YamlSection::boolean(const std::string& key, bool fallback) {
-  used_.insert(key);
-  if (!has(key)) return fallback;
-  const YAML::Node n = child(key);
-  bool value = false;
-  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, value)) {
+  const YAML::Node n = value(key, "true or false");
+  if (!n) return fallback;
+  bool v = false;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) {
     fail(key, "expected true or false, got " + describe(n));
   }
-  return value;
+  return v;
 }
 
 std::string YamlSection::text(const std::string& key, const std::string& fallback,
                               const std::vector<std::string>& allowed) {
-  used_.insert(key);
-  if (!has(key)) return fallback;
-  const YAML::Node n = child(key);
+  const YAML::Node n = value(key, "a string");
+  if (!n) return fallback;
   if (!n.IsScalar()) fail(key, "expected a string, got " + describe(n));
-  const std::string value = n.Scalar();
-  if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
-    std::string choices;
-    for (const auto& a : allowed) choices += (choices.empty() ? "" : ", ") + a;
-    fail(key, "expected one of " + choices + ", got \"" + value + "\"");
+  const std::string v = n.Scalar();
+  if (!isValidUtf8(v)) fail(key, "expected valid UTF-8 text, got " + describe(n));
+  if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+    fail(key,
+         "expected one of " + joinNames(allowed) + ", got \"" + v + "\"" + didYouMean(v, allowed));
   }
-  return value;
+  return v;
 }
 
-Eigen::Vector3d YamlSection::vector3(const std::string& key, const Eigen::Vector3d& fallback) {
-  used_.insert(key);
-  if (!has(key)) return fallback;
-  const YAML::Node n = child(key);
+Eigen::Vector3d YamlSection::vector3(const std::string& key, const Eigen::Vector3d& fallback,
+                                     const NumberRule& rule) {
+  const std::string expected = "a list of 3 numbers [x, y, z], each " + rule.expectation();
+  const YAML::Node n = value(key, expected);
+  if (!n) return fallback;
   Eigen::Vector3d v;
   bool ok = n.IsSequence() && n.size() == 3;
   for (int i = 0; ok && i < 3; ++i) {
-    ok = n[i].IsScalar();
-    if (ok) {
-      std::istringstream in(n[i].Scalar());
-      in >> v[i];
-      ok = !in.fail() && in.eof() && std::isfinite(v[i]);
-    }
+    const std::optional<double> c = n[i].IsScalar() ? parseNumber(n[i].Scalar()) : std::nullopt;
+    ok = c && rule.accepts(*c);
+    if (ok) v[i] = *c;
   }
-  if (!ok) fail(key, "expected a list of 3 numbers [x, y, z], got " + describe(n));
+  if (!ok) {
+    std::string got = describe(n);
+    if (n.IsSequence() && n.size() == 3) {
+      got = "[" + describe(n[0]) + ", " + describe(n[1]) + ", " + describe(n[2]) + "]";
+    }
+    fail(key, "expected " + expected + ", got " + got);
+  }
   return v;
 }
 
 YamlSection YamlSection::section(const std::string& key) {
-  used_.insert(key);
-  return YamlSection(child(key), keyPath(key), doc_);
+  return YamlSection(value(key, "a mapping of keys"), keyPath(key), doc_);
 }
 
 std::vector<YamlSection> YamlSection::sections(const std::string& key) {
-  used_.insert(key);
+  const YAML::Node n = value(key, "a list of mappings");
   std::vector<YamlSection> out;
-  if (!has(key)) return out;
-  const YAML::Node n = child(key);
+  if (!n) return out;
   if (!n.IsSequence()) fail(key, "expected a list of mappings, got " + describe(n));
   for (std::size_t i = 0; i < n.size(); ++i) {
-    out.emplace_back(n[i], keyPath(key) + "." + std::to_string(i), doc_);
-  }
-  return out;
-}
-
-std::map<std::string, double> YamlSection::numberMap(const std::string& key) {
-  YamlSection s = section(key);
-  std::map<std::string, double> out;
-  if (!s.node_ || !s.node_.IsMap()) return out;
-  for (const auto& kv : s.node_) {
-    const std::string name = kv.first.Scalar();
-    out[name] = s.number(name, 0.0);
+    const YAML::Node element = n[i];
+    const std::string path = keyPath(key) + "." + std::to_string(i);
+    if (!element.IsMap()) {
+      throw ScenarioError(location(element.IsNull() ? n : element, path), path,
+                          "expected a mapping of keys, got " + describe(element));
+    }
+    out.emplace_back(element, path, doc_);
   }
   return out;
 }
@@ -181,13 +285,20 @@ bool YamlSection::overridden(const std::string& key) const {
   return false;
 }
 
+void YamlSection::addKnownKeys(const std::vector<std::string>& names) {
+  known_.insert(known_.end(), names.begin(), names.end());
+}
+
 void YamlSection::finish() const {
   if (!node_ || !node_.IsMap()) return;
+  std::vector<std::string> known(used_.begin(), used_.end());
+  known.insert(known.end(), known_.begin(), known_.end());
   for (const auto& kv : node_) {
     const std::string key = kv.first.Scalar();
     if (!used_.contains(key)) {
-      throw ScenarioError(location(kv.first, keyPath(key)), keyPath(key),
-                          "unknown key (see worlds/README.md for the schema)");
+      throw ScenarioError(
+          location(kv.first, keyPath(key)), keyPath(printable(key)),
+          "unknown key (see worlds/README.md for the schema)" + didYouMean(key, known));
     }
   }
 }

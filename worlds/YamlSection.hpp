@@ -1,12 +1,14 @@
 #pragma once
 // A typed, position-aware view of one YAML mapping. Every read names its full key path; every
 // error names file:line:col (or the --set override that produced the value); finish() rejects
-// keys that were never read, so a typo is an error, not a silently ignored setting.
+// keys that were never read, so a typo is an error, not a silently ignored setting. A key that is
+// present must have a value: null (`key:`, `~`, an empty --set) is an error, never "the default";
+// a key given twice is an error naming both places.
 
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
-#include <functional>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -18,21 +20,30 @@
 
 namespace slungsim {
 
-/// A check on a number, with the words used in the error ("a number > 0").
+/// The domain of a number: a closed or open interval, finite unless allow_infinity. Every key has
+/// one; with no explicit bound a number must lie within +-kMaxMagnitude (SI units), so that no
+/// input can ask for absurd work or overflow the physics.
 struct NumberRule {
-  std::function<bool(double)> accepts;
-  std::string expectation;
-  static NumberRule any() {
-    return {[](double) { return true; }, "a number"};
-  }
-  static NumberRule positive() {
-    return {[](double v) { return v > 0; }, "a number > 0"};
-  }
-  static NumberRule nonNegative() {
-    return {[](double v) { return v >= 0; }, "a number >= 0"};
-  }
-  static NumberRule between(double lo, double hi);
+  static constexpr double kMaxMagnitude = 1e6;
+  double lo = -kMaxMagnitude;
+  double hi = kMaxMagnitude;
+  bool lo_open = false;
+  bool hi_open = false;
+  bool allow_infinity = false;  ///< +inf accepted (written .inf), e.g. "no end"
+
+  bool accepts(double v) const;
+  /// "a number in (0, 1e+06]".
+  std::string expectation() const;
+
+  static NumberRule any(double max_abs = kMaxMagnitude) { return {-max_abs, max_abs}; }
+  static NumberRule positive(double hi = kMaxMagnitude) { return {0.0, hi, true, false}; }
+  static NumberRule nonNegative(double hi = kMaxMagnitude) { return {0.0, hi}; }
+  static NumberRule between(double lo, double hi) { return {lo, hi}; }
+  static NumberRule open(double lo, double hi) { return {lo, hi, true, true}; }
 };
+
+/// A number for messages: "0.2", "1e+06", "3.14159".
+std::string numberText(double v);
 
 struct YamlDocument {
   std::string file;                              ///< for messages
@@ -43,21 +54,25 @@ class YamlSection {
  public:
   YamlSection(YAML::Node node, std::string path, std::shared_ptr<const YamlDocument> doc);
 
+  /// The key is present with a (non-null) value.
   bool has(const std::string& key) const;
   double number(const std::string& key, double fallback,
                 const NumberRule& rule = NumberRule::any());
-  int integer(const std::string& key, int fallback, int min_value);
+  /// A whole number written as one (digits, optional sign): 1.5, 1e3 and .inf are rejected.
+  int integer(const std::string& key, int fallback, int min_value, int max_value);
+  /// A whole number in [0, 2^64 - 1].
+  std::uint64_t unsignedInteger(const std::string& key, std::uint64_t fallback);
   bool boolean(const std::string& key, bool fallback);
+  /// A string (valid UTF-8); with `allowed`, one of those.
   std::string text(const std::string& key, const std::string& fallback,
                    const std::vector<std::string>& allowed = {});
-  Eigen::Vector3d vector3(const std::string& key, const Eigen::Vector3d& fallback);
+  Eigen::Vector3d vector3(const std::string& key, const Eigen::Vector3d& fallback,
+                          const NumberRule& rule = NumberRule::any());
   /// A nested mapping (an empty section if the key is absent).
   YamlSection section(const std::string& key);
   /// A sequence of mappings.
   std::vector<YamlSection> sections(const std::string& key);
-  /// All (key, number) pairs of a nested mapping, e.g. controller gains.
-  std::map<std::string, double> numberMap(const std::string& key);
-  /// Throws for every key present but never read.
+  /// Throws for every key present but never read, suggesting the closest known key.
   void finish() const;
   /// Keys present in this mapping, in file order.
   std::vector<std::string> keys() const;
@@ -65,20 +80,29 @@ class YamlSection {
   bool overridden(const std::string& key) const;
   /// Marks a key as read without reading it (it is deliberately ignored).
   void ignore(const std::string& key) { used_.insert(key); }
+  /// Names finish() offers as "did you mean" besides the keys read (e.g. a gain table).
+  void addKnownKeys(const std::vector<std::string>& names);
 
   /// Error at `key` (or at this section itself when key is empty).
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
   std::string keyPath(const std::string& key) const;
+  /// The scalar text at `key` as written ("" if absent or not a scalar), for messages.
+  std::string written(const std::string& key) const;
 
  private:
   YAML::Node child(const std::string& key) const;
+  YAML::Node keyNode(const std::string& key) const;
+  /// The value at `key`, or an undefined node when absent; throws if it is null.
+  YAML::Node value(const std::string& key, const std::string& expected);
   std::string location(const YAML::Node& node, const std::string& key_path) const;
+  void rejectDuplicateKeys() const;
   static std::string describe(const YAML::Node& node);
 
   YAML::Node node_;
   std::string path_;
   std::shared_ptr<const YamlDocument> doc_;
   mutable std::set<std::string> used_;
+  std::vector<std::string> known_;
 };
 
 }  // namespace slungsim

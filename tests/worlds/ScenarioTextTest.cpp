@@ -1,0 +1,97 @@
+// ScenarioText: one UTF-8 YAML document with a mapping at the top, and --set overrides that can
+// neither reset a key to its default nor crash on a huge list index.
+
+#include "worlds/ScenarioText.hpp"
+
+#include <gtest/gtest.h>
+
+#include "worlds/ScenarioLoader.hpp"
+
+namespace slungsim {
+namespace {
+
+std::string errorOf(const std::string& yaml, const std::vector<std::string>& sets = {}) {
+  try {
+    ScenarioLoader::loadString(yaml, "t.yaml", sets);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ScenarioText, TopLevelThatIsNotAMappingHasAPosition) {
+  const std::string expected =
+      "expected a mapping of keys at the top level (key: value lines), got ";
+  EXPECT_EQ(errorOf("just words\n"), "t.yaml:1:1: " + expected + "\"just words\"");
+  EXPECT_EQ(errorOf("\n- a\n- b\n"), "t.yaml:2:1: " + expected + "a list");
+  EXPECT_EQ(errorOf(""), "t.yaml:1:1: " + expected + "an empty document");
+  EXPECT_EQ(errorOf("# nothing but a comment\n"), "t.yaml:1:1: " + expected + "an empty document");
+}
+
+TEST(ScenarioText, ASecondDocumentIsRejected) {
+  EXPECT_EQ(errorOf("name: a\n---\nname: b\n"),
+            "t.yaml:3:1: a second YAML document; a scenario is one document (one mapping)");
+  EXPECT_EQ(errorOf("name: a\n---\n"),
+            "t.yaml:3:1: a second YAML document; a scenario is one document (one mapping)");
+}
+
+TEST(ScenarioText, DuplicateKeysAreRejectedNotFirstWins) {
+  EXPECT_EQ(errorOf("duration_s: 30\nname: a\nduration_s: 20\n"),
+            "t.yaml:3:1: key 'duration_s': duplicate key (first given at t.yaml:1:1); give each "
+            "key once");
+  EXPECT_NE(errorOf("wind:\n  gusts:\n    - {onset_s: 1, duration_s: 2, onset_s: 3}\n")
+                .find("t.yaml:3:35: key 'wind.gusts.0.onset_s': duplicate key"),
+            std::string::npos);
+}
+
+TEST(ScenarioText, ByteOrderMarkOnlyAsTheFirstCharacter) {
+  EXPECT_EQ(ScenarioLoader::loadString("\xEF\xBB\xBF"
+                                       "duration_s: 2\n",
+                                       "t")
+                .setup.sim.duration_s,
+            2.0);
+  EXPECT_EQ(errorOf("name: a\nduration_s: \xEF\xBB\xBF\n"),
+            "t.yaml:2:13: byte-order mark (U+FEFF) inside the file; only the first character may "
+            "be one");
+}
+
+TEST(ScenarioText, FileBytesMustBeUtf8) {
+  EXPECT_EQ(errorOf("name: a\n# caf\xe9\n"),
+            "t.yaml:2:6: the file is not valid UTF-8 (byte \\xe9)");
+}
+
+TEST(ScenarioText, EmptyNullOrBomSetValuesDoNotResetTheKey) {
+  const std::string yaml = "duration_s: 30\n";
+  EXPECT_EQ(errorOf(yaml, {"duration_s="}),
+            "--set duration_s=: key 'duration_s': empty value; give a value (leave out the --set "
+            "to keep the file's)");
+  EXPECT_EQ(errorOf(yaml, {"duration_s=~"}),
+            "--set duration_s=~: key 'duration_s': expected a value, got null (leave out the --set "
+            "to keep the file's)");
+  EXPECT_NE(errorOf(yaml, {"duration_s=null"}).find("got null"), std::string::npos);
+  EXPECT_EQ(errorOf(yaml, {"duration_s=\xEF\xBB\xBF"}),
+            "--set duration_s=\xEF\xBB\xBF: contains a byte-order mark (U+FEFF)");
+  // ... and the same in the file: `key:` with no value is not "use the default"
+  EXPECT_EQ(errorOf("duration_s:\n"),
+            "t.yaml:1:1: key 'duration_s': expected a number in (0, 1e+07], got null (remove the "
+            "key to use the default)");
+}
+
+TEST(ScenarioText, HugeListIndexIsAPositionedError) {
+  EXPECT_EQ(errorOf("name: t\n", {"initial.position_m.99999999999999999999=1"}),
+            "--set initial.position_m.99999999999999999999=1: key "
+            "'initial.position_m.99999999999999999999': 'initial.position_m' is not a list here; "
+            "set the whole list, e.g. --set initial.position_m=[{...}]");
+  EXPECT_EQ(
+      errorOf("initial: {position_m: [1, 2, 3]}\n", {"initial.position_m.99999999999999999999=1"}),
+      "--set initial.position_m.99999999999999999999=1: key "
+      "'initial.position_m.99999999999999999999': list index 99999999999999999999 out of "
+      "range ('initial.position_m' has 3 elements)");
+}
+
+TEST(ScenarioText, SetTextMustBeUtf8) {
+  EXPECT_EQ(errorOf("name: t\n", {"name=\xff"}), "--set name=\\xff: not valid UTF-8 text");
+}
+
+}  // namespace
+}  // namespace slungsim
