@@ -1,19 +1,36 @@
 // slungsim reproduce --out DIR: the paper's scenarios, figures and a claims-vs-measured report.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
 
 #include "Command.hpp"
 #include "ExitCodes.hpp"
+#include "worlds/InputText.hpp"
 #include "worlds/Reproduction.hpp"
+#include "worlds/ScenarioError.hpp"
 
 namespace slungsim::cli {
 namespace {
 
 constexpr double kQuickHorizon_s = 18.0;  ///< covers the abrupt stop at 15 s and 3 s after it
 
+/// Every --case must name a known case: an unknown one would leave every claim "not measured".
+void checkCases(const std::vector<std::string>& cases) {
+  std::vector<std::string> known;
+  for (const ReproductionCase& c : Reproduction::paperCases()) known.push_back(c.id);
+  for (const std::string& id : cases) {
+    if (std::find(known.begin(), known.end(), id) == known.end()) {
+      throw ScenarioError("--case " + printable(id), "",
+                          "unknown reproduction case" + didYouMean(id, known) +
+                              " (known cases: " + joinNames(known) + ")");
+    }
+  }
+}
+
 int commandReproduce(const std::string& out_dir, const std::vector<std::string>& sets,
                      const std::vector<std::string>& cases, bool quick, double max_duration_s) {
+  checkCases(cases);
   ReproductionOptions options;
   options.out_dir = out_dir;
   options.overrides = sets;
