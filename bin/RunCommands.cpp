@@ -9,6 +9,7 @@
 #include "ExitCodes.hpp"
 #include "VideoOptions.hpp"
 #include "controllers/ControllerRegistry.hpp"
+#include "worlds/InputText.hpp"
 #include "worlds/ScenarioLoader.hpp"
 #include "worlds/ScenarioRunner.hpp"
 
@@ -72,12 +73,16 @@ int commandList(const std::string& gains_of) {
   if (!gains_of.empty()) {
     const ControllerEntry* e = registry.find(gains_of);
     if (e == nullptr) {
-      std::cerr << "error: unknown controller '" << gains_of << "' (see slungsim list)\n";
+      std::vector<std::string> names;
+      for (const ControllerEntry& entry : registry.entries()) names.push_back(entry.name);
+      std::cerr << "error: --gains " << printable(gains_of) << ": unknown controller"
+                << didYouMean(gains_of, names) << " (controllers: " << joinNames(names) << ")\n";
       return exit_code::kBadInput;
     }
     std::cout << e->name << " - " << e->description << "\ngains (controller.gains.<name>):\n";
     for (const GainSpec& g : e->gains) {
-      std::cout << "  " << g.name << " = " << g.default_value << "  - " << g.description << "\n";
+      std::cout << "  " << g.name << " = " << g.default_value << "  - " << g.description << " ("
+                << g.domain.expectation() << ")\n";
     }
     for (const auto& [preset, values] : e->presets) {
       std::cout << "preset " << preset << ":";

@@ -9,8 +9,7 @@ namespace {
 constexpr double kMaxWind_m_s = 1000.0;
 constexpr double kMaxTime_s = 1e7;
 
-void readWind(YamlSection& root, WindParams& w) {
-  YamlSection s = root.section("wind");
+void readMeanWind(YamlSection& s, WindParams& w) {
   YamlSection mean = s.section("mean");
   w.mean.velocity_W_m_s =
       mean.vector3("velocity_m_s", w.mean.velocity_W_m_s, NumberRule::any(kMaxWind_m_s));
@@ -22,6 +21,9 @@ void readWind(YamlSection& root, WindParams& w) {
     mean.fail("speed_m_s", "give either velocity_m_s or speed_m_s with from_azimuth_deg, not both");
   }
   mean.finish();
+}
+
+void readGusts(YamlSection& s, WindParams& w) {
   w.gusts.clear();
   for (YamlSection& g : s.sections("gusts")) {
     GustParams gust;
@@ -43,6 +45,9 @@ void readWind(YamlSection& root, WindParams& w) {
     g.finish();
     w.gusts.push_back(gust);
   }
+}
+
+void readTurbulence(YamlSection& s, WindParams& w) {
   YamlSection t = s.section("turbulence");
   DrydenParams& d = w.turbulence;
   d.wind20ft_m_s = t.number("wind20ft_m_s", d.wind20ft_m_s, NumberRule::nonNegative(kMaxWind_m_s));
@@ -59,6 +64,9 @@ void readWind(YamlSection& root, WindParams& w) {
     t.fail("sigma_m_s", "give either wind20ft_m_s (MIL-HDBK-1797) or sigma_m_s, not both");
   }
   t.finish();
+}
+
+void readShear(YamlSection& s, WindParams& w) {
   YamlSection sh = s.section("shear");
   const std::string kind = sh.text("kind", "none", {"none", "power_law", "logarithmic"});
   w.shear.kind = *shearKindFromString(kind);
@@ -75,6 +83,14 @@ void readWind(YamlSection& root, WindParams& w) {
                 numberText(w.shear.reference_height_m) + " m");
   }
   sh.finish();
+}
+
+void readWind(YamlSection& root, WindParams& w) {
+  YamlSection s = root.section("wind");
+  readMeanWind(s, w);
+  readGusts(s, w);
+  readTurbulence(s, w);
+  readShear(s, w);
   s.finish();
   try {
     w.validate();

@@ -202,8 +202,14 @@ TEST(Cli, BadNumbersExitTwoAtTheSetBeforeAnythingRuns) {
                                          "initial.beta_rate_rad_s=0.5",
                                          "duration_s=",
                                          "duration_s=~"};
+  // `run` with a sample (each run is a process start); `validate` with all of them.
+  const std::vector<std::string> run_too = {"sensors.latency_control_periods=2147483647",
+                                            "reference.cycles=2147483647", "vehicle.mass_kg=.inf",
+                                            "initial.beta_rad=0.1", "duration_s="};
   for (const std::string& set : sets) {
+    const bool run = std::find(run_too.begin(), run_too.end(), set) != run_too.end();
     for (const std::string command : {"validate", "run"}) {
+      if (command == "run" && !run) continue;
       const auto out = dir.path / "out";
       const auto r = runCli(command + " abrupt-stop --set '" + set + "'" +
                             (command == "run" ? " --out " + out.string() : std::string()));
@@ -280,6 +286,19 @@ TEST(Cli, ReproduceWithAnUnknownCaseIsAUsageError) {
             std::string::npos)
       << r.output;
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Cli, GainTableShowsEachGainsDomainAndMisspeltControllersGetASuggestion) {
+  const auto r = runCli("list --gains sliding-mode");
+  EXPECT_NE(
+      r.output.find("max_tilt_rad = 0.785398  - desired tilt clamp (a number in (0, 1.5708))"),
+      std::string::npos)
+      << r.output;
+  const auto typo = runCli("list --gains lqrr");
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_NE(typo.output.find("error: --gains lqrr: unknown controller; did you mean 'lqr'?"),
+            std::string::npos)
+      << typo.output;
 }
 
 }  // namespace
