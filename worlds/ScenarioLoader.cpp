@@ -32,7 +32,7 @@ void readRates(YamlSection& root, SimulationParams& sim) {
   sim.rates.physics_rate_hz =
       r.number("physics_hz", 1000.0, NumberRule::positive(kMaxPhysicsRate_hz));
   auto ticks = [&](const std::string& key, double fallback_hz) {
-    const double hz = r.number(key, fallback_hz, NumberRule::positive(sim.rates.physics_rate_hz));
+    const double hz = r.number(key, fallback_hz, NumberRule::positive(kMaxPhysicsRate_hz));
     const double ratio = sim.rates.physics_rate_hz / hz;
     const double whole = std::round(ratio);
     if (whole < 1 || whole > kMaxTicks || std::abs(ratio - whole) > 1e-9 * ratio) {

@@ -298,8 +298,9 @@ TEST(ScenarioLoader, RunLengthIsBounded) {
   EXPECT_EQ(errorOf("rates: {physics_hz: 333.33, control_hz: 333.33, log_hz: 333.33}\n"),
             "test.yaml:1:21: key 'rates.physics_hz': expected a whole number of physics ticks, got "
             "20 s x 333.33 Hz = 6666.6 ticks");
-  EXPECT_NE(errorOf("name: t\n", {"rates.log_hz=2000"}).find("expected a number in (0, 1000]"),
-            std::string::npos);
+  EXPECT_EQ(errorOf("name: t\n", {"rates.log_hz=2000"}),
+            "--set rates.log_hz=2000: key 'rates.log_hz': expected a rate that is physics_hz "
+            "(1000 Hz) divided by a whole number of ticks, got 2000 Hz (0.5 ticks)");
 }
 
 // Item 7: gains are checked in the loader, at the gain's key, against the gain table.
