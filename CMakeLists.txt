@@ -17,9 +17,24 @@ if(SLUNGSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 option(SLUNGSIM_WERROR "Treat warnings as errors" OFF)
+option(SLUNGSIM_BUILD_BENCH "Build the Google Benchmark programs (bench/)" ON)
+option(SLUNGSIM_FUZZ "Build the libFuzzer target (fuzz/; needs clang)" OFF)
 add_compile_options(-Wall -Wextra)
 if(SLUNGSIM_WERROR)
   add_compile_options(-Werror)
+endif()
+
+# The fuzz build instruments every library it compiles for libFuzzer's coverage and for ASan and
+# UBSan (float-cast-overflow is clang-only), all findings fatal; fuzz/ links libFuzzer itself.
+if(SLUNGSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SLUNGSIM_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  set(SLUNGSIM_FUZZ_SANITIZERS -fsanitize=address,undefined,float-cast-overflow
+                               -fno-sanitize-recover=all)
+  add_compile_options(-fsanitize=fuzzer-no-link ${SLUNGSIM_FUZZ_SANITIZERS}
+                      -fno-omit-frame-pointer -O1 -g)
+  add_link_options(${SLUNGSIM_FUZZ_SANITIZERS})
 endif()
 
 # ---- dependencies (Debian packages only; see scripts/setup.sh) ----
@@ -53,4 +68,9 @@ add_subdirectory(bin)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
-add_subdirectory(bench)
+if(SLUNGSIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(SLUNGSIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,7 +1,13 @@
 #!/usr/bin/env bash
-# Sets up a fresh Debian 12 machine for slungsim and builds it (Release) in ./build.
+# Sets up a fresh Debian 12 machine for slungsim and builds the CLI (Release) in ./build.
 # Idempotent: installs only missing Debian packages, then configures and builds.
-#   usage: scripts/setup.sh            (run as root, or with sudo available)
+#   usage: scripts/setup.sh [--all] [--with-clang] [--no-build]   (as root, or with sudo)
+#     (default)     build only the CLI, build/slungsim: what `slungsim run` needs, ~1/3 of the work
+#     --all         build every target (tests and benchmarks too), as scripts/test.sh does
+#     --with-clang  also install clang 14, its sanitizer/fuzzer runtimes and llvm-symbolizer
+#                   (scripts/sanitize.sh, scripts/fuzz.sh)
+#     --no-build    install packages only
+# The one place that installs packages: scripts/sanitize.sh and scripts/fuzz.sh call it too.
 set -euo pipefail
 
 PACKAGES=(
@@ -12,6 +18,19 @@ PACKAGES=(
   libpng-dev libfreetype-dev fonts-dejavu-core
   gnuplot-nox
 )
+# clang++-14, the ASan/UBSan/libFuzzer runtimes, llvm-symbolizer-14 (readable sanitizer stacks).
+CLANG_PACKAGES=(clang-14 libclang-rt-14-dev llvm-14)
+
+TARGETS=(--target slungsim)
+BUILD=1
+for arg in "$@"; do
+  case "$arg" in
+    --all) TARGETS=() ;;
+    --with-clang) PACKAGES+=("${CLANG_PACKAGES[@]}") ;;
+    --no-build) BUILD=0 ;;
+    *) echo "setup: unknown option '$arg' (see the usage at the top of $0)" >&2; exit 2 ;;
+  esac
+done
 
 cd "$(dirname "$0")/.."
 
@@ -34,8 +53,9 @@ if ((${#missing[@]})); then
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
+((BUILD)) || exit 0
 BUILD_DIR=${SLUNGSIM_BUILD_DIR:-build}
 GENERATOR=()
 [[ -f "$BUILD_DIR/CMakeCache.txt" ]] || GENERATOR=(-G Ninja)
 cmake -S . -B "$BUILD_DIR" "${GENERATOR[@]}" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$BUILD_DIR" -j"$(nproc)"
+cmake --build "$BUILD_DIR" -j"$(nproc)" "${TARGETS[@]}"
