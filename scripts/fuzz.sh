@@ -44,4 +44,5 @@ if ((rc != 0 || ${#findings[@]})); then
   done
   exit 1
 fi
+rm -rf "$RUN_DIR"  # kept only when there is a finding to look at
 echo "fuzz: OK, no finding in ${DURATION_S} s" >&2
