@@ -2,7 +2,7 @@
 # Sets up a fresh Debian 12 machine for slungsim and builds the CLI (Release) in ./build.
 # Idempotent: installs only missing Debian packages, then configures and builds.
 #   usage: scripts/setup.sh [--all] [--with-clang] [--no-build]   (as root, or with sudo)
-#     (default)     build only the CLI, build/slungsim: what `slungsim run` needs, ~1/3 of the work
+#     (default)     build only the CLI, build/slungsim: what `slungsim run` needs (62 of 119 build steps)
 #     --all         build every target (tests and benchmarks too), as scripts/test.sh does
 #     --with-clang  also install clang 14, its sanitizer/fuzzer runtimes and llvm-symbolizer
 #                   (scripts/sanitize.sh, scripts/fuzz.sh)
