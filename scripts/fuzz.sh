@@ -7,6 +7,8 @@
 #   reproduce a finding: build-fuzz/scenario_fuzzer FILE   (add the file to fuzz/corpus/ once fixed)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# ccache keys on paths relative to the checkout, so any clone (CI's included) reuses objects.
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
 DURATION_S=${1:-60}
 [[ "$DURATION_S" =~ ^[0-9]+$ ]] || { echo "fuzz: SECONDS must be a whole number, got '$DURATION_S'" >&2; exit 2; }
 scripts/setup.sh --no-build --with-clang

@@ -6,6 +6,8 @@
 #   usage: scripts/sanitize.sh [extra ctest arguments, e.g. -R Loader]
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# ccache keys on paths relative to the checkout, so any clone (CI's included) reuses objects.
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
 ROOT=$PWD
 scripts/setup.sh --no-build --with-clang
 

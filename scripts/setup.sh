@@ -33,6 +33,8 @@ for arg in "$@"; do
 done
 
 cd "$(dirname "$0")/.."
+# ccache keys on paths relative to the checkout, so any clone (CI's included) reuses objects.
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
 
 missing=()
 for pkg in "${PACKAGES[@]}"; do
