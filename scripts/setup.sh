@@ -11,6 +11,7 @@ PACKAGES=(
   libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libpng-dev libfreetype-dev fonts-dejavu-core
   gnuplot-nox
+  slurm-wlm munge parallel
 )
 
 cd "$(dirname "$0")/.."

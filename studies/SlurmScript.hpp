@@ -1,6 +1,7 @@
 #pragma once
-// Slurm job-array scripts for a sweep: one array task per shard (`--shard slurm` reads the task
-// id), and a merge job that depends on the whole array having succeeded.
+// Slurm job-array scripts for a sweep: one array task per shard
+// (`--shard ${SLURM_ARRAY_TASK_ID}/N`, N fixed when written), and a merge job that depends on the
+// whole array having succeeded.
 
 #include <string>
 

@@ -180,10 +180,13 @@ TEST_F(SweepCli, SlurmScriptIsWrittenWithOneTaskPerShard) {
   const std::string script = readFile(out("cluster") + "/sweep.sbatch");
   for (const char* line :
        {"#SBATCH --array=0-3", "#SBATCH --partition=debug", "#SBATCH --time=00:10:00",
-        "#SBATCH --cpus-per-task=2", "%A_%a", "--shard slurm --resume"}) {
+        "#SBATCH --cpus-per-task=2", "%A_%a",
+        "--shard \"${SLURM_ARRAY_TASK_ID:?not a Slurm array task}/4\" --resume"}) {
     EXPECT_NE(script.find(line), std::string::npos) << line << "\n" << script;
   }
-  EXPECT_NE(readFile(out("cluster") + "/merge.sbatch").find("sweep merge"), std::string::npos);
+  const std::string merge = readFile(out("cluster") + "/merge.sbatch");
+  EXPECT_NE(merge.find("sweep merge"), std::string::npos) << merge;
+  EXPECT_NE(merge.find("#SBATCH --kill-on-invalid-dep=yes"), std::string::npos) << merge;
   EXPECT_NE(r.output.find("sbatch --dependency=afterok:"), std::string::npos) << r.output;
   EXPECT_EQ(runCli("sweep slurm " + file + " --out " + out("c2") + " --tasks 0").exit_code, 2);
   EXPECT_EQ(
