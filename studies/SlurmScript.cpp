@@ -24,6 +24,10 @@ void checkSlurmOptions(const SlurmOptions& o) {
     throw std::invalid_argument("--time expects HH:MM:SS (or D-HH:MM:SS), got '" + o.time_limit +
                                 "'");
   }
+  if (o.out_dir.find_first_of("\"\n") != std::string::npos) {
+    throw std::invalid_argument("--out for Slurm cannot contain a double quote or a newline: '" +
+                                o.out_dir + "'");
+  }
   static const std::regex word(R"(^[A-Za-z0-9_.,-]+$)");
   if (!o.partition.empty() && !std::regex_match(o.partition, word)) {
     throw std::invalid_argument("--partition is not a partition name: '" + o.partition + "'");
@@ -35,8 +39,9 @@ namespace {
 std::string header(const SlurmOptions& o, const std::string& job, const std::string& log) {
   std::string s = "#!/bin/bash\n";
   s += "#SBATCH --job-name=" + job + "\n";
-  s += "#SBATCH --output=" + o.out_dir + "/logs/" + log + ".out\n";
-  s += "#SBATCH --error=" + o.out_dir + "/logs/" + log + ".err\n";
+  // Quoted: sbatch ends an unquoted directive at a space ("Invalid directive found").
+  s += "#SBATCH --output=\"" + o.out_dir + "/logs/" + log + ".out\"\n";
+  s += "#SBATCH --error=\"" + o.out_dir + "/logs/" + log + ".err\"\n";
   if (!o.partition.empty()) s += "#SBATCH --partition=" + o.partition + "\n";
   if (!o.time_limit.empty()) s += "#SBATCH --time=" + o.time_limit + "\n";
   return s;
