@@ -119,6 +119,8 @@ int commandSlurm(const std::string& file, SlurmOptions o) {
   const std::vector<SweepRun> runs = expandRuns(e);
   validateRuns(e, runs);
   checkSlurmOptions(o);
+  // Else every array task would fail on the cluster, after waiting in the queue.
+  refuseOtherExperiment(o.out_dir, e.name, experimentHash(e, runs));
   o.slungsim_path = fs::canonical("/proc/self/exe").string();
   o.experiment_path = fs::absolute(file).lexically_normal().string();
   o.out_dir = fs::absolute(o.out_dir).lexically_normal().string();

@@ -55,21 +55,26 @@ void describeRun(std::ostringstream& out, const SweepRun& run) {
 /// The folder holds this experiment (or nothing yet); writes its manifest.
 void prepareFolder(const std::string& out_dir, const SweepManifest& manifest) {
   const fs::path exp = fs::path(out_dir) / "experiment.json";
-  if (fs::exists(exp)) {
-    const SweepManifest there = readManifest(exp.string());
-    if (there.hash != manifest.hash) {
-      throw ScenarioError(out_dir, "",
-                          "already holds another experiment ('" + there.name + "', hash " +
-                              there.hash + "); this one is '" + manifest.name + "', hash " +
-                              manifest.hash + ": use another --out");
-    }
-  }
+  refuseOtherExperiment(out_dir, manifest.name, manifest.hash);
   fs::create_directories(fs::path(out_dir) / "runs");
   writeFileAtomically(exp.string(), manifestJson(manifest));
   writeFileAtomically((fs::path(out_dir) / "manifest.csv").string(), manifestCsv(manifest));
 }
 
 }  // namespace
+
+void refuseOtherExperiment(const std::string& out_dir, const std::string& name,
+                           const std::string& hash) {
+  const fs::path exp = fs::path(out_dir) / "experiment.json";
+  if (!fs::exists(exp)) return;
+  const SweepManifest there = readManifest(exp.string());
+  if (there.hash != hash) {
+    throw ScenarioError(out_dir, "",
+                        "already holds another experiment ('" + there.name + "', hash " +
+                            there.hash + "); this one is '" + name + "', hash " + hash +
+                            ": use another --out");
+  }
+}
 
 void validateRuns(const Experiment& e, const std::vector<SweepRun>& runs) {
   std::map<std::string, std::size_t> ids;

@@ -47,6 +47,10 @@ void validateRuns(const Experiment& experiment, const std::vector<SweepRun>& run
 SweepReport runSweep(const Experiment& experiment, const std::vector<SweepRun>& runs,
                      const SweepOptions& options);
 
+/// Throws ScenarioError if DIR/experiment.json exists and is another experiment's (hash).
+void refuseOtherExperiment(const std::string& out_dir, const std::string& name,
+                           const std::string& hash);
+
 /// True if DIR/runs/ID/summary.json is complete and belongs to this experiment and run.
 bool runIsComplete(const std::string& out_dir, const SweepRun& run, const std::string& hash);
 

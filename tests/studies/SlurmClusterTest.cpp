@@ -210,5 +210,26 @@ TEST(SlurmScript, LogPathsAreQuotedAndAQuoteInTheFolderIsRefused) {
   EXPECT_FALSE(fs::exists(quoted));
 }
 
+// Regression: `sweep slurm` wrote scripts into another experiment's folder, so every array task
+// failed on the cluster ("already holds another experiment") after waiting in the queue.
+TEST(SlurmScript, AFolderOfAnotherExperimentIsRefusedBeforeAnythingIsSubmitted) {
+  TempDir dir("slurm-other");
+  const std::string file = (dir.path / "small.yaml").string();
+  std::ofstream(file) << kExperiment;
+  std::ofstream(dir.path / "other.yaml") << "base: hover\nset: {duration_s: 1}\nseeds: 2\n";
+  const std::string d = (dir.path / "out").string();
+  ASSERT_EQ(runCli("sweep " + (dir.path / "other.yaml").string() + " --out " + d).exit_code, 0);
+  const auto r = runCli("sweep slurm " + file + " --out " + d + " --tasks 3");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("already holds another experiment"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d + "/sweep.sbatch"));
+  EXPECT_FALSE(fs::exists(d + "/logs"));
+  // the same experiment again is fine (scripts regenerated next to its runs)
+  ASSERT_EQ(
+      runCli("sweep slurm " + (dir.path / "other.yaml").string() + " --out " + d + " --tasks 2")
+          .exit_code,
+      0);
+}
+
 }  // namespace
 }  // namespace slungsim
