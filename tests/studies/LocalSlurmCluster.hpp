@@ -131,6 +131,10 @@ class Cluster {
  public:
   explicit Cluster(const std::filesystem::path& dir) : dir_(dir) {}
   ~Cluster() {
+    // Jobs of a failed test would outlive slurmd in their slurmstepd: end them first.
+    if (daemons_.size() == 3 && daemons_.back()->alive()) {
+      runShell("scancel --quiet --full --user=root 2>/dev/null");
+    }
     for (auto it = daemons_.rbegin(); it != daemons_.rend(); ++it) (*it)->stop();
     ::unsetenv("SLURM_CONF");
   }
