@@ -17,6 +17,7 @@ PACKAGES=(
   libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libpng-dev libfreetype-dev fonts-dejavu-core
   gnuplot-nox
+  slurm-wlm munge parallel
 )
 # clang++-14, the ASan/UBSan/libFuzzer runtimes, llvm-symbolizer-14 (readable sanitizer stacks).
 CLANG_PACKAGES=(clang-14 libclang-rt-14-dev llvm-14)
