@@ -69,7 +69,7 @@ TEST(Cli, BadScenarioValueExitsTwoWithLocationAndWritesNothing) {
                         (dir.path / "out").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("error: --set payload.mass_kg=-1: key 'payload.mass_kg': expected a "
-                          "number > 0, got \"-1\""),
+                          "number in (0, 1e+06], got \"-1\""),
             std::string::npos)
       << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir.path / "out"));
@@ -217,20 +217,11 @@ TEST(Cli, VideoSettingsOnRunWithoutVideoAreAUsageError) {
   EXPECT_NE(r.output.find("--camera requires --video"), std::string::npos) << r.output;
 }
 
-TEST(Cli, ControllerFailSafesAreCountedInTheSummaryAndWarned) {
-  // GIVEN a run whose attitude sensor feeds NaN (a tilt sigma that overflows the rotation)
+TEST(Cli, ACleanRunReportsNoControllerFailSafes) {
+  // The loader's number domains keep non-finite measurements out of every scenario, so the
+  // counting itself is tested in the engine (SensorModel.NonFiniteMeasurements...); here the
+  // summary's warnings block and the absence of a warning line.
   TempDir dir("failsafe");
-  const auto r = runCli("run " + world("hover") +
-                        " --set duration_s=0.2 --set sensors.attitude_noise_rad=1e308 --out " +
-                        dir.path.string());
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  // THEN summary.json counts every control update (0.2 s at 250 Hz) as a fail-safe, first at 0
-  const auto summary = nlohmann::json::parse(readFile(dir.path / "summary.json"));
-  EXPECT_EQ(summary["warnings"]["controller_failsafe"], 50) << summary.dump(2);
-  EXPECT_EQ(summary["warnings"]["first_failsafe_time_s"], 0.0);
-  // AND the run prints a warning
-  EXPECT_NE(r.output.find("warning: the controller fell back to its fail-safe"), std::string::npos)
-      << r.output;
   // AND a clean run has a zero count, a null time and no warning
   const auto clean =
       runCli("run " + world("hover") + " --set duration_s=0.2 --out " + dir.path.string());
