@@ -47,6 +47,7 @@ include(CTest)
 
 add_subdirectory(controllers)
 add_subdirectory(engine)
+add_subdirectory(figures)
 add_subdirectory(worlds)
 add_subdirectory(studies)
 add_subdirectory(render)

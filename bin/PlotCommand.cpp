@@ -8,7 +8,7 @@
 
 #include "Command.hpp"
 #include "ExitCodes.hpp"
-#include "render/GnuplotFigure.hpp"
+#include "figures/GnuplotFigure.hpp"
 
 namespace slungsim::cli {
 namespace {

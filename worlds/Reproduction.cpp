@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "engine/Telemetry.hpp"
-#include "render/GnuplotFigure.hpp"
+#include "figures/GnuplotFigure.hpp"
 #include "worlds/ScenarioLoader.hpp"
 #include "worlds/ScenarioRunner.hpp"
 

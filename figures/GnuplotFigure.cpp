@@ -1,4 +1,4 @@
-#include "render/GnuplotFigure.hpp"
+#include "figures/GnuplotFigure.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>

@@ -1,7 +1,7 @@
 // GnuplotFigure draws real figures with gnuplot: PNG (signature and IHDR size), SVG by
 // extension, overlays, atomic output, and clear errors for missing columns or gnuplot.
 
-#include "render/GnuplotFigure.hpp"
+#include "figures/GnuplotFigure.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
