@@ -21,6 +21,7 @@ using CommandList = std::vector<CommandRegistration>;
 
 void addRunCommands(CLI::App& app, CommandList& commands);       ///< run, validate, list
 void addPlotCommand(CLI::App& app, CommandList& commands);       ///< plot
+void addPlotSweepCommand(CLI::App& app, CommandList& commands);  ///< plot-sweep
 void addReproduceCommand(CLI::App& app, CommandList& commands);  ///< reproduce
 void addStudyCommand(CLI::App& app, CommandList& commands);      ///< study drag
 void addRenderCommand(CLI::App& app, CommandList& commands);

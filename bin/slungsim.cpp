@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   cli::CommandList commands;
   cli::addRunCommands(app, commands);  // run, validate, list
   cli::addPlotCommand(app, commands);
+  cli::addPlotSweepCommand(app, commands);
   cli::addReproduceCommand(app, commands);
   cli::addStudyCommand(app, commands);
   cli::addRenderCommand(app, commands);
