@@ -1,6 +1,8 @@
 #include "figures/SweepAggregate.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -50,6 +52,30 @@ UsableRows usableRows(const ResultsTable& t, const std::string& metric) {
   return u;
 }
 
+/// Text order with the numbers inside compared as numbers: "[4, 0, 0]" before "[12, 0, 0]".
+bool naturalLess(const std::string& a, const std::string& b) {
+  std::size_t i = 0, j = 0;
+  auto startsNumber = [](const std::string& s, std::size_t k) {
+    return std::isdigit(static_cast<unsigned char>(s[k])) ||
+           (s[k] == '-' && k + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[k + 1])));
+  };
+  while (i < a.size() && j < b.size()) {
+    if (startsNumber(a, i) && startsNumber(b, j)) {
+      char *end_a = nullptr, *end_b = nullptr;
+      const double x = std::strtod(a.c_str() + i, &end_a);
+      const double y = std::strtod(b.c_str() + j, &end_b);
+      if (x != y) return x < y;
+      i = static_cast<std::size_t>(end_a - a.c_str());
+      j = static_cast<std::size_t>(end_b - b.c_str());
+      continue;
+    }
+    if (a[i] != b[j]) return a[i] < b[j];
+    ++i;
+    ++j;
+  }
+  return a.size() - i < b.size() - j;
+}
+
 /// The distinct values of column `col` over `rows`, and the axis position of each row.
 SweepAxis makeAxis(const ResultsTable& t, std::size_t col, const std::vector<std::size_t>& rows,
                    std::vector<std::size_t>& position_of_row) {
@@ -74,12 +100,14 @@ SweepAxis makeAxis(const ResultsTable& t, std::size_t col, const std::vector<std
   }
   for (std::size_t r : rows) {
     const std::string& text = t.rows[r][col];
-    auto it = std::find(axis.labels.begin(), axis.labels.end(), text);
-    if (it == axis.labels.end()) {
-      axis.values.push_back(static_cast<double>(axis.labels.size()));
+    if (std::find(axis.labels.begin(), axis.labels.end(), text) == axis.labels.end()) {
       axis.labels.push_back(text);
-      it = axis.labels.end() - 1;
     }
+  }
+  std::sort(axis.labels.begin(), axis.labels.end(), naturalLess);
+  for (std::size_t i = 0; i < axis.labels.size(); ++i) axis.values.push_back(double(i));
+  for (std::size_t r : rows) {
+    const auto it = std::find(axis.labels.begin(), axis.labels.end(), t.rows[r][col]);
     position_of_row.push_back(static_cast<std::size_t>(it - axis.labels.begin()));
   }
   return axis;

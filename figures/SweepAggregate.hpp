@@ -3,7 +3,8 @@
 // a metric over the rows that share a swept value (the seeds or replicates of a grid point),
 // as mean, min and max. Rows whose status is not `completed` or whose metric cell is empty
 // (null: e.g. never settled) are left out and counted. A column whose values are all numbers
-// is ordered numerically; otherwise its values keep the order they first appear in.
+// is ordered numerically; otherwise its values are sorted as text with the numbers inside
+// compared as numbers ("[4, 0, 0]" before "[12, 0, 0]").
 
 #include <cstddef>
 #include <map>

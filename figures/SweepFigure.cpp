@@ -1,6 +1,7 @@
 #include "figures/SweepFigure.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -50,6 +51,23 @@ std::string perPoint(const std::vector<const SweepStats*>& stats) {
   const std::string n =
       lo == hi ? std::to_string(lo) : std::to_string(lo) + "–" + std::to_string(hi);
   return "n = " + n + (hi == 1 ? " run" : " runs") + " per point";
+}
+
+/// A y tick format with enough digits to tell the ticks apart when the values differ only far
+/// behind the point (seeds of a nearly deterministic run): "%.4g" ... "%.12g".
+std::string tickFormat(const SweepLines& lines) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const SweepSeries& s : lines.series) {
+    for (const auto& p : s.points) {
+      if (p) lo = std::min(lo, p->min), hi = std::max(hi, p->max);
+    }
+  }
+  const double magnitude = std::max(std::abs(lo), std::abs(hi));
+  int digits = 4;
+  if (hi > lo && magnitude > 0.0) {
+    digits = std::clamp(static_cast<int>(std::ceil(std::log10(magnitude / (hi - lo)))) + 2, 4, 12);
+  }
+  return "'%." + std::to_string(digits) + "g'";
 }
 
 }  // namespace
@@ -152,10 +170,11 @@ std::string SweepFigure::script(const std::string& figure_path,
 std::string SweepFigure::linesBody() const {
   std::ostringstream s;
   s << "set ylabel " << quoted(axisLabel(spec_.y_metric)) << "\n"
-    << "set xlabel offset 0, 0.4\nset bmargin 6\n"
+    << "set format y " << tickFormat(lines_) << "\nset xlabel offset 0, 0.4\nset bmargin 6\n"
     << "set grid lc rgb '#d8d8d8'\nset offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08\n"
     << "set key below center horizontal Left reverse width 2 spacing 1.3\n";
   if (lines_.log_x) s << "set logscale x\nset format x '%g'\n";
+  if (lines_.x.numeric) s << "set autoscale xfix\n";  // the data's range plus the offsets
   s << ticsAt(lines_.x, "xtics");
   if (!lines_.x.numeric) s << "set xrange [-0.5:" << lines_.x.labels.size() - 0.5 << "]\n";
   for (std::size_t h = 0; h < lines_.series.size(); ++h) {
