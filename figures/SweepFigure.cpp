@@ -108,6 +108,7 @@ std::string SweepFigure::note() const {
 
 std::string SweepFigure::axisLabel(const std::string& column) {
   static const std::pair<const char*, const char*> kUnits[] = {{"_m_s_rad", "m/(s·rad)"},
+                                                               {"_1_s", "1/s"},
                                                                {"_rad_s", "rad/s"},
                                                                {"_m_s", "m/s"},
                                                                {"_N2m2s", "N²·m²·s"},
@@ -170,7 +171,10 @@ std::string SweepFigure::script(const std::string& figure_path,
 std::string SweepFigure::linesBody() const {
   std::ostringstream s;
   s << "set ylabel " << quoted(axisLabel(spec_.y_metric)) << "\n"
-    << "set format y " << tickFormat(lines_) << "\nset xlabel offset 0, 0.4\nset bmargin 6\n"
+    << "set format y " << tickFormat(lines_)
+    << "\nset xlabel offset 0, 0.4\nset bmargin "
+    // room for the tick labels, the x label and the key below (two entries a row)
+    << 4.5 + 1.4 * static_cast<double>((lines_.series.size() + 2) / 2) << "\n"
     << "set grid lc rgb '#d8d8d8'\nset offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08\n"
     << "set key below center horizontal Left reverse width 2 spacing 1.3\n";
   if (lines_.log_x) s << "set logscale x\nset format x '%g'\n";

@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "engine/Telemetry.hpp"
+#include "figures/SweepFigure.hpp"
 #include "studies/SweepRunner.hpp"
 #include "worlds/ScenarioLoader.hpp"
 #include "worlds/ScenarioRunner.hpp"
@@ -278,6 +279,29 @@ void writeFilesTogether(const std::vector<std::pair<std::string, std::string>>& 
   }
 }
 
+/// One figure per excitation: decay rate against C_d*A, a line per (wind speed, k_alpha),
+/// drawn by the sweep figure (figures/SweepFigure.hpp) from the study's own rows.
+void writeFigures(const std::string& out_dir, const std::vector<DragStudyCase>& cases) {
+  for (const char* excitation : {kInitialSwing, kAbruptStop}) {
+    ResultsTable table;
+    table.source = "drag_study.csv";
+    table.header = {"cd_area_m2", "wind_and_gain", "decay_rate_1_s", "status"};
+    for (const DragStudyCase& c : cases) {
+      if (c.excitation != excitation) continue;
+      table.rows.push_back(
+          {fmt(c.cd_area_m2),
+           "V " + fmt(c.wind_speed_m_s) + " m/s, k_alpha " + fmt(c.k_alpha_m_s_rad),
+           std::isfinite(c.fit.decay_rate_1_s) ? fmt(c.fit.decay_rate_1_s) : "",
+           std::string(toString(c.status))});
+      table.row_lines.push_back(static_cast<int>(table.rows.size()) + 1);
+    }
+    if (table.rows.empty()) continue;
+    SweepFigure figure(table, {"cd_area_m2", "decay_rate_1_s", "wind_and_gain", "", false});
+    figure.setTitle(std::string("Swing decay rate against payload C_d*A: ") + excitation);
+    figure.write(out_dir + "/drag_study_" + excitation + ".png");
+  }
+}
+
 }  // namespace
 
 const std::vector<std::string>& DragStudy::columns() {
@@ -386,6 +410,7 @@ DragStudyResult DragStudy::run(const DragStudyOptions& options) {
     std::filesystem::create_directories(options.out_dir);
     writeFilesTogether({{options.out_dir + "/drag_study.csv", out.csv},
                         {options.out_dir + "/drag_study.md", out.markdown}});
+    if (options.figures) writeFigures(options.out_dir, out.cases);
   }
   return out;
 }
