@@ -295,7 +295,9 @@ void writeFigures(const std::string& out_dir, const std::vector<DragStudyCase>& 
            std::string(toString(c.status))});
       table.row_lines.push_back(static_cast<int>(table.rows.size()) + 1);
     }
-    if (table.rows.empty()) continue;
+    const bool any_rate = std::any_of(table.rows.begin(), table.rows.end(),
+                                      [](const auto& row) { return !row[2].empty(); });
+    if (!any_rate) continue;  // no decay to draw (e.g. every swing damped within one period)
     SweepFigure figure(table, {"cd_area_m2", "decay_rate_1_s", "wind_and_gain", "", false});
     figure.setTitle(std::string("Swing decay rate against payload C_d*A: ") + excitation);
     figure.write(out_dir + "/drag_study_" + excitation + ".png");
