@@ -4,12 +4,11 @@
 // write) and the peak RSS of a long run and of a 1,000-run sweep as child processes.
 //   usage: bench/sweep_bench [--runs 200] [--rss-runs 1000] [--long-s 10000]
 
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -38,22 +37,19 @@ std::string experimentYaml(int count) {
          std::to_string(count) + "\n";
 }
 
-/// Peak RSS [MB] of the CLI run with `args` as a child process.
-double childPeakRssMb(const std::vector<std::string>& args) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    freopen("/dev/null", "w", stderr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  rusage usage{};
-  wait4(pid, &status, 0, &usage);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1.0;
-  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+/// Peak RSS [MB] of the CLI run with `args`, measured by GNU time (Debian `time`): the child's
+/// own high-water mark. (wait4's ru_maxrss of a child forked from here would include this
+/// process's pages from before its exec.)
+double childPeakRssMb(const std::vector<std::string>& args, const fs::path& scratch) {
+  const fs::path report = scratch / "rss.txt";
+  std::string command = "/usr/bin/time -f %M -o '" + report.string() + "'";
+  for (const std::string& a : args) command += " '" + a + "'";
+  command += " >/dev/null 2>&1";
+  if (std::system(command.c_str()) != 0) return -1.0;
+  std::ifstream in(report);
+  double kb = -1.0;
+  in >> kb;
+  return kb / 1024.0;
 }
 
 }  // namespace
@@ -106,16 +102,17 @@ int main(int argc, char** argv) {
   std::printf("  per-run overhead of the sweep (jobs 1 - baseline)   %8.2f ms/run\n", overhead_ms);
 
   const std::string cli = (fs::path(argv[0]).parent_path().parent_path() / "slungsim").string();
-  const double baseline_rss = childPeakRssMb({cli, "--version"});
+  const double baseline_rss = childPeakRssMb({cli, "--version"}, scratch);
   const double long_rss =
       childPeakRssMb({cli, "run", "hover", "--set", "duration_s=" + std::to_string(long_s), "--out",
-                      (scratch / "long").string()});
+                      (scratch / "long").string()},
+                     scratch);
   std::ofstream(file) << experimentYaml(rss_runs).replace(
       experimentYaml(rss_runs).find("duration_s: 10"), 14, "duration_s: 1");
-  const double sweep_rss =
-      childPeakRssMb({cli, "sweep", file, "--jobs", "2", "--out", (scratch / "rss").string()});
+  const double sweep_rss = childPeakRssMb(
+      {cli, "sweep", file, "--jobs", "2", "--out", (scratch / "rss").string()}, scratch);
   std::printf("peak RSS (child processes)\n");
-  std::printf("  slungsim --version (shared libraries only)          %8.1f MB\n", baseline_rss);
+  std::printf("  slungsim --version (program and libraries only)     %8.1f MB\n", baseline_rss);
   std::printf("  run hover, %.0f s with telemetry at 100 Hz          %8.1f MB\n", long_s, long_rss);
   std::printf("  sweep of %d runs (1 s each), --jobs 2              %8.1f MB\n", rss_runs,
               sweep_rss);

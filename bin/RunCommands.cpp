@@ -7,7 +7,16 @@
 
 #include "Command.hpp"
 #include "ExitCodes.hpp"
+#if SLUNGSIM_WITH_RENDER
 #include "VideoOptions.hpp"
+#else
+namespace slungsim::cli {
+/// `slungsim` hands every run with a video option to slungsim-render (RenderDispatch.hpp).
+struct VideoOptions {
+  std::string video_path;
+};
+}  // namespace slungsim::cli
+#endif
 #include "controllers/ControllerRegistry.hpp"
 #include "worlds/InputText.hpp"
 #include "worlds/ScenarioLoader.hpp"
@@ -52,6 +61,7 @@ int commandRun(const std::string& scenario_arg, const std::vector<std::string>& 
   options.out_dir = out_dir;
   options.stop_requested = &stopRequested();
   options.keep_samples = false;  // streamed to disk: memory does not grow with the duration
+#if SLUNGSIM_WITH_RENDER
   std::unique_ptr<VideoRecording> recording;  // --video: rendered in the same pass
   if (!video.video_path.empty()) {
     recording = std::make_unique<VideoRecording>(sc, video, video.video_path, "");
@@ -59,6 +69,10 @@ int commandRun(const std::string& scenario_arg, const std::vector<std::string>& 
   }
   const RunOutput out = runScenario(sc, options);
   if (recording) recording->finish();
+#else
+  (void)video;
+  const RunOutput out = runScenario(sc, options);
+#endif
   printRunSummary(sc, out, out_dir);
   return exitCodeFor(out.result.status);
 }
@@ -130,7 +144,9 @@ void addRunCommands(CLI::App& app, CommandList& commands) {
       ->required();
   run->add_option("--set", args->sets, "override a scenario key: key.path=value (repeatable)");
   run->add_option("--out", args->out_dir, "output folder")->capture_default_str();
+#if SLUNGSIM_WITH_RENDER
   addVideoOptions(*run, args->video, /*with_video=*/true);
+#endif
   commands.push_back(
       {run, [args] { return commandRun(args->scenario, args->sets, args->out_dir, args->video); }});
 

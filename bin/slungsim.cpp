@@ -8,6 +8,7 @@
 
 #include "Command.hpp"
 #include "ExitCodes.hpp"
+#include "RenderDispatch.hpp"
 #include "engine/BuildInfo.hpp"
 #include "worlds/ScenarioError.hpp"
 
@@ -40,6 +41,12 @@ void installStopHandlers() {
 
 int main(int argc, char** argv) {
   installStopHandlers();
+#if !SLUNGSIM_WITH_RENDER
+  if (slungsim::cli::needsRenderer(argc, argv)) {
+    slungsim::cli::execRenderer(argv);
+    return slungsim::exit_code::kInternalError;
+  }
+#endif
   using namespace slungsim;
   CLI::App app{"slungsim - quadrotor with a slung mass on a hinged rod (Bullet physics)"};
   app.require_subcommand(1);
@@ -53,7 +60,13 @@ int main(int argc, char** argv) {
   cli::addPlotSweepCommand(app, commands);
   cli::addReproduceCommand(app, commands);
   cli::addStudyCommand(app, commands);
+#if SLUNGSIM_WITH_RENDER
   cli::addRenderCommand(app, commands);
+#else
+  // Listed for --help; never parsed here (main hands it to slungsim-render first).
+  app.add_subcommand("render", "simulate and render a flight video / PNG frames (slungsim-render)")
+      ->allow_extras();
+#endif
   cli::addSweepCommand(app, commands);
   // Further subcommands register here, one line each.
 

@@ -16,7 +16,7 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev
   libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libpng-dev libfreetype-dev fonts-dejavu-core
-  gnuplot-nox
+  gnuplot-nox time
   slurm-wlm munge parallel
 )
 # clang++-14, the ASan/UBSan/libFuzzer runtimes, llvm-symbolizer-14 (readable sanitizer stacks).
