@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "engine/Telemetry.hpp"
+#include "worlds/InputText.hpp"
 #include "worlds/ScenarioError.hpp"
 #include "worlds/ScenarioLoader.hpp"
 
@@ -310,6 +311,16 @@ Experiment ExperimentLoader::loadFile(const std::string& path) {
 
 Experiment ExperimentLoader::loadString(const std::string& yaml, const std::string& file) {
   const Where where(file);
+  if (const auto bad = firstInvalidUtf8(yaml); bad != std::string::npos) {
+    throw ScenarioError(file, "",
+                        "the file is not valid UTF-8 (byte offset " + std::to_string(bad) + ")");
+  }
+  if (const auto control = firstControlCharacter(yaml); control != std::string::npos) {
+    const auto line = std::count(yaml.begin(), yaml.begin() + control, '\n') + 1;
+    throw ScenarioError(file + ":" + std::to_string(line), "",
+                        "control character " + printable(std::string(1, yaml[control])) +
+                            " is not allowed in YAML");
+  }
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(yaml);

@@ -103,4 +103,12 @@ std::string joinNames(const std::vector<std::string>& names) {
   return out;
 }
 
+std::size_t firstControlCharacter(std::string_view text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') return i;
+  }
+  return std::string_view::npos;
+}
+
 }  // namespace slungsim

@@ -12,6 +12,9 @@ namespace slungsim {
 bool isValidUtf8(std::string_view text);
 /// Offset of the first byte that does not start a valid UTF-8 sequence, or npos.
 std::size_t firstInvalidUtf8(std::string_view text);
+/// Offset of the first control character YAML does not allow (C0 other than tab, LF, CR), or
+/// npos. yaml-cpp 0.7 hangs on a NUL byte (found by the fuzzer), so text is checked first.
+std::size_t firstControlCharacter(std::string_view text);
 
 /// `text` with every byte that is not printable ASCII or part of valid UTF-8 written as \xHH,
 /// so a message that echoes user input stays valid UTF-8 itself.

@@ -33,6 +33,12 @@ void checkBytes(const std::string& text, const std::string& file) {
         positionOf(text, good, file), "",
         "the file is not valid UTF-8 (byte " + printable(std::string(1, text[good])) + ")");
   }
+  const std::size_t control = firstControlCharacter(text);
+  if (control != std::string::npos) {
+    throw ScenarioError(positionOf(text, control, file), "",
+                        "control character " + printable(std::string(1, text[control])) +
+                            " is not allowed in YAML");
+  }
   const std::size_t bom = text.find(kBom, 1);
   if (bom != std::string::npos) {
     throw ScenarioError(positionOf(text, bom, file), "",
@@ -142,6 +148,9 @@ std::size_t listIndex(const YAML::Node& list, const std::vector<std::string>& pa
 void applyOverride(YAML::Node& root, const std::string& assignment, YamlDocument& doc) {
   const std::string origin = "--set " + printable(assignment);
   if (!isValidUtf8(assignment)) throw ScenarioError(origin, "", "not valid UTF-8 text");
+  if (firstControlCharacter(assignment) != std::string::npos) {
+    throw ScenarioError(origin, "", "contains a control character, not allowed in YAML");
+  }
   if (assignment.find(kBom) != std::string::npos) {
     throw ScenarioError(origin, "", "contains a byte-order mark (U+FEFF)");
   }

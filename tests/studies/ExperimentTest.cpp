@@ -121,6 +121,7 @@ TEST(Experiment, BadInputIsRejectedWithItsPosition) {
       {"grid: {a: [1]}\n", "key 'base': needs 'base'"},
       {"base: hover\n---\nbase: hover\n", "expected one YAML document, found 2"},
       {"- base\n", "expected a mapping at the top level"},
+      {"base: hover\n# \x01\n", "exp.yaml:2: control character"},
       {"base: hover\ngrid: {a: [1, 2]}\nseeds: 1000000\nrandom: {count: 100, keys: {u: {uniform: "
        "[0, 1]}}}\n",
        "more than 10000000 runs"},

@@ -28,6 +28,16 @@ TEST(ScenarioText, TopLevelThatIsNotAMappingHasAPosition) {
   EXPECT_EQ(errorOf("# nothing but a comment\n"), "t.yaml:1:1: " + expected + "an empty document");
 }
 
+TEST(ScenarioText, AControlCharacterIsRejectedBeforeYamlCppSeesIt) {
+  // The fuzzer's finding: a NUL byte in a comment made yaml-cpp 0.7 loop (a 12 s timeout).
+  const std::string nul = std::string("duration_s: 2\n# a ") + '\0' + " comment\nname: a\n";
+  EXPECT_EQ(errorOf(nul), "t.yaml:2:5: control character \\x00 is not allowed in YAML");
+  EXPECT_NE(errorOf("name: a\x01b\n").find("t.yaml:1:8: control character"), std::string::npos);
+  EXPECT_NE(errorOf("name: a\n", {std::string("name=x") + '\0' + "y"}).find("control character"),
+            std::string::npos);
+  EXPECT_EQ(errorOf("name: a\t# tab is fine\r\n"), "no error");
+}
+
 TEST(ScenarioText, ASecondDocumentIsRejected) {
   EXPECT_EQ(errorOf("name: a\n---\nname: b\n"),
             "t.yaml:3:1: a second YAML document; a scenario is one document (one mapping)");
