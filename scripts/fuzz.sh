@@ -31,7 +31,11 @@ SYMBOLIZER=$(command -v llvm-symbolizer-14 || command -v llvm-symbolizer || true
 
 echo "fuzz: running $BUILD_DIR/scenario_fuzzer for ${DURATION_S} s in $RUN_DIR" >&2
 rc=0
-"$BUILD_DIR/scenario_fuzzer" -max_total_time="$DURATION_S" -timeout=10 -rss_limit_mb=2048 \
+# SLUNGSIM_FUZZ_SEED fixes libFuzzer's mutation sequence (scripts/test.sh, so CI repeats the
+# same exploration); unset, every run explores anew.
+SEED_ARGS=()
+[[ -n "${SLUNGSIM_FUZZ_SEED:-}" ]] && SEED_ARGS=(-seed="$SLUNGSIM_FUZZ_SEED")
+"$BUILD_DIR/scenario_fuzzer" "${SEED_ARGS[@]}" -max_total_time="$DURATION_S" -timeout=10 -rss_limit_mb=2048 \
   -max_len=16384 -dict=fuzz/scenario.dict -print_final_stats=1 \
   -artifact_prefix="$RUN_DIR/findings/" "$RUN_DIR/corpus" || rc=$?
 

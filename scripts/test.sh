@@ -31,7 +31,7 @@ stage() {  # stage NAME COMMAND...: runs it, output to the terminal and to LOG_D
 stage setup scripts/setup.sh --all --with-clang || { printf '%s\n' "${summary[@]}" >&2; exit 1; }
 stage tests ctest --test-dir build --output-on-failure -j2
 stage sanitize scripts/sanitize.sh
-stage fuzz scripts/fuzz.sh "$FUZZ_S"
+stage fuzz env SLUNGSIM_FUZZ_SEED="${SLUNGSIM_FUZZ_SEED:-20261216}" scripts/fuzz.sh "$FUZZ_S"
 
 echo "==== test: summary (logs in $LOG_DIR)"
 printf '%s\n' "${summary[@]}"

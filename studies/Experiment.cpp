@@ -321,6 +321,11 @@ Experiment ExperimentLoader::loadString(const std::string& yaml, const std::stri
                         "control character " + printable(std::string(1, yaml[control])) +
                             " is not allowed in YAML");
   }
+  if (const auto comma = documentStartingWithComma(yaml); comma != std::string::npos) {
+    const auto line = std::count(yaml.begin(), yaml.begin() + comma, '\n') + 1;
+    throw ScenarioError(file + ":" + std::to_string(line), "",
+                        "YAML syntax error: a document cannot start with ','");
+  }
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(yaml);

@@ -111,4 +111,24 @@ std::size_t firstControlCharacter(std::string_view text) {
   return std::string_view::npos;
 }
 
+std::size_t documentStartingWithComma(std::string_view text) {
+  bool at_document_start = true;
+  for (std::size_t line = 0; line < text.size();) {
+    std::size_t end = text.find('\n', line);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view l = text.substr(line, end - line);
+    const std::size_t first = l.find_first_not_of(" \t\r");
+    if (l.substr(0, 3) == "---" && (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r')) {
+      at_document_start = true;
+      const std::size_t rest = l.find_first_not_of(" \t\r", 3);
+      if (rest != std::string_view::npos && l[rest] == ',') return line + rest;
+    } else if (first != std::string_view::npos && l[first] != '#' && l[first] != '%') {
+      if (at_document_start && l[first] == ',') return line + first;
+      at_document_start = false;
+    }
+    line = end + 1;
+  }
+  return std::string_view::npos;
+}
+
 }  // namespace slungsim

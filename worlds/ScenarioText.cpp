@@ -39,6 +39,11 @@ void checkBytes(const std::string& text, const std::string& file) {
                         "control character " + printable(std::string(1, text[control])) +
                             " is not allowed in YAML");
   }
+  const std::size_t comma = documentStartingWithComma(text);
+  if (comma != std::string::npos) {
+    throw ScenarioError(positionOf(text, comma, file), "",
+                        "YAML syntax error: a document cannot start with ','");
+  }
   const std::size_t bom = text.find(kBom, 1);
   if (bom != std::string::npos) {
     throw ScenarioError(positionOf(text, bom, file), "",
@@ -150,6 +155,12 @@ void applyOverride(YAML::Node& root, const std::string& assignment, YamlDocument
   if (!isValidUtf8(assignment)) throw ScenarioError(origin, "", "not valid UTF-8 text");
   if (firstControlCharacter(assignment) != std::string::npos) {
     throw ScenarioError(origin, "", "contains a control character, not allowed in YAML");
+  }
+  if (const auto eq = assignment.find('=');
+      eq != std::string::npos &&
+      documentStartingWithComma(assignment.substr(eq + 1)) != std::string::npos) {
+    throw ScenarioError(origin, assignment.substr(0, eq),
+                        "value is not valid YAML: it cannot start with ','");
   }
   if (assignment.find(kBom) != std::string::npos) {
     throw ScenarioError(origin, "", "contains a byte-order mark (U+FEFF)");

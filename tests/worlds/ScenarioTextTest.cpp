@@ -38,6 +38,19 @@ TEST(ScenarioText, AControlCharacterIsRejectedBeforeYamlCppSeesIt) {
   EXPECT_EQ(errorOf("name: a\t# tab is fine\r\n"), "no error");
 }
 
+TEST(ScenarioText, ADocumentStartingWithACommaIsRejectedBeforeYamlCppSeesIt) {
+  // The fuzzer's finding: yaml-cpp 0.7 allocates without bound on such a document (bad_alloc
+  // after 22 GB), so this must fail at once with a position.
+  EXPECT_EQ(errorOf("# comment\n\n  ,x\n"),
+            "t.yaml:3:3: YAML syntax error: a document cannot start with ','");
+  EXPECT_EQ(errorOf("name: a\n---\n,\n"),
+            "t.yaml:3:1: YAML syntax error: a document cannot start with ','");
+  EXPECT_EQ(errorOf("--- ,\n"), "t.yaml:1:5: YAML syntax error: a document cannot start with ','");
+  EXPECT_NE(errorOf("name: a\n", {"name=,"}).find("cannot start with ','"), std::string::npos);
+  // a comma inside a flow list spanning lines is fine
+  EXPECT_EQ(errorOf("initial:\n  position_m: [1\n  , 2, 3]\n"), "no error");
+}
+
 TEST(ScenarioText, ASecondDocumentIsRejected) {
   EXPECT_EQ(errorOf("name: a\n---\nname: b\n"),
             "t.yaml:3:1: a second YAML document; a scenario is one document (one mapping)");
