@@ -326,6 +326,11 @@ Experiment ExperimentLoader::loadString(const std::string& yaml, const std::stri
     throw ScenarioError(file + ":" + std::to_string(line), "",
                         "YAML syntax error: a document cannot start with ','");
   }
+  if (const auto tag = firstYamlTag(yaml); tag != std::string::npos) {
+    const auto line = std::count(yaml.begin(), yaml.begin() + tag, '\n') + 1;
+    throw ScenarioError(file + ":" + std::to_string(line), "",
+                        "YAML tags ('!') are not used in experiment files");
+  }
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(yaml);

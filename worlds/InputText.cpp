@@ -131,4 +131,31 @@ std::size_t documentStartingWithComma(std::string_view text) {
   return std::string_view::npos;
 }
 
+std::size_t firstYamlTag(std::string_view text) {
+  char quote = 0;  // inside '...' or "..."
+  char previous = '\n';
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quote == '\'' && c == '\'' && i + 1 < text.size() && text[i + 1] == '\'') {
+      ++i;  // '' inside single quotes is a quote character
+    } else if (quote != 0) {
+      if (c == quote && !(quote == '"' && previous == '\\')) quote = 0;
+    } else if (c == '#' && (previous == ' ' || previous == '\t' || previous == '\n')) {
+      const std::size_t end = text.find('\n', i);
+      if (end == std::string_view::npos) return std::string_view::npos;
+      i = end;
+      previous = '\n';
+      continue;
+    } else if ((c == '\'' || c == '"') &&
+               std::string_view(" \t\n[{,:-").find(previous) != std::string_view::npos) {
+      quote = c;
+    } else if (c == '!' &&
+               std::string_view(" \t\n\r[{,").find(previous) != std::string_view::npos) {
+      return i;
+    }
+    previous = c;
+  }
+  return std::string_view::npos;
+}
+
 }  // namespace slungsim

@@ -19,6 +19,10 @@ std::size_t firstControlCharacter(std::string_view text);
 /// line), or npos. Such a document is invalid YAML, and yaml-cpp 0.7 allocates without bound on
 /// it (found by the fuzzer: std::bad_alloc after 22 GB), so it is rejected before parsing.
 std::size_t documentStartingWithComma(std::string_view text);
+/// Offset of a YAML tag ('!' where a node starts, outside quotes and comments), or npos.
+/// Scenarios use no tags, and yaml-cpp 0.7 allocates without bound on some malformed ones
+/// (found by the fuzzer), so they are rejected before parsing.
+std::size_t firstYamlTag(std::string_view text);
 
 /// `text` with every byte that is not printable ASCII or part of valid UTF-8 written as \xHH,
 /// so a message that echoes user input stays valid UTF-8 itself.

@@ -44,6 +44,11 @@ void checkBytes(const std::string& text, const std::string& file) {
     throw ScenarioError(positionOf(text, comma, file), "",
                         "YAML syntax error: a document cannot start with ','");
   }
+  const std::size_t tag = firstYamlTag(text);
+  if (tag != std::string::npos) {
+    throw ScenarioError(positionOf(text, tag, file), "",
+                        "YAML tags ('!') are not used in scenario files");
+  }
   const std::size_t bom = text.find(kBom, 1);
   if (bom != std::string::npos) {
     throw ScenarioError(positionOf(text, bom, file), "",
@@ -161,6 +166,11 @@ void applyOverride(YAML::Node& root, const std::string& assignment, YamlDocument
       documentStartingWithComma(assignment.substr(eq + 1)) != std::string::npos) {
     throw ScenarioError(origin, assignment.substr(0, eq),
                         "value is not valid YAML: it cannot start with ','");
+  }
+  if (const auto eq = assignment.find('=');
+      eq != std::string::npos && firstYamlTag(assignment.substr(eq + 1)) != std::string::npos) {
+    throw ScenarioError(origin, assignment.substr(0, eq),
+                        "YAML tags ('!') are not used in scenario values");
   }
   if (assignment.find(kBom) != std::string::npos) {
     throw ScenarioError(origin, "", "contains a byte-order mark (U+FEFF)");

@@ -51,6 +51,18 @@ TEST(ScenarioText, ADocumentStartingWithACommaIsRejectedBeforeYamlCppSeesIt) {
   EXPECT_EQ(errorOf("initial:\n  position_m: [1\n  , 2, 3]\n"), "no error");
 }
 
+TEST(ScenarioText, YamlTagsAreRejectedBeforeYamlCppSeesThem) {
+  // The fuzzer's finding: a malformed tag made yaml-cpp 0.7 allocate without bound.
+  EXPECT_EQ(errorOf("!hover_x:'''''.'''\n"),
+            "t.yaml:1:1: YAML tags ('!') are not used in scenario files");
+  EXPECT_EQ(errorOf("name: !str a\n"),
+            "t.yaml:1:7: YAML tags ('!') are not used in scenario files");
+  EXPECT_NE(errorOf("name: a\n", {"name=!x"}).find("YAML tags"), std::string::npos);
+  // '!' inside text, quotes and comments is text
+  EXPECT_EQ(errorOf("name: wow!\ndescription: \"! not a tag\" # !comment\n"), "no error");
+  EXPECT_EQ(errorOf("description: 'it''s !fine'\n"), "no error");
+}
+
 TEST(ScenarioText, ASecondDocumentIsRejected) {
   EXPECT_EQ(errorOf("name: a\n---\nname: b\n"),
             "t.yaml:3:1: a second YAML document; a scenario is one document (one mapping)");
