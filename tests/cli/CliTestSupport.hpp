@@ -27,8 +27,8 @@ struct CliResult {
   std::string output;  ///< stdout and stderr together
 };
 
-inline CliResult runCli(const std::string& args) {
-  const std::string command = std::string(SLUNGSIM_CLI_PATH) + " " + args + " 2>&1";
+/// Runs a shell command and captures its exit code and stdout (redirect stderr in `command`).
+inline CliResult runShell(const std::string& command) {
   CliResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -38,6 +38,10 @@ inline CliResult runCli(const std::string& args) {
   const int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+inline CliResult runCli(const std::string& args) {
+  return runShell(std::string(SLUNGSIM_CLI_PATH) + " " + args + " 2>&1");
 }
 
 inline std::string readFile(const std::filesystem::path& path) {

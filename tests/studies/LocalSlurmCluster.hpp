@@ -28,17 +28,6 @@
 namespace slungsim::testing {
 
 /// The command's exit code and stdout (add 2>&1 for stderr).
-inline CliResult runShell(const std::string& command) {
-  CliResult r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 /// The tool's absolute path ("" if absent): PATH, then the sbin folders a non-login PATH lacks.
 inline std::string findTool(const std::string& name) {

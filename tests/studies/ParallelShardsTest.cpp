@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "cli/CliTestSupport.hpp"
+#include "studies/SmallExperiment.hpp"
 
 namespace slungsim {
 namespace {
@@ -20,30 +21,11 @@ using testing::readFile;
 using testing::runCli;
 using testing::TempDir;
 
-/// 12 short runs (2 x 2 grid x 3 noise seeds), as in SweepCliTest.
-const char* kExperiment = R"(name: small
-base: abrupt-stop
-set:
-  duration_s: 5
-  reference.start_s: 0
-  reference.ramp_s: 2
-  input_noise.thrust_variance_N2: 0.05
-grid:
-  payload.rod_length_m: [0.2, 0.4]
-  controller.gains.k_alpha_m_s_rad: [0, 1]
-seeds: 3
-)";
+const char* const kExperiment = testing::kSmallExperiment;
 
+/// A shell command with stderr in the captured output.
 CliResult runShell(const std::string& command) {
-  CliResult r;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return testing::runShell(command + " 2>&1");
 }
 
 /// Files left behind under `dir` by an unfinished atomic write (`<name>.tmp<pid>`).

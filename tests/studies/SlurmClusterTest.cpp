@@ -18,6 +18,7 @@
 #include "cli/CliTestSupport.hpp"
 #include "studies/LocalSlurmCluster.hpp"
 #include "studies/SlurmScript.hpp"
+#include "studies/SmallExperiment.hpp"
 
 namespace slungsim {
 namespace {
@@ -34,19 +35,7 @@ using testing::runCli;
 using testing::runShell;
 using testing::TempDir;
 
-/// 12 short runs (2 x 2 grid x 3 noise seeds), as in SweepCliTest.
-const char* kExperiment = R"(name: small
-base: abrupt-stop
-set:
-  duration_s: 5
-  reference.start_s: 0
-  reference.ramp_s: 2
-  input_noise.thrust_variance_N2: 0.05
-grid:
-  payload.rod_length_m: [0.2, 0.4]
-  controller.gains.k_alpha_m_s_rad: [0, 1]
-seeds: 3
-)";
+const char* const kExperiment = testing::kSmallExperiment;
 
 const std::string kCli = SLUNGSIM_CLI_PATH;
 

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cli/CliTestSupport.hpp"
+#include "studies/SmallExperiment.hpp"
 
 namespace slungsim {
 namespace {
@@ -20,19 +21,7 @@ using testing::readFile;
 using testing::runCli;
 using testing::TempDir;
 
-/// 12 short runs: 2 rod lengths x 2 gains x 3 noise seeds (the seeds change the flight).
-const char* kExperiment = R"(name: small
-base: abrupt-stop
-set:
-  duration_s: 5
-  reference.start_s: 0
-  reference.ramp_s: 2
-  input_noise.thrust_variance_N2: 0.05
-grid:
-  payload.rod_length_m: [0.2, 0.4]
-  controller.gains.k_alpha_m_s_rad: [0, 1]
-seeds: 3
-)";
+const char* const kExperiment = testing::kSmallExperiment;
 
 struct SweepCli : ::testing::Test {
   TempDir dir{"sweep"};
