@@ -16,7 +16,7 @@ using slungsim::Scenario;
 Scenario outdoor(bool fields_on) {
   Scenario sc = slungsim::ScenarioLoader::loadFile(
       std::string(SLUNGSIM_WORLDS_DIR) + "/outdoor-sawtooth.yaml", {"duration_s=20"});
-  if (!fields_on) sc.aero = slungsim::AeroParams{};
+  if (!fields_on) sc.setup.aero = slungsim::AeroParams{};
   return sc;
 }
 

@@ -4,11 +4,12 @@
 
 namespace slungsim::exit_code {
 constexpr int kOk = 0;
-constexpr int kInternalError = 1;  ///< I/O failure or a bug
-constexpr int kBadInput = 2;       ///< usage error, bad scenario file, bad --set
-constexpr int kDiverged = 3;       ///< NaN/Inf or state out of bounds; telemetry kept
-constexpr int kRodLimitHit = 4;    ///< rod hit its stop with payload.alpha_limit.fatal = true
-constexpr int kInterrupted = 130;  ///< SIGINT/SIGTERM; telemetry up to then is written
+constexpr int kInternalError = 1;    ///< I/O failure or a bug
+constexpr int kBadInput = 2;         ///< usage error, bad scenario file, bad --set
+constexpr int kDiverged = 3;         ///< NaN/Inf or state out of bounds; telemetry kept
+constexpr int kRodLimitHit = 4;      ///< rod hit its stop with payload.alpha_limit.fatal = true
+constexpr int kControllerError = 5;  ///< the controller threw; telemetry up to then is written
+constexpr int kInterrupted = 130;    ///< SIGINT/SIGTERM; telemetry up to then is written
 }  // namespace slungsim::exit_code
 
 namespace slungsim {
@@ -23,6 +24,8 @@ inline int exitCodeFor(RunStatus status) {
       return exit_code::kRodLimitHit;
     case RunStatus::Interrupted:
       return exit_code::kInterrupted;
+    case RunStatus::ControllerError:
+      return exit_code::kControllerError;
   }
   return exit_code::kInternalError;
 }

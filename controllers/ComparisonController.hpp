@@ -54,6 +54,9 @@ class ComparisonController final : public Controller {
   Command update(const Observation& observation, const Reference& reference) override;
   void reset() override { last_gamma_a_rad_s_ = 0.0; }
   std::string_view name() const override { return "comparison-37"; }
+  std::unique_ptr<Controller> clone() const override {
+    return std::make_unique<ComparisonController>(*this);
+  }
 
   const ComparisonGains& gains() const { return gains_; }
   /// gamma_a at the last update (diagnostics).

@@ -18,6 +18,9 @@ class ConstantController final : public Controller {
   Command update(const Observation&, const Reference&) override { return command_; }
   void reset() override {}
   std::string_view name() const override { return "constant"; }
+  std::unique_ptr<Controller> clone() const override {
+    return std::make_unique<ConstantController>(*this);
+  }
 
  private:
   Command command_;

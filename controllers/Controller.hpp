@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string_view>
 #include <vector>
@@ -64,6 +65,9 @@ class Controller {
   /// Clears all internal state (integrals, filters, observers).
   virtual void reset() = 0;
   virtual std::string_view name() const = 0;
+  /// A copy with the same internal state, for exact snapshots (engine/SimState.hpp); null when
+  /// the controller cannot be copied (its state is then not part of a snapshot).
+  virtual std::unique_ptr<Controller> clone() const { return nullptr; }
 };
 
 /// Anything that gives the desired trajectory as a function of time.

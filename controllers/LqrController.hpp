@@ -57,6 +57,9 @@ class LqrController final : public Controller {
   Command update(const Observation& observation, const Reference& reference) override;
   void reset() override {}  // static state feedback: no internal state
   std::string_view name() const override { return gains_.use_alpha ? "lqr" : "lqr-no-alpha"; }
+  std::unique_ptr<Controller> clone() const override {
+    return std::make_unique<LqrController>(*this);
+  }
 
   const LqrGains& gains() const { return gains_; }
   /// 2 x n gain of the longitudinal design (rows du, tau_y), u = -K x.

@@ -44,6 +44,9 @@ class PidCascadeController final : public Controller {
   Command update(const Observation& observation, const Reference& reference) override;
   void reset() override;
   std::string_view name() const override { return "pid-cascade"; }
+  std::unique_ptr<Controller> clone() const override {
+    return std::make_unique<PidCascadeController>(*this);
+  }
 
   const PidCascadeGains& gains() const { return gains_; }
   /// Tilt of the desired thrust direction at the last update (diagnostics, tests).

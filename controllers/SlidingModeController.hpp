@@ -42,6 +42,9 @@ class SlidingModeController final : public Controller {
   Command update(const Observation& observation, const Reference& reference) override;
   void reset() override;
   std::string_view name() const override { return "sliding-mode"; }
+  std::unique_ptr<Controller> clone() const override {
+    return std::make_unique<SlidingModeController>(*this);
+  }
 
   const SlidingModeGains& gains() const { return gains_; }
   /// Desired pitch and roll computed at the last update (diagnostics, tests).

@@ -45,6 +45,30 @@ class DrydenTurbulence final : public WindField {
   Eigen::Vector3d velocity_T_m_s() const;  ///< current (u, v, w) [m/s]
   double time_s() const { return t_s_; }
 
+  /// Everything that moves: the random stream, the filter states, time and airspeed
+  /// (engine/SimState.hpp). The discretisation cache is a function of these and the parameters.
+  struct State {
+    std::mt19937_64 rng;
+    double spare_normal = 0.0;
+    bool has_spare = false;
+    double t_s = 0.0;
+    double airspeed_m_s = 1.0;
+    double z_u = 0.0;
+    std::array<Eigen::Vector2d, 2> z_vw{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  };
+  State state() const {
+    return {rng_, spare_normal_, has_spare_, t_s_, airspeed_m_s_, z_u_, z_vw_};
+  }
+  void setState(const State& s) {
+    rng_ = s.rng;
+    spare_normal_ = s.spare_normal;
+    has_spare_ = s.has_spare;
+    t_s_ = s.t_s;
+    airspeed_m_s_ = s.airspeed_m_s;
+    z_u_ = s.z_u;
+    z_vw_ = s.z_vw;
+  }
+
   /// MIL-F-8785C / MIL-HDBK-1797 low altitude, h in ft clamped to [10, 1000]:
   /// L_w = h, L_u = L_v = h / (0.177 + 0.000823 h)^1.2  -> (L_u, L_v, L_w) [m].
   static Eigen::Vector3d milLowAltitudeScaleLengths_m(double altitude_m);

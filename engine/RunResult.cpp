@@ -15,13 +15,15 @@ std::string_view toString(RunStatus status) {
       return "rod_limit_hit";
     case RunStatus::Interrupted:
       return "interrupted";
+    case RunStatus::ControllerError:
+      return "controller_error";
   }
   return "unknown";
 }
 
 RunStatus runStatusFromString(std::string_view text) {
   for (RunStatus s : {RunStatus::Completed, RunStatus::Diverged, RunStatus::RodLimitHit,
-                      RunStatus::Interrupted}) {
+                      RunStatus::Interrupted, RunStatus::ControllerError}) {
     if (toString(s) == text) return s;
   }
   throw std::invalid_argument("unknown run status '" + std::string(text) + "'");

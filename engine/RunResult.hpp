@@ -7,7 +7,9 @@
 namespace slungsim {
 
 /// A failed run is data, not a crash.
-enum class RunStatus { Completed, Diverged, RodLimitHit, Interrupted };
+/// ControllerError: the control law threw (e.g. an exception in a Python controller, or a value
+/// that is not a command); the message says what, the telemetry up to then is kept.
+enum class RunStatus { Completed, Diverged, RodLimitHit, Interrupted, ControllerError };
 
 std::string_view toString(RunStatus status);
 /// The inverse of toString; throws std::invalid_argument for any other text.

@@ -47,6 +47,17 @@ class SensorModel {
   Observation measure(const Observation& truth);
   void reset();
 
+  /// The noise stream and the latency pipeline (engine/SimState.hpp).
+  struct State {
+    std::mt19937_64 rng;
+    std::deque<Observation> pipeline;
+  };
+  State state() const { return {rng_, pipeline_}; }
+  void setState(const State& state) {
+    rng_ = state.rng;
+    pipeline_ = state.pipeline;
+  }
+
  private:
   Observation corrupt(const Observation& truth);
   SensorParams params_;

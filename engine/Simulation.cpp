@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "controllers/Attitude.hpp"
+#include "engine/AeroFields.hpp"
 #include "engine/RandomStreams.hpp"
 #include "engine/SlungPayload.hpp"
 
@@ -76,6 +77,7 @@ Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller>
   vehicle_ =
       std::make_unique<VehicleModel>(setup.vehicle, setup.payload, setup.sim.gravity_m_s2, dt_s_);
   vehicle_->setInitialState(setup.initial);
+  if (setup.aero.enabled()) aero_ = makeAeroFields(setup.aero, RandomStreams(setup.sim.seed));
   controller_->reset();
 }
 
@@ -89,27 +91,27 @@ void Simulation::addForceField(std::unique_ptr<ForceField> field) {
   fields_.push_back(std::move(field));
 }
 
-void Simulation::addTickHook(TickHook hook) {
-  tick_hooks_.push_back(std::move(hook));
-}
-
 void Simulation::addObserver(int period_ticks, Observer callback) {
   if (period_ticks < 1) throw std::invalid_argument("observer period must be >= 1 tick");
   observers_.push_back({period_ticks, std::move(callback)});
 }
 
-void Simulation::controlUpdate() {
-  const double t = time_s();
+Observation Simulation::trueObservation() const {
   Observation o;
-  o.t_s = t;
+  o.t_s = time_s();
   const BodyKinematics& k = vehicle_->kinematics();
   o.p_W = k.p_vehicle_W;
   o.v_W = k.v_vehicle_W;
   o.q_WB = vehicle_->attitude_WB();
   o.w_B = k.w_B;
   vehicle_->rodAngles(o.alpha_rad, o.alpha_rate_rad_s, o.beta_rad, o.beta_rate_rad_s);
+  return o;
+}
+
+void Simulation::controlUpdate() {
+  const double t = time_s();
   const Reference reference = reference_->at(t);
-  Command c = controller_->update(sensors_.measure(o), reference);
+  Command c = controller_->update(sensors_.measure(trueObservation()), reference);
   if (c.fail_safe) {
     if (result_.controller_failsafe_count == 0) result_.first_failsafe_time_s = t;
     ++result_.controller_failsafe_count;
@@ -123,21 +125,21 @@ void Simulation::controlUpdate() {
     }
   }
   const int jitter = setup_.sensors.jitter_max_ticks;
-  if (jitter > 0 && !first_command_) {
-    pending_command_ = c;
-    pending_apply_tick_ = tick_ + std::uniform_int_distribution<int>(0, jitter)(jitter_rng_);
-    command_pending_ = true;
+  if (jitter > 0 && !act_.first_command) {
+    act_.pending_command = c;
+    act_.pending_apply_tick = tick_ + std::uniform_int_distribution<int>(0, jitter)(jitter_rng_);
+    act_.command_pending = true;
   } else {
     applyCommand(c);
   }
 }
 
 void Simulation::applyCommand(const Command& c) {
-  held_command_ = c;
-  rotor_command_N_ = mixer_.rotorForces_N(c);
-  if (first_command_) {
-    rotor_force_N_ = rotor_command_N_;  // rotors start spun up to the first command
-    first_command_ = false;
+  act_.held_command = c;
+  act_.rotor_command_N = mixer_.rotorForces_N(c);
+  if (act_.first_command) {
+    act_.rotor_force_N = act_.rotor_command_N;  // rotors start spun up to the first command
+    act_.first_command = false;
   }
 }
 
@@ -153,12 +155,12 @@ SimSample Simulation::sample() const {
   s.yaw_rad = e.yaw_rad;
   vehicle_->rodAngles(s.alpha_rad, s.alpha_rate_rad_s, s.beta_rad, s.beta_rate_rad_s);
   s.hinge_alpha_rad = vehicle_->hinges().alpha_q_rad;
-  s.command = held_command_;
-  s.rotor_thrust_N = rotor_force_N_;
+  s.command = act_.held_command;
+  s.rotor_thrust_N = act_.rotor_force_N;
   const double kf = setup_.vehicle.rotors.thrust_coefficient_N_s2;
   for (int i = 0; i < 4; ++i) {
-    s.rotor_speed_rad_s[i] =
-        Mixer::kSpinDirection[i] * (kf > 0 ? std::sqrt(std::max(0.0, rotor_force_N_[i]) / kf) : 0);
+    s.rotor_speed_rad_s[i] = Mixer::kSpinDirection[i] *
+                             (kf > 0 ? std::sqrt(std::max(0.0, act_.rotor_force_N[i]) / kf) : 0);
   }
   s.reference = reference_->at(s.t_s);  // the reference at this sample's time, not the held one
   s.aero = accumulator_.aero;
@@ -212,15 +214,26 @@ bool Simulation::step() {
     return false;
   }
   const double t = time_s();
-  if (tick_ % setup_.sim.rates.control_period_ticks == 0) controlUpdate();
-  if (command_pending_ && tick_ >= pending_apply_tick_) {
-    applyCommand(pending_command_);
-    command_pending_ = false;
+  if (tick_ % setup_.sim.rates.control_period_ticks == 0) {
+    try {
+      controlUpdate();
+    } catch (const std::exception& e) {
+      // A failing control law is a result, not a crash: the run ends here, its telemetry kept.
+      notifyObservers(true);
+      finish(RunStatus::ControllerError,
+             "controller error at t = " + std::to_string(t) + " s: " + e.what());
+      return false;
+    }
   }
-  for (const TickHook& hook : tick_hooks_) hook(t);
+  if (act_.command_pending && tick_ >= act_.pending_apply_tick) {
+    applyCommand(act_.pending_command);
+    act_.command_pending = false;
+  }
+  aero_.advanceTo(t);
   accumulator_.clear();
-  if (!fields_.empty()) {
+  if (!aero_.fields.empty() || !fields_.empty()) {
     const BodyKinematics& k = vehicle_->kinematics();
+    aero_.accumulate(t, k, accumulator_);
     for (const auto& field : fields_) field->accumulate(t, k, accumulator_);
   }
   notifyObservers(false);
@@ -228,20 +241,18 @@ bool Simulation::step() {
   const double tau = setup_.vehicle.rotors.motor_time_constant_s;
   const double blend = tau > 0 ? 1.0 - std::exp(-dt_s_ / tau) : 1.0;
   for (int i = 0; i < 4; ++i) {
-    rotor_force_N_[i] += blend * (rotor_command_N_[i] - rotor_force_N_[i]);
+    act_.rotor_force_N[i] += blend * (act_.rotor_command_N[i] - act_.rotor_force_N[i]);
   }
-  vehicle_->applyRotorForces(rotor_force_N_);
+  vehicle_->applyRotorForces(act_.rotor_force_N);
   vehicle_->applyPointForces(accumulator_.forces);
   vehicle_->step();
   ++tick_;
 
   std::string why;
   if (checkDivergence(why)) {
-    result_.status = RunStatus::Diverged;
     std::ostringstream msg;
     msg << "diverged at t = " << time_s() << " s: " << why;
-    result_.message = msg.str();
-    finished_ = true;
+    finish(RunStatus::Diverged, msg.str());
     return false;
   }
   if (setup_.payload.alpha_limit_enabled && setup_.payload.alpha_limit_fatal) {
@@ -250,34 +261,91 @@ bool Simulation::step() {
     if (std::abs(h.alpha_q_rad) >= setup_.payload.alpha_limit_rad - margin ||
         std::abs(h.beta_q_rad) >= setup_.payload.alpha_limit_rad - margin) {
       notifyObservers(true);
-      result_.status = RunStatus::RodLimitHit;
       std::ostringstream msg;
       msg << "rod reached its mechanical stop (" << setup_.payload.alpha_limit_rad
           << " rad) at t = " << time_s() << " s";
-      result_.message = msg.str();
-      finished_ = true;
+      finish(RunStatus::RodLimitHit, msg.str());
       return false;
     }
   }
   return true;
 }
 
+void Simulation::finish(RunStatus status, std::string message) {
+  result_.status = status;
+  result_.message = std::move(message);
+  finished_ = true;
+}
+
+void Simulation::interrupt() {
+  if (finished_) return;
+  notifyObservers(true);
+  finish(RunStatus::Interrupted, "interrupted at t = " + std::to_string(time_s()) + " s");
+}
+
+RunResult Simulation::result() const {
+  RunResult r = result_;
+  r.t_end_s = time_s();
+  r.ticks = tick_;
+  return r;
+}
+
 RunResult Simulation::run(const std::atomic<bool>* stop_requested) {
   const auto start = std::chrono::steady_clock::now();
   while (step()) {
     if (stop_requested != nullptr && stop_requested->load(std::memory_order_relaxed)) {
-      notifyObservers(true);
-      result_.status = RunStatus::Interrupted;
-      result_.message = "interrupted at t = " + std::to_string(time_s()) + " s";
-      finished_ = true;
+      interrupt();
       break;
     }
   }
-  result_.t_end_s = time_s();
-  result_.ticks = tick_;
   result_.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result_;
+  return result();
+}
+
+SimState Simulation::state() const {
+  SimState s;
+  s.tick = tick_;
+  s.bodies = vehicle_->state();
+  s.actuators = act_;
+  s.input_noise_rng = input_noise_rng_;
+  s.jitter_rng = jitter_rng_;
+  s.sensors = sensors_.state();
+  if (aero_.turbulence) s.turbulence = aero_.turbulence->state();
+  s.aero = accumulator_.aero;
+  s.controller = controller_->clone();
+  s.progress = result_;
+  s.finished = finished_;
+  return s;
+}
+
+void Simulation::setState(const SimState& s) {
+  if (s.tick < 0 || s.tick > total_ticks_) {
+    throw std::invalid_argument("state tick " + std::to_string(s.tick) +
+                                " is outside this run (0.." + std::to_string(total_ticks_) + ")");
+  }
+  if (s.turbulence.has_value() != (aero_.turbulence != nullptr)) {
+    throw std::invalid_argument(
+        "state and simulation disagree on turbulence: the state comes from another setup");
+  }
+  vehicle_->setState(s.bodies);
+  tick_ = s.tick;
+  act_ = s.actuators;
+  input_noise_rng_ = s.input_noise_rng;
+  jitter_rng_ = s.jitter_rng;
+  sensors_.setState(s.sensors);
+  if (aero_.turbulence) aero_.turbulence->setState(*s.turbulence);
+  accumulator_.clear();
+  accumulator_.aero = s.aero;
+  if (s.controller) controller_ = s.controller->clone();
+  result_ = s.progress;
+  finished_ = s.finished;
+}
+
+std::unique_ptr<Simulation> makeSimulation(const SimulationSetup& setup,
+                                           std::unique_ptr<Controller> controller,
+                                           std::shared_ptr<const ReferenceTrajectory> reference) {
+  return std::make_unique<Simulation>(setup, std::move(controller), std::move(reference));
 }
 
 }  // namespace slungsim

@@ -2,12 +2,14 @@
 // The one fixed-step loop (DESIGN.md). Tick k, at t_k = k dt:
 //   1. every control_period_ticks: Observation -> Controller::update -> Command (+ input noise),
 //      mixed into rotor-force commands and held until the next control tick (zero-order hold);
-//   2. force fields evaluated on the current state (wind advanced once per tick);
+//   2. the wind advanced once, then the force fields evaluated on the current state;
 //   3. observers whose period divides k get the SimSample of t_k (state + the inputs applied
 //      over [t_k, t_k + dt)): telemetry, rendering, ...;
 //   4. motor lag, rotor forces, field forces applied; exactly one Bullet step of dt.
 // After the last tick observers get the final state. A diverged state (NaN/Inf, out of bounds)
-// stops the run cleanly with status Diverged; an external stop flag gives Interrupted.
+// stops the run cleanly with status Diverged; an external stop flag gives Interrupted; a
+// controller that throws gives ControllerError. The setup is immutable; everything that moves is
+// one copyable SimState (state() / setState(), engine/SimState.hpp).
 
 #include <atomic>
 #include <functional>
@@ -17,38 +19,44 @@
 #include <vector>
 
 #include "controllers/Controller.hpp"
+#include "engine/AeroFields.hpp"
+#include "engine/AeroParams.hpp"
 #include "engine/ForceField.hpp"
 #include "engine/Mixer.hpp"
 #include "engine/Params.hpp"
 #include "engine/RunResult.hpp"
 #include "engine/SensorModel.hpp"
 #include "engine/SimSample.hpp"
+#include "engine/SimState.hpp"
 #include "engine/VehicleModel.hpp"
 
 namespace slungsim {
 
-/// Everything a Simulation is built from (parameters only; no state).
+/// Everything a Simulation is built from (parameters only; no state). With a controller and a
+/// reference trajectory it is a whole run: no YAML needed (makeSimulation).
 struct SimulationSetup {
   VehicleParams vehicle;
   PayloadParams payload;
   SimulationParams sim;
   InitialState initial;
   SensorParams sensors;  ///< measurement noise, bias, latency, jitter (all off by default)
+  AeroParams aero;       ///< wind, gusts, turbulence and drag (all off by default)
 };
 
 class Simulation {
  public:
   using Observer = std::function<void(const SimSample&)>;
-  /// Called once per tick before the fields are evaluated (e.g. to advance turbulence).
-  using TickHook = std::function<void(double t_s)>;
 
-  /// Throws std::invalid_argument for inconsistent rates or non-physical parameters.
+  /// Builds the whole run: vehicle and payload, sensors, and the wind and drag fields of
+  /// setup.aero (turbulence from the seed's "turbulence" stream). Throws std::invalid_argument
+  /// for inconsistent rates or non-physical parameters.
   Simulation(const SimulationSetup& setup, std::unique_ptr<Controller> controller,
              std::shared_ptr<const ReferenceTrajectory> reference);
   ~Simulation();
 
+  /// An extra field, evaluated after the scenario's own (it must keep no state of its own:
+  /// SimState would not capture it).
   void addForceField(std::unique_ptr<ForceField> field);
-  void addTickHook(TickHook hook);
   /// `callback` receives a sample every `period_ticks` ticks (and at the end of the run).
   void addObserver(int period_ticks, Observer callback);
 
@@ -57,7 +65,24 @@ class Simulation {
 
   /// Advances one tick; returns false (and sets result()) when the run must stop.
   bool step();
+  /// Ends the run now with status Interrupted (observers get the final sample). No-op when
+  /// the run has already ended.
+  void interrupt();
+  bool finished() const { return finished_; }
+  /// Status and message so far, with t_end_s and ticks of the current state (wall time is
+  /// measured by run()).
+  RunResult result() const;
+
+  /// Everything that moves, copied (engine/SimState.hpp).
+  SimState state() const;
+  /// Restores a state taken from a Simulation built from the same setup; stepping then continues
+  /// bit-for-bit as after state(). Throws std::invalid_argument for a state that does not fit.
+  void setState(const SimState& state);
+
   SimSample sample() const;
+  /// The true (noise-free) observation of the current state, as a controller would get it
+  /// without a sensor model; consumes no random numbers.
+  Observation trueObservation() const;
   std::int64_t tick() const { return tick_; }
   std::int64_t totalTicks() const { return total_ticks_; }
   double time_s() const { return static_cast<double>(tick_) * dt_s_; }
@@ -73,6 +98,8 @@ class Simulation {
     Observer callback;
   };
   void controlUpdate();
+  Command callController(const Observation& measured, const Reference& reference);
+  void finish(RunStatus status, std::string message);
   void applyCommand(const Command& command);
   void notifyObservers(bool final_sample);
   bool checkDivergence(std::string& why) const;
@@ -84,22 +111,15 @@ class Simulation {
   std::unique_ptr<Controller> controller_;
   std::shared_ptr<const ReferenceTrajectory> reference_;
   Mixer mixer_;
+  AeroFields aero_;  ///< the scenario's wind and drag fields
   std::vector<std::unique_ptr<ForceField>> fields_;
-  std::vector<TickHook> tick_hooks_;
   std::vector<ObserverEntry> observers_;
   std::mt19937_64 input_noise_rng_;
   std::mt19937_64 jitter_rng_;
   SensorModel sensors_;
-  // State.
+  // State (all of it in SimState).
   std::int64_t tick_ = 0;
-  bool first_command_ = true;
-  Command held_command_;
-  std::array<double, 4> rotor_command_N_{};
-  // A command computed but not yet in effect (timing jitter).
-  bool command_pending_ = false;
-  std::int64_t pending_apply_tick_ = 0;
-  Command pending_command_;
-  std::array<double, 4> rotor_force_N_{};
+  ActuatorState act_;
   ForceAccumulator accumulator_;
   RunResult result_;
   bool finished_ = false;
@@ -107,5 +127,10 @@ class Simulation {
 
 /// The controller-facing plant model implied by vehicle and payload parameters.
 PlantModel plantModelFor(const SimulationSetup& setup);
+
+/// One whole run from parameters, a controller and a reference (tests, benchmarks, Python).
+std::unique_ptr<Simulation> makeSimulation(const SimulationSetup& setup,
+                                           std::unique_ptr<Controller> controller,
+                                           std::shared_ptr<const ReferenceTrajectory> reference);
 
 }  // namespace slungsim

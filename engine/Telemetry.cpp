@@ -5,54 +5,88 @@
 
 namespace slungsim {
 
+namespace {
+
+// The one table of telemetry columns: the CSV header, the CSV rows and every other reader
+// (Python's telemetry(), plots) come from it, in this order.
+const std::vector<TelemetryColumn>& table() {
+  static const std::vector<TelemetryColumn> columns = {
+      {"t", "s", "time", [](const SimSample& s) { return s.t_s; }},
+      {"x", "m", "vehicle CoM position, world",
+       [](const SimSample& s) { return s.body.p_vehicle_W.x(); }},
+      {"y", "m", "", [](const SimSample& s) { return s.body.p_vehicle_W.y(); }},
+      {"z", "m", "", [](const SimSample& s) { return s.body.p_vehicle_W.z(); }},
+      {"vx", "m/s", "vehicle CoM velocity, world",
+       [](const SimSample& s) { return s.body.v_vehicle_W.x(); }},
+      {"vy", "m/s", "", [](const SimSample& s) { return s.body.v_vehicle_W.y(); }},
+      {"vz", "m/s", "", [](const SimSample& s) { return s.body.v_vehicle_W.z(); }},
+      {"roll", "rad", "ZYX Euler angles", [](const SimSample& s) { return s.roll_rad; }},
+      {"pitch", "rad", "", [](const SimSample& s) { return s.pitch_rad; }},
+      {"yaw", "rad", "", [](const SimSample& s) { return s.yaw_rad; }},
+      {"p", "rad/s", "body rates", [](const SimSample& s) { return s.body.w_B.x(); }},
+      {"q", "rad/s", "", [](const SimSample& s) { return s.body.w_B.y(); }},
+      {"r", "rad/s", "", [](const SimSample& s) { return s.body.w_B.z(); }},
+      {"alpha", "rad", "rod angle from the down-vertical in world x-z, + toward +x",
+       [](const SimSample& s) { return s.alpha_rad; }},
+      {"alpha_dot", "rad/s", "", [](const SimSample& s) { return s.alpha_rate_rad_s; }},
+      {"beta", "rad", "rod angle from the down-vertical in world y-z, + toward +y",
+       [](const SimSample& s) { return s.beta_rad; }},
+      {"beta_dot", "rad/s", "", [](const SimSample& s) { return s.beta_rate_rad_s; }},
+      {"hinge_alpha", "rad", "hinge joint angle relative to the body",
+       [](const SimSample& s) { return s.hinge_alpha_rad; }},
+      {"thrust", "N", "held command (after input noise)",
+       [](const SimSample& s) { return s.command.thrust_N; }},
+      {"tau_roll", "N m", "", [](const SimSample& s) { return s.command.torque_B_Nm.x(); }},
+      {"tau_pitch", "N m", "", [](const SimSample& s) { return s.command.torque_B_Nm.y(); }},
+      {"tau_yaw", "N m", "", [](const SimSample& s) { return s.command.torque_B_Nm.z(); }},
+      {"f1", "N", "actual rotor forces (after limits and motor lag)",
+       [](const SimSample& s) { return s.rotor_thrust_N[0]; }},
+      {"f2", "N", "", [](const SimSample& s) { return s.rotor_thrust_N[1]; }},
+      {"f3", "N", "", [](const SimSample& s) { return s.rotor_thrust_N[2]; }},
+      {"f4", "N", "", [](const SimSample& s) { return s.rotor_thrust_N[3]; }},
+      {"x_ref", "m", "reference position", [](const SimSample& s) { return s.reference.p_W.x(); }},
+      {"y_ref", "m", "", [](const SimSample& s) { return s.reference.p_W.y(); }},
+      {"z_ref", "m", "", [](const SimSample& s) { return s.reference.p_W.z(); }},
+      {"vx_ref", "m/s", "reference velocity",
+       [](const SimSample& s) { return s.reference.v_W.x(); }},
+      {"vy_ref", "m/s", "", [](const SimSample& s) { return s.reference.v_W.y(); }},
+      {"vz_ref", "m/s", "", [](const SimSample& s) { return s.reference.v_W.z(); }},
+      {"mass_x", "m", "slung-mass position",
+       [](const SimSample& s) { return s.body.p_mass_W.x(); }},
+      {"mass_y", "m", "", [](const SimSample& s) { return s.body.p_mass_W.y(); }},
+      {"mass_z", "m", "", [](const SimSample& s) { return s.body.p_mass_W.z(); }},
+      {"wind_x", "m/s", "air velocity at the vehicle",
+       [](const SimSample& s) { return s.aero.wind_vehicle_W.x(); }},
+      {"wind_y", "m/s", "", [](const SimSample& s) { return s.aero.wind_vehicle_W.y(); }},
+      {"wind_z", "m/s", "", [](const SimSample& s) { return s.aero.wind_vehicle_W.z(); }},
+      {"wind_mass_x", "m/s", "air velocity at the mass",
+       [](const SimSample& s) { return s.aero.wind_mass_W.x(); }},
+      {"wind_mass_y", "m/s", "", [](const SimSample& s) { return s.aero.wind_mass_W.y(); }},
+      {"wind_mass_z", "m/s", "", [](const SimSample& s) { return s.aero.wind_mass_W.z(); }},
+      {"drag_vehicle_x", "N", "aerodynamic force on the vehicle",
+       [](const SimSample& s) { return s.aero.drag_vehicle_W.x(); }},
+      {"drag_vehicle_y", "N", "", [](const SimSample& s) { return s.aero.drag_vehicle_W.y(); }},
+      {"drag_vehicle_z", "N", "", [](const SimSample& s) { return s.aero.drag_vehicle_W.z(); }},
+      {"drag_mass_x", "N", "aerodynamic force on the mass",
+       [](const SimSample& s) { return s.aero.drag_mass_W.x(); }},
+      {"drag_mass_y", "N", "", [](const SimSample& s) { return s.aero.drag_mass_W.y(); }},
+      {"drag_mass_z", "N", "", [](const SimSample& s) { return s.aero.drag_mass_W.z(); }},
+  };
+  return columns;
+}
+
+}  // namespace
+
+const std::vector<TelemetryColumn>& telemetryColumns() {
+  return table();
+}
+
 const std::vector<std::string>& Telemetry::columns() {
-  static const std::vector<std::string> names = {"t",
-                                                 "x",
-                                                 "y",
-                                                 "z",
-                                                 "vx",
-                                                 "vy",
-                                                 "vz",
-                                                 "roll",
-                                                 "pitch",
-                                                 "yaw",
-                                                 "p",
-                                                 "q",
-                                                 "r",
-                                                 "alpha",
-                                                 "alpha_dot",
-                                                 "beta",
-                                                 "beta_dot",
-                                                 "hinge_alpha",
-                                                 "thrust",
-                                                 "tau_roll",
-                                                 "tau_pitch",
-                                                 "tau_yaw",
-                                                 "f1",
-                                                 "f2",
-                                                 "f3",
-                                                 "f4",
-                                                 "x_ref",
-                                                 "y_ref",
-                                                 "z_ref",
-                                                 "vx_ref",
-                                                 "vy_ref",
-                                                 "vz_ref",
-                                                 "mass_x",
-                                                 "mass_y",
-                                                 "mass_z",
-                                                 "wind_x",
-                                                 "wind_y",
-                                                 "wind_z",
-                                                 "wind_mass_x",
-                                                 "wind_mass_y",
-                                                 "wind_mass_z",
-                                                 "drag_vehicle_x",
-                                                 "drag_vehicle_y",
-                                                 "drag_vehicle_z",
-                                                 "drag_mass_x",
-                                                 "drag_mass_y",
-                                                 "drag_mass_z"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const TelemetryColumn& c : table()) out.emplace_back(c.name);
+    return out;
+  }();
   return names;
 }
 
@@ -74,58 +108,10 @@ void appendCsvHeader(std::string& out) {
 }
 
 void appendCsvRow(std::string& out, const SimSample& s) {
-  const BodyKinematics& b = s.body;
-  const double row[] = {s.t_s,
-                        b.p_vehicle_W.x(),
-                        b.p_vehicle_W.y(),
-                        b.p_vehicle_W.z(),
-                        b.v_vehicle_W.x(),
-                        b.v_vehicle_W.y(),
-                        b.v_vehicle_W.z(),
-                        s.roll_rad,
-                        s.pitch_rad,
-                        s.yaw_rad,
-                        b.w_B.x(),
-                        b.w_B.y(),
-                        b.w_B.z(),
-                        s.alpha_rad,
-                        s.alpha_rate_rad_s,
-                        s.beta_rad,
-                        s.beta_rate_rad_s,
-                        s.hinge_alpha_rad,
-                        s.command.thrust_N,
-                        s.command.torque_B_Nm.x(),
-                        s.command.torque_B_Nm.y(),
-                        s.command.torque_B_Nm.z(),
-                        s.rotor_thrust_N[0],
-                        s.rotor_thrust_N[1],
-                        s.rotor_thrust_N[2],
-                        s.rotor_thrust_N[3],
-                        s.reference.p_W.x(),
-                        s.reference.p_W.y(),
-                        s.reference.p_W.z(),
-                        s.reference.v_W.x(),
-                        s.reference.v_W.y(),
-                        s.reference.v_W.z(),
-                        b.p_mass_W.x(),
-                        b.p_mass_W.y(),
-                        b.p_mass_W.z(),
-                        s.aero.wind_vehicle_W.x(),
-                        s.aero.wind_vehicle_W.y(),
-                        s.aero.wind_vehicle_W.z(),
-                        s.aero.wind_mass_W.x(),
-                        s.aero.wind_mass_W.y(),
-                        s.aero.wind_mass_W.z(),
-                        s.aero.drag_vehicle_W.x(),
-                        s.aero.drag_vehicle_W.y(),
-                        s.aero.drag_vehicle_W.z(),
-                        s.aero.drag_mass_W.x(),
-                        s.aero.drag_mass_W.y(),
-                        s.aero.drag_mass_W.z()};
-  static_assert(sizeof(row) / sizeof(row[0]) == 47);
-  for (size_t i = 0; i < std::size(row); ++i) {
-    out += formatNumber(row[i]);
-    out += i + 1 < std::size(row) ? ',' : '\n';
+  const auto& columns = table();
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    out += formatNumber(columns[i].value(s));
+    out += i + 1 < columns.size() ? ',' : '\n';
   }
 }
 

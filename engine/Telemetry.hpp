@@ -13,6 +13,18 @@
 
 namespace slungsim {
 
+/// One telemetry column: its name in the CSV header, its unit, a one-line meaning (empty for the
+/// later components of a vector) and how to read it from a sample.
+struct TelemetryColumn {
+  const char* name;
+  const char* unit;
+  const char* meaning;
+  double (*value)(const SimSample& sample);
+};
+
+/// Every column, in file order (the CSV and Python's telemetry() both use this table).
+const std::vector<TelemetryColumn>& telemetryColumns();
+
 class Telemetry {
  public:
   void record(const SimSample& sample) { samples_.push_back(sample); }

@@ -173,6 +173,44 @@ void VehicleModel::setInitialState(const InitialState& s) {
   kinematics_.reset();
 }
 
+MultibodyState VehicleModel::state() const {
+  const btMultiBody& body = *bullet_->body;
+  MultibodyState s;
+  s.base_position_W_m = toEigen(body.getBasePos());
+  const btQuaternion& q = body.getWorldToBaseRot();
+  s.base_rotation_BW_xyzw = Eigen::Vector4d(q.x(), q.y(), q.z(), q.w());
+  s.base_velocity_W_m_s = toEigen(body.getBaseVel());
+  s.base_angular_velocity_W_rad_s = toEigen(body.getBaseOmega());
+  for (int i = 0; i < body.getNumLinks(); ++i) {
+    s.joint_position_rad.push_back(body.getJointPos(i));
+    s.joint_velocity_rad_s.push_back(body.getJointVel(i));
+  }
+  return s;
+}
+
+void VehicleModel::setState(const MultibodyState& s) {
+  Bullet& b = *bullet_;
+  const auto links = static_cast<std::size_t>(b.body->getNumLinks());
+  if (s.joint_position_rad.size() != links || s.joint_velocity_rad_s.size() != links) {
+    throw std::invalid_argument(
+        "state has " + std::to_string(s.joint_position_rad.size()) + " joint positions and " +
+        std::to_string(s.joint_velocity_rad_s.size()) + " joint velocities; this model has " +
+        std::to_string(links) + " joints");
+  }
+  const Eigen::Vector4d& q = s.base_rotation_BW_xyzw;
+  b.body->setBasePos(toBt(s.base_position_W_m));
+  b.body->setWorldToBaseRot(btQuaternion(q[0], q[1], q[2], q[3]));
+  b.body->setBaseVel(toBt(s.base_velocity_W_m_s));
+  b.body->setBaseOmega(toBt(s.base_angular_velocity_W_rad_s));
+  for (std::size_t i = 0; i < links; ++i) {
+    b.body->setJointPos(static_cast<int>(i), s.joint_position_rad[i]);
+    b.body->setJointVel(static_cast<int>(i), s.joint_velocity_rad_s[i]);
+  }
+  b.body->clearForcesAndTorques();
+  b.world->forwardKinematics();
+  kinematics_.reset();
+}
+
 void VehicleModel::applyRotorForces(const std::array<double, 4>& f) {
   Bullet& b = *bullet_;
   const Eigen::Matrix3d& R_WB = kinematics().R_WB;

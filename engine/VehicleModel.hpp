@@ -16,6 +16,7 @@
 #include "engine/Params.hpp"
 #include "engine/RodAngles.hpp"
 #include "engine/SimSample.hpp"
+#include "engine/SimState.hpp"
 
 namespace slungsim {
 
@@ -32,6 +33,12 @@ class VehicleModel {
   /// (engine/RodAngles.hpp). Throws std::invalid_argument naming the fields for a non-finite
   /// state or a rod state that cannot be realised (e.g. beta != 0 without the beta joint).
   void setInitialState(const InitialState& initial);
+
+  /// The generalised coordinates exactly as Bullet stores them, and their exact restore (the
+  /// kinematics, colliders and joint caches are recomputed as a step would).
+  MultibodyState state() const;
+  /// Throws std::invalid_argument when the joint count does not match this model.
+  void setState(const MultibodyState& state);
 
   /// Rotor forces along +z_B at the rotor positions plus the rotors' reaction torque about z_B.
   /// Accumulates until the next step().

@@ -347,7 +347,7 @@ DragStudyResult DragStudy::run(const DragStudyOptions& options) {
                                : ScenarioLoader::resolve(options.scenario_path);
   // Loading the base once validates the file and the user's overrides before any run.
   const Scenario base = ScenarioLoader::loadFile(path, options.overrides);
-  const double mass_cd = base.aero.drag.mass_cd;
+  const double mass_cd = base.setup.aero.drag.mass_cd;
   const bool any_drag = std::any_of(options.cd_area_m2.begin(), options.cd_area_m2.end(),
                                     [](double v) { return v > 0.0; });
   if (any_drag && !(mass_cd > 0.0)) {
@@ -407,7 +407,7 @@ DragStudyResult DragStudy::run(const DragStudyOptions& options) {
   }
   out.csv = csvText(out.cases);
   out.markdown = markdownText(options, path, out.cases, base.setup.payload.mass_kg,
-                              base.aero.drag.air_density_kg_m3);
+                              base.setup.aero.drag.air_density_kg_m3);
   if (!options.out_dir.empty()) {
     std::filesystem::create_directories(options.out_dir);
     writeFilesTogether({{options.out_dir + "/drag_study.csv", out.csv},

@@ -41,10 +41,9 @@ struct Scenario {
   std::string description;
   std::string source_path;             ///< file it was loaded from (empty if built in code)
   std::vector<std::string> overrides;  ///< the --set key=value texts applied, in order
-  SimulationSetup setup;
+  SimulationSetup setup;  ///< incl. setup.aero: wind and drag (off by default, as in the paper)
   ControllerChoice controller;
   ReferenceSpec reference;
-  AeroParams aero;  ///< wind and drag (all off by default, as in the paper's model)
 };
 
 std::string_view toString(ReferenceSpec::Kind kind);

@@ -286,7 +286,7 @@ Scenario parse(YAML::Node root_node, const std::string& file,
   readNoise(root, sim.input_noise);
   readLimits(root, sim.limits);
   readSensors(root, sc.setup.sensors, sim.rates.control_period_ticks);
-  readAeroSections(root, sc.aero);
+  readAeroSections(root, sc.setup.aero);
   root.finish();
   // Cross-field checks the individual keys cannot make.
   checkRunLength(root, sim);

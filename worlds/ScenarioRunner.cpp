@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "engine/AeroFields.hpp"
 #include "engine/BuildInfo.hpp"
 #include "engine/MetricsAccumulator.hpp"
 #include "engine/OutputFiles.hpp"
@@ -31,16 +30,7 @@ std::unique_ptr<Simulation> buildSimulation(const Scenario& scenario) {
   const PlantModel plant = plantModelFor(scenario.setup);
   auto controller = ControllerRegistry::builtIn().make(
       scenario.controller.name, scenario.controller.preset, scenario.controller.gains, plant);
-  auto sim = std::make_unique<Simulation>(scenario.setup, std::move(controller),
-                                          makeReference(scenario.reference));
-  if (scenario.aero.enabled()) {
-    AeroFields aero = makeAeroFields(scenario.aero, RandomStreams(scenario.setup.sim.seed));
-    if (aero.wind) {
-      sim->addTickHook([wind = aero.wind](double t_s) { wind->advanceTo(t_s); });
-    }
-    for (auto& field : aero.fields) sim->addForceField(std::move(field));
-  }
-  return sim;
+  return makeSimulation(scenario.setup, std::move(controller), makeReference(scenario.reference));
 }
 
 namespace {

@@ -9,8 +9,6 @@
 
 #include "controllers/ConstantController.hpp"
 #include "controllers/SlidingModeController.hpp"
-#include "engine/AeroFields.hpp"
-#include "engine/RandomStreams.hpp"
 #include "engine/Simulation.hpp"
 #include "support/SetpointTrajectory.hpp"
 
@@ -19,13 +17,6 @@ namespace {
 
 constexpr double kRho_kg_m3 = 1.225;
 constexpr double kG_m_s2 = 9.81;
-
-/// Adds the aero fields to `sim` the way the scenario runner does (wind advanced once per tick).
-void attachAero(Simulation& sim, const AeroParams& aero, std::uint64_t seed) {
-  AeroFields fields = makeAeroFields(aero, RandomStreams(seed));
-  if (fields.wind) sim.addTickHook([wind = fields.wind](double t_s) { wind->advanceTo(t_s); });
-  for (auto& f : fields.fields) sim.addForceField(std::move(f));
-}
 
 TEST(AeroSimulation, BodyReleasedWithDragReachesTerminalVelocity) {
   // GIVEN a vehicle with isotropic body drag C_d*A = 0.05 m^2, rotors off, released at rest
@@ -42,9 +33,9 @@ TEST(AeroSimulation, BodyReleasedWithDragReachesTerminalVelocity) {
   aero.drag.vehicle_cd_area_B_m2 = Eigen::Vector3d::Constant(cd_area_m2);
   ConstantGains gains;
   gains.hover_thrust_fraction = 0.0;
+  setup.aero = aero;  // the Simulation builds the fields from the setup
   Simulation sim(setup, std::make_unique<ConstantController>(plantModelFor(setup), gains),
                  std::make_shared<test::SetpointTrajectory>(0.0, 1000.0));
-  attachAero(sim, aero, 1);
   // WHEN it falls for 12 s (8 time constants v_t / g)
   SimSample last;
   sim.addObserver(10, [&](const SimSample& s) { last = s; });
@@ -81,9 +72,9 @@ TEST(AeroSimulation, MassSettlesAtDragOverGravitySwingAngleInSteadyCrosswind) {
   SlidingModeGains gains;
   gains.k_alpha_m_s_rad = 0.0;
   gains.k_beta_m_s_rad = 0.0;
+  setup.aero = aero;
   Simulation sim(setup, std::make_unique<SlidingModeController>(plantModelFor(setup), gains),
                  std::make_shared<test::SetpointTrajectory>(0.0, 10.0));
-  attachAero(sim, aero, 1);
   // WHEN it has flown for 25 s; the last 3 s are averaged
   double tan_sum = 0.0, speed_max_m_s = 0.0;
   int n = 0;

@@ -131,7 +131,7 @@ TEST(ScenarioLoader, SetIndexesExistingListsAndNamesMissingOnes) {
   const std::string yaml = "wind:\n  gusts:\n    - {onset_s: 1, duration_s: 2}\n";
   // An element of an existing list can be overridden ...
   EXPECT_EQ(ScenarioLoader::loadString(yaml, "t", {"wind.gusts.0.onset_s=4"})
-                .aero.wind.gusts.at(0)
+                .setup.aero.wind.gusts.at(0)
                 .onset_s,
             4.0);
   // ... an index past its end, or into a list the file does not have, is a clear error

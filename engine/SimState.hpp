@@ -1,0 +1,66 @@
+#pragma once
+// The complete mutable state of a Simulation at a tick boundary (DESIGN.md, "State is explicit";
+// as MuJoCo's mjData next to mjModel): the multibody state, the held and pending commands, the
+// motor state, every random stream, the sensor pipeline, the wind/turbulence state, the
+// controller's own state and the run's progress. The parameters (SimulationSetup) live apart and
+// never change. Simulation::setState(simulation.state()) followed by stepping continues
+// bit-for-bit as the original would have; a SimState may be copied freely (branching rollouts,
+// resets, reinforcement learning) and applied to any Simulation built from the same setup.
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "controllers/Controller.hpp"
+#include "engine/DrydenTurbulence.hpp"
+#include "engine/RunResult.hpp"
+#include "engine/SensorModel.hpp"
+#include "engine/SimSample.hpp"
+
+namespace slungsim {
+
+/// Generalised coordinates of the multibody (floating base + joints), exactly as the physics
+/// engine stores them (no conversion, so a restore is exact).
+struct MultibodyState {
+  Eigen::Vector3d base_position_W_m = Eigen::Vector3d::Zero();
+  /// World-to-base rotation as stored by the engine, (x, y, z, w).
+  Eigen::Vector4d base_rotation_BW_xyzw{0.0, 0.0, 0.0, 1.0};
+  Eigen::Vector3d base_velocity_W_m_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d base_angular_velocity_W_rad_s = Eigen::Vector3d::Zero();
+  std::vector<double> joint_position_rad;    ///< one per joint, payload order
+  std::vector<double> joint_velocity_rad_s;  ///< one per joint
+};
+
+/// The held command and motor state of the vehicle.
+struct ActuatorState {
+  Command held_command;                     ///< in effect (zero-order hold)
+  std::array<double, 4> rotor_command_N{};  ///< mixer output of the held command
+  std::array<double, 4> rotor_force_N{};    ///< motor state (after the lag)
+  bool first_command = true;                ///< the rotors spin up to the first command
+  bool command_pending = false;             ///< computed, waiting for its jittered tick
+  std::int64_t pending_apply_tick = 0;
+  Command pending_command;
+};
+
+struct SimState {
+  std::int64_t tick = 0;  ///< physics ticks completed
+  MultibodyState bodies;
+  ActuatorState actuators;
+  std::mt19937_64 input_noise_rng;  ///< stream "input_noise"
+  std::mt19937_64 jitter_rng;       ///< stream "timing_jitter"
+  SensorModel::State sensors;       ///< stream "sensor_noise" and the latency pipeline
+  std::optional<DrydenTurbulence::State> turbulence;  ///< stream "turbulence" and its filters
+  AeroSample aero;  ///< what the force fields reported for the last tick
+  /// A copy of the controller's internal state (integrators, filters). Null when the controller
+  /// cannot be copied (Controller::clone returns null: e.g. a Python controller, which keeps its
+  /// own state): setState then leaves the controller as it is.
+  std::shared_ptr<const Controller> controller;
+  RunResult progress;     ///< status, message and fail-safe counts so far
+  bool finished = false;  ///< the run has ended (completed, diverged, ...)
+};
+
+}  // namespace slungsim
