@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -316,9 +317,14 @@ Scenario ScenarioLoader::loadFile(const std::string& path,
   return loadString(text.str(), path, overrides);
 }
 
+std::string ScenarioLoader::worldsDirectory() {
+  const char* dir = std::getenv("SLUNGSIM_WORLDS_DIR");
+  return dir != nullptr && *dir != '\0' ? dir : SLUNGSIM_WORLDS_DIR;
+}
+
 std::vector<std::string> ScenarioLoader::shippedWorlds() {
   std::vector<std::string> worlds;
-  for (const auto& entry : fs::directory_iterator(SLUNGSIM_WORLDS_DIR)) {
+  for (const auto& entry : fs::directory_iterator(worldsDirectory())) {
     if (entry.path().extension() == ".yaml") worlds.push_back(entry.path().string());
   }
   std::sort(worlds.begin(), worlds.end());
@@ -329,7 +335,7 @@ std::string ScenarioLoader::resolve(const std::string& argument) {
   if (fs::exists(argument)) return argument;
   const bool is_name = argument.find('/') == std::string::npos &&
                        fs::path(argument).extension() != ".yaml" && !argument.empty();
-  const fs::path shipped = fs::path(SLUNGSIM_WORLDS_DIR) / (argument + ".yaml");
+  const fs::path shipped = fs::path(worldsDirectory()) / (argument + ".yaml");
   if (is_name && fs::exists(shipped)) return shipped.string();
   if (!is_name) return argument;  // loadFile reports it missing
   std::vector<std::string> names;

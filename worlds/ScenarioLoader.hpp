@@ -18,6 +18,9 @@ class ScenarioLoader {
   static Scenario loadFile(const std::string& path, const std::vector<std::string>& overrides = {});
   static Scenario loadString(const std::string& yaml, const std::string& name_for_messages,
                              const std::vector<std::string>& overrides = {});
+  /// Where the shipped worlds are: $SLUNGSIM_WORLDS_DIR if set (an installed Python package
+  /// sets it to its copy), else this source tree's worlds/.
+  static std::string worldsDirectory();
   /// The shipped worlds (worlds/*.yaml), sorted by file name.
   static std::vector<std::string> shippedWorlds();
   /// Resolves a scenario argument: a path, or the name of a shipped world ("hover").

@@ -1,0 +1,153 @@
+// slungsim._core: the pybind11 module. The Pythonic wrapper (load_scenario's overrides dict,
+// telemetry_frame, the environment) is python/slungsim/*.py; stubs in _core.pyi.
+
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <string>
+#include <vector>
+
+#include "controllers/ControllerRegistry.hpp"
+#include "engine/BuildInfo.hpp"
+#include "engine/Telemetry.hpp"
+#include "python/src/Conversions.hpp"
+#include "python/src/PySimulation.hpp"
+#include "worlds/ScenarioError.hpp"
+#include "worlds/ScenarioLoader.hpp"
+
+namespace py = pybind11;
+using slungsim::python::PySimulation;
+
+namespace slungsim::python {
+namespace {
+
+py::dict runResultDict(const PySimulation& sim) {
+  const RunResult r = sim.result();
+  py::dict d;
+  d["status"] = std::string(toString(r.status));
+  d["message"] = r.message;
+  d["simulated_time_s"] = r.t_end_s;
+  d["ticks"] = r.ticks;
+  d["wall_time_s"] = r.wall_time_s;
+  d["real_time_factor"] = r.realTimeFactor();
+  d["controller_failsafe"] = r.controller_failsafe_count;
+  return d;
+}
+
+void bindScenario(py::module_& m) {
+  py::class_<Scenario>(m, "Scenario",
+                       "A validated scenario: every parameter of one run (worlds/README.md).")
+      .def_readonly("name", &Scenario::name)
+      .def_readonly("description", &Scenario::description)
+      .def_readonly("source_path", &Scenario::source_path)
+      .def_readonly("overrides", &Scenario::overrides, "the key=value overrides applied, in order")
+      .def_property_readonly("duration_s", [](const Scenario& s) { return s.setup.sim.duration_s; })
+      .def_property_readonly("physics_hz",
+                             [](const Scenario& s) { return s.setup.sim.rates.physics_rate_hz; })
+      .def_property_readonly("control_hz",
+                             [](const Scenario& s) { return s.setup.sim.rates.controlRate_hz(); })
+      .def_property_readonly("log_hz",
+                             [](const Scenario& s) { return s.setup.sim.rates.logRate_hz(); })
+      .def_property_readonly(
+          "control_period_ticks",
+          [](const Scenario& s) { return s.setup.sim.rates.control_period_ticks; })
+      .def_property_readonly("seed", [](const Scenario& s) { return s.setup.sim.seed; })
+      .def_property_readonly("controller", [](const Scenario& s) { return s.controller.name; })
+      .def_property_readonly("plant", [](const Scenario& s) { return plantModelFor(s.setup); })
+      .def("__repr__", [](const Scenario& s) {
+        return "Scenario('" + s.name + "', controller='" + s.controller.name +
+               "', duration_s=" + std::to_string(s.setup.sim.duration_s) + ")";
+      });
+
+  m.def(
+      "_load_scenario",
+      [](const std::string& name_or_path, const std::vector<std::string>& overrides) {
+        return ScenarioLoader::loadFile(ScenarioLoader::resolve(name_or_path), overrides);
+      },
+      py::arg("name_or_path"), py::arg("overrides"));
+  m.def(
+      "worlds",
+      [] {
+        std::vector<std::string> names;
+        for (const std::string& path : ScenarioLoader::shippedWorlds()) {
+          const auto slash = path.find_last_of('/');
+          names.push_back(path.substr(slash + 1, path.size() - slash - 1 - 5));
+        }
+        return names;
+      },
+      "Names of the shipped worlds.");
+  m.def(
+      "controllers",
+      [] {
+        std::vector<std::string> names;
+        for (const auto& e : ControllerRegistry::builtIn().entries()) names.push_back(e.name);
+        return names;
+      },
+      "Names of the registered C++ controllers.");
+  m.def(
+      "telemetry_columns",
+      [] {
+        std::vector<std::tuple<std::string, std::string, std::string>> out;
+        for (const TelemetryColumn& c : telemetryColumns())
+          out.emplace_back(c.name, c.unit, c.meaning);
+        return out;
+      },
+      "(name, unit, meaning) of every telemetry column, in CSV order.");
+}
+
+void bindSimulation(py::module_& m) {
+  py::class_<PySimulation>(m, "Simulation", py::dynamic_attr(),
+                           "One run of a scenario with a registered or a Python controller.")
+      .def(py::init<const Scenario&, py::object>(), py::arg("scenario"),
+           py::arg("controller") = py::none())
+      .def("step", &PySimulation::step, py::arg("ticks") = 1,
+           "Advances up to `ticks` physics ticks; False once the run has ended.")
+      .def(
+          "_run",
+          [](PySimulation& sim, std::optional<double> until_s) {
+            sim.runUntil(until_s);
+            return runResultDict(sim);
+          },
+          py::arg("until_s") = py::none())
+      .def_property_readonly("time_s", &PySimulation::time_s)
+      .def_property_readonly("tick", &PySimulation::tick)
+      .def_property_readonly("total_ticks", &PySimulation::totalTicks)
+      .def_property_readonly("finished", &PySimulation::finished)
+      .def_property_readonly("scenario", &PySimulation::scenario)
+      .def_property_readonly("controller_name", &PySimulation::controllerName)
+      .def_property_readonly("plant", &PySimulation::plant)
+      .def("observation", &PySimulation::observation,
+           "The true (noise-free) observation now; draws no random numbers.")
+      .def("reference", &PySimulation::reference, "The reference trajectory now.")
+      .def("state", &PySimulation::state, "An exact, copyable snapshot.")
+      .def("set_state", &PySimulation::setState, py::arg("state"),
+           "Restores a snapshot of a Simulation of the same scenario.")
+      .def("telemetry", &PySimulation::telemetry,
+           "dict column -> NumPy array, exactly telemetry.csv's columns.")
+      .def("_result", &runResultDict)
+      .def("_summary_json", &PySimulation::summaryJson);
+}
+
+}  // namespace
+}  // namespace slungsim::python
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "slungsim: quadrotor with a slung payload (Bullet, double precision).";
+  static py::exception<slungsim::ScenarioError> scenario_error(m, "ScenarioError",
+                                                               PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const slungsim::ScenarioError& e) {
+      const auto type = py::reinterpret_borrow<py::object>(scenario_error.ptr());
+      py::object error = type(e.what());
+      error.attr("location") = e.location();  // "file:line:col"
+      error.attr("key") = e.key();            // "payload.mass_kg", or "" for the file
+      PyErr_SetObject(type.ptr(), error.ptr());
+    }
+  });
+  m.attr("__version__") = slungsim::slungsimVersion();
+  slungsim::python::bindPlainTypes(m);
+  slungsim::python::bindScenario(m);
+  slungsim::python::bindSimulation(m);
+}

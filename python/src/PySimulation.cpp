@@ -1,0 +1,132 @@
+#include "python/src/PySimulation.hpp"
+
+#include <pybind11/numpy.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "engine/MetricsAccumulator.hpp"
+#include "engine/Telemetry.hpp"
+#include "python/src/PythonController.hpp"
+#include "worlds/ScenarioRunner.hpp"
+
+namespace py = pybind11;
+
+namespace slungsim::python {
+
+PySimulation::PySimulation(const Scenario& scenario, py::object controller) : scenario_(scenario) {
+  if (controller.is_none() || py::isinstance<py::str>(controller)) {
+    if (!controller.is_none()) {
+      const std::string name = controller.cast<std::string>();
+      if (name != scenario_.controller.name) {
+        // Another registered law: its own defaults (the scenario's preset and gains are for
+        // the scenario's law).
+        scenario_.controller.name = name;
+        scenario_.controller.preset.clear();
+        scenario_.controller.gains.clear();
+      }
+    }
+    sim_ = buildSimulation(scenario_);
+    controller_name_ = std::string(sim_->controller().name());
+  } else {
+    auto law = std::make_unique<PythonController>(controller);
+    python_law_ = law.get();
+    controller_name_ = law->name();
+    sim_ = makeSimulation(scenario_.setup, std::move(law), makeReference(scenario_.reference));
+  }
+  sim_->addObserver(scenario_.setup.sim.rates.log_period_ticks,
+                    [this](const SimSample& s) { samples_.push_back(s); });
+}
+
+PySimulation::~PySimulation() = default;
+
+void PySimulation::advance(std::int64_t ticks) {
+  const std::int64_t period = scenario_.setup.sim.rates.control_period_ticks;
+  const auto start = std::chrono::steady_clock::now();
+  std::int64_t done = 0;
+  while (done < ticks && !sim_->finished()) {
+    // Up to the next control tick (where a Python law may run and Ctrl-C is checked).
+    const std::int64_t chunk = std::min(ticks - done, period - sim_->tick() % period);
+    {
+      std::optional<py::gil_scoped_release> no_gil;
+      if (chunk > 1 || python_law_ == nullptr) no_gil.emplace();
+      for (std::int64_t i = 0; i < chunk; ++i, ++done) {
+        if (!sim_->step()) break;
+      }
+    }
+    const bool interrupted_in_law = python_law_ != nullptr && python_law_->takeInterrupt();
+    if (interrupted_in_law || PyErr_CheckSignals() != 0) {
+      sim_->interrupt();
+      wall_time_s_ +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (interrupted_in_law) PyErr_SetNone(PyExc_KeyboardInterrupt);
+      throw py::error_already_set();
+    }
+  }
+  wall_time_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+bool PySimulation::step(std::int64_t ticks) {
+  if (ticks < 0) throw std::invalid_argument("ticks must be >= 0, got " + std::to_string(ticks));
+  advance(ticks);
+  return !sim_->finished();
+}
+
+void PySimulation::runUntil(std::optional<double> until_s) {
+  std::int64_t until_tick = sim_->totalTicks();
+  if (until_s) {
+    if (!std::isfinite(*until_s) || *until_s < 0) {
+      throw std::invalid_argument("until_s must be finite and >= 0, got " +
+                                  std::to_string(*until_s));
+    }
+    const double ticks = std::round(*until_s * scenario_.setup.sim.rates.physics_rate_hz);
+    until_tick = std::min<std::int64_t>(sim_->totalTicks(), static_cast<std::int64_t>(ticks));
+  }
+  // The last step (tick == total) is the one that completes the run and logs the final sample.
+  const std::int64_t extra = until_tick == sim_->totalTicks() ? 1 : 0;
+  advance(std::max<std::int64_t>(0, until_tick - sim_->tick()) + extra);
+}
+
+RunResult PySimulation::result() const {
+  RunResult r = sim_->result();
+  r.wall_time_s = wall_time_s_;
+  return r;
+}
+
+void PySimulation::setState(const SimState& state) {
+  sim_->setState(state);
+  // The rows of this trajectory up to the state: a finished state already logged its final row.
+  const std::int64_t first_dropped = state.finished ? state.tick + 1 : state.tick;
+  samples_.erase(std::find_if(samples_.begin(), samples_.end(),
+                              [&](const SimSample& s) { return s.tick >= first_dropped; }),
+                 samples_.end());
+}
+
+py::dict PySimulation::telemetry() const {
+  py::dict columns;
+  const auto n = static_cast<py::ssize_t>(samples_.size());
+  for (const TelemetryColumn& c : telemetryColumns()) {
+    py::array_t<double> values(n);
+    double* out = values.mutable_data();
+    for (py::ssize_t i = 0; i < n; ++i) out[i] = c.value(samples_[static_cast<std::size_t>(i)]);
+    columns[c.name] = std::move(values);
+  }
+  return columns;
+}
+
+std::string PySimulation::summaryJson() const {
+  const auto& rates = scenario_.setup.sim.rates;
+  MetricsAccumulator metrics(sim_->reference().abruptChangeTimes_s(scenario_.setup.sim.duration_s,
+                                                                   1.0 / rates.logRate_hz()),
+                             scenario_.setup.vehicle.rotors.max_thrust_N, MetricsOptions{});
+  for (const SimSample& s : samples_) metrics.add(s);
+  RunOutput out;
+  out.result = result();
+  out.metrics = metrics.result();
+  out.controller_name = controller_name_;
+  return slungsim::summaryJson(scenario_, out);
+}
+
+}  // namespace slungsim::python

@@ -1,0 +1,68 @@
+#pragma once
+// The Python face of one run: a Scenario, the engine Simulation built from it (the same
+// buildSimulation path as the CLI, or a Python controller in the same fixed-rate callback), the
+// logged samples, and the summary in exactly the CLI's summary.json form.
+//
+// Stepping releases the GIL; it is taken back at every control tick (to call a Python law, and to
+// check for Ctrl-C: KeyboardInterrupt ends the run as "interrupted" and is raised again, with the
+// telemetry up to then kept).
+
+#include <pybind11/pybind11.h>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/SimState.hpp"
+#include "engine/Simulation.hpp"
+#include "worlds/Scenario.hpp"
+
+namespace slungsim::python {
+
+class PythonController;
+
+class PySimulation {
+ public:
+  /// `controller`: None (the scenario's), a registered name, or a Python law (PythonController).
+  PySimulation(const Scenario& scenario, pybind11::object controller);
+  ~PySimulation();
+
+  /// Advances up to `ticks` physics ticks; false once the run has ended.
+  bool step(std::int64_t ticks);
+  /// Runs to `until_s` (default: the scenario's duration) or the end of the run.
+  void runUntil(std::optional<double> until_s);
+
+  double time_s() const { return sim_->time_s(); }
+  std::int64_t tick() const { return sim_->tick(); }
+  std::int64_t totalTicks() const { return sim_->totalTicks(); }
+  bool finished() const { return sim_->finished(); }
+  RunResult result() const;
+  Observation observation() const { return sim_->trueObservation(); }
+  Reference reference() const { return sim_->reference().at(sim_->time_s()); }
+  PlantModel plant() const { return sim_->plantModel(); }
+  const Scenario& scenario() const { return scenario_; }
+  const std::string& controllerName() const { return controller_name_; }
+
+  SimState state() const { return sim_->state(); }
+  /// Restores `state`; the telemetry keeps the rows logged before the state's tick.
+  void setState(const SimState& state);
+
+  /// One NumPy array per telemetry column (telemetryColumns() order), built in one pass each.
+  pybind11::dict telemetry() const;
+  /// summary.json text of the run so far.
+  std::string summaryJson() const;
+
+ private:
+  void advance(std::int64_t ticks);
+
+  Scenario scenario_;
+  std::unique_ptr<Simulation> sim_;
+  PythonController* python_law_ = nullptr;  ///< owned by sim_, when the law is Python
+  std::string controller_name_;
+  std::vector<SimSample> samples_;
+  double wall_time_s_ = 0.0;
+};
+
+}  // namespace slungsim::python

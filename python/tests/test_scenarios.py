@@ -1,0 +1,54 @@
+"""load_scenario: the CLI's loader and validation, errors as ScenarioError with file:line:col."""
+
+import pytest
+
+import slungsim
+
+
+def test_shipped_worlds_and_controllers_are_listed():
+    assert "abrupt-stop" in slungsim.worlds()
+    assert len(slungsim.worlds()) == 10
+    assert {"sliding-mode", "pid-cascade", "lqr", "constant"} <= set(slungsim.controllers())
+
+
+def test_a_world_loads_by_name_with_overrides_applied_as_set(tmp_path):
+    sc = slungsim.load_scenario(
+        "abrupt-stop", overrides={"payload.mass_kg": 0.2, "duration_s": 5, "seed": 7,
+                                  "initial.position_m": [1, 2, 3], "payload.beta_enabled": True})
+    assert sc.name == "abrupt-stop"
+    assert sc.duration_s == 5.0 and sc.seed == 7
+    assert sc.overrides == ["payload.mass_kg=0.2", "duration_s=5", "seed=7",
+                            "initial.position_m=[1, 2, 3]", "payload.beta_enabled=true"]
+    # the plant the controllers are given follows the override: 0.6 kg vehicle + 0.2 kg mass
+    assert sc.plant.total_mass_kg == pytest.approx(0.8, abs=1e-15)
+    assert (sc.physics_hz, sc.control_hz, sc.log_hz) == (1000.0, 250.0, 100.0)
+
+
+def test_a_file_loads_by_path(tmp_path):
+    path = tmp_path / "mine.yaml"
+    path.write_text("name: mine\nduration_s: 2\n")
+    sc = slungsim.load_scenario(path)
+    assert sc.name == "mine" and sc.duration_s == 2.0 and sc.source_path == str(path)
+
+
+def test_a_bad_value_in_a_file_names_file_line_column_and_key(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text("name: bad\npayload:\n  mass_kg: -0.1\n")
+    with pytest.raises(slungsim.ScenarioError) as error:
+        slungsim.load_scenario(path)
+    assert error.value.location == f"{path}:3:12"
+    assert error.value.key == "payload.mass_kg"
+    assert str(error.value).startswith(f"{path}:3:12: key 'payload.mass_kg'")
+    assert isinstance(error.value, ValueError)
+
+
+def test_an_unknown_key_and_an_unknown_world_get_did_you_mean():
+    with pytest.raises(slungsim.ScenarioError, match="did you mean 'mass_kg'"):
+        slungsim.load_scenario("hover", overrides={"payload.mas_kg": 0.2})
+    with pytest.raises(slungsim.ScenarioError, match="did you mean 'abrupt-stop'"):
+        slungsim.load_scenario("abrupt-stp")
+
+
+def test_an_override_of_an_unsupported_type_is_a_type_error():
+    with pytest.raises(TypeError, match="must be a number"):
+        slungsim.load_scenario("hover", overrides={"payload.mass_kg": object()})
