@@ -43,13 +43,20 @@ set(SLUNGSIM_PYTHON_INSTALL_DIR
     CACHE STRING "Where cmake --install puts the package, relative to CMAKE_INSTALL_PREFIX")
 install(TARGETS slungsim_python_core LIBRARY DESTINATION ${SLUNGSIM_PYTHON_INSTALL_DIR})
 install(FILES ${SLUNGSIM_PYTHON_FILES} DESTINATION ${SLUNGSIM_PYTHON_INSTALL_DIR})
+# The shipped worlds travel with the package (slungsim/__init__.py points the loader at them).
+file(GLOB SLUNGSIM_SHIPPED_WORLDS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/worlds/*.yaml)
+install(FILES ${SLUNGSIM_SHIPPED_WORLDS} DESTINATION ${SLUNGSIM_PYTHON_INSTALL_DIR}/worlds)
 
 if(BUILD_TESTING)
-  # pytest, run by ctest (and so by .ci/run) against the module in the build tree.
-  add_test(NAME python.pytest
-           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
-                   ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(python.pytest PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SLUNGSIM_WORLDS_DIR=${PROJECT_SOURCE_DIR}/worlds;PYTHONDONTWRITEBYTECODE=1"
-    TIMEOUT 600)
+  # pytest, run by ctest (and so by .ci/run) against the module in the build tree: one ctest
+  # entry per test file, so a failure names its file.
+  file(GLOB SLUNGSIM_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+  foreach(test_file ${SLUNGSIM_PYTHON_TESTS})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    add_test(NAME python.${test_name}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file})
+    set_tests_properties(python.${test_name} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SLUNGSIM_CLI=$<TARGET_FILE:slungsim>;SLUNGSIM_BUILD_DIR=${PROJECT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1"
+      TIMEOUT 600)
+  endforeach()
 endif()

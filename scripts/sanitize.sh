@@ -2,7 +2,9 @@
 # Builds the test suite with clang 14, AddressSanitizer + UndefinedBehaviorSanitizer (incl.
 # float-cast-overflow, which GCC 12's UBSan lacks), every finding fatal, in ./build-asan, and
 # runs ctest there. Builds only what the tests need (no benchmarks); objects are reused through
-# ccache. Exits non-zero on any failed test or sanitizer report.
+# ccache. The Python module is not built here (an ASan extension cannot load into Debian's
+# python3); its pytest suite runs in the plain build. Exits non-zero on any failed test or
+# sanitizer report.
 #   usage: scripts/sanitize.sh [extra ctest arguments, e.g. -R Loader]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,7 +22,7 @@ cmake -S . -B "$BUILD_DIR" "${GENERATOR[@]}" \
   -DCMAKE_BUILD_TYPE=Asan \
   -DCMAKE_CXX_FLAGS_ASAN="-O1 -g -fno-omit-frame-pointer $SAN" \
   -DCMAKE_EXE_LINKER_FLAGS_ASAN="$SAN" \
-  -DSLUNGSIM_BUILD_BENCH=OFF -DSLUNGSIM_FUZZ=OFF -DBUILD_TESTING=ON >/dev/null
+  -DSLUNGSIM_BUILD_BENCH=OFF -DSLUNGSIM_FUZZ=OFF -DSLUNGSIM_PYTHON=OFF -DBUILD_TESTING=ON >/dev/null
 cmake --build "$BUILD_DIR" -j"$(nproc)"
 
 # Child processes (the CLI tests run build-asan/slungsim) inherit these.

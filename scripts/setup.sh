@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Sets up a fresh Debian 12 machine for slungsim and builds the CLI (Release) in ./build.
+# Sets up a fresh Debian 12 machine for slungsim and builds the CLI and the Python module
+# (Release) in ./build.
 # Idempotent: installs only missing Debian packages, then configures and builds.
 #   usage: scripts/setup.sh [--all] [--with-clang] [--no-build]   (as root, or with sudo)
-#     (default)     build only the CLI, build/slungsim: what `slungsim run` needs (62 of 119 build steps)
-#     --all         build every target (tests and benchmarks too), as scripts/test.sh does
+#     (default)     build the CLI, build/slungsim (what `slungsim run` needs), and the Python module,
+#                   build/python/slungsim (PYTHONPATH=build/python python3 -c "import slungsim")
+#     --all         build every target (tests and benchmarks too), as scripts/test.sh does, and
+#                   install pandas and matplotlib (the Python tests and examples use them)
 #     --with-clang  also install clang 14, its sanitizer/fuzzer runtimes and llvm-symbolizer
 #                   (scripts/sanitize.sh, scripts/fuzz.sh)
 #     --no-build    install packages only
@@ -18,15 +21,18 @@ PACKAGES=(
   libpng-dev libfreetype-dev fonts-dejavu-core
   gnuplot-nox time
   slurm-wlm munge parallel
+  python3 python3-dev pybind11-dev python3-numpy python3-pytest
 )
+# What the Python tests and examples use when present (telemetry_frame, the plot example).
+PYTHON_EXTRAS=(python3-pandas python3-matplotlib)
 # clang++-14, the ASan/UBSan/libFuzzer runtimes, llvm-symbolizer-14 (readable sanitizer stacks).
 CLANG_PACKAGES=(clang-14 libclang-rt-14-dev llvm-14)
 
-TARGETS=(--target slungsim)
+TARGETS=(--target slungsim slungsim-python)
 BUILD=1
 for arg in "$@"; do
   case "$arg" in
-    --all) TARGETS=() ;;
+    --all) TARGETS=(); PACKAGES+=("${PYTHON_EXTRAS[@]}") ;;
     --with-clang) PACKAGES+=("${CLANG_PACKAGES[@]}") ;;
     --no-build) BUILD=0 ;;
     *) echo "setup: unknown option '$arg' (see the usage at the top of $0)" >&2; exit 2 ;;
