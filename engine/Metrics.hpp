@@ -25,6 +25,12 @@ struct StopResponse {
   double peak_time_s = 0.0;
   double alpha_after_peak_rad = 0.0;  ///< envelope after_peak_delay_s after the peak
   double settling_time_s = 0.0;       ///< from the stop until |alpha| stays below threshold
+  /// The same four for the swing magnitude sqrt(alpha^2 + beta^2) (equal to |alpha| in planar
+  /// flight), over the same window.
+  double peak_swing_rad = 0.0;
+  double swing_peak_time_s = 0.0;
+  double swing_after_peak_rad = 0.0;
+  double swing_settling_time_s = 0.0;
 };
 
 struct Metrics {
@@ -44,6 +50,21 @@ struct Metrics {
   double max_tilt_rad = 0.0;
   double wind_mean_m_s = 0.0;  ///< mean |wind| at the vehicle
   double wind_peak_m_s = 0.0;
+  // The lateral swing beta (world y-z plane) and the swing magnitude sqrt(alpha^2 + beta^2),
+  // with alpha's definitions (the same threshold, dwell and windows).
+  double beta_peak_rad = 0.0;
+  double beta_peak_time_s = 0.0;
+  double beta_rms_rad = 0.0;
+  double beta_settling_time_s = 0.0;  ///< from t = 0; kNever if |beta| never stays below
+  double beta_after_peak_rad = 0.0;
+  double swing_peak_rad = 0.0;
+  double swing_peak_time_s = 0.0;
+  double swing_rms_rad = 0.0;
+  double swing_settling_time_s = 0.0;
+  double swing_after_peak_rad = 0.0;
+  double lateral_error_rms_m = 0.0;  ///< |y - y_ref|, RMS over the run
+  double lateral_error_max_m = 0.0;
+  double final_lateral_error_m = 0.0;
   Eigen::Vector3d final_position_W_m = Eigen::Vector3d::Zero();
   std::vector<StopResponse> stops;
 };

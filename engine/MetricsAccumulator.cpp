@@ -7,56 +7,11 @@ namespace slungsim {
 
 MetricsAccumulator::MetricsAccumulator(std::vector<double> stop_times_s, double max_rotor_thrust_N,
                                        const MetricsOptions& options)
-    : options_(options), max_rotor_thrust_N_(max_rotor_thrust_N) {
-  stops_.resize(stop_times_s.size());
-  for (size_t k = 0; k < stop_times_s.size(); ++k) {
-    StopState& s = stops_[k];
-    s.response.stop_time_s = s.response.peak_time_s = stop_times_s[k];
-    s.window_end_s = stop_times_s[k] + options_.stop_window_s;
-    if (k + 1 < stop_times_s.size()) {
-      // The window ends just before the next stop: that stop's swing is not this one's.
-      s.window_end_s = std::min(s.window_end_s, stop_times_s[k + 1] - 1e-9);
-    }
-  }
-}
-
-void MetricsAccumulator::addToSettling(Settling& s, double t_s, double abs_alpha_rad) const {
-  s.any = true;
-  s.last_t_s = t_s;
-  if (abs_alpha_rad >= options_.settle_threshold_rad) s.last_above_s = t_s;
-}
-
-/// Time from `from_s` after which |alpha| stays below the threshold. kNever if it has not stayed
-/// below for at least the dwell by the end of the window (a swing merely crossing zero at the
-/// end of the run has not settled).
-double MetricsAccumulator::settlingTime(const Settling& s, double from_s) const {
-  if (!s.any) return Metrics::kNever;
-  if (s.last_above_s < 0) return 0.0;  // below the threshold throughout
-  if (s.last_t_s - s.last_above_s < options_.settle_dwell_s) return Metrics::kNever;
-  return s.last_above_s - from_s;
-}
-
-void MetricsAccumulator::addToStop(StopState& stop, double t_s, double abs_alpha_rad) const {
-  StopResponse& r = stop.response;
-  if (t_s >= r.stop_time_s && t_s <= stop.window_end_s) {
-    if (abs_alpha_rad > r.peak_alpha_rad) {
-      r.peak_alpha_rad = abs_alpha_rad;
-      r.peak_time_s = t_s;
-      // A new peak: the "after the peak" window starts later, and only later samples count.
-      stop.after_peak = {r.peak_time_s + options_.after_peak_delay_s,
-                         r.peak_time_s + options_.after_peak_delay_s + options_.after_peak_window_s,
-                         0.0};
-    }
-    addToSettling(stop.settling, t_s, abs_alpha_rad);
-  }
-  if (stop.after_peak.to_s < stop.after_peak.from_s) {
-    // No sample in the stop window yet: the window after the (initial) peak time.
-    stop.after_peak = {r.peak_time_s + options_.after_peak_delay_s,
-                       r.peak_time_s + options_.after_peak_delay_s + options_.after_peak_window_s,
-                       0.0};
-  }
-  stop.after_peak.add(t_s, abs_alpha_rad);
-}
+    : stop_times_s_(std::move(stop_times_s)),
+      max_rotor_thrust_N_(max_rotor_thrust_N),
+      alpha_(stop_times_s_, options),
+      beta_(stop_times_s_, options),
+      swing_(stop_times_s_, options) {}
 
 void MetricsAccumulator::integrateEfforts(const SimSample& x, double dt) {
   // Integrals use the held inputs over the interval to the next sample.
@@ -72,40 +27,23 @@ void MetricsAccumulator::add(const SimSample& x) {
   if (count_ == 0) first_t_s_ = x.t_s;
   if (have_previous_) integrateEfforts(previous_, x.t_s - previous_.t_s);
   ++count_;
-  const double a = std::abs(x.alpha_rad);
-  if (a > m_.alpha_peak_rad) {
-    m_.alpha_peak_rad = a;
-    m_.alpha_peak_time_s = x.t_s;
-    const double from = m_.alpha_peak_time_s + options_.after_peak_delay_s;
-    after_overall_peak_ = {from, from + options_.after_peak_window_s, 0.0};
-  }
-  after_overall_peak_.add(x.t_s, a);
-  addToSettling(overall_settling_, x.t_s, a);
-  sum_a2_ += x.alpha_rad * x.alpha_rad;
+  alpha_.add(x.t_s, std::abs(x.alpha_rad));
+  beta_.add(x.t_s, std::abs(x.beta_rad));
+  swing_.add(x.t_s, std::sqrt(x.alpha_rad * x.alpha_rad + x.beta_rad * x.beta_rad));
   const double e = (x.body.p_vehicle_W - x.reference.p_W).norm();
   sum_e2_ += e * e;
   m_.tracking_error_max_m = std::max(m_.tracking_error_max_m, e);
   m_.final_tracking_error_m = e;
+  const double ey = std::abs(x.body.p_vehicle_W.y() - x.reference.p_W.y());
+  sum_ey2_ += ey * ey;
+  m_.lateral_error_max_m = std::max(m_.lateral_error_max_m, ey);
+  m_.final_lateral_error_m = ey;
   m_.final_position_W_m = x.body.p_vehicle_W;
   const double tilt = std::acos(std::clamp(x.body.R_WB(2, 2), -1.0, 1.0));
   m_.max_tilt_rad = std::max(m_.max_tilt_rad, tilt);
   const double w = x.aero.wind_vehicle_W.norm();
   sum_w_ += w;
   m_.wind_peak_m_s = std::max(m_.wind_peak_m_s, w);
-
-  // Stops whose windows (and the window after their peak) lie before t can no longer change.
-  while (first_open_stop_ < stops_.size()) {
-    const StopState& s = stops_[first_open_stop_];
-    const double latest =
-        std::max(s.window_end_s, s.response.stop_time_s + options_.stop_window_s) +
-        options_.after_peak_delay_s + options_.after_peak_window_s;
-    if (latest >= x.t_s) break;
-    ++first_open_stop_;
-  }
-  for (size_t k = first_open_stop_; k < stops_.size() && stops_[k].response.stop_time_s <= x.t_s;
-       ++k) {
-    addToStop(stops_[k], x.t_s, a);
-  }
   previous_ = x;
   have_previous_ = true;
 }
@@ -116,19 +54,37 @@ Metrics MetricsAccumulator::result() const {
   const double n = static_cast<double>(count_);
   const double t1 = previous_.t_s;
   m.duration_s = t1 - first_t_s_;
-  m.alpha_rms_rad = std::sqrt(sum_a2_ / n);
+  const SwingResponse a = alpha_.overall(), b = beta_.overall(), s = swing_.overall();
+  m.alpha_peak_rad = a.peak_rad;
+  m.alpha_peak_time_s = a.peak_time_s;
+  m.alpha_rms_rad = alpha_.rms();
+  m.alpha_settling_time_s = a.settling_time_s;
+  m.alpha_after_peak_rad = a.after_peak_rad;
+  m.beta_peak_rad = b.peak_rad;
+  m.beta_peak_time_s = b.peak_time_s;
+  m.beta_rms_rad = beta_.rms();
+  m.beta_settling_time_s = b.settling_time_s;
+  m.beta_after_peak_rad = b.after_peak_rad;
+  m.swing_peak_rad = s.peak_rad;
+  m.swing_peak_time_s = s.peak_time_s;
+  m.swing_rms_rad = swing_.rms();
+  m.swing_settling_time_s = s.settling_time_s;
+  m.swing_after_peak_rad = s.after_peak_rad;
   m.tracking_error_rms_m = std::sqrt(sum_e2_ / n);
+  m.lateral_error_rms_m = std::sqrt(sum_ey2_ / n);
   m.wind_mean_m_s = sum_w_ / n;
-  m.alpha_settling_time_s = settlingTime(overall_settling_, first_t_s_);
-  m.alpha_after_peak_rad = after_overall_peak_.peak_rad;
-  if (after_overall_peak_.to_s < after_overall_peak_.from_s) {
-    m.alpha_after_peak_rad = 0.0;
-  }
-  for (const StopState& s : stops_) {
-    if (s.response.stop_time_s > t1) break;
-    StopResponse r = s.response;
-    r.alpha_after_peak_rad = s.after_peak.peak_rad;
-    r.settling_time_s = settlingTime(s.settling, r.stop_time_s);
+  for (std::size_t k = 0; k < stop_times_s_.size() && stop_times_s_[k] <= t1; ++k) {
+    const SwingResponse sa = alpha_.stop(k), ss = swing_.stop(k);
+    StopResponse r;
+    r.stop_time_s = stop_times_s_[k];
+    r.peak_alpha_rad = sa.peak_rad;
+    r.peak_time_s = sa.peak_time_s;
+    r.alpha_after_peak_rad = sa.after_peak_rad;
+    r.settling_time_s = sa.settling_time_s;
+    r.peak_swing_rad = ss.peak_rad;
+    r.swing_peak_time_s = ss.peak_time_s;
+    r.swing_after_peak_rad = ss.after_peak_rad;
+    r.swing_settling_time_s = ss.settling_time_s;
     m.stops.push_back(r);
   }
   return m;

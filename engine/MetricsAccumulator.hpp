@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/Metrics.hpp"
+#include "engine/SwingAccumulator.hpp"
 
 namespace slungsim {
 
@@ -21,42 +22,16 @@ class MetricsAccumulator {
   Metrics result() const;
 
  private:
-  /// Max |alpha| over a time window [from, to].
-  struct WindowPeak {
-    double from_s = 0.0, to_s = -1.0;
-    double peak_rad = 0.0;
-    void add(double t_s, double abs_alpha_rad) {
-      if (t_s >= from_s && t_s <= to_s && abs_alpha_rad > peak_rad) peak_rad = abs_alpha_rad;
-    }
-  };
-  /// The last time |alpha| was at or above the threshold within a window.
-  struct Settling {
-    bool any = false;
-    double last_above_s = -1.0, last_t_s = 0.0;
-  };
-  struct StopState {
-    StopResponse response;
-    double window_end_s = 0.0;
-    WindowPeak after_peak;
-    Settling settling;
-  };
-
-  void addToSettling(Settling& s, double t_s, double abs_alpha_rad) const;
-  double settlingTime(const Settling& s, double from_s) const;
-  void addToStop(StopState& stop, double t_s, double abs_alpha_rad) const;
   void integrateEfforts(const SimSample& held, double dt_s);
 
-  MetricsOptions options_;
+  std::vector<double> stop_times_s_;
   double max_rotor_thrust_N_;
-  std::vector<StopState> stops_;
-  std::size_t first_open_stop_ = 0;  ///< stops before this one can no longer change
+  SwingAccumulator alpha_, beta_, swing_;  ///< |alpha|, |beta|, sqrt(alpha^2 + beta^2)
 
   Metrics m_;
   std::size_t count_ = 0;
   double first_t_s_ = 0.0;
-  double sum_a2_ = 0.0, sum_e2_ = 0.0, sum_w_ = 0.0;
-  WindowPeak after_overall_peak_;
-  Settling overall_settling_;
+  double sum_e2_ = 0.0, sum_ey2_ = 0.0, sum_w_ = 0.0;
   bool have_previous_ = false;
   SimSample previous_;
 };

@@ -25,6 +25,24 @@ nlohmann::json vec(const Eigen::Vector3d& v) {
   return {number(v.x()), number(v.y()), number(v.z())};
 }
 
+/// The lateral swing beta, the swing magnitude sqrt(alpha^2 + beta^2) and the lateral tracking
+/// error (keys added after the planar ones, so those keep their place and values).
+void addSwingMetrics(nlohmann::ordered_json& metrics, const Metrics& m) {
+  metrics["beta_peak_rad"] = number(m.beta_peak_rad);
+  metrics["beta_peak_time_s"] = number(m.beta_peak_time_s);
+  metrics["beta_rms_rad"] = number(m.beta_rms_rad);
+  metrics["beta_settling_time_s"] = number(m.beta_settling_time_s);
+  metrics["beta_1s_after_peak_rad"] = number(m.beta_after_peak_rad);
+  metrics["swing_peak_rad"] = number(m.swing_peak_rad);
+  metrics["swing_peak_time_s"] = number(m.swing_peak_time_s);
+  metrics["swing_rms_rad"] = number(m.swing_rms_rad);
+  metrics["swing_settling_time_s"] = number(m.swing_settling_time_s);
+  metrics["swing_1s_after_peak_rad"] = number(m.swing_after_peak_rad);
+  metrics["lateral_error_rms_m"] = number(m.lateral_error_rms_m);
+  metrics["lateral_error_max_m"] = number(m.lateral_error_max_m);
+  metrics["final_lateral_error_m"] = number(m.final_lateral_error_m);
+}
+
 }  // namespace
 
 std::unique_ptr<Simulation> buildSimulation(const Scenario& scenario) {
@@ -182,13 +200,18 @@ std::string summaryJson(const Scenario& sc, const RunOutput& out,
   metrics["max_tilt_rad"] = number(m.max_tilt_rad);
   metrics["wind_mean_m_s"] = number(m.wind_mean_m_s);
   metrics["wind_peak_m_s"] = number(m.wind_peak_m_s);
+  addSwingMetrics(metrics, m);
   nlohmann::ordered_json stops = nlohmann::ordered_json::array();
   for (const StopResponse& s : m.stops) {
     stops.push_back({{"stop_time_s", number(s.stop_time_s)},
                      {"peak_alpha_rad", number(s.peak_alpha_rad)},
                      {"peak_time_s", number(s.peak_time_s)},
                      {"alpha_1s_after_peak_rad", number(s.alpha_after_peak_rad)},
-                     {"settling_time_s", number(s.settling_time_s)}});
+                     {"settling_time_s", number(s.settling_time_s)},
+                     {"peak_swing_rad", number(s.peak_swing_rad)},
+                     {"swing_peak_time_s", number(s.swing_peak_time_s)},
+                     {"swing_1s_after_peak_rad", number(s.swing_after_peak_rad)},
+                     {"swing_settling_time_s", number(s.swing_settling_time_s)}});
   }
   metrics["abrupt_stops"] = stops;
   j["metrics"] = metrics;

@@ -11,25 +11,39 @@
 namespace slungsim {
 namespace {
 
-double peakIn(const std::vector<SimSample>& s, double from, double to, double* when) {
+/// The swing signals the metrics are defined on.
+using Signal = double (*)(const SimSample&);
+double absAlpha(const SimSample& x) {
+  return std::abs(x.alpha_rad);
+}
+double absBeta(const SimSample& x) {
+  return std::abs(x.beta_rad);
+}
+double swingMagnitude(const SimSample& x) {
+  return std::sqrt(x.alpha_rad * x.alpha_rad + x.beta_rad * x.beta_rad);
+}
+
+double peakIn(const std::vector<SimSample>& s, double from, double to, double* when,
+              Signal signal = absAlpha) {
   double peak = 0.0;
   for (const SimSample& x : s) {
-    if (x.t_s >= from && x.t_s <= to && std::abs(x.alpha_rad) > peak) {
-      peak = std::abs(x.alpha_rad);
+    if (x.t_s >= from && x.t_s <= to && signal(x) > peak) {
+      peak = signal(x);
       if (when) *when = x.t_s;
     }
   }
   return peak;
 }
 
-double settleIn(const std::vector<SimSample>& s, double from, double to, const MetricsOptions& o) {
+double settleIn(const std::vector<SimSample>& s, double from, double to, const MetricsOptions& o,
+                Signal signal = absAlpha) {
   double last_above = -1.0, last_t = 0.0;
   bool any = false;
   for (const SimSample& x : s) {
     if (x.t_s < from || x.t_s > to) continue;
     any = true;
     last_t = x.t_s;
-    if (std::abs(x.alpha_rad) >= o.settle_threshold_rad) last_above = x.t_s;
+    if (signal(x) >= o.settle_threshold_rad) last_above = x.t_s;
   }
   if (!any) return Metrics::kNever;
   if (last_above < 0) return 0.0;
@@ -51,7 +65,15 @@ std::vector<SimSample> swingWithStops(const std::vector<double>& stops, double d
         a += 0.5 * std::exp(-1.2 * (s.t_s - stop)) * std::sin(6.5 * (s.t_s - stop));
     }
     s.alpha_rad = a + noise(rng);
-    s.body.p_vehicle_W = {std::sin(s.t_s), 0.1 * s.t_s, 5.0 + noise(rng)};
+    // A lateral swing of its own (decaying slower, another frequency), excited by the stops too.
+    double b = 0.2 * std::exp(-0.3 * s.t_s) * std::sin(5.0 * s.t_s);
+    for (double stop : stops) {
+      if (s.t_s >= stop)
+        b += 0.15 * std::exp(-0.8 * (s.t_s - stop)) * std::cos(5.5 * (s.t_s - stop));
+    }
+    s.beta_rad = b + noise(rng);
+    s.body.p_vehicle_W = {std::sin(s.t_s), 0.1 * s.t_s + 0.3 * std::sin(0.7 * s.t_s),
+                          5.0 + noise(rng)};
     s.reference.p_W = {0.0, 0.1 * s.t_s, 5.0};
     s.command.thrust_N = 1.5 + noise(rng);
     s.command.torque_B_Nm = {noise(rng), noise(rng), 0.0};
@@ -110,6 +132,85 @@ TEST(MetricsAccumulator, EqualsTheDefinitionsBitForBitAtEveryPrefix) {
     EXPECT_EQ(m.alpha_rms_rad, std::sqrt(sum / static_cast<double>(prefix.size())));
     EXPECT_EQ(m.thrust_effort_N2s, thrust);
     EXPECT_EQ(m.thrust_saturation_time_s, saturated);
+  }
+}
+
+/// The overall and per-stop responses of `signal` in `m`, against the definitions.
+void expectSwingMetrics(const std::vector<SimSample>& prefix, const MetricsOptions& o,
+                        Signal signal, double peak, double peak_time, double after_peak,
+                        double settling, double rms, const char* what) {
+  double when = 0.0;
+  EXPECT_EQ(peak, peakIn(prefix, -1e9, 1e9, &when, signal)) << what;
+  EXPECT_EQ(peak_time, when) << what;
+  EXPECT_EQ(after_peak,
+            peakIn(prefix, when + o.after_peak_delay_s,
+                   when + o.after_peak_delay_s + o.after_peak_window_s, nullptr, signal))
+      << what;
+  EXPECT_EQ(settling, settleIn(prefix, prefix.front().t_s, prefix.back().t_s, o, signal)) << what;
+  double sum = 0.0;
+  for (const SimSample& x : prefix) sum += signal(x) * signal(x);
+  EXPECT_DOUBLE_EQ(rms, std::sqrt(sum / static_cast<double>(prefix.size()))) << what;
+}
+
+TEST(MetricsAccumulator, BetaSwingMagnitudeAndLateralErrorEqualTheirDefinitionsAtEveryPrefix) {
+  const MetricsOptions o;
+  const std::vector<double> stops = {2.0, 4.5, 5.2, 9.0, 14.0, 30.0};
+  const std::vector<SimSample> all = swingWithStops(stops, 16.0, 11);
+  MetricsAccumulator acc(stops, 4.0, o);
+  std::vector<SimSample> prefix;
+  for (size_t i = 0; i < all.size(); ++i) {
+    acc.add(all[i]);
+    prefix.push_back(all[i]);
+    if (i % 89 != 0 && i + 1 != all.size()) continue;
+    const Metrics m = acc.result();
+    expectSwingMetrics(prefix, o, absBeta, m.beta_peak_rad, m.beta_peak_time_s,
+                       m.beta_after_peak_rad, m.beta_settling_time_s, m.beta_rms_rad, "beta");
+    expectSwingMetrics(prefix, o, swingMagnitude, m.swing_peak_rad, m.swing_peak_time_s,
+                       m.swing_after_peak_rad, m.swing_settling_time_s, m.swing_rms_rad, "swing");
+    for (size_t k = 0; k < m.stops.size(); ++k) {
+      const double end =
+          std::min(stops[k] + o.stop_window_s, k + 1 < stops.size() ? stops[k + 1] - 1e-9 : 1e300);
+      double when = stops[k];
+      EXPECT_EQ(m.stops[k].peak_swing_rad, peakIn(prefix, stops[k], end, &when, swingMagnitude))
+          << "stop " << k << " at sample " << i;
+      EXPECT_EQ(m.stops[k].swing_peak_time_s, when);
+      EXPECT_EQ(
+          m.stops[k].swing_after_peak_rad,
+          peakIn(prefix, when + o.after_peak_delay_s,
+                 when + o.after_peak_delay_s + o.after_peak_window_s, nullptr, swingMagnitude));
+      EXPECT_EQ(m.stops[k].swing_settling_time_s,
+                settleIn(prefix, stops[k], end, o, swingMagnitude));
+    }
+    double sum = 0.0, max = 0.0;
+    for (const SimSample& x : prefix) {
+      const double ey = std::abs(x.body.p_vehicle_W.y() - x.reference.p_W.y());
+      sum += ey * ey;
+      max = std::max(max, ey);
+    }
+    EXPECT_DOUBLE_EQ(m.lateral_error_rms_m, std::sqrt(sum / static_cast<double>(prefix.size())));
+    EXPECT_EQ(m.lateral_error_max_m, max);
+    EXPECT_EQ(m.final_lateral_error_m,
+              std::abs(prefix.back().body.p_vehicle_W.y() - prefix.back().reference.p_W.y()));
+  }
+}
+
+TEST(MetricsAccumulator, InPlanarFlightTheSwingMagnitudeIsAlpha) {
+  // GIVEN beta = 0 throughout
+  const std::vector<double> stops = {2.0, 4.5, 9.0};
+  std::vector<SimSample> all = swingWithStops(stops, 12.0, 3);
+  for (SimSample& s : all) s.beta_rad = 0.0;
+  const Metrics m = computeMetrics(all, stops, 4.0);
+  // THEN every swing metric equals alpha's, bit for bit, and beta's are zero
+  EXPECT_EQ(m.swing_peak_rad, m.alpha_peak_rad);
+  EXPECT_EQ(m.swing_rms_rad, m.alpha_rms_rad);
+  EXPECT_EQ(m.swing_settling_time_s, m.alpha_settling_time_s);
+  EXPECT_EQ(m.beta_peak_rad, 0.0);
+  EXPECT_EQ(m.beta_settling_time_s, 0.0);
+  ASSERT_EQ(m.stops.size(), stops.size());
+  for (const StopResponse& s : m.stops) {
+    EXPECT_EQ(s.peak_swing_rad, s.peak_alpha_rad);
+    EXPECT_EQ(s.swing_after_peak_rad, s.alpha_after_peak_rad);
+    EXPECT_EQ(s.swing_settling_time_s, s.settling_time_s);
   }
 }
 

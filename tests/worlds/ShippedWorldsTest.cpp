@@ -4,6 +4,7 @@
 
 #include <cctype>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "worlds/ScenarioLoader.hpp"
@@ -41,6 +42,32 @@ TEST(ShippedWorlds, ThePapersScenariosAreShipped) {
   }
   for (const char* required : {"hover", "forward", "abrupt-stop", "abrupt-stop-no-feedback"}) {
     EXPECT_TRUE(names.contains(required)) << required;
+  }
+}
+
+TEST(ShippedWorlds, TheCrosswindHoversLateralSwingAndDriftAreInItsSummary) {
+  // GIVEN the crosswind world (wind along y, the beta hinge free)
+  const Scenario sc = ScenarioLoader::loadFile(ScenarioLoader::resolve("crosswind-hover"));
+  const RunOutput out = runScenario(sc);
+  // WHEN its summary is written
+  const auto j = nlohmann::json::parse(summaryJson(sc, out));
+  const auto& m = j.at("metrics");
+  // THEN the beta peak and the lateral error are the largest |beta| and |y - y_ref| logged
+  double beta_peak = 0.0, lateral_max = 0.0;
+  for (const SimSample& s : out.telemetry.samples()) {
+    beta_peak = std::max(beta_peak, std::abs(s.beta_rad));
+    lateral_max = std::max(lateral_max, std::abs(s.body.p_vehicle_W.y() - s.reference.p_W.y()));
+  }
+  EXPECT_EQ(m.at("beta_peak_rad").get<double>(), beta_peak);
+  EXPECT_EQ(m.at("lateral_error_max_m").get<double>(), lateral_max);
+  EXPECT_GT(beta_peak, 0.1) << "the crosswind swings the mass sideways";
+  EXPECT_GT(lateral_max, 10.0) << "the vehicle drifts downwind in y";
+  EXPECT_GE(m.at("swing_peak_rad").get<double>(), beta_peak);
+  for (const char* key :
+       {"beta_peak_time_s", "beta_rms_rad", "beta_settling_time_s", "beta_1s_after_peak_rad",
+        "swing_peak_time_s", "swing_rms_rad", "swing_settling_time_s", "swing_1s_after_peak_rad",
+        "lateral_error_rms_m", "final_lateral_error_m"}) {
+    EXPECT_TRUE(m.contains(key)) << key;
   }
 }
 
