@@ -1,82 +1,161 @@
-// slungsim plot RUN_DIR... -o FIG.png: the paper-style panels of one or more runs, overlaid.
+// slungsim plot RUN_DIR... -o FIG.png [--panels LIST] [--from T] [--to T]: time series of any
+// telemetry channels of one or more runs, overlaid (small multiples beyond a few runs).
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
 
 #include "Command.hpp"
 #include "ExitCodes.hpp"
 #include "figures/GnuplotFigure.hpp"
+#include "figures/PlotPanels.hpp"
 
 namespace slungsim::cli {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// "scenario / controller [preset]" from RUN_DIR/summary.json; the folder name without one.
-std::string labelFor(const fs::path& run_dir) {
+/// What RUN_DIR/summary.json says about the run: its legend label ("scenario / controller
+/// [preset]"; the folder name without a summary) and its abrupt stops.
+struct RunInfo {
+  std::string csv, label;
+  std::vector<double> stop_times_s;
+};
+
+RunInfo infoFor(const fs::path& run_dir, const fs::path& csv) {
+  RunInfo info{csv.string(), run_dir.filename().string(), {}};
   std::ifstream in(run_dir / "summary.json");
-  if (!in) return run_dir.filename().string();
+  if (!in) return info;
   try {
     const nlohmann::json j = nlohmann::json::parse(in);
-    std::string label = j.value("scenario", run_dir.filename().string());
+    info.label = j.value("scenario", info.label);
     const std::string controller = j.value("controller", "");
     const std::string preset = j.value("controller_preset", "");
-    if (!controller.empty()) label += " / " + controller;
-    if (!preset.empty()) label += " [" + preset + "]";
-    return label;
+    if (!controller.empty()) info.label += " / " + controller;
+    if (!preset.empty()) info.label += " [" + preset + "]";
+    if (j.contains("metrics") && j["metrics"].contains("abrupt_stops")) {
+      for (const auto& stop : j["metrics"]["abrupt_stops"]) {
+        if (stop.contains("stop_time_s") && stop["stop_time_s"].is_number()) {
+          info.stop_times_s.push_back(stop["stop_time_s"].get<double>());
+        }
+      }
+    }
+    return info;
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument((run_dir / "summary.json").string() +
                                 " is not valid JSON: " + e.what());
   }
 }
 
-int commandPlot(const std::vector<std::string>& run_dirs, const std::vector<std::string>& labels,
-                const std::string& output, const std::string& title) {
-  if (!labels.empty() && labels.size() != run_dirs.size()) {
-    std::cerr << "error: give one --label per RUN_DIR (" << run_dirs.size() << " folders, "
-              << labels.size() << " labels)\n";
+std::string text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+/// The time window from --from/--to: each finite, from < to; an absent side is unbounded.
+void applyWindow(GnuplotFigure& figure, std::optional<double> from, std::optional<double> to) {
+  if (!from && !to) return;
+  for (const auto& [name, v] : {std::pair{"--from", from}, std::pair{"--to", to}}) {
+    if (v && !std::isfinite(*v)) {
+      throw std::invalid_argument(std::string(name) + " " + text(*v) +
+                                  ": expected a finite time in seconds");
+    }
+  }
+  if (from && to && !(*from < *to)) {
+    throw std::invalid_argument("--from " + text(*from) + " --to " + text(*to) +
+                                ": --from must be earlier than --to");
+  }
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  figure.setTimeWindow(from.value_or(-kInf), to.value_or(kInf));
+}
+
+struct PlotArgs {
+  std::vector<std::string> run_dirs, labels, panels;
+  std::string output, title;
+  std::optional<double> from, to;
+};
+
+int commandPlot(const PlotArgs& a) {
+  if (!a.labels.empty() && a.labels.size() != a.run_dirs.size()) {
+    std::cerr << "error: give one --label per RUN_DIR (" << a.run_dirs.size() << " folders, "
+              << a.labels.size() << " labels)\n";
     return exit_code::kBadInput;
   }
-  GnuplotFigure figure(title);
-  for (std::size_t i = 0; i < run_dirs.size(); ++i) {
-    const fs::path dir(run_dirs[i]);
+  std::vector<RunInfo> runs;
+  for (const std::string& arg : a.run_dirs) {
+    const fs::path dir(arg);
     const fs::path csv = fs::is_directory(dir) ? dir / "telemetry.csv" : dir;
     if (!fs::exists(csv)) {
       std::cerr << "error: " << csv.string() << " does not exist (expected a folder written by "
                 << "`slungsim run`)\n";
       return exit_code::kBadInput;
     }
-    const fs::path run_dir = fs::is_directory(dir) ? dir : dir.parent_path();
-    figure.addRun(csv.string(), labels.empty() ? labelFor(run_dir) : labels[i]);
+    runs.push_back(infoFor(fs::is_directory(dir) ? dir : dir.parent_path(), csv));
   }
-  figure.write(output);  // invalid_argument -> exit 2, runtime_error (gnuplot) -> exit 1
-  std::cerr << "wrote " << output << "\n";
+  std::vector<std::string> labels = a.labels;
+  std::string common;
+  if (labels.empty()) {
+    for (const RunInfo& r : runs) labels.push_back(r.label);
+    labels = withoutCommonPrefix(labels, &common);
+  }
+  std::vector<FigurePanel> panels;
+  if (!a.panels.empty()) {
+    panels = selectPanels(a.panels, TelemetryColumns::header(runs.front().csv));
+  } else {
+    std::vector<TelemetryColumns> data;
+    for (const RunInfo& r : runs) {
+      data.push_back(
+          TelemetryColumns::read(r.csv, featureColumns(TelemetryColumns::header(r.csv))));
+    }
+    panels = defaultPanels(data);
+  }
+  GnuplotFigure figure(a.title.empty() ? common : a.title, panels);
+  applyWindow(figure, a.from, a.to);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    figure.addRun(runs[i].csv, labels[i], runs[i].stop_times_s);
+  }
+  figure.write(a.output);  // invalid_argument -> exit 2, runtime_error (gnuplot) -> exit 1
+  std::cerr << "wrote " << a.output << "\n";
   return exit_code::kOk;
+}
+
+std::string panelsHelp() {
+  std::string help = "panels, comma-separated or repeated: telemetry column names or groups (";
+  for (const PanelGroup& g : panelGroups()) {
+    help += g.name + (&g == &panelGroups().back() ? "" : ", ");
+  }
+  return help +
+         "); default: z, x, theta, alpha, u, plus y and beta for 3-D motion and the wind "
+         "components that are non-zero";
 }
 
 }  // namespace
 
 void addPlotCommand(CLI::App& app, CommandList& commands) {
-  struct Args {
-    std::vector<std::string> run_dirs, labels;
-    std::string output, title;
-  };
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<PlotArgs>();
   CLI::App* plot = app.add_subcommand(
-      "plot", "draw z, x, theta, alpha, u against t for runs (gnuplot; .png, .svg or .pdf)");
+      "plot", "draw telemetry channels against t for runs (gnuplot; .png, .svg or .pdf)");
   plot->add_option("run_dirs", args->run_dirs,
-                   "folders written by `slungsim run` (or telemetry.csv files); overlaid")
+                   "folders written by `slungsim run` (or telemetry.csv files); overlaid, more "
+                   "than 5 as small multiples")
       ->required();
   plot->add_option("-o,--output", args->output, "figure file: .png, .svg or .pdf")->required();
+  plot->add_option("--panels", args->panels, panelsHelp())->delimiter(',');
+  plot->add_option("--from", args->from, "start of the time window [s]");
+  plot->add_option("--to", args->to, "end of the time window [s]");
   plot->add_option("--label", args->labels,
-                   "legend text per RUN_DIR, in order (default: scenario / controller)");
-  plot->add_option("--title", args->title, "figure title");
-  commands.push_back({plot, [args] {
-                        return commandPlot(args->run_dirs, args->labels, args->output, args->title);
-                      }});
+                   "legend text per RUN_DIR, in order (default: scenario / controller, without "
+                   "the part every run shares)");
+  plot->add_option("--title", args->title,
+                   "figure title (default: the part of the labels every run shares)");
+  commands.push_back({plot, [args] { return commandPlot(*args); }});
 }
 
 }  // namespace slungsim::cli

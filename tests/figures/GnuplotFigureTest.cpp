@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace slungsim {
 namespace {
@@ -103,17 +104,93 @@ TEST_F(GnuplotFigureTest, GivenSvgExtensionWhenWrittenThenAnSvgDocumentWithTheLe
   EXPECT_NE(text.find("without feedback"), std::string::npos);
 }
 
+/// The rows of datablock `name` in a script, each split into numbers.
+std::vector<std::vector<double>> dataBlock(const std::string& script, const std::string& name) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(script.substr(script.find(name + " << EOD\n") + name.size() + 8));
+  for (std::string line; std::getline(in, line) && line != "EOD";) {
+    std::istringstream fields(line);
+    std::vector<double> row;
+    for (std::string f; fields >> f;) row.push_back(f == "NaN" ? NAN : std::stod(f));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
 TEST_F(GnuplotFigureTest, GivenScrambledColumnsWhenScriptedThenColumnsAreFoundByName) {
   GnuplotFigure figure;
   const std::string csv = writeRun("a", 0.3);
   figure.addRun(csv, "a");
   const std::string script = figure.script("x.png", "x.png.tmp");
-  // alpha is column 1, t column 2, z column 5, z_ref column 8 in the scrambled header
-  EXPECT_NE(script.find("using 2:1 "), std::string::npos) << script;
-  EXPECT_NE(script.find("using 2:5 "), std::string::npos);
-  EXPECT_NE(script.find("using 2:8 skip 1 with lines dt 2"), std::string::npos)
+  // The data go inline: t, then value and reference per panel (z, x, pitch, alpha, u); the
+  // synthetic CSV holds 6 significant digits
+  const auto rows = dataBlock(script, "$run0");
+  ASSERT_EQ(rows.size(), 201u);
+  const double t = 0.05 * 40;
+  ASSERT_EQ(rows[40].size(), 11u);
+  EXPECT_NEAR(rows[40][0], t, 1e-12);
+  EXPECT_NEAR(rows[40][1], 5 * (1 - std::exp(-t)), 1e-5) << "z";
+  EXPECT_EQ(rows[40][2], 5.0) << "z_ref";
+  EXPECT_NEAR(rows[40][3], 2 + std::exp(-t), 1e-5) << "x";
+  EXPECT_EQ(rows[40][4], 2.0) << "x_ref";
+  EXPECT_NEAR(rows[40][7], 0.3 * std::exp(-0.3 * t) * std::cos(7.5 * t), 1e-5) << "alpha";
+  EXPECT_TRUE(std::isnan(rows[40][8])) << "alpha has no reference";
+  EXPECT_NE(script.find("$run0 using 1:3 with lines dt 2"), std::string::npos)
       << "reference dashed";
   EXPECT_NE(script.find("pngcairo"), std::string::npos);
+}
+
+TEST_F(GnuplotFigureTest, GivenATimeWindowThenOnlyItsSamplesAreDrawn) {
+  GnuplotFigure figure;
+  figure.addRun(writeRun("a", 0.3), "a");
+  figure.setTimeWindow(2.0, 3.0);
+  const auto rows = dataBlock(figure.script("x.png", "x.png.tmp"), "$run0");
+  ASSERT_EQ(rows.size(), 21u) << "t = 2.00, 2.05, ..., 3.00";
+  EXPECT_NEAR(rows.front()[0], 2.0, 1e-12);
+  EXPECT_NEAR(rows.back()[0], 3.0, 1e-12);
+  GnuplotFigure empty;
+  empty.addRun(writeRun("b", 0.3), "b");
+  empty.setTimeWindow(20.0, 30.0);
+  EXPECT_THROW(empty.script("x.png", "x.png.tmp"), std::invalid_argument) << "no samples there";
+  EXPECT_THROW(empty.setTimeWindow(3.0, 2.0), std::invalid_argument);
+  EXPECT_THROW(empty.setTimeWindow(NAN, 2.0), std::invalid_argument);
+}
+
+TEST_F(GnuplotFigureTest, GivenStopsThenMarkersInEveryPanelAndTheHingeStopWhenTheSwingIsLarge) {
+  // GIVEN a large swing (0.6 rad, beyond half the pi/4 stop) with a stop at 4 s and one outside
+  GnuplotFigure large;
+  large.addRun(writeRun("a", 0.6), "a", {4.0, 50.0});
+  const std::string s = large.script("x.png", "x.png.tmp");
+  std::size_t markers = 0;
+  for (std::size_t at = 0;
+       (at = s.find("set arrow from 4, graph 0 to 4, graph 1", at)) != std::string::npos; ++at) {
+    ++markers;
+  }
+  EXPECT_EQ(markers, 5u) << "one marker per panel";
+  EXPECT_EQ(s.find("set arrow from 50"), std::string::npos) << "outside the run";
+  EXPECT_NE(s.find("0.785398163397 with lines dt 4"), std::string::npos) << s;
+  EXPECT_NE(s.find("-0.785398163397 with lines dt 4"), std::string::npos);
+  EXPECT_NE(s.find("hinge stop ±π/4"), std::string::npos);
+  // ... a small swing (0.1 rad) keeps its own scale: no stop lines
+  GnuplotFigure small;
+  small.addRun(writeRun("b", 0.1), "b");
+  EXPECT_EQ(small.script("x.png", "x.png.tmp").find("with lines dt 4"), std::string::npos);
+}
+
+TEST_F(GnuplotFigureTest, GivenMoreRunsThanReadableThenSmallMultiples) {
+  GnuplotFigure figure;
+  for (int i = 0; i < 7; ++i) {
+    const std::string n = std::to_string(i);
+    figure.addRun(writeRun(std::string("r").append(n), 0.1 * i), std::string("run ").append(n));
+  }
+  const std::string s = figure.script("x.png", "x.png.tmp");
+  EXPECT_NE(s.find("set multiplot layout 5,2 columnsfirst"), std::string::npos) << s;
+  // each column of panels has its own legend: runs 0-3 on the left, 4-6 on the right
+  EXPECT_NE(s.find("$run3 using 1:2 with lines"), std::string::npos);
+  EXPECT_LT(s.find("title 'run 3'"), s.find("title 'run 4'"));
+  const fs::path png = dir_ / "multiples.png";
+  figure.write(png.string());
+  EXPECT_TRUE(fs::exists(png));
 }
 
 TEST_F(GnuplotFigureTest, GivenMissingColumnWhenWrittenThenErrorNamesColumnAndNoFile) {
