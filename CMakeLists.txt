@@ -60,6 +60,7 @@ endforeach()
 
 include(CTest)
 
+add_subdirectory(text)
 add_subdirectory(controllers)
 add_subdirectory(engine)
 add_subdirectory(figures)

@@ -5,7 +5,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "figures/ResultsTable.hpp"
+#include "text/Suggestions.hpp"
 
 namespace slungsim {
 namespace {
@@ -76,13 +76,6 @@ bool contains(const std::vector<std::string>& list, const std::string& name) {
   return std::find(list.begin(), list.end(), name) != list.end();
 }
 
-/// "a, b, c".
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 }  // namespace
 
 const std::vector<PanelGroup>& panelGroups() {
@@ -141,11 +134,9 @@ std::vector<FigurePanel> selectPanels(const std::vector<std::string>& names,
       const std::vector<std::string> groups = candidates;
       candidates.insert(candidates.end(), header.begin(), header.end());
       std::string message = "--panels '" + name + "': no such panel group or telemetry column";
-      if (const auto near = closestName(name, candidates)) {
-        message += "; did you mean '" + *near + "'?";
-      }
-      throw std::invalid_argument(message + " (groups: " + joined(groups) +
-                                  "; or any column of telemetry.csv: " + joined(header) + ")");
+      throw std::invalid_argument(message + didYouMean(name, candidates) +
+                                  " (groups: " + joinNames(groups) +
+                                  "; or any column of telemetry.csv: " + joinNames(header) + ")");
     }
   }
   if (columns.empty()) throw std::invalid_argument("--panels: the list is empty");

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "text/Suggestions.hpp"
+
 namespace slungsim {
 namespace {
 
@@ -143,42 +145,12 @@ std::optional<std::size_t> ResultsTable::find(const std::string& name) const {
 std::size_t ResultsTable::column(const std::string& name, const std::string& option) const {
   if (const auto index = find(name)) return *index;
   std::string message = option + " '" + name + "': " + source + " has no such column";
-  if (const auto near = closestName(name, header)) message += " (did you mean '" + *near + "'?)";
+  if (const std::string near = closestMatch(name, header); !near.empty()) {
+    message += " (did you mean '" + near + "'?)";
+  }
   message += "; columns:";
   for (const std::string& h : header) message += " " + h;
   throw std::invalid_argument(message);
-}
-
-std::optional<std::string> closestName(const std::string& name,
-                                       const std::vector<std::string>& candidates) {
-  // A key given without its section ("rod_length_m" for "payload.rod_length_m").
-  for (const std::string& c : candidates) {
-    if (c.size() > name.size() && c.compare(c.size() - name.size(), name.size(), name) == 0 &&
-        c[c.size() - name.size() - 1] == '.') {
-      return c;
-    }
-  }
-  std::optional<std::string> best;
-  std::size_t best_distance = std::max<std::size_t>(2, name.size() / 3) + 1;
-  for (const std::string& c : candidates) {
-    // Levenshtein distance, one row at a time.
-    std::vector<std::size_t> row(c.size() + 1);
-    for (std::size_t j = 0; j <= c.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= name.size(); ++i) {
-      std::size_t diagonal = row[0];
-      row[0] = i;
-      for (std::size_t j = 1; j <= c.size(); ++j) {
-        const std::size_t above = row[j];
-        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (name[i - 1] != c[j - 1])});
-        diagonal = above;
-      }
-    }
-    if (row[c.size()] < best_distance) {
-      best_distance = row[c.size()];
-      best = c;
-    }
-  }
-  return best;
 }
 
 }  // namespace slungsim

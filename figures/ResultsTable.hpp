@@ -45,8 +45,4 @@ struct ResultsTable {
   std::size_t column(const std::string& name, const std::string& option) const;
 };
 
-/// The candidate closest to `name` by edit distance, if close enough to be a likely typo.
-std::optional<std::string> closestName(const std::string& name,
-                                       const std::vector<std::string>& candidates);
-
 }  // namespace slungsim

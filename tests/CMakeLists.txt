@@ -16,6 +16,7 @@ function(slungsim_add_test_area area)
   gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+slungsim_add_test_area(text slungsim_text)
 slungsim_add_test_area(controllers slungsim_controllers)
 slungsim_add_test_area(engine slungsim_worlds slungsim_engine slungsim_controllers)
 slungsim_add_test_area(worlds slungsim_worlds)

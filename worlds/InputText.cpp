@@ -65,44 +65,6 @@ std::string printable(std::string_view text) {
   return out;
 }
 
-std::size_t editDistance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-std::string closestMatch(std::string_view word, const std::vector<std::string>& candidates) {
-  std::string best;
-  std::size_t best_distance = 0;
-  for (const std::string& c : candidates) {
-    const std::size_t d = editDistance(word, c);
-    if (best.empty() || d < best_distance) best = c, best_distance = d;
-  }
-  // A likely typo: at most a third of the longer word changed (at least two edits allowed).
-  const std::size_t allowed = std::max<std::size_t>(2, std::max(word.size(), best.size()) / 3);
-  return !best.empty() && best_distance <= allowed ? best : std::string();
-}
-
-std::string didYouMean(std::string_view word, const std::vector<std::string>& candidates) {
-  const std::string match = closestMatch(word, candidates);
-  return match.empty() ? std::string() : "; did you mean '" + match + "'?";
-}
-
-std::string joinNames(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 std::size_t firstControlCharacter(std::string_view text) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const auto c = static_cast<unsigned char>(text[i]);

@@ -1,10 +1,12 @@
 #pragma once
 // Checks and wording for text the user typed: UTF-8 validity, printable echoes of bad bytes, and
-// "did you mean ..." suggestions by edit distance (worlds, key paths, gain names, cases).
+// (from text/Suggestions.hpp) "did you mean ..." suggestions by edit distance.
 
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "text/Suggestions.hpp"
 
 namespace slungsim {
 
@@ -27,17 +29,5 @@ std::size_t firstYamlTag(std::string_view text);
 /// `text` with every byte that is not printable ASCII or part of valid UTF-8 written as \xHH,
 /// so a message that echoes user input stays valid UTF-8 itself.
 std::string printable(std::string_view text);
-
-/// Levenshtein distance (insertions, deletions, substitutions).
-std::size_t editDistance(std::string_view a, std::string_view b);
-
-/// The candidate closest to `word`, if it is close enough to be a likely typo; else "".
-std::string closestMatch(std::string_view word, const std::vector<std::string>& candidates);
-
-/// "; did you mean 'x'?" for the closest candidate, or "" when none is close.
-std::string didYouMean(std::string_view word, const std::vector<std::string>& candidates);
-
-/// "a, b, c".
-std::string joinNames(const std::vector<std::string>& names);
 
 }  // namespace slungsim

@@ -77,8 +77,12 @@ TEST(ResultsTableTest, GivenAMisspeltColumnWhenLookedUpThenTheErrorListsColumnsA
   EXPECT_NE(e.find("--y 'alpha_peek_rad'"), std::string::npos) << e;
   EXPECT_NE(e.find("did you mean 'alpha_peak_rad'"), std::string::npos) << e;
   EXPECT_NE(e.find("payload.rod_length_m"), std::string::npos) << "lists the columns: " << e;
-  EXPECT_EQ(closestName("rod_length_m", t.header), "payload.rod_length_m") << "section left off";
-  EXPECT_FALSE(closestName("completely_different", t.header).has_value());
+  EXPECT_NE(
+      errorOf([&] { t.column("rod_length_m", "--x"); }).find("did you mean 'payload.rod_length_m'"),
+      std::string::npos)
+      << "section left off";
+  EXPECT_EQ(errorOf([&] { t.column("completely_different", "--x"); }).find("did you mean"),
+            std::string::npos);
 }
 
 TEST(ResultsTableTest, GivenNumbersAndTextWhenParsedAsNumbersThenOnlyWholeFiniteNumbersCount) {
