@@ -16,7 +16,7 @@
 #include <stdexcept>
 
 #include "engine/Telemetry.hpp"
-#include "figures/SweepFigure.hpp"
+#include "figures/DragDecayFigure.hpp"
 #include "studies/SweepRunner.hpp"
 #include "worlds/ScenarioLoader.hpp"
 #include "worlds/ScenarioRunner.hpp"
@@ -279,29 +279,33 @@ void writeFilesTogether(const std::vector<std::pair<std::string, std::string>>& 
   }
 }
 
-/// One figure per excitation: decay rate against C_d*A, a line per (wind speed, k_alpha),
-/// drawn by the sweep figure (figures/SweepFigure.hpp) from the study's own rows.
-void writeFigures(const std::string& out_dir, const std::vector<DragStudyCase>& cases) {
+/// One figure per excitation with a decay rate to draw: decay rate against C_d*A, a line per
+/// (wind speed, k_alpha) in the options' order, the linear drag estimate dashed
+/// (figures/DragDecayFigure.hpp). Each comes with its data file, drag_study_<excitation>.dat.
+std::vector<std::pair<std::string, DragDecayFigure>> figuresFor(
+    const DragStudyOptions& options, const std::vector<DragStudyCase>& cases, double mass_kg,
+    double rho_kg_m3) {
+  std::vector<std::pair<std::string, DragDecayFigure>> out;
   for (const char* excitation : {kInitialSwing, kAbruptStop}) {
-    ResultsTable table;
-    table.source = "drag_study.csv";
-    table.header = {"cd_area_m2", "wind_and_gain", "decay_rate_1_s", "status"};
-    for (const DragStudyCase& c : cases) {
-      if (c.excitation != excitation) continue;
-      table.rows.push_back(
-          {fmt(c.cd_area_m2),
-           "V " + fmt(c.wind_speed_m_s) + " m/s, k_alpha " + fmt(c.k_alpha_m_s_rad),
-           std::isfinite(c.fit.decay_rate_1_s) ? fmt(c.fit.decay_rate_1_s) : "",
-           std::string(toString(c.status))});
-      table.row_lines.push_back(static_cast<int>(table.rows.size()) + 1);
+    std::string name = excitation;
+    std::replace(name.begin(), name.end(), '_', ' ');
+    DragDecayFigure figure("Swing decay rate against payload C_d·A: " + name, rho_kg_m3, mass_kg);
+    for (double v : options.wind_speeds_m_s) {
+      for (double k : options.gains_m_s_rad) {
+        DecaySeries series{v, k, {}, {}};
+        for (const DragStudyCase& c : cases) {
+          if (c.excitation == excitation && c.wind_speed_m_s == v && c.k_alpha_m_s_rad == k) {
+            series.cd_area_m2.push_back(c.cd_area_m2);
+            series.decay_rate_1_s.push_back(c.fit.decay_rate_1_s);
+          }
+        }
+        if (!series.cd_area_m2.empty()) figure.addSeries(std::move(series));
+      }
     }
-    const bool any_rate = std::any_of(table.rows.begin(), table.rows.end(),
-                                      [](const auto& row) { return !row[2].empty(); });
-    if (!any_rate) continue;  // no decay to draw (e.g. every swing damped within one period)
-    SweepFigure figure(table, {"cd_area_m2", "decay_rate_1_s", "wind_and_gain", "", false});
-    figure.setTitle(std::string("Swing decay rate against payload C_d*A: ") + excitation);
-    figure.write(out_dir + "/drag_study_" + excitation + ".png");
+    // No figure without a decay to draw (e.g. every swing damped within one period).
+    if (figure.hasData()) out.emplace_back(excitation, std::move(figure));
   }
+  return out;
 }
 
 }  // namespace
@@ -410,9 +414,21 @@ DragStudyResult DragStudy::run(const DragStudyOptions& options) {
                               base.aero.drag.air_density_kg_m3);
   if (!options.out_dir.empty()) {
     std::filesystem::create_directories(options.out_dir);
-    writeFilesTogether({{options.out_dir + "/drag_study.csv", out.csv},
-                        {options.out_dir + "/drag_study.md", out.markdown}});
-    if (options.figures) writeFigures(options.out_dir, out.cases);
+    std::vector<std::pair<std::string, std::string>> files = {
+        {options.out_dir + "/drag_study.csv", out.csv},
+        {options.out_dir + "/drag_study.md", out.markdown}};
+    const auto figures = options.figures
+                             ? figuresFor(options, out.cases, base.setup.payload.mass_kg,
+                                          base.aero.drag.air_density_kg_m3)
+                             : std::vector<std::pair<std::string, DragDecayFigure>>();
+    const std::string stem = options.out_dir + "/drag_study_";
+    for (const auto& [excitation, figure] : figures) {
+      files.emplace_back(stem + excitation + ".dat", figure.dataText());
+    }
+    writeFilesTogether(files);
+    for (const auto& [excitation, figure] : figures) {
+      figure.write(stem + excitation + ".png", stem + excitation + ".dat");
+    }
   }
   return out;
 }

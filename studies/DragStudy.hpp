@@ -28,7 +28,9 @@ struct DragStudyOptions {
   std::vector<double> gains_m_s_rad = {0.0, 1.0};                  ///< k_alpha
   std::string out_dir;  ///< empty = none; else DIR/drag_study.csv + .md, renamed in together
   int threads = 2;      ///< worker threads; results do not depend on it
-  bool figures = true;  ///< also DIR/drag_study_<excitation>.png (decay rate vs C_d*A)
+  /// Also DIR/drag_study_<excitation>.png (decay rate vs C_d*A, the linear drag estimate
+  /// dashed) and its data, DIR/drag_study_<excitation>.dat.
+  bool figures = true;
   const std::atomic<bool>* stop_requested = nullptr;
   DecayFitOptions fit;  ///< start_s / end_s are set per excitation
   /// The abrupt-stop fit starts this long after the stop: until the vehicle has finished braking

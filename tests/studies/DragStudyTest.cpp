@@ -7,6 +7,7 @@
 #include "worlds/ScenarioRunner.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -78,6 +79,51 @@ TEST(DragStudy, TinyGridWritesOneCsvRowPerCaseWithTheDocumentedColumns) {
   EXPECT_NEAR(r.cases[0].fit.peak_abs_rad, 0.3, 0.05);
   // AND a Markdown summary is written next to it
   EXPECT_NE(readFile(dir / "drag_study.md").find("# Drag-effect study"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(DragStudy, DrawsTheDecayRateFigureFromADataFileWithEveryLineAndTheLinearEstimate) {
+  // GIVEN two C_d*A values, two wind speeds and one gain, with an output folder
+  const auto dir = std::filesystem::temp_directory_path() / "slungsim-drag-study-figure";
+  std::filesystem::remove_all(dir);
+  DragStudyOptions o = tinyGrid();
+  o.wind_speeds_m_s = {0.0, 5.0};
+  o.out_dir = dir.string();
+  // WHEN the study runs
+  const DragStudyResult r = DragStudy::run(o);
+  // THEN the initial swing's figure and its data file are written
+  EXPECT_TRUE(std::filesystem::exists(dir / "drag_study_initial_swing.png"));
+  const std::vector<std::string> data = lines(readFile(dir / "drag_study_initial_swing.dat"));
+  // AND the data file has one block per (wind, gain) with the study's own rates and the
+  // estimate rho C_d A V / (2 m) of the base scenario (1.225 kg/m^3, m = 0.1 kg)
+  const Scenario base = ScenarioLoader::loadFile(DragStudy::defaultScenarioPath());
+  const double rho = base.aero.drag.air_density_kg_m3, m = base.setup.payload.mass_kg;
+  ASSERT_EQ(rho, 1.225);
+  ASSERT_EQ(m, 0.1);
+  std::vector<std::vector<double>> rows;
+  std::vector<double> block_wind;
+  for (const std::string& line : data) {
+    if (line.rfind("# index", 0) == 0) {
+      block_wind.push_back(std::stod(line.substr(line.find("wind_speed_m_s ") + 15)));
+    }
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream fields(line);
+    std::vector<double> row;
+    for (std::string f; fields >> f;) row.push_back(f == "NaN" ? NAN : std::stod(f));
+    row.push_back(block_wind.back());
+    rows.push_back(row);
+  }
+  EXPECT_EQ(block_wind, (std::vector<double>{0.0, 5.0}));
+  ASSERT_EQ(rows.size(), 4u);
+  for (const auto& row : rows) {
+    const double cda = row[0], wind = row[4];
+    EXPECT_NEAR(row[2], rho * cda * wind / (2.0 * m), 1e-15) << cda << " " << wind;
+    const auto c = std::find_if(r.cases.begin(), r.cases.end(), [&](const DragStudyCase& k) {
+      return k.excitation == "initial_swing" && k.cd_area_m2 == cda && k.wind_speed_m_s == wind;
+    });
+    ASSERT_NE(c, r.cases.end());
+    EXPECT_EQ(row[1], c->fit.decay_rate_1_s);
+  }
   std::filesystem::remove_all(dir);
 }
 
