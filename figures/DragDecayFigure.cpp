@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <charconv>
 #include <sstream>
 #include <stdexcept>
 
@@ -16,8 +16,8 @@ using gnuplot::quoted;
 std::string number(double v) {
   if (!std::isfinite(v)) return "NaN";
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;  // shortest exact text
+  return std::string(buf, end);
 }
 
 std::string shortNumber(double v) {
