@@ -6,7 +6,7 @@
 # drag study, which pull in slungsim_render (OSMesa, libav, FreeType) that a loader fuzzer must
 # not need. Every worlds/*.cpp except those is compiled again here.
 file(GLOB SLUNGSIM_FUZZ_WORLDS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/worlds/*.cpp)
-list(FILTER SLUNGSIM_FUZZ_WORLDS_SOURCES EXCLUDE REGEX "/(Reproduction|DragStudy|DecayFit)\\.cpp$")
+list(FILTER SLUNGSIM_FUZZ_WORLDS_SOURCES EXCLUDE REGEX "/(Reproduction[A-Za-z]*|DragStudy|DecayFit)\\.cpp$")
 add_library(slungsim_fuzz_scenario STATIC ${SLUNGSIM_FUZZ_WORLDS_SOURCES})
 target_include_directories(slungsim_fuzz_scenario PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slungsim_fuzz_scenario

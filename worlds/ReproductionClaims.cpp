@@ -1,0 +1,414 @@
+#include "worlds/ReproductionClaims.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "worlds/ReproductionSupport.hpp"
+
+namespace slungsim {
+namespace {
+
+using namespace reproduction;
+
+/// reaching term against a steady aerodynamic force).
+std::string lostWhy(const CaseOutcome& c) {
+  if (c.mean_aero_accel_m_s2 > 0.0) {
+    const double k_x = gainOr(c.gains, "k_x_m_s2", NAN);
+    return "the mean aerodynamic force is " + num(c.mean_aero_accel_m_s2, 2) +
+           " m/s² per unit total mass, while the x law's reaching term is bounded by k_x·π/2 = " +
+           num(k_x * M_PI / 2, 2) +
+           " m/s²; the rest must come from the velocity-error term, so the vehicle drifts "
+           "downwind instead of tracking";
+  }
+  return "the swing after the abrupt stop takes the vehicle over";
+}
+
+ClaimOutcome notMeasured(ClaimOutcome c, const std::string& why) {
+  c.verdict = Verdict::NotMeasured;
+  c.measured = "not measured";
+  c.why = why;
+  return c;
+}
+
+std::string missingWhy(const ReproductionResult& r, const std::string& id) {
+  const CaseOutcome* c = r.caseById(id);
+  if (!c) return "case " + id + " was not run (filtered out)";
+  if (!c->ran) return "case " + id + " skipped: " + c->skip_reason;
+  return "case " + id + " has no abrupt velocity change in its simulated horizon";
+}
+
+/// Hover-type claim: converges to almost zero and holds the position (or, for a moving
+/// reference, follows it: a residual lag is then reported, not failed).
+ClaimOutcome convergenceClaim(ClaimOutcome claim, const ReproductionResult& r,
+                              const std::string& case_id, bool moving_reference = false) {
+  const CaseOutcome* c = r.caseById(case_id);
+  if (!c || !c->ran) return notMeasured(claim, missingWhy(r, case_id));
+  const Metrics& m = c->metrics;
+  claim.numbers = {{"alpha_peak_rad", m.alpha_peak_rad},
+                   {"alpha_final_envelope_rad", c->alpha_final_envelope_rad},
+                   {"alpha_settling_time_s", m.alpha_settling_time_s},
+                   {"final_position_error_m", c->final_position_error_m},
+                   {"tracking_error_rms_m", m.tracking_error_rms_m}};
+  claim.measured = c->controller + " (" + c->status + "): |α| peak " + rad(m.alpha_peak_rad) +
+                   " at " + sec(m.alpha_peak_time_s) + "; max |α| over the last " +
+                   sec(kEnvelopeWindow_s) + " " + rad(c->alpha_final_envelope_rad) + "; |α| < " +
+                   rad(kAlmostZero_rad) + " from " + sec(m.alpha_settling_time_s) +
+                   "; final position error " + metres(c->final_position_error_m);
+  const bool swing_gone = c->alpha_final_envelope_rad <= kAlmostZero_rad;
+  const bool held = c->final_position_error_m <= kHoldPosition_m;
+  if (lostControl(*c)) {
+    claim.verdict = Verdict::Disagrees;
+    claim.why = lostText(*c);
+  } else if (swing_gone && held) {
+    claim.verdict = Verdict::Agrees;
+    claim.why = "the swing decays below the almost-zero threshold and the position is held";
+  } else if (swing_gone && moving_reference) {
+    claim.verdict = Verdict::Partly;
+    claim.why =
+        "the swing dies out as in hover, but the vehicle still trails the moving "
+        "reference by the final error above at the end of the horizon";
+  } else if (c->alpha_final_envelope_rad < m.alpha_peak_rad && held) {
+    claim.verdict = Verdict::Partly;
+    claim.why =
+        "the position is held and the swing decays, but it is not yet almost zero at "
+        "the end of the simulated horizon";
+  } else {
+    claim.verdict = Verdict::Disagrees;
+    claim.why = c->alpha_final_envelope_rad >= m.alpha_peak_rad
+                    ? "the swing does not decay: its envelope at the end equals its peak"
+                    : "the position is not held";
+  }
+  return claim;
+}
+
+/// "the swing falls to almost zero within 1 s of its peak", after the first abrupt stop.
+ClaimOutcome oneSecondClaim(ClaimOutcome claim, const ReproductionResult& r,
+                            const std::string& case_id) {
+  const CaseOutcome* c = r.caseById(case_id);
+  const StopResponse* s = firstStop(c);
+  if (!s) return notMeasured(claim, missingWhy(r, case_id));
+  const double k_alpha = gainOr(c->gains, "k_alpha_m_s_rad", 0.0);
+  // MODEL.md: once the vehicle tracks x_dd = k_alpha alpha_dot the swing is a damped oscillator
+  // with decay rate k_alpha / (2 l); the ideal envelope 1 s after the peak follows.
+  const double ideal = s->peak_alpha_rad * std::exp(-k_alpha / (2.0 * c->rod_length_m));
+  claim.numbers = {{"stop_peak_alpha_rad", s->peak_alpha_rad},
+                   {"alpha_1s_after_peak_rad", s->alpha_after_peak_rad},
+                   {"settling_time_after_stop_s", s->settling_time_s},
+                   {"ideal_alpha_1s_after_peak_rad", ideal},
+                   {"hinge_peak_rad", c->hinge_peak_rad},
+                   {"paper_level_to_almost_zero_s", c->paper_level_to_almost_zero_s}};
+  const double t04 = c->paper_level_to_almost_zero_s;
+  claim.measured = c->controller + ", stop at " + sec(s->stop_time_s) + ": swing peak " +
+                   rad(s->peak_alpha_rad) + "; |α| 1 s after the peak " +
+                   rad(s->alpha_after_peak_rad) + "; |α| < " + rad(kAlmostZero_rad) + " " +
+                   sec(s->settling_time_s) + " after the stop" + "; from the last |α| ≥ " +
+                   rad(kPaperSwing_rad) + " to |α| < " + rad(kAlmostZero_rad) + ": " +
+                   (std::isnan(t04) ? std::string("swing never reached that level") : sec(t04)) +
+                   (hitRodStop(*c) ? "; the rod reached its stop" : "");
+  std::string model = " (ideal tracking, MODEL.md: envelope × exp(−k_α/2l) = " + rad(ideal) +
+                      " for k_α = " + num(k_alpha, 2) + ", l = " + metres(c->rod_length_m) + ")";
+  if (lostControl(*c)) {
+    claim.verdict = Verdict::Disagrees;
+    claim.why = lostText(*c) + "; " + lostWhy(*c);
+  } else if (s->alpha_after_peak_rad <= kAlmostZero_rad || t04 <= 1.0) {
+    claim.verdict = Verdict::Agrees;
+    claim.why = "the swing is almost zero within 1 s" + model;
+  } else if (s->alpha_after_peak_rad <= kPersistsRatio * s->peak_alpha_rad) {
+    claim.verdict = Verdict::Partly;
+    claim.why =
+        "strongly damped within 1 s but not to almost zero; the stop here is an ideal "
+        "step of the velocity reference, so the swing peak is larger than the paper's "
+        "and the decay rate k_α/2l sets how much remains after 1 s" +
+        model;
+  } else {
+    claim.verdict = Verdict::Disagrees;
+    claim.why = "the swing is not damped within 1 s" + model;
+  }
+  return claim;
+}
+
+ClaimOutcome fig2Hover(ClaimOutcome c, const ReproductionResult& r) {
+  return convergenceClaim(c, r, "hover-sm");
+}
+
+ClaimOutcome fig2PaperLiteral(ClaimOutcome c, const ReproductionResult& r) {
+  c = convergenceClaim(c, r, "hover-sm-literal");
+  const CaseOutcome* lit = r.caseById("hover-sm-literal");
+  if (lit && lit->ran && c.verdict != Verdict::Agrees) {
+    const double lambda_theta = gainOr(lit->gains, "lambda_theta_1_s", NAN);
+    c.why += "; with λ_θ = " + num(lambda_theta, 2) +
+             " the attitude surface's time constant 1/λ_θ = " + sec(1.0 / lambda_theta) +
+             " is not shorter than the swing period " + sec(lit->swing_period_s) +
+             ", so the α feedback acts late and feeds the swing (MODEL.md); the default "
+             "preset's faster attitude surface is what makes the paper's claim hold here";
+  }
+  return c;
+}
+
+ClaimOutcome fig3Forward(ClaimOutcome c, const ReproductionResult& r) {
+  return convergenceClaim(c, r, "forward-sm", true);
+}
+
+ClaimOutcome fig4bFeedback(ClaimOutcome c, const ReproductionResult& r) {
+  const CaseOutcome* fb = r.caseById("abrupt-stop-sm");
+  const StopResponse* s = firstStop(fb);
+  if (!s) {
+    return notMeasured(c, missingWhy(r, "abrupt-stop-sm"));
+  } else {
+    c.numbers = {{"stop_peak_alpha_rad", s->peak_alpha_rad},
+                 {"settling_time_after_stop_s", s->settling_time_s},
+                 {"alpha_final_envelope_rad", fb->alpha_final_envelope_rad},
+                 {"hinge_peak_rad", fb->hinge_peak_rad}};
+    c.measured = fb->controller + ": swing peak after the stop " + rad(s->peak_alpha_rad) +
+                 " (hinge " + rad(fb->hinge_peak_rad) + ", stop at " + rad(fb->alpha_limit_rad) +
+                 "); |α| < " + rad(kAlmostZero_rad) + " " + sec(s->settling_time_s) +
+                 " after the stop; max |α| over the last " + sec(kEnvelopeWindow_s) + " " +
+                 rad(fb->alpha_final_envelope_rad);
+    const bool settles = std::isfinite(s->settling_time_s);
+    if (settles && !hitRodStop(*fb)) {
+      c.verdict = Verdict::Agrees;
+      c.why = "the swing after the stop stays bounded and decays to almost zero";
+    } else if (settles) {
+      c.verdict = Verdict::Partly;
+      c.why =
+          "the swing decays to almost zero, but its first peak reaches the rod's "
+          "mechanical stop: the reference's velocity step to 0 is ideal (infinite "
+          "deceleration demand), so the region is bounded but not small";
+    } else {
+      c.verdict = Verdict::Disagrees;
+      c.why = "the swing does not settle below the almost-zero threshold in the horizon";
+    }
+    return c;
+  }
+}
+
+ClaimOutcome abstractOneSecond(ClaimOutcome c, const ReproductionResult& r) {
+  return oneSecondClaim(c, r, "abrupt-stop-sm");
+}
+
+ClaimOutcome fig4cNoFeedback(ClaimOutcome c, const ReproductionResult& r) {
+  const CaseOutcome* nf = r.caseById("abrupt-stop-no-feedback");
+  const StopResponse* s = firstStop(nf);
+  if (!s) {
+    return notMeasured(c, missingWhy(r, "abrupt-stop-no-feedback"));
+  } else {
+    const double ratio = nf->alpha_final_envelope_rad / s->peak_alpha_rad;
+    const StopResponse* fb = firstStop(r.caseById("abrupt-stop-sm"));
+    c.numbers = {{"stop_peak_alpha_rad", s->peak_alpha_rad},
+                 {"alpha_1s_after_peak_rad", s->alpha_after_peak_rad},
+                 {"alpha_final_envelope_rad", nf->alpha_final_envelope_rad},
+                 {"end_to_peak_ratio", ratio}};
+    c.measured = nf->controller +
+                 " with k_α = " + num(gainOr(nf->gains, "k_alpha_m_s_rad", NAN), 2) +
+                 ": swing peak " + rad(s->peak_alpha_rad) + "; |α| 1 s after the peak " +
+                 rad(s->alpha_after_peak_rad) +
+                 (fb ? " (with feedback: " + rad(fb->alpha_after_peak_rad) + ")" : "") +
+                 "; max |α| over the last " + sec(kEnvelopeWindow_s) + " " +
+                 rad(nf->alpha_final_envelope_rad) + " = " + num(ratio, 2) + " × the peak";
+    if (ratio >= kGrowsRatio || lostControl(*nf)) {
+      c.verdict = Verdict::Agrees;
+      c.why = "the swing grows after the stop";
+    } else if (ratio >= kPersistsRatio) {
+      c.verdict = Verdict::Partly;
+      c.why =
+          "the oscillation persists nearly undamped but does not grow: nothing in the "
+          "model (no drag, no bearing friction) removes swing energy";
+    } else if (nf->alpha_final_envelope_rad > kAlmostZero_rad) {
+      c.verdict = Verdict::Partly;
+      c.why = std::string(
+                  "the oscillation persists far longer than with feedback (it never "
+                  "gets below the almost-zero threshold) but it decays instead of "
+                  "growing") +
+              (hitRodStop(*nf) ? "; the rod hits its stop after the abrupt stop, which "
+                                 "takes energy out of the swing"
+                               : "") +
+              "; the paper's growth is not reproduced";
+    } else {
+      c.verdict = Verdict::Disagrees;
+      c.why = "the swing decays to almost zero without α feedback too";
+    }
+    return c;
+  }
+}
+
+ClaimOutcome fig5Comparison37(ClaimOutcome c, const ReproductionResult& r) {
+  const CaseOutcome* c37 = r.caseById("sawtooth-c37");
+  const StopResponse* s = firstStop(c37);
+  if (!s) {
+    return notMeasured(c, missingWhy(r, "sawtooth-c37"));
+  } else {
+    const CaseOutcome* lit = r.caseById("sawtooth-c37-literal");
+    const StopResponse* sl = firstStop(lit);
+    const StopResponse* sm = firstStop(r.caseById("abrupt-stop-sm"));
+    c.numbers = {{"stop_peak_alpha_rad", s->peak_alpha_rad},
+                 {"alpha_final_envelope_rad", c37->alpha_final_envelope_rad},
+                 {"hinge_peak_rad", c37->hinge_peak_rad},
+                 {"failed", c37->status == "completed" ? 0.0 : 1.0}};
+    auto describe = [&](const CaseOutcome& k, const StopResponse& st) {
+      return k.controller + ": " + (lostControl(k) ? lostText(k) : k.status) + ", swing peak " +
+             rad(st.peak_alpha_rad) + (hitRodStop(k) ? " (rod at its stop)" : "") +
+             ", max |α| over the last " + sec(kEnvelopeWindow_s) + " " +
+             rad(k.alpha_final_envelope_rad);
+    };
+    c.measured = describe(*c37, *s);
+    if (sl) c.measured += "; " + describe(*lit, *sl);
+    if (sm) c.measured += "; sliding-mode with α feedback: peak " + rad(sm->peak_alpha_rad);
+    const bool failed = lostControl(*c37);
+    const bool literal_failed = lit && lit->ran && lostControl(*lit);
+    const bool overshoots = sm && s->peak_alpha_rad > sm->peak_alpha_rad;
+    if (failed || literal_failed) {
+      c.verdict = Verdict::Agrees;
+      c.why = failed ? "the [37] law loses the vehicle under the abrupt stop"
+                     : "with the paper-literal preset the [37] law loses the vehicle under "
+                       "the abrupt stop; with the default gains it overshoots but recovers. "
+                       "The paper gives neither λ_a, k_a nor its observer (MODEL.md), so "
+                       "which gains fail is a choice";
+    } else if (hitRodStop(*c37) || overshoots || c37->alpha_final_envelope_rad > kAlmostZero_rad) {
+      c.verdict = Verdict::Partly;
+      c.why =
+          "the swing overshoots or persists (the [37] law has no α term), but the run "
+          "does not fail; the paper gives neither λ_a, k_a nor its observer, so the gains "
+          "here are a choice (MODEL.md)";
+    } else {
+      c.verdict = Verdict::Disagrees;
+      c.why = "with these (not published) λ_a, k_a the [37] law handles the stop";
+    }
+    return c;
+  }
+}
+
+ClaimOutcome table2Outdoor(ClaimOutcome c, const ReproductionResult& r) {
+  c = oneSecondClaim(c, r, "outdoor-sm");
+  const StopResponse* nf = firstStop(r.caseById("outdoor-no-feedback"));
+  if (c.verdict != Verdict::NotMeasured && nf) {
+    c.numbers["no_feedback_alpha_1s_after_peak_rad"] = nf->alpha_after_peak_rad;
+    c.measured += "; without α feedback: swing peak " + rad(nf->peak_alpha_rad) +
+                  ", |α| 1 s after the peak " + rad(nf->alpha_after_peak_rad);
+  }
+  return c;
+}
+
+ClaimOutcome baselinesAbruptStop(ClaimOutcome c, const ReproductionResult& r) {
+  std::string list, lost;
+  for (const char* id :
+       {"abrupt-stop-sm", "abrupt-stop-pid", "abrupt-stop-lqr", "abrupt-stop-lqr-no-alpha"}) {
+    const CaseOutcome* k = r.caseById(id);
+    const StopResponse* st = firstStop(k);
+    if (!st) continue;
+    c.numbers[std::string(id) + ".alpha_1s_after_peak_rad"] = st->alpha_after_peak_rad;
+    list += (list.empty() ? "" : "; ") + k->controller + ": peak " + rad(st->peak_alpha_rad) +
+            ", 1 s later " + rad(st->alpha_after_peak_rad) + ", settles " +
+            sec(st->settling_time_s) + (lostControl(*k) ? ", " + lostText(*k) : "");
+    if (lostControl(*k)) lost += (lost.empty() ? "" : ", ") + k->controller;
+  }
+  if (list.empty()) {
+    return notMeasured(c, missingWhy(r, "abrupt-stop-pid"));
+  } else {
+    c.measured = list;
+    c.why = lost.empty() ? "every baseline recovers from the stop"
+                         : lost +
+                               " lose the vehicle: these laws are designed about hover "
+                               "and the stop's large swing and tilt leave that region";
+    return c;
+  }
+}
+
+ClaimOutcome hoverAllControllers(ClaimOutcome c, const ReproductionResult& r) {
+  int held = 0, total = 0;
+  std::string list, swinging;
+  for (const char* id : {"hover-sm", "hover-c37", "hover-pid", "hover-lqr", "hover-lqr-no-alpha"}) {
+    const CaseOutcome* k = r.caseById(id);
+    if (!k || !k->ran) continue;
+    ++total;
+    const bool pos = k->status == "completed" && k->final_position_error_m <= kHoldPosition_m;
+    const bool still = k->alpha_final_envelope_rad <= kAlmostZero_rad;
+    held += pos;
+    if (!still) swinging += (swinging.empty() ? "" : ", ") + k->controller;
+    c.numbers[std::string(id) + ".final_position_error_m"] = k->final_position_error_m;
+    c.numbers[std::string(id) + ".alpha_final_envelope_rad"] = k->alpha_final_envelope_rad;
+    list += (list.empty() ? "" : "; ") + k->controller + " " + metres(k->final_position_error_m) +
+            ", " + rad(k->alpha_final_envelope_rad);
+  }
+  if (total == 0) {
+    return notMeasured(c, "no hover case was run");
+  } else {
+    c.measured =
+        "final position error, max |α| over the last " + sec(kEnvelopeWindow_s) + ": " + list;
+    if (held == total && swinging.empty()) {
+      c.verdict = Verdict::Agrees;
+      c.why = "every controller holds (2, 5) and the swing has died out";
+    } else if (held == total) {
+      c.verdict = Verdict::Partly;
+      c.why = "every controller holds the position, but " + swinging +
+              " leave(s) the swing going at the end (no α term; nothing else removes swing "
+              "energy in this model)";
+    } else {
+      c.verdict = Verdict::Disagrees;
+      c.why = "not every controller holds the position within " + metres(kHoldPosition_m);
+    }
+    return c;
+  }
+}
+
+/// A claim of the paper: what it says (the report's words), and how it is measured.
+struct ClaimSpec {
+  const char* id;
+  const char* paper_ref;
+  const char* paper_says;
+  Verdict initial;
+  ClaimOutcome (*measure)(ClaimOutcome claim, const ReproductionResult& r);
+};
+
+// The claims, in report order.
+const ClaimSpec kClaims[] = {
+    {"fig2-hover", "Fig. 2",
+     "\"The angular position of the quadcopter θ and slung-mass angular position α reduce "
+     "oscillations until they converge to almost zero.\"",
+     Verdict::NotMeasured, fig2Hover},
+    {"fig2-paper-literal", "Fig. 2, Table 1",
+     "The same hover with the laws as printed: Table 1 gains, every sliding surface of "
+     "slope 1 (preset paper-literal)",
+     Verdict::NotMeasured, fig2PaperLiteral},
+    {"fig3-forward", "Fig. 3",
+     "\"In this case, the performance of the simulations are similar to the hover flight "
+     "simulations.\"",
+     Verdict::NotMeasured, fig3Forward},
+    {"fig4b-feedback", "Fig. 4b",
+     "\"Applying α angle feedback, the oscillations are reduced in a bounded small "
+     "region.\"",
+     Verdict::NotMeasured, fig4bFeedback},
+    {"abstract-1s", "Abstract, Sec. 5 (outdoor); simulated here on Fig. 4b",
+     "\"In the case of α angle feedback the oscillations were reduced from 0.4 rads to almost "
+     "0 in 1 s.\"",
+     Verdict::NotMeasured, abstractOneSecond},
+    {"fig4c-no-feedback", "Fig. 4c, Sec. 3.4",
+     "Without α feedback \"the oscillations increasing quickly\"", Verdict::NotMeasured,
+     fig4cNoFeedback},
+    {"fig5-comparison-37", "Fig. 5",
+     "\"Figure 5 shows the α angle overshot and the simulation fails when the "
+     "velocity reference changes abruptly with a sawtooth velocity input.\"",
+     Verdict::NotMeasured, fig5Comparison37},
+    {"table2-outdoor", "Table 2, Figs. 8-9",
+     "Outdoors (wind 10 m/s from the East, gusts 20 m/s), with α feedback the oscillation "
+     "falls \"from 0.4 rads to almost 0 in 1 s\"; without it the oscillation persists",
+     Verdict::NotMeasured, table2Outdoor},
+    {"baselines-abrupt-stop", "not in the paper",
+     "PID cascade and LQR (with and without α) on the same abrupt stop", Verdict::Info,
+     baselinesAbruptStop},
+    {"hover-all-controllers", "not in the paper",
+     "Every controller stabilises hover from the paper's initial condition", Verdict::NotMeasured,
+     hoverAllControllers},
+};
+
+}  // namespace
+
+std::vector<ClaimOutcome> buildClaims(const ReproductionResult& r) {
+  std::vector<ClaimOutcome> claims;
+  for (const ClaimSpec& spec : kClaims) {
+    claims.push_back(
+        spec.measure({spec.id, spec.paper_ref, spec.paper_says, "", spec.initial, "", {}}, r));
+  }
+  return claims;
+}
+
+}  // namespace slungsim

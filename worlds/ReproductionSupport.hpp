@@ -1,0 +1,66 @@
+#pragma once
+// Internal to the reproduction (Reproduction.cpp, ReproductionClaims.cpp, ReproductionReport.cpp):
+// the verdict thresholds stated in the report, number formatting, and small facts about a case.
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "worlds/Reproduction.hpp"
+
+namespace slungsim::reproduction {
+
+constexpr double kAlmostZero_rad = 0.05;     ///< "almost zero": the metrics' settle threshold
+constexpr double kHoldPosition_m = 0.1;      ///< "reached / holds the position"
+constexpr double kEnvelopeWindow_s = 2.0;    ///< "at the end": max |alpha| over the last 2 s
+constexpr double kGrowsRatio = 1.0;          ///< end envelope / post-stop peak: grows
+constexpr double kPersistsRatio = 0.5;       ///< ... persists (undamped) above this
+constexpr double kRodStopMargin_rad = 0.01;  ///< hinge this close to the stop counts as a hit
+constexpr double kLost_m = 1.0;              ///< final error beyond this: control was lost
+constexpr double kPaperSwing_rad = 0.4;      ///< the paper's "from 0.4 rads" level
+
+inline std::string num(double v, int decimals = 3) {
+  if (std::isnan(v)) return "n/a";
+  if (std::isinf(v)) return v > 0 ? "never" : "-inf";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+inline std::string rad(double v) {
+  return num(v, 3) + " rad";
+}
+inline std::string sec(double v) {
+  return std::isinf(v) ? "never" : num(v, 2) + " s";
+}
+inline std::string metres(double v) {
+  return num(v, 3) + " m";
+}
+
+inline double gainOr(const GainValues& g, const std::string& key, double fallback) {
+  const auto it = g.find(key);
+  return it == g.end() ? fallback : it->second;
+}
+
+inline const StopResponse* firstStop(const CaseOutcome* c) {
+  if (!c || !c->ran || c->metrics.stops.empty()) return nullptr;
+  return &c->metrics.stops.front();
+}
+
+/// The run ended, or the vehicle ended far from its reference, or the mass went over the top.
+inline bool lostControl(const CaseOutcome& c) {
+  return c.status != "completed" || c.final_position_error_m > kLost_m ||
+         c.alpha_final_envelope_rad >= M_PI / 2;
+}
+
+inline std::string lostText(const CaseOutcome& c) {
+  if (c.status != "completed") return c.status + " at " + num(c.t_end_s, 2) + " s";
+  return "lost control (final position error " + num(c.final_position_error_m, 1) + " m, end |α| " +
+         num(c.alpha_final_envelope_rad, 2) + " rad)";
+}
+
+inline bool hitRodStop(const CaseOutcome& c) {
+  return c.alpha_limit_rad > 0 && c.hinge_peak_rad >= c.alpha_limit_rad - kRodStopMargin_rad;
+}
+
+/// Why a run lost control, from what the run shows (wind: the sliding-mode law's bounded
+}  // namespace slungsim::reproduction
