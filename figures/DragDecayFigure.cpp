@@ -1,8 +1,8 @@
 #include "figures/DragDecayFigure.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <charconv>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 

@@ -34,14 +34,6 @@ struct GnuplotFigure::RunData {
   std::vector<double> stops_s;                  ///< stops inside the window
 };
 
-std::vector<FigurePanel> GnuplotFigure::paperPanels() {
-  return {{"z", "z [m]", "z_ref"},
-          {"x", "x [m]", "x_ref"},
-          {"pitch", "θ [rad]", "", 1.0, true},
-          {"alpha", "α [rad]", "", 1.0, true, M_PI / 4, "hinge stop ±π/4"},
-          {"thrust", "u [N]", ""}};
-}
-
 GnuplotFigure::GnuplotFigure(std::string title, std::vector<FigurePanel> panels)
     : title_(std::move(title)), panels_(std::move(panels)) {
   if (panels_.empty()) throw std::invalid_argument("a figure needs at least one panel");

@@ -43,7 +43,8 @@ class GnuplotFigure {
   /// Runs per column of panels; more become small multiples side by side.
   static constexpr std::size_t kMaxRunsPerColumn = 5;
 
-  /// The paper's panels: z (z_ref dashed), x (x_ref dashed), pitch θ, slung angle α, thrust u.
+  /// The paper's panels: z (z_ref dashed), x (x_ref dashed), pitch θ, slung angle α, thrust u
+  /// (PlotPanels.cpp: the same panels as `slungsim plot --panels z,x,pitch,alpha,thrust`).
   static std::vector<FigurePanel> paperPanels();
 
   explicit GnuplotFigure(std::string title = "", std::vector<FigurePanel> panels = paperPanels());

@@ -72,10 +72,13 @@ struct TempFile {
   }
 };
 
-/// Runs `program` with stdin from `stdin_path`, stdout discarded, stderr to `stderr_path`.
-/// Returns the exit status; throws std::runtime_error if it cannot be started.
-int runWithStdin(const std::string& program, const std::string& stdin_path,
-                 const std::string& stderr_path) {
+/// Runs `program SCRIPT` with stdin from SCRIPT too, stdout discarded, stderr to
+/// `stderr_path`. gnuplot reads a script named on its command line (measured: 0.3 s for a 1 MB
+/// script with inline data) far faster than from stdin (2.0 s, mostly system time); stdin still
+/// carries it for a stand-in that reads there. Returns the exit status; throws
+/// std::runtime_error if it cannot be started.
+int runScript(const std::string& program, const std::string& stdin_path,
+              const std::string& stderr_path) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, stdin_path.c_str(), O_RDONLY, 0);
@@ -84,7 +87,11 @@ int runWithStdin(const std::string& program, const std::string& stdin_path,
                                    O_WRONLY | O_CREAT | O_TRUNC, 0600);
   std::vector<char> arg0(program.begin(), program.end());
   arg0.push_back('\0');
-  char* argv[] = {arg0.data(), nullptr};
+  // An absolute path, so that a script name starting with '-' is never taken for an option.
+  const std::string script = fs::absolute(stdin_path).string();
+  std::vector<char> arg1(script.begin(), script.end());
+  arg1.push_back('\0');
+  char* argv[] = {arg0.data(), arg1.data(), nullptr};
   pid_t pid = 0;
   const int rc = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv, environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -172,7 +179,7 @@ void draw(const std::string& executable, const std::string& figure_path,
     out.close();
     if (!out) throw std::runtime_error("cannot write gnuplot script " + script_file.path);
   }
-  const int status = runWithStdin(executable, script_file.path, log_file.path);
+  const int status = runScript(executable, script_file.path, log_file.path);
   if (status != 0) {
     throw std::runtime_error("gnuplot failed (exit status " + std::to_string(status) +
                              ") drawing " + figure_path + ": " + readAll(log_file.path));

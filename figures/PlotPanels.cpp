@@ -102,6 +102,12 @@ const std::vector<PanelGroup>& panelGroups() {
   return groups;
 }
 
+std::vector<FigurePanel> GnuplotFigure::paperPanels() {
+  std::vector<FigurePanel> panels;
+  for (const char* c : {"z", "x", "pitch", "alpha", "thrust"}) panels.push_back(panelForColumn(c));
+  return panels;
+}
+
 FigurePanel panelForColumn(const std::string& column) {
   const auto it = knownColumns().find(column);
   if (it == knownColumns().end()) return {column, column, ""};

@@ -239,7 +239,10 @@ ReproductionResult Reproduction::run(const ReproductionOptions& opt) {
       GnuplotFigure figure(f.title);
       for (const std::string& id : f.cases) {
         const CaseOutcome* c = result.caseById(id);
-        if (c && c->ran) figure.addRun(c->run_dir + "/telemetry.csv", c->spec.label);
+        if (!c || !c->ran) continue;
+        std::vector<double> stops;
+        for (const StopResponse& st : c->metrics.stops) stops.push_back(st.stop_time_s);
+        figure.addRun(c->run_dir + "/telemetry.csv", c->spec.label, stops);
       }
       if (figure.runs().empty()) continue;
       const std::string file = (out / "figures" / f.file).string();

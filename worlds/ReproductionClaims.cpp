@@ -88,8 +88,8 @@ ClaimOutcome oneSecondClaim(ClaimOutcome claim, const ReproductionResult& r,
   const StopResponse* s = firstStop(c);
   if (!s) return notMeasured(claim, missingWhy(r, case_id));
   const double k_alpha = gainOr(c->gains, "k_alpha_m_s_rad", 0.0);
-  // MODEL.md: once the vehicle tracks x_dd = k_alpha alpha_dot the swing is a damped oscillator
-  // with decay rate k_alpha / (2 l); the ideal envelope 1 s after the peak follows.
+  // docs/MODEL.md §5: once the vehicle tracks x_dd = k_alpha alpha_dot the swing is a damped
+  // oscillator with decay rate k_alpha / (2 l); the ideal envelope 1 s after the peak follows.
   const double ideal = s->peak_alpha_rad * std::exp(-k_alpha / (2.0 * c->rod_length_m));
   claim.numbers = {{"stop_peak_alpha_rad", s->peak_alpha_rad},
                    {"alpha_1s_after_peak_rad", s->alpha_after_peak_rad},
@@ -105,8 +105,9 @@ ClaimOutcome oneSecondClaim(ClaimOutcome claim, const ReproductionResult& r,
                    rad(kPaperSwing_rad) + " to |α| < " + rad(kAlmostZero_rad) + ": " +
                    (std::isnan(t04) ? std::string("swing never reached that level") : sec(t04)) +
                    (hitRodStop(*c) ? "; the rod reached its stop" : "");
-  std::string model = " (ideal tracking, MODEL.md: envelope × exp(−k_α/2l) = " + rad(ideal) +
-                      " for k_α = " + num(k_alpha, 2) + ", l = " + metres(c->rod_length_m) + ")";
+  std::string model =
+      " (ideal tracking, docs/MODEL.md §5: envelope × exp(−k_α/2l) = " + rad(ideal) +
+      " for k_α = " + num(k_alpha, 2) + ", l = " + metres(c->rod_length_m) + ")";
   if (lostControl(*c)) {
     claim.verdict = Verdict::Disagrees;
     claim.why = lostText(*c) + "; " + lostWhy(*c);
@@ -139,7 +140,7 @@ ClaimOutcome fig2PaperLiteral(ClaimOutcome c, const ReproductionResult& r) {
     c.why += "; with λ_θ = " + num(lambda_theta, 2) +
              " the attitude surface's time constant 1/λ_θ = " + sec(1.0 / lambda_theta) +
              " is not shorter than the swing period " + sec(lit->swing_period_s) +
-             ", so the α feedback acts late and feeds the swing (MODEL.md); the default "
+             ", so the α feedback acts late and feeds the swing (docs/MODEL.md §4); the default "
              "preset's faster attitude surface is what makes the paper's claim hold here";
   }
   return c;
@@ -261,14 +262,14 @@ ClaimOutcome fig5Comparison37(ClaimOutcome c, const ReproductionResult& r) {
       c.why = failed ? "the [37] law loses the vehicle under the abrupt stop"
                      : "with the paper-literal preset the [37] law loses the vehicle under "
                        "the abrupt stop; with the default gains it overshoots but recovers. "
-                       "The paper gives neither λ_a, k_a nor its observer (MODEL.md), so "
+                       "The paper gives neither λ_a, k_a nor its observer (docs/MODEL.md §6), so "
                        "which gains fail is a choice";
     } else if (hitRodStop(*c37) || overshoots || c37->alpha_final_envelope_rad > kAlmostZero_rad) {
       c.verdict = Verdict::Partly;
       c.why =
           "the swing overshoots or persists (the [37] law has no α term), but the run "
           "does not fail; the paper gives neither λ_a, k_a nor its observer, so the gains "
-          "here are a choice (MODEL.md)";
+          "here are a choice (docs/MODEL.md §6)";
     } else {
       c.verdict = Verdict::Disagrees;
       c.why = "with these (not published) λ_a, k_a the [37] law handles the stop";

@@ -152,5 +152,52 @@ TEST(Reproduction, GivenMissingOptionalWorldWhenRunThenReportSaysSkipped) {
   fs::remove_all(o.out_dir);
 }
 
+/// `text` with every run of spaces collapsed to one (the report indents its equations).
+std::string collapsed(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == ' ' && !out.empty() && out.back() == ' ') continue;
+    out += c;
+  }
+  return out;
+}
+
+TEST(Reproduction, TheReportStandsAloneCitingThePaperAndQuotingTheModelFromTheRepository) {
+  ReproductionOptions o;
+  o.out_dir = tempDir("standalone").string();
+  o.max_duration_s = 2.0;
+  o.only_cases = {"hover-sm"};
+  o.draw_figures = false;
+  const std::string report = Reproduction::run(o).report_markdown;
+  // THEN the paper is cited in full: authors, title, journal, volume(issue), article, year, DOI
+  for (const char* part :
+       {"S. Salazar, J. Flores, I. González-Hernández, Y. Rosales-Luengas and R. Lozano",
+        "\"Robust Control for a Slung-Mass Quadcopter Under Abrupt Velocity Changes\"",
+        "*Applied Sciences* **14**(24), article 11592, 2024",
+        "https://doi.org/10.3390/app142411592"}) {
+    EXPECT_NE(report.find(part), std::string::npos) << part;
+  }
+  // AND it points into this repository only, and says nothing of how the project was built
+  EXPECT_NE(report.find("`docs/MODEL.md`"), std::string::npos);
+  for (const char* outside : {"../", "shared/", "issue", "MODEL.md)"}) {
+    EXPECT_EQ(report.find(outside), std::string::npos) << outside;
+  }
+  // AND every equation it quotes is in docs/MODEL.md (same symbols, same signs)
+  const std::string model = collapsed(readAll(fs::path(SLUNGSIM_SOURCE_DIR) / "docs/MODEL.md"));
+  std::istringstream lines(report);
+  int quoted = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("    ", 0) != 0) continue;  // an indented (code) line: a quoted equation
+    ++quoted;
+    EXPECT_NE(model.find(collapsed(line.substr(4))), std::string::npos) << line;
+  }
+  EXPECT_EQ(quoted, 4) << "the planar equations of motion (2a)-(2d)";
+  for (const char* law : {"ω² = (g / l) · (M + m) / M", "decay rate σ = k_α / (2 l)",
+                          "θ_d = atan(θ1 / g)", "ẋ_d = ẋ_ref(t) + k_α α"}) {
+    EXPECT_NE(model.find(law), std::string::npos) << law;
+  }
+  fs::remove_all(o.out_dir);
+}
+
 }  // namespace
 }  // namespace slungsim
