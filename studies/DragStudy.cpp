@@ -1,12 +1,9 @@
 #include "studies/DragStudy.hpp"
 
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -15,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/OutputFiles.hpp"
 #include "engine/Telemetry.hpp"
 #include "figures/DragDecayFigure.hpp"
 #include "studies/SweepRunner.hpp"
@@ -227,56 +225,22 @@ std::string markdownText(const DragStudyOptions& options, const std::string& pat
   return os.str();
 }
 
-/// Temporaries of writeFilesTogether(); those not renamed into place are removed.
-struct PendingFiles {
-  std::vector<std::string> tmp_paths;
-  std::size_t renamed = 0;
-  ~PendingFiles() {
-    for (std::size_t i = renamed; i < tmp_paths.size(); ++i) {
-      std::error_code ec;
-      std::filesystem::remove(tmp_paths[i], ec);
+/// Writes each {path, contents} of `dir` to its temporary and renames them together only when
+/// every one is complete (engine/OutputFiles.hpp): a full disk leaves neither a truncated file
+/// nor half of the set under final names.
+void writeFilesTogether(const std::string& dir,
+                        const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::pair<std::string, std::string>> pairs;  // (temporary, final)
+  try {
+    for (const auto& [path, contents] : files) {
+      pairs.emplace_back(temporaryPathFor(path), path);
+      writeTemporaryFile(pairs.back().first, contents);
     }
+  } catch (...) {
+    for (const auto& [tmp, path] : pairs) ::unlink(tmp.c_str());
+    throw;
   }
-};
-
-void writeTemporary(const std::string& tmp, const std::string& contents) {
-  auto fail = [&tmp](const char* what) {
-    throw std::runtime_error(std::string("cannot ") + what + " " + tmp + ": " +
-                             std::strerror(errno));
-  };
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail("create");
-  for (std::size_t done = 0; done < contents.size();) {
-    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int error = errno;
-      ::close(fd);
-      errno = error;
-      fail("write");
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::close(fd) != 0) fail("close");
-}
-
-/// Writes each {path, contents} to PATH.tmp<pid> and renames them only when every one is
-/// complete: a full disk leaves neither a truncated file nor half of the set under final names.
-void writeFilesTogether(const std::vector<std::pair<std::string, std::string>>& files) {
-  PendingFiles pending;
-  for (const auto& [path, contents] : files) {
-    pending.tmp_paths.push_back(path + ".tmp" + std::to_string(::getpid()));
-    writeTemporary(pending.tmp_paths.back(), contents);
-  }
-  for (const auto& [path, contents] : files) {
-    std::error_code ec;
-    std::filesystem::rename(pending.tmp_paths[pending.renamed], path, ec);
-    if (ec) {
-      throw std::runtime_error("cannot rename " + pending.tmp_paths[pending.renamed] + " to " +
-                               path + ": " + ec.message());
-    }
-    ++pending.renamed;
-  }
+  commitTogether(dir, pairs);
 }
 
 /// One figure per excitation with a decay rate to draw: decay rate against C_d*A, a line per
@@ -306,6 +270,51 @@ std::vector<std::pair<std::string, DragDecayFigure>> figuresFor(
     if (figure.hasData()) out.emplace_back(excitation, std::move(figure));
   }
   return out;
+}
+
+/// DIR/drag_study.csv and .md, and with figures each excitation's .dat (renamed in together),
+/// then the figures drawn from them.
+void writeOutputs(const DragStudyOptions& options, const DragStudyResult& out, double mass_kg,
+                  double rho_kg_m3) {
+  std::filesystem::create_directories(options.out_dir);
+  std::vector<std::pair<std::string, std::string>> files = {
+      {options.out_dir + "/drag_study.csv", out.csv},
+      {options.out_dir + "/drag_study.md", out.markdown}};
+  const auto figures = options.figures ? figuresFor(options, out.cases, mass_kg, rho_kg_m3)
+                                       : std::vector<std::pair<std::string, DragDecayFigure>>();
+  const std::string stem = options.out_dir + "/drag_study_";
+  for (const auto& [excitation, figure] : figures) {
+    files.emplace_back(stem + excitation + ".dat", figure.dataText());
+  }
+  writeFilesTogether(options.out_dir, files);
+  for (const auto& [excitation, figure] : figures) {
+    figure.write(stem + excitation + ".png", stem + excitation + ".dat");
+  }
+}
+
+/// Each grid point's cases, fitted from its run's telemetry in the sweep folder; a run that did
+/// not complete (interrupted) gives none.
+std::vector<PointResult> analyseSweep(const Experiment& e, const std::vector<SweepRun>& runs,
+                                      const std::filesystem::path& sweep_dir,
+                                      const std::string& path, const std::vector<GridPoint>& grid,
+                                      double mass_cd, const DragStudyOptions& options) {
+  const std::string hash = experimentHash(e, runs);
+  std::vector<PointResult> results(grid.size());
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const SweepRun& run = runs[i];
+    if (!runIsComplete(sweep_dir.string(), run, hash)) {
+      results[i].interrupted = true;
+      continue;
+    }
+    const std::filesystem::path dir = sweep_dir / "runs" / run.id;
+    const auto summary = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
+    const Scenario sc = ScenarioLoader::loadFile(path, run.overrides);
+    results[i] =
+        analysePoint(sc, readAlpha(dir / "telemetry.csv"),
+                     runStatusFromString(summary.at("status").get<std::string>()),
+                     summary.at("simulated_time_s").get<double>(), mass_cd, grid[i], options);
+  }
+  return results;
 }
 
 }  // namespace
@@ -387,48 +396,19 @@ DragStudyResult DragStudy::run(const DragStudyOptions& options) {
   sweep.stop_requested = options.stop_requested;
   (void)runSweep(e, runs, sweep);
 
-  const std::string hash = experimentHash(e, runs);
-  std::vector<PointResult> results(grid.size());
-  for (std::size_t i = 0; i < grid.size(); ++i) {
-    const SweepRun& run = runs[i];
-    if (!runIsComplete(sweep.out_dir, run, hash)) {
-      results[i].interrupted = true;
-      continue;
-    }
-    const std::filesystem::path dir = sweep_dir / "runs" / run.id;
-    const auto summary = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
-    const Scenario sc = ScenarioLoader::loadFile(path, run.overrides);
-    results[i] =
-        analysePoint(sc, readAlpha(dir / "telemetry.csv"),
-                     runStatusFromString(summary.at("status").get<std::string>()),
-                     summary.at("simulated_time_s").get<double>(), mass_cd, grid[i], options);
-  }
+  const std::vector<PointResult> results =
+      analyseSweep(e, runs, sweep_dir, path, grid, mass_cd, options);
 
   DragStudyResult out;
-  for (PointResult& r : results) {
+  for (const PointResult& r : results) {
     out.interrupted = out.interrupted || r.interrupted;
-    for (DragStudyCase& c : r.cases) out.cases.push_back(std::move(c));
+    for (const DragStudyCase& c : r.cases) out.cases.push_back(c);
   }
   out.csv = csvText(out.cases);
   out.markdown = markdownText(options, path, out.cases, base.setup.payload.mass_kg,
                               base.aero.drag.air_density_kg_m3);
   if (!options.out_dir.empty()) {
-    std::filesystem::create_directories(options.out_dir);
-    std::vector<std::pair<std::string, std::string>> files = {
-        {options.out_dir + "/drag_study.csv", out.csv},
-        {options.out_dir + "/drag_study.md", out.markdown}};
-    const auto figures = options.figures
-                             ? figuresFor(options, out.cases, base.setup.payload.mass_kg,
-                                          base.aero.drag.air_density_kg_m3)
-                             : std::vector<std::pair<std::string, DragDecayFigure>>();
-    const std::string stem = options.out_dir + "/drag_study_";
-    for (const auto& [excitation, figure] : figures) {
-      files.emplace_back(stem + excitation + ".dat", figure.dataText());
-    }
-    writeFilesTogether(files);
-    for (const auto& [excitation, figure] : figures) {
-      figure.write(stem + excitation + ".png", stem + excitation + ".dat");
-    }
+    writeOutputs(options, out, base.setup.payload.mass_kg, base.aero.drag.air_density_kg_m3);
   }
   return out;
 }

@@ -184,6 +184,27 @@ const std::vector<FigureSpec>& figureSpecs() {
   return specs;
 }
 
+/// The paper-style figures of the cases that ran, with their abrupt stops marked.
+void drawFigures(ReproductionResult& result, const fs::path& out,
+                 const std::function<void(const std::string&)>& say) {
+  fs::create_directories(out / "figures");
+  for (const FigureSpec& f : figureSpecs()) {
+    GnuplotFigure figure(f.title);
+    for (const std::string& id : f.cases) {
+      const CaseOutcome* c = result.caseById(id);
+      if (!c || !c->ran) continue;
+      std::vector<double> stops;
+      for (const StopResponse& st : c->metrics.stops) stops.push_back(st.stop_time_s);
+      figure.addRun(c->run_dir + "/telemetry.csv", c->spec.label, stops);
+    }
+    if (figure.runs().empty()) continue;
+    const std::string file = (out / "figures" / f.file).string();
+    figure.write(file);
+    result.figures.push_back(file);
+    say("drew " + file);
+  }
+}
+
 }  // namespace
 
 ReproductionResult Reproduction::run(const ReproductionOptions& opt) {
@@ -233,24 +254,7 @@ ReproductionResult Reproduction::run(const ReproductionOptions& opt) {
     }
   }
 
-  if (opt.draw_figures) {
-    fs::create_directories(out / "figures");
-    for (const FigureSpec& f : figureSpecs()) {
-      GnuplotFigure figure(f.title);
-      for (const std::string& id : f.cases) {
-        const CaseOutcome* c = result.caseById(id);
-        if (!c || !c->ran) continue;
-        std::vector<double> stops;
-        for (const StopResponse& st : c->metrics.stops) stops.push_back(st.stop_time_s);
-        figure.addRun(c->run_dir + "/telemetry.csv", c->spec.label, stops);
-      }
-      if (figure.runs().empty()) continue;
-      const std::string file = (out / "figures" / f.file).string();
-      figure.write(file);
-      result.figures.push_back(file);
-      say("drew " + file);
-    }
-  }
+  if (opt.draw_figures) drawFigures(result, out, say);
 
   result.claims = buildClaims(result);
   result.report_path = (out / "report.md").string();

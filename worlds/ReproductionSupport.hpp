@@ -63,4 +63,18 @@ inline bool hitRodStop(const CaseOutcome& c) {
 }
 
 /// Why a run lost control, from what the run shows (wind: the sliding-mode law's bounded
+/// Why a run lost control, from what the run shows.
+std::string lostWhy(const CaseOutcome& c);
+/// `c` marked not measured, for the reason given.
+ClaimOutcome notMeasured(ClaimOutcome c, const std::string& why);
+/// Why case `id` gives nothing to measure.
+std::string missingWhy(const ReproductionResult& r, const std::string& id);
+/// A hover-type claim: converges to almost zero and holds the position (or follows a moving
+/// reference).
+ClaimOutcome convergenceClaim(ClaimOutcome claim, const ReproductionResult& r,
+                              const std::string& case_id, bool moving_reference = false);
+/// "The swing falls to almost zero within 1 s of its peak", after the first abrupt stop.
+ClaimOutcome oneSecondClaim(ClaimOutcome claim, const ReproductionResult& r,
+                            const std::string& case_id);
+
 }  // namespace slungsim::reproduction
