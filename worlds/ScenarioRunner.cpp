@@ -25,24 +25,6 @@ nlohmann::json vec(const Eigen::Vector3d& v) {
   return {number(v.x()), number(v.y()), number(v.z())};
 }
 
-/// The lateral swing beta, the swing magnitude sqrt(alpha^2 + beta^2) and the lateral tracking
-/// error (keys added after the planar ones, so those keep their place and values).
-void addSwingMetrics(nlohmann::ordered_json& metrics, const Metrics& m) {
-  metrics["beta_peak_rad"] = number(m.beta_peak_rad);
-  metrics["beta_peak_time_s"] = number(m.beta_peak_time_s);
-  metrics["beta_rms_rad"] = number(m.beta_rms_rad);
-  metrics["beta_settling_time_s"] = number(m.beta_settling_time_s);
-  metrics["beta_1s_after_peak_rad"] = number(m.beta_after_peak_rad);
-  metrics["swing_peak_rad"] = number(m.swing_peak_rad);
-  metrics["swing_peak_time_s"] = number(m.swing_peak_time_s);
-  metrics["swing_rms_rad"] = number(m.swing_rms_rad);
-  metrics["swing_settling_time_s"] = number(m.swing_settling_time_s);
-  metrics["swing_1s_after_peak_rad"] = number(m.swing_after_peak_rad);
-  metrics["lateral_error_rms_m"] = number(m.lateral_error_rms_m);
-  metrics["lateral_error_max_m"] = number(m.lateral_error_max_m);
-  metrics["final_lateral_error_m"] = number(m.final_lateral_error_m);
-}
-
 }  // namespace
 
 std::unique_ptr<Simulation> buildSimulation(const Scenario& scenario) {
@@ -147,6 +129,28 @@ RunOutput runScenario(const Scenario& scenario, const RunOptions& options) {
   if (files) files->commit(summaryJson(scenario, out, options.labels));
   return out;
 }
+
+namespace {
+
+/// The lateral swing beta, the swing magnitude sqrt(alpha^2 + beta^2) and the lateral tracking
+/// error (keys added after the planar ones, so those keep their place and values).
+void addSwingMetrics(nlohmann::ordered_json& metrics, const Metrics& m) {
+  metrics["beta_peak_rad"] = number(m.beta_peak_rad);
+  metrics["beta_peak_time_s"] = number(m.beta_peak_time_s);
+  metrics["beta_rms_rad"] = number(m.beta_rms_rad);
+  metrics["beta_settling_time_s"] = number(m.beta_settling_time_s);
+  metrics["beta_1s_after_peak_rad"] = number(m.beta_after_peak_rad);
+  metrics["swing_peak_rad"] = number(m.swing_peak_rad);
+  metrics["swing_peak_time_s"] = number(m.swing_peak_time_s);
+  metrics["swing_rms_rad"] = number(m.swing_rms_rad);
+  metrics["swing_settling_time_s"] = number(m.swing_settling_time_s);
+  metrics["swing_1s_after_peak_rad"] = number(m.swing_after_peak_rad);
+  metrics["lateral_error_rms_m"] = number(m.lateral_error_rms_m);
+  metrics["lateral_error_max_m"] = number(m.lateral_error_max_m);
+  metrics["final_lateral_error_m"] = number(m.final_lateral_error_m);
+}
+
+}  // namespace
 
 std::string summaryJson(const Scenario& sc, const RunOutput& out,
                         const std::vector<std::pair<std::string, std::string>>& labels) {
