@@ -408,7 +408,7 @@ DragStudyResult DragStudy::run(const DragStudyOptions& options) {
   out.markdown = markdownText(options, path, out.cases, base.setup.payload.mass_kg,
                               base.setup.aero.drag.air_density_kg_m3);
   if (!options.out_dir.empty()) {
-    writeOutputs(options, out, base.setup.payload.mass_kg, base.aero.drag.air_density_kg_m3);
+    writeOutputs(options, out, base.setup.payload.mass_kg, base.setup.aero.drag.air_density_kg_m3);
   }
   return out;
 }

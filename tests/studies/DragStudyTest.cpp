@@ -97,7 +97,7 @@ TEST(DragStudy, DrawsTheDecayRateFigureFromADataFileWithEveryLineAndTheLinearEst
   // AND the data file has one block per (wind, gain) with the study's own rates and the
   // estimate rho C_d A V / (2 m) of the base scenario (1.225 kg/m^3, m = 0.1 kg)
   const Scenario base = ScenarioLoader::loadFile(DragStudy::defaultScenarioPath());
-  const double rho = base.aero.drag.air_density_kg_m3, m = base.setup.payload.mass_kg;
+  const double rho = base.setup.aero.drag.air_density_kg_m3, m = base.setup.payload.mass_kg;
   ASSERT_EQ(rho, 1.225);
   ASSERT_EQ(m, 0.1);
   std::vector<std::vector<double>> rows;
