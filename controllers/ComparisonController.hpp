@@ -1,6 +1,6 @@
 #pragma once
 // The comparison law of Salazar et al. 2024, Section 3.4 (their reference [37]), restated in
-// shared/paper/MODEL.md. No alpha feedback: the swing is treated as a perturbation.
+// docs/MODEL.md. No alpha feedback: the swing is treated as a perturbation.
 //
 //   gamma_a = (thetadot + c_v e_xdot) + lambda_a (theta + c_p e_x),   e_x = x - x_d
 //   V_aux   = -k_a |gamma_a|^(1/2) sign(gamma_a) - k_a gamma_a

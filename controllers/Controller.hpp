@@ -1,6 +1,6 @@
 #pragma once
 // The one interface every control law implements. Controllers see plain data only: no Bullet
-// types ever cross this boundary. Frames and signs are those of shared/paper/MODEL.md:
+// types ever cross this boundary. Frames and signs are those of docs/MODEL.md:
 // world W is x forward, y left, z up; body B is FLU; thrust along +z_B.
 
 #include <Eigen/Core>

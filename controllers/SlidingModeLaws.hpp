@@ -1,6 +1,6 @@
 #pragma once
 // The sliding-mode laws of Salazar et al. 2024 (Sections 2.3-2.4; restated in
-// shared/paper/MODEL.md), with sign() replaced by atan(), as free functions shared by the
+// docs/MODEL.md), with sign() replaced by atan(), as free functions shared by the
 // sliding-mode controller (all axes) and the comparison-37 controller (vertical and lateral axes).
 //
 //   Vertical (paper 2.3):     S_z = e_zdot + lambda_z e_z,  r1 = -c e_zdot - k_z atan(S_z),
