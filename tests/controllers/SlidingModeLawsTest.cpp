@@ -1,5 +1,5 @@
 // Unit tests of the shared sliding-mode laws (controllers/SlidingModeLaws.*), Salazar et al. 2024
-// Sections 2.3-2.4 as restated in shared/paper/MODEL.md.
+// Sections 2.3-2.4 as restated in docs/MODEL.md.
 
 #include "controllers/SlidingModeLaws.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Independent planar reference model of the slung-mass quadrotor (shared/paper/MODEL.md, paper
+// Independent planar reference model of the slung-mass quadrotor (docs/MODEL.md, paper
 // eqs. 2a-2d), written without any project code except the plain structs of Controller.hpp.
 //
 // Generalised coordinates x, z, theta, alpha (hinge at the vehicle CoM). Lagrangian
