@@ -1,5 +1,6 @@
 // slungsim render: simulate a scenario and render it (MP4 and/or PNG frames) in one pass; also
-// writes telemetry.csv and summary.json like `run`.
+// writes telemetry.csv and summary.json like `run`. With --from RUN_DIR: render a finished run
+// from its telemetry instead (ReplayCommand.cpp).
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
@@ -8,6 +9,7 @@
 
 #include "Command.hpp"
 #include "ExitCodes.hpp"
+#include "ReplayCommand.hpp"
 #include "VideoOptions.hpp"
 #include "worlds/ScenarioLoader.hpp"
 #include "worlds/ScenarioRunner.hpp"
@@ -16,26 +18,30 @@ namespace slungsim::cli {
 namespace {
 
 struct RenderArgs {
-  std::string scenario, out_dir = "out";
+  std::string scenario, out_dir, from;
   std::vector<std::string> sets;
   VideoOptions video;
   bool frames = false;
   bool no_video = false;
 };
 
-/// Removes this command's own frame_*.png files from an earlier (longer) render, which would
-/// otherwise trail this one's; nothing else the folder may hold.
-void removeOldFrames(const std::string& frames_dir) {
-  if (frames_dir.empty() || !std::filesystem::is_directory(frames_dir)) return;
-  for (const auto& entry : std::filesystem::directory_iterator(frames_dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") {
-      std::filesystem::remove(entry.path());
-    }
+int replay(const RenderArgs& a) {
+  if (!a.scenario.empty()) {
+    throw std::invalid_argument("render: give a SCENARIO or --from RUN_DIR, not both");
   }
+  if (!a.sets.empty()) {
+    throw std::invalid_argument("--set with --from: a replay draws the run as it was logged");
+  }
+  return commandReplay({a.from, a.out_dir, a.video, a.frames, a.no_video});
 }
 
-int commandRender(const RenderArgs& a) {
+int commandRender(const RenderArgs& args) {
+  if (!args.from.empty()) return replay(args);
+  if (args.scenario.empty()) {
+    throw std::invalid_argument("render: give a SCENARIO to simulate, or --from RUN_DIR");
+  }
+  RenderArgs a = args;
+  if (a.out_dir.empty()) a.out_dir = "out";
   const Scenario sc = ScenarioLoader::loadFile(ScenarioLoader::resolve(a.scenario), a.sets);
   if (a.no_video && !a.frames) {
     throw std::invalid_argument("--no-video without --frames: nothing to render");
@@ -54,7 +60,7 @@ int commandRender(const RenderArgs& a) {
   std::cerr << "render " << sc.name << ": " << a.video.width_px << "x" << a.video.height_px << ", "
             << recording.fps() << " fps (every " << recording.periodTicks() << " ticks of "
             << rates.physics_rate_hz << " Hz physics), camera " << a.video.camera << ", aa "
-            << a.video.antialias << "\n";
+            << a.video.antialias << ", GL " << recording.glDescription() << "\n";
   RunOptions options;
   options.out_dir = a.out_dir;
   options.stop_requested = &stopRequested();
@@ -77,11 +83,13 @@ void addRenderCommand(CLI::App& app, CommandList& commands) {
   CLI::App* render = app.add_subcommand(
       "render",
       "simulate a scenario and render it: DIR/flight.mp4 (H.264), optional PNG frames, plus "
-      "telemetry.csv and summary.json");
-  render->add_option("scenario", args->scenario, "scenario file, or the name of a shipped world")
-      ->required();
+      "telemetry.csv and summary.json; or, with --from RUN_DIR, render a finished run from its "
+      "telemetry (no physics)");
+  render->add_option("scenario", args->scenario, "scenario file, or the name of a shipped world");
+  render->add_option("--from", args->from,
+                     "render this run folder (telemetry.csv + summary.json) instead of simulating");
   render->add_option("--set", args->sets, "override a scenario key: key.path=value (repeatable)");
-  render->add_option("--out", args->out_dir, "output folder")->capture_default_str();
+  render->add_option("--out", args->out_dir, "output folder (default: out; with --from: RUN_DIR)");
   render->add_option("--video", args->video.video_path,
                      "MP4 file to write (default: DIR/flight.mp4)");
   render->add_flag("--no-video", args->no_video, "no MP4 (with --frames)");

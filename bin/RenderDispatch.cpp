@@ -18,7 +18,7 @@ bool needsRenderer(int argc, char** argv) {
   for (int i = 2; i < argc; ++i) {
     const std::string_view a = argv[i];
     for (const char* option : {"--video", "--width", "--height", "--fps", "--camera", "--aa",
-                               "--x264-preset", "--no-hud", "--help", "-h"}) {
+                               "--x264-preset", "--no-hud", "--gl", "--ghost", "--help", "-h"}) {
       const std::string_view o = option;
       if (a == o || (a.size() > o.size() && a.substr(0, o.size()) == o && a[o.size()] == '=')) {
         return true;

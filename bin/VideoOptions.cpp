@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -10,6 +11,8 @@
 
 #include "render/FlightRecorder.hpp"
 #include "render/ProgressBar.hpp"
+#include "render/RenderContext.hpp"
+#include "worlds/SceneSummary.hpp"
 
 namespace slungsim::cli {
 
@@ -67,15 +70,31 @@ const std::vector<std::string>& x264Presets() {
 }
 
 void validateVideoOptions(const Scenario& scenario, const VideoOptions& opts, bool writes_video) {
+  validateVideoOptions(physicsClock(scenario), opts, writes_video);
+}
+
+void validateVideoOptions(const FrameClock& clock, const VideoOptions& opts, bool writes_video) {
   requireSize("--width", opts.width_px, writes_video);
   requireSize("--height", opts.height_px, writes_video);
   requireMember("--camera", opts.camera, kCameras);
   requireMember("--aa", opts.antialias, kAntialias);
   requireMember("--x264-preset", opts.preset, x264Presets());
+  (void)resolveGlBackend(opts);
   if (opts.fps != 0.0 && !(opts.fps > 0.0 && opts.fps <= kMaxFps)) {
     badOption("--fps", "0 (auto) or a number in (0, 1000]", numberText(opts.fps));
   }
-  (void)renderPeriodTicks(scenario, resolveFps(scenario, opts.fps));
+  (void)renderPeriod(clock, resolveFps(clock, opts.fps));
+}
+
+FrameClock physicsClock(const Scenario& scenario) {
+  return {scenario.setup.sim.rates.physics_rate_hz, "physics ticks", "physics rate"};
+}
+
+std::string resolveGlBackend(const VideoOptions& opts) {
+  if (!opts.gl.empty()) return glBackendName(parseGlBackend(opts.gl, "--gl"));
+  const char* env = std::getenv("SLUNGSIM_GL");
+  if (env && *env) return glBackendName(parseGlBackend(env, "SLUNGSIM_GL"));
+  return "auto";
 }
 
 void addVideoOptions(CLI::App& cmd, VideoOptions& opts, bool with_video) {
@@ -106,6 +125,11 @@ void addVideoOptions(CLI::App& cmd, VideoOptions& opts, bool with_video) {
           ->check(CLI::IsMember(x264Presets()))
           ->capture_default_str());
   options.push_back(cmd.add_flag("!--no-hud", opts.hud, "no text overlay"));
+  options.push_back(cmd.add_option("--gl", opts.gl,
+                                   "GL back end: auto (surfaceless EGL if it works, else OSMesa) | "
+                                   "egl | osmesa. Default: $SLUNGSIM_GL, else auto"));
+  options.push_back(
+      cmd.add_flag("--ghost", opts.ghost, "draw a translucent vehicle at the reference position"));
   // On `run`, video settings without --video would be silently ignored: make that a usage error.
   if (video != nullptr) {
     for (CLI::Option* option : options) option->needs(video);
@@ -113,39 +137,48 @@ void addVideoOptions(CLI::App& cmd, VideoOptions& opts, bool with_video) {
 }
 
 double resolveFps(const Scenario& scenario, double fps) {
+  return resolveFps(physicsClock(scenario), fps);
+}
+
+double resolveFps(const FrameClock& clock, double fps) {
   if (fps != 0.0) return fps;
-  const double physics_hz = scenario.setup.sim.rates.physics_rate_hz;
+  const double base_hz = clock.rate_hz;
   double best = 0.0;
   for (int f = 1; f <= 240; ++f) {
-    const double ratio = physics_hz / f;
+    const double ratio = base_hz / f;
     if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) continue;
     if (best == 0.0 || std::abs(f - 30.0) < std::abs(best - 30.0)) best = f;
   }
   if (best == 0.0) {
-    throw std::invalid_argument("--fps: no whole frame rate divides the physics rate " +
-                                std::to_string(physics_hz) + " Hz; give --fps explicitly");
+    throw std::invalid_argument(std::string("--fps: no whole frame rate divides the ") +
+                                clock.rate + " " + numberText(base_hz) +
+                                " Hz; give --fps explicitly");
   }
   return best;
 }
 
 int renderPeriodTicks(const Scenario& scenario, double fps) {
-  const double physics_hz = scenario.setup.sim.rates.physics_rate_hz;
+  return renderPeriod(physicsClock(scenario), fps);
+}
+
+int renderPeriod(const FrameClock& clock, double fps) {
+  const double base_hz = clock.rate_hz;
   if (!(fps > 0.0 && fps <= kMaxFps)) {
     badOption("--fps", "a number in (0, 1000]", numberText(fps));
   }
-  const double ratio = physics_hz / fps;
+  const double ratio = base_hz / fps;
   const double whole = std::round(ratio);
   // A tiny fps makes the ratio overflow an int (1e-300 fps: inf ticks): no whole period either.
   const bool fits = std::isfinite(ratio) && whole >= 1 && whole <= INT_MAX;
   if (!fits || std::abs(ratio - whole) > 1e-9 * ratio) {
     std::ostringstream msg;
-    msg << "--fps " << fps << ": the frame period must be a whole number of physics ticks, but "
-        << "the physics rate " << physics_hz << " Hz / " << fps << " fps = " << ratio
-        << " ticks; choose an fps that divides " << physics_hz << " Hz";
+    msg << "--fps " << fps << ": the frame period must be a whole number of " << clock.steps
+        << ", but the " << clock.rate << " " << base_hz << " Hz / " << fps << " fps = " << ratio
+        << " " << clock.steps << "; choose an fps that divides " << base_hz << " Hz";
     // Suggest the nearest valid rates.
     std::vector<double> near;
     for (int k = 1; k <= 100000 && near.size() < 64; ++k) {
-      const double f = physics_hz / k;
+      const double f = base_hz / k;
       if (f < 1.0) break;
       if (std::abs(f - std::round(f)) < 1e-9 && f <= 240.0) near.push_back(std::round(f));
     }
@@ -172,8 +205,8 @@ std::int64_t expectedFrames(const Scenario& scenario, int period_ticks) {
 SceneInfo sceneInfoFor(const Scenario& sc) {
   SceneInfo info;
   info.scenario_name = sc.name;
-  info.controller_name =
-      sc.controller.name + (sc.controller.preset.empty() ? "" : " (" + sc.controller.preset + ")");
+  info.controller_name = controllerLabel(sc);
+  info.reference_yaw_rad = sc.reference.yaw_rad;
   info.rod_length_m = sc.setup.payload.rod_length_m;
   info.arm_length_m = sc.setup.vehicle.rotors.arm_length_m;
   info.hinge_offset_m = sc.setup.payload.hinge_offset_m;
@@ -202,6 +235,8 @@ RenderConfig renderConfigFor(const VideoOptions& o, const std::string& video_pat
   c.video_preset = o.preset;
   c.video_path = video_path;
   c.frames_dir = frames_dir;
+  c.gl = resolveGlBackend(o);
+  c.ghost = o.ghost;
   return c;
 }
 
@@ -227,6 +262,12 @@ VideoRecording::VideoRecording(const Scenario& scenario, const VideoOptions& opt
 }
 
 VideoRecording::~VideoRecording() = default;
+
+std::string VideoRecording::glDescription() const {
+  std::string d = std::string(recorder_->backendName()) + " (" + recorder_->contextDescription();
+  if (!recorder_->fallbackReason().empty()) d += "; EGL not used: " + recorder_->fallbackReason();
+  return d + ")";
+}
 
 std::pair<int, Simulation::Observer> VideoRecording::observer() {
   return {period_ticks_, [this](const SimSample& s) {

@@ -32,10 +32,12 @@ struct VideoOptions {
   std::string antialias = "fxaa";  ///< none | fxaa | msaa (4x)
   std::string preset = "superfast";
   bool hud = true;
+  std::string gl;  ///< --gl auto | egl | osmesa; empty = $SLUNGSIM_GL, else auto
+  bool ghost = false;
 };
 
-/// Adds --width --height --fps --camera --aa --x264-preset --no-hud (and --video when
-/// `with_video`) to `cmd`, bound to `opts`.
+/// Adds --width --height --fps --camera --aa --x264-preset --no-hud --gl --ghost (and --video
+/// when `with_video`) to `cmd`, bound to `opts`.
 void addVideoOptions(CLI::App& cmd, VideoOptions& opts, bool with_video);
 
 /// The libx264 presets `--x264-preset` accepts, fastest first.
@@ -46,6 +48,24 @@ const std::vector<std::string>& x264Presets();
 /// and a whole number of physics ticks, --camera / --aa / --x264-preset from their lists.
 /// Throws std::invalid_argument naming the option, the rule and the value (exit 2).
 void validateVideoOptions(const Scenario& scenario, const VideoOptions& opts, bool writes_video);
+
+/// A frame clock: frames come every `period` steps of a base rate (the physics rate when
+/// simulating, the telemetry log rate when replaying), named in messages as `steps`
+/// ("physics ticks", "log rows") and `rate` ("physics rate", "log rate").
+struct FrameClock {
+  double rate_hz;
+  const char* steps;
+  const char* rate;
+};
+FrameClock physicsClock(const Scenario& scenario);
+/// The checks of validateVideoOptions against any frame clock.
+void validateVideoOptions(const FrameClock& clock, const VideoOptions& opts, bool writes_video);
+double resolveFps(const FrameClock& clock, double fps);
+int renderPeriod(const FrameClock& clock, double fps);
+
+/// The GL back end: --gl if given, else $SLUNGSIM_GL if set and not empty, else auto. Throws
+/// std::invalid_argument naming --gl or SLUNGSIM_GL and the bad value.
+std::string resolveGlBackend(const VideoOptions& opts);
 
 /// The frame rate to use: `fps`, or for 0 the whole number of frames per second nearest 30
 /// whose period is a whole number of physics ticks (1000 Hz: 25 fps; 960 or 1200 Hz: 30 fps).
@@ -84,6 +104,8 @@ class VideoRecording {
   int finish();
   int periodTicks() const { return period_ticks_; }
   double fps() const { return fps_; }
+  /// "egl (4.5 (Core Profile) Mesa ...)" or "osmesa (...; EGL: why not)".
+  std::string glDescription() const;
 
  private:
   double fps_;

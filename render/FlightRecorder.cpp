@@ -8,7 +8,7 @@
 #include "render/FrameWorker.hpp"
 #include "render/FrameWriter.hpp"
 #include "render/Hud.hpp"
-#include "render/OsmesaContext.hpp"
+#include "render/RenderContext.hpp"
 #include "render/SceneRenderer.hpp"
 #include "render/VideoEncoder.hpp"
 
@@ -30,10 +30,20 @@ void validate(const RenderConfig& c) {
   if (c.msaa_samples < 0 || c.msaa_samples > 16) bad("msaa_samples", "expected 0..16");
   if (c.trail_max_points < 2) bad("trail_max_points", "expected >= 2");
   parseCameraMode(c.camera);
+  parseGlBackend(c.gl, "render config 'gl'");
 }
 
-SceneRenderer::Options rendererOptions(const RenderConfig& c) {
+/// The context first: everything else creates GL objects in it.
+std::unique_ptr<RenderContext> makeContext(const RenderConfig& c, std::string& fallback_reason) {
+  validate(c);
+  auto context = makeRenderContext(parseGlBackend(c.gl), c.width_px, c.height_px, &fallback_reason);
+  context->makeCurrent();
+  return context;
+}
+
+SceneRenderer::Options rendererOptions(const RenderConfig& c, const RenderContext& context) {
   SceneRenderer::Options o;
+  o.target_framebuffer = context.framebuffer();
   o.width_px = c.width_px;
   o.height_px = c.height_px;
   o.antialias = !c.antialias         ? Antialias::None
@@ -47,7 +57,8 @@ SceneRenderer::Options rendererOptions(const RenderConfig& c) {
 struct FlightRecorder::Impl {
   RenderConfig config;
   SceneInfo scene;
-  OsmesaContext context;
+  std::string fallback_reason;  // why auto did not use EGL (empty if it did)
+  std::unique_ptr<RenderContext> context;
   SceneRenderer renderer;
   std::optional<Hud> hud;
   CameraRig rig;
@@ -62,12 +73,12 @@ struct FlightRecorder::Impl {
   std::unique_ptr<FrameWorker> worker;  // last: destroyed first (it uses encoder and writer)
 
   Impl(const RenderConfig& c, const SceneInfo& s)
-      : config((validate(c), c)),
+      : config(c),
         scene(s),
-        context(c.width_px, c.height_px),
-        renderer(rendererOptions(c), s),
+        context(makeContext(c, fallback_reason)),
+        renderer(rendererOptions(c, *context), s),
         rig(c, s) {
-    if (c.hud) hud.emplace(c.width_px, c.height_px, c.font_path);
+    if (c.hud) hud.emplace(c.width_px, c.height_px, c.font_path, context->framebuffer());
     if (!c.frames_dir.empty()) writer = std::make_unique<FrameWriter>(c.frames_dir);
     if (!c.video_path.empty()) {
       VideoEncoder::Options vo;
@@ -81,6 +92,13 @@ struct FlightRecorder::Impl {
       if (encoder) encoder->encode(img.rgba.data());
     });
   }
+  // The GL objects of renderer and HUD are deleted in this context, whichever is current now.
+  ~Impl() {
+    try {
+      context->makeCurrent();
+    } catch (...) {  // nothing better to do in a destructor
+    }
+  }
 };
 
 FlightRecorder::FlightRecorder(const RenderConfig& config, const SceneInfo& scene)
@@ -91,7 +109,7 @@ FlightRecorder::~FlightRecorder() = default;
 void FlightRecorder::addSample(const SimSample& s) {
   Impl& m = *impl_;
   if (m.finished) throw std::logic_error("FlightRecorder: addSample() after finish()");
-  m.context.makeCurrent();
+  m.context->makeCurrent();
   // History: blade angles (integrated over simulated time) and the trail.
   const double dt = m.last_t_s ? std::max(s.t_s - *m.last_t_s, 0.0) : 0.0;
   m.last_t_s = s.t_s;
@@ -112,10 +130,11 @@ void FlightRecorder::addSample(const SimSample& s) {
   frame.trail_W = m.trail_W;
   frame.rotor_angle_rad = m.rotor_angle_rad;
   frame.xz_backdrop = m.rig.mode() == CameraMode::Side || m.rig.mode() == CameraMode::SideOrtho;
+  frame.ghost = m.config.ghost;
   m.renderer.render(frame, camera);
-  if (m.hud) m.hud->draw(s, m.scene, camera, cameraModeName(m.rig.mode()));
+  if (m.hud) m.hud->draw(s, m.scene, camera, cameraModeName(m.rig.mode()), m.config.ghost);
   Image image = m.worker->acquire();
-  m.context.readFrame(image);
+  m.context->readFrame(image);
   m.worker->submit(std::move(image));
   m.last_camera = camera;
   ++m.rendered;
@@ -143,7 +162,13 @@ long FlightRecorder::lastTriangleCount() const {
   return impl_->renderer.lastTriangleCount();
 }
 std::string FlightRecorder::contextDescription() const {
-  return impl_->context.description();
+  return impl_->context->description();
+}
+const char* FlightRecorder::backendName() const {
+  return impl_->context->backendName();
+}
+const std::string& FlightRecorder::fallbackReason() const {
+  return impl_->fallback_reason;
 }
 
 }  // namespace slungsim

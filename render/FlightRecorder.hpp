@@ -43,6 +43,10 @@ class FlightRecorder {
   long lastTriangleCount() const;
   /// GL version / renderer string of the context.
   std::string contextDescription() const;
+  /// The GL back end in use: "egl" or "osmesa" (RenderConfig::gl = auto picks one).
+  const char* backendName() const;
+  /// With gl = auto on OSMesa: why EGL was not used; otherwise empty.
+  const std::string& fallbackReason() const;
 
   /// Blade rotation drawn per radian of real rotor rotation: real rotors turn ~1000 rad/s,
   /// which would alias at video rates; drawn blades turn at this fraction, signed and

@@ -20,7 +20,9 @@ class OsmesaContext final : public RenderContext {
   int width_px() const override { return width_; }
   int height_px() const override { return height_; }
   void readFrame(Image& out) override;
+  unsigned framebuffer() const override { return 0; }
   std::string description() const override { return description_; }
+  const char* backendName() const override { return "osmesa"; }
 
  private:
   void* context_ = nullptr;  // OSMesaContext (opaque; keeps GL/osmesa.h out of this header)

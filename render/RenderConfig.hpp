@@ -22,6 +22,8 @@ struct RenderConfig {
   int video_threads = 2;                   ///< encoder threads (0 = libav's choice)
   int trail_max_points = 2000;             ///< oldest trail points are dropped beyond this
   std::string font_path;                   ///< empty = the built-in DejaVuSans path
+  std::string gl = "auto";  ///< GL back end: auto (EGL if possible, else OSMesa) | egl | osmesa
+  bool ghost = false;       ///< a translucent vehicle at the reference position
 };
 
 }  // namespace slungsim

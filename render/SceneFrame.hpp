@@ -15,6 +15,7 @@ struct SceneFrame {
   std::span<const Eigen::Vector3d> trail_W;  ///< past vehicle positions, oldest first [m]
   std::array<double, 4> rotor_angle_rad{};   ///< drawn blade angle of each rotor about z_B
   bool xz_backdrop = false;  ///< draw a gridded x–z wall behind the vehicle (side views)
+  bool ghost = false;        ///< draw a translucent vehicle at the reference position
 };
 
 }  // namespace slungsim

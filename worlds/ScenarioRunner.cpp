@@ -12,6 +12,7 @@
 #include "engine/OutputFiles.hpp"
 #include "engine/RandomStreams.hpp"
 #include "engine/TelemetryCsvWriter.hpp"
+#include "worlds/SceneSummary.hpp"
 
 namespace slungsim {
 namespace {
@@ -194,6 +195,7 @@ std::string summaryJson(const Scenario& sc, const RunOutput& out,
   j["metrics"] = metrics;
   j["warnings"] = {{"controller_failsafe", out.result.controller_failsafe_count},
                    {"first_failsafe_time_s", number(out.result.first_failsafe_time_s)}};
+  j["scene"] = sceneSummary(sc);  // for `render --from` (worlds/SceneSummary.hpp)
   return j.dump(2) + "\n";
 }
 

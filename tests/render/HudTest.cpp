@@ -20,14 +20,30 @@ TEST(FontAtlasTest, RasterisesAsciiAndGreekWithFreeType) {
   EXPECT_THROW(FontAtlas("/nonexistent/font.ttf", 20), std::runtime_error);
 }
 
-TEST(HudTest, PanelShowsAlphaInDegrees) {
+TEST(HudTest, PanelShowsAlphaAndBetaInDegreesWindAndController) {
   SimSample s = test::makeSample(12.345, {0, 0, 2.5}, 0.1);
-  const auto lines = Hud::panelLines(s);
-  ASSERT_EQ(lines.size(), 5u);
+  s.beta_rad = -0.2;  // -11.459...°
+  const auto lines = Hud::panelLines(s, test::makeScene());
+  ASSERT_EQ(lines.size(), 7u);
   EXPECT_NE(lines[0].find("12.35 s"), std::string::npos);
   EXPECT_NE(lines[2].find("2.50 m"), std::string::npos);
+  EXPECT_NE(lines[3].find("α"), std::string::npos) << lines[3];
   EXPECT_NE(lines[3].find("+5.7°"), std::string::npos) << lines[3];
-  EXPECT_NE(lines[4].find("3.2 m/s"), std::string::npos) << lines[4];
+  EXPECT_NE(lines[4].find("β"), std::string::npos) << lines[4];
+  EXPECT_NE(lines[4].find("-11.5°"), std::string::npos) << lines[4];
+  EXPECT_NE(lines[5].find("3.2 m/s"), std::string::npos) << lines[5];  // |(-3, 1, 0)| = 3.16
+  EXPECT_NE(lines[6].find("smc"), std::string::npos) << lines[6];      // the scene's controller
+}
+
+TEST(HudTest, LegendNamesTrailReferenceAxesWindScaleAndGhost) {
+  const auto plain = Hud::legendLines(false);
+  const auto with_ghost = Hud::legendLines(true);
+  EXPECT_EQ(with_ghost.size(), plain.size() + 1);
+  std::string all;
+  for (const auto& l : with_ghost) all += l + "\n";
+  for (const char* word : {"trail", "reference", "x axis", "y axis", "wind", "10 m/s", "ghost"}) {
+    EXPECT_NE(all.find(word), std::string::npos) << word << " missing from\n" << all;
+  }
 }
 
 TEST(HudTest, DrawsTextPixels) {

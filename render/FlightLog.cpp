@@ -1,0 +1,222 @@
+#include "render/FlightLog.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "render/TelemetryRows.hpp"
+
+namespace slungsim {
+
+namespace {
+
+using Json = nlohmann::json;
+
+const Json& key(const Json& j, const std::string& path, const std::string& name,
+                const std::string& file) {
+  if (!j.is_object() || !j.contains(name)) {
+    throw FlightLogError(file + ": missing key '" + path + name +
+                         "' (summary.json written by an older slungsim? run the scenario again)");
+  }
+  return j.at(name);
+}
+
+double number(const Json& j, const std::string& path, const std::string& name,
+              const std::string& file) {
+  const Json& v = key(j, path, name, file);
+  if (!v.is_number() || !std::isfinite(v.get<double>())) {
+    throw FlightLogError(file + ": key '" + path + name + "': expected a finite number, got " +
+                         v.dump());
+  }
+  return v.get<double>();
+}
+
+std::string text(const Json& j, const std::string& name, const std::string& file) {
+  const Json& v = key(j, "", name, file);
+  if (!v.is_string()) throw FlightLogError(file + ": key '" + name + "': expected a string");
+  return v.get<std::string>();
+}
+
+/// The columns a sample is built from, by index; the optional ones may be absent.
+struct Columns {
+  std::size_t t, x, y, z, vx, vy, vz, roll, pitch, yaw, alpha, beta, f[4], x_ref, y_ref, z_ref,
+      mass_x, mass_y, mass_z, wind_x, wind_y, wind_z;
+  std::optional<std::size_t> alpha_dot, beta_dot, p, q, r, vx_ref, vy_ref, vz_ref, thrust;
+
+  explicit Columns(const TelemetryRows& rows) {
+    auto need = [&](const char* name, const char* why) { return rows.require(name, why); };
+    t = need("t", "time");
+    x = need("x", "vehicle position");
+    y = need("y", "vehicle position");
+    z = need("z", "vehicle position");
+    vx = need("vx", "vehicle velocity: the cameras lead with it");
+    vy = need("vy", "vehicle velocity: the cameras lead with it");
+    vz = need("vz", "vehicle velocity: the cameras lead with it");
+    roll = need("roll", "attitude");
+    pitch = need("pitch", "attitude");
+    yaw = need("yaw", "attitude");
+    alpha = need("alpha", "rod angle, shown in the HUD");
+    beta = need("beta", "rod angle, shown in the HUD");
+    const char* names[4] = {"f1", "f2", "f3", "f4"};
+    for (int i = 0; i < 4; ++i) f[i] = need(names[i], "rotor forces: blade speed");
+    x_ref = need("x_ref", "reference path");
+    y_ref = need("y_ref", "reference path");
+    z_ref = need("z_ref", "reference path");
+    mass_x = need("mass_x", "slung-mass position");
+    mass_y = need("mass_y", "slung-mass position");
+    mass_z = need("mass_z", "slung-mass position");
+    wind_x = need("wind_x", "wind at the vehicle: the wind arrow");
+    wind_y = need("wind_y", "wind at the vehicle: the wind arrow");
+    wind_z = need("wind_z", "wind at the vehicle: the wind arrow");
+    alpha_dot = rows.find("alpha_dot");
+    beta_dot = rows.find("beta_dot");
+    p = rows.find("p");
+    q = rows.find("q");
+    r = rows.find("r");
+    vx_ref = rows.find("vx_ref");
+    vy_ref = rows.find("vy_ref");
+    vz_ref = rows.find("vz_ref");
+    thrust = rows.find("thrust");
+  }
+};
+
+double opt(const std::vector<double>& v, const std::optional<std::size_t>& i) {
+  return i ? v[*i] : 0.0;
+}
+
+}  // namespace
+
+FlightLog::FlightLog(const std::string& run_dir)
+    : dir_(run_dir),
+      summary_path_((std::filesystem::path(run_dir) / "summary.json").string()),
+      telemetry_path_((std::filesystem::path(run_dir) / "telemetry.csv").string()) {
+  if (!std::filesystem::is_directory(run_dir)) {
+    throw FlightLogError("render --from " + run_dir + ": no such folder");
+  }
+  readSummary();
+  scanTelemetry();
+}
+
+void FlightLog::readSummary() {
+  const std::string& file = summary_path_;
+  if (!std::filesystem::is_regular_file(file)) {
+    throw FlightLogError(file +
+                         ": no such file (a run folder holds telemetry.csv and summary.json)");
+  }
+  std::ifstream in(file, std::ios::binary);
+  Json j;
+  try {
+    j = Json::parse(in);
+  } catch (const Json::exception& e) {
+    throw FlightLogError(file + ": not valid JSON (" + e.what() + ")");
+  }
+  scene_.scenario_name = text(j, "scenario", file);
+  status_ = text(j, "status", file);
+  log_rate_hz_ = number(key(j, "", "rates", file), "rates.", "log_hz", file);
+  if (!(log_rate_hz_ > 0.0)) throw FlightLogError(file + ": key 'rates.log_hz': expected > 0");
+  duration_s_ = number(j, "", "duration_requested_s", file);
+  const Json& s = key(j, "", "scene", file);
+  scene_.rod_length_m = number(s, "scene.", "rod_length_m", file);
+  scene_.arm_length_m = number(s, "scene.", "arm_length_m", file);
+  scene_.hinge_offset_m = number(s, "scene.", "hinge_offset_m", file);
+  scene_.mass_radius_m = number(s, "scene.", "bob_radius_m", file);
+  scene_.reference_yaw_rad = number(s, "scene.", "reference_yaw_rad", file);
+  thrust_coefficient_N_s2_ = number(s, "scene.", "thrust_coefficient_N_s2", file);
+  const Json& spins = key(s, "scene.", "rotor_spin_directions", file);
+  if (!spins.is_array() || spins.size() != 4) {
+    throw FlightLogError(file + ": key 'scene.rotor_spin_directions': expected 4 numbers");
+  }
+  for (int i = 0; i < 4; ++i) spin_[i] = spins[i].is_number() ? spins[i].get<int>() : 0;
+  const Json& label = key(s, "scene.", "controller_label", file);
+  scene_.controller_name = label.is_string() ? label.get<std::string>() : "";
+  if (!(scene_.rod_length_m > 0.0) || !(scene_.arm_length_m > 0.0)) {
+    throw FlightLogError(file + ": keys 'scene.rod_length_m' and 'scene.arm_length_m' must be > 0");
+  }
+}
+
+void FlightLog::scanTelemetry() {
+  TelemetryRows rows(telemetry_path_);
+  const Columns c(rows);
+  std::vector<double> v;
+  // The reference path at the live renderer's times: n + 1 points over the requested duration.
+  const int n = static_cast<int>(std::clamp(duration_s_ * 20.0, 2.0, 4000.0));
+  int next_point = 0;
+  std::vector<double> prev;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  while (rows.next(v)) {
+    const Eigen::Vector3d ref(v[c.x_ref], v[c.y_ref], v[c.z_ref]);
+    while (next_point <= n && duration_s_ * next_point / n <= v[c.t] + 1e-12) {
+      const double t = duration_s_ * next_point / n;
+      Eigen::Vector3d p = ref;
+      if (!prev.empty() && v[c.t] > prev[c.t]) {
+        const double w = std::clamp((t - prev[c.t]) / (v[c.t] - prev[c.t]), 0.0, 1.0);
+        p = (1.0 - w) * Eigen::Vector3d(prev[c.x_ref], prev[c.y_ref], prev[c.z_ref]) + w * ref;
+      }
+      if (p.allFinite()) scene_.reference_path_W.push_back(p);
+      ++next_point;
+    }
+    for (const Eigen::Vector3d& q : {Eigen::Vector3d(v[c.x], v[c.y], v[c.z]),
+                                     Eigen::Vector3d(v[c.mass_x], v[c.mass_y], v[c.mass_z])}) {
+      if (!q.allFinite()) continue;
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    prev = v;
+    ++rows_;
+  }
+  if (rows_ == 0) throw FlightLogError(telemetry_path_ + ": no rows after the header");
+  scene_.has_flight_extent = lo.x() <= hi.x();
+  if (scene_.has_flight_extent) {
+    scene_.flight_lo_W = lo;
+    scene_.flight_hi_W = hi;
+  }
+}
+
+void FlightLog::forEachSample(const std::function<bool(std::int64_t, const SimSample&)>& f) const {
+  TelemetryRows rows(telemetry_path_);
+  const Columns c(rows);
+  std::vector<double> v;
+  for (std::int64_t i = 0; rows.next(v); ++i) {
+    SimSample s;
+    s.tick = i;
+    s.t_s = v[c.t];
+    BodyKinematics& b = s.body;
+    b.p_vehicle_W = {v[c.x], v[c.y], v[c.z]};
+    b.v_vehicle_W = {v[c.vx], v[c.vy], v[c.vz]};
+    s.roll_rad = v[c.roll];
+    s.pitch_rad = v[c.pitch];
+    s.yaw_rad = v[c.yaw];
+    s.q_WB = Eigen::AngleAxisd(s.yaw_rad, Eigen::Vector3d::UnitZ()) *
+             Eigen::AngleAxisd(s.pitch_rad, Eigen::Vector3d::UnitY()) *
+             Eigen::AngleAxisd(s.roll_rad, Eigen::Vector3d::UnitX());
+    b.R_WB = s.q_WB.toRotationMatrix();
+    b.w_B = {opt(v, c.p), opt(v, c.q), opt(v, c.r)};
+    b.rod_length_m = scene_.rod_length_m;
+    b.p_hinge_W = b.p_vehicle_W + b.R_WB * Eigen::Vector3d(0, 0, -scene_.hinge_offset_m);
+    b.p_mass_W = {v[c.mass_x], v[c.mass_y], v[c.mass_z]};
+    const Eigen::Vector3d rod = b.p_mass_W - b.p_hinge_W;
+    if (rod.norm() > 1e-12) b.rod_dir_W = rod.normalized();
+    b.p_rod_mid_W = b.p_hinge_W + 0.5 * rod;
+    s.alpha_rad = v[c.alpha];
+    s.beta_rad = v[c.beta];
+    s.alpha_rate_rad_s = opt(v, c.alpha_dot);
+    s.beta_rate_rad_s = opt(v, c.beta_dot);
+    s.command.thrust_N = opt(v, c.thrust);
+    const double kf = thrust_coefficient_N_s2_;
+    for (int k = 0; k < 4; ++k) {
+      const double force = v[c.f[k]];
+      s.rotor_thrust_N[k] = force;
+      s.rotor_speed_rad_s[k] = spin_[k] * (kf > 0 ? std::sqrt(std::max(0.0, force) / kf) : 0.0);
+    }
+    s.reference.p_W = {v[c.x_ref], v[c.y_ref], v[c.z_ref]};
+    s.reference.v_W = {opt(v, c.vx_ref), opt(v, c.vy_ref), opt(v, c.vz_ref)};
+    s.reference.yaw_rad = scene_.reference_yaw_rad;
+    s.aero.wind_vehicle_W = {v[c.wind_x], v[c.wind_y], v[c.wind_z]};
+    if (!f(i, s)) return;
+  }
+}
+
+}  // namespace slungsim

@@ -1,0 +1,57 @@
+#pragma once
+// A finished run read back for rendering (`slungsim render --from DIR`): DIR/summary.json (names,
+// log rate, duration and its "scene" block: geometry, rotor constants) and DIR/telemetry.csv,
+// whose rows become SimSamples again: pose from x,y,z and the ZYX angles roll,pitch,yaw; the
+// hinge from the pose and the hinge offset; the mass from mass_x..z; rotor speeds from f1..f4
+// (spin * sqrt(f / k)); wind at the vehicle; the reference. Everything is checked when the log is
+// opened — one streaming pass over every row — so a bad file is reported before anything is
+// rendered or written; the rows are then streamed again for rendering (memory does not grow
+// with the length of the run).
+
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "engine/SimSample.hpp"
+#include "render/SceneInfo.hpp"
+
+namespace slungsim {
+
+/// A run folder that cannot be replayed: missing folder or file, a JSON error, a missing key or
+/// column, a bad number, a truncated row. The message names the file (and line and column).
+class FlightLogError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+class FlightLog {
+ public:
+  /// Opens and checks DIR. Throws FlightLogError.
+  explicit FlightLog(const std::string& run_dir);
+
+  /// Names, geometry, the reference path (sampled as the live renderer samples it: 20 per
+  /// second of the requested duration, interpolated between rows) and the flight's extent.
+  const SceneInfo& scene() const { return scene_; }
+  double logRate_hz() const { return log_rate_hz_; }
+  std::int64_t rows() const { return rows_; }
+  const std::string& dir() const { return dir_; }
+  const std::string& status() const { return status_; }
+
+  /// Streams the rows as samples: f(row index, sample); f returns false to stop early.
+  void forEachSample(const std::function<bool(std::int64_t, const SimSample&)>& f) const;
+
+ private:
+  void readSummary();
+  void scanTelemetry();
+
+  std::string dir_, summary_path_, telemetry_path_;
+  SceneInfo scene_;
+  double log_rate_hz_ = 0.0, duration_s_ = 0.0;
+  double thrust_coefficient_N_s2_ = 0.0;
+  std::array<int, 4> spin_{};
+  std::string status_;
+  std::int64_t rows_ = 0;
+};
+
+}  // namespace slungsim

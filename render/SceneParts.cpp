@@ -1,0 +1,167 @@
+#include "render/SceneParts.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace slungsim {
+
+namespace {
+
+constexpr double kReferenceArm_m = 0.16;  // the parts' sizes below are drawn for this arm length
+
+Eigen::Matrix4d trs(const Eigen::Vector3d& t, const Eigen::Matrix3d& R, const Eigen::Vector3d& s) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.block<3, 3>(0, 0) = R * s.asDiagonal();
+  m.block<3, 1>(0, 3) = t;
+  return m;
+}
+
+/// A part along the segment a -> b (the unit primitive's z axis), diameter `diameter`.
+Eigen::Matrix4d segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double diameter,
+                        bool centred) {
+  const Eigen::Vector3d d = b - a;
+  const double len = std::max(d.norm(), 1e-6);
+  const Eigen::Matrix3d R =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d / len).toRotationMatrix();
+  return trs(centred ? Eigen::Vector3d(0.5 * (a + b)) : a, R,
+             Eigen::Vector3d(diameter, diameter, len));
+}
+
+MeshInstance inst(const Eigen::Matrix4d& m, const Eigen::Vector4f& rgba, float unlit = 0.0f) {
+  MeshInstance i;
+  i.model_W = m.cast<float>();
+  i.rgba = rgba;
+  i.unlit = unlit;
+  return i;
+}
+
+/// Rotor i's hub in the body frame ("+" layout: f1 +y, f2 -y, f3 -x, f4 +x as the mixer).
+std::array<Eigen::Vector3d, 4> rotorPositions_B(double d) {
+  return {Eigen::Vector3d(0, d, 0), Eigen::Vector3d(0, -d, 0), Eigen::Vector3d(-d, 0, 0),
+          Eigen::Vector3d(d, 0, 0)};
+}
+
+/// The frame (shell, arms) at pose (p, R) with colours scaled by `alpha`.
+void addFrame(std::vector<MeshInstance>& boxes, std::vector<MeshInstance>* spheres,
+              const Eigen::Vector3d& p, const Eigen::Matrix3d& R, double d, float alpha) {
+  const double sc = d / kReferenceArm_m;
+  auto body = [&](const Eigen::Vector3d& t_B, const Eigen::Vector3d& size) {
+    return trs(p + R * t_B, R, size);
+  };
+  const Eigen::Vector4f dark(0.16f, 0.17f, 0.19f, alpha), shell(0.25f, 0.28f, 0.33f, alpha);
+  if (spheres)
+    spheres->push_back(inst(body({0, 0, 0}, Eigen::Vector3d(0.11, 0.09, 0.05) * sc), shell));
+  boxes.push_back(inst(body({0, 0, 0.022 * sc}, Eigen::Vector3d(0.07, 0.05, 0.012) * sc),
+                       Eigen::Vector4f(0.95f, 0.45f, 0.10f, alpha)));
+  boxes.push_back(inst(body({0, 0, 0}, {2.0 * d, 0.016 * sc, 0.012 * sc}), dark));
+  boxes.push_back(inst(body({0, 0, 0}, {0.016 * sc, 2.0 * d, 0.012 * sc}), dark));
+}
+
+}  // namespace
+
+void SceneParts::clear() {
+  for (auto* list :
+       {&boxes, &cylinders, &spheres, &cones, &discs, &ghost_boxes, &ghost_cylinders}) {
+    list->clear();
+  }
+}
+
+void addVehicle(SceneParts& parts, const SimSample& s, const SceneInfo& scene,
+                const std::array<double, 4>& rotor_angle_rad) {
+  const Eigen::Matrix3d R = s.q_WB.toRotationMatrix();
+  const Eigen::Vector3d p = s.body.p_vehicle_W;
+  const double d = scene.arm_length_m, sc = d / kReferenceArm_m;
+  auto body = [&](const Eigen::Vector3d& t_B, const Eigen::Matrix3d& R_B,
+                  const Eigen::Vector3d& size) { return trs(p + R * t_B, R * R_B, size); };
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  addFrame(parts.boxes, &parts.spheres, p, R, d, 1.0f);
+  const auto rotor_B = rotorPositions_B(d);
+  const double prop_r = 0.42 * d;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector4f hub = i == 3 ? Eigen::Vector4f(0.85f, 0.15f, 0.10f, 1.0f)
+                                       : Eigen::Vector4f(0.40f, 0.42f, 0.45f, 1.0f);
+    parts.cylinders.push_back(inst(body(rotor_B[i] + Eigen::Vector3d(0, 0, 0.012 * sc), I,
+                                        Eigen::Vector3d(0.03, 0.03, 0.032) * sc),
+                                   hub));
+    const Eigen::Matrix3d spin =
+        Eigen::AngleAxisd(rotor_angle_rad[i], Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    parts.boxes.push_back(inst(body(rotor_B[i] + Eigen::Vector3d(0, 0, 0.03 * sc), spin,
+                                    {2.0 * prop_r, 0.016 * sc, 0.003 * sc}),
+                               Eigen::Vector4f(0.92f, 0.92f, 0.95f, 1.0f)));
+    const double w = std::abs(s.rotor_speed_rad_s[i]);
+    const float alpha = static_cast<float>(0.06 + 0.22 * std::min(w / 1000.0, 1.0));
+    parts.discs.push_back(inst(body(rotor_B[i] + Eigen::Vector3d(0, 0, 0.03 * sc), I,
+                                    {2.0 * prop_r, 2.0 * prop_r, 0.002 * sc}),
+                               Eigen::Vector4f(0.85f, 0.88f, 0.95f, alpha)));
+  }
+}
+
+void addPayload(SceneParts& parts, const SimSample& s, const SceneInfo& scene, double mass_radius_m,
+                const PartStyle& style) {
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  const double sc = scene.arm_length_m / kReferenceArm_m;
+  const Eigen::Vector3d hinge = s.body.p_hinge_W, mass = s.body.p_mass_W;
+  parts.spheres.push_back(inst(trs(hinge, I, Eigen::Vector3d::Constant(0.022 * sc)),
+                               Eigen::Vector4f(0.25f, 0.28f, 0.33f, 1.0f)));
+  parts.cylinders.push_back(
+      inst(segment(hinge, mass, 0.008, true), Eigen::Vector4f(0.72f, 0.72f, 0.75f, 1.0f)));
+  const Eigen::Matrix4d ball = trs(mass, I, Eigen::Vector3d::Constant(2.0 * mass_radius_m));
+  if (style.mass_marker) {
+    const Eigen::Vector3f& c = style.mass_marker_rgb;
+    parts.spheres.push_back(inst(ball, Eigen::Vector4f(c.x(), c.y(), c.z(), 1.0f), 1.0f));
+  } else {
+    parts.spheres.push_back(inst(ball, Eigen::Vector4f(0.95f, 0.62f, 0.12f, 1.0f)));
+  }
+}
+
+WindArrow windArrow(const SimSample& s, const SceneInfo& scene) {
+  WindArrow a;
+  const Eigen::Vector3d wind = s.aero.wind_vehicle_W;
+  a.speed_m_s = wind.norm();
+  if (!(a.speed_m_s > 0.05) || !wind.allFinite() || !s.body.p_vehicle_W.allFinite()) return a;
+  a.visible = true;
+  a.saturated = a.speed_m_s > kWindArrowFullSpeed_m_s;
+  const double full_m = kWindArrowArms * scene.arm_length_m;
+  const double len =
+      full_m * std::min(a.speed_m_s, kWindArrowFullSpeed_m_s) / kWindArrowFullSpeed_m_s;
+  const Eigen::Vector3d dir = wind / a.speed_m_s;
+  // Centred above the vehicle, clear of the rotors.
+  const Eigen::Vector3d centre =
+      s.body.p_vehicle_W +
+      Eigen::Vector3d(0, 0, 1.4 * scene.arm_length_m + 0.5 * scene.rod_length_m);
+  a.tail_W = centre - 0.5 * len * dir;
+  a.tip_W = centre + 0.5 * len * dir;
+  return a;
+}
+
+void addWindArrow(SceneParts& parts, const SimSample& s, const SceneInfo& scene) {
+  const WindArrow a = windArrow(s, scene);
+  if (!a.visible) return;
+  const double sc = scene.arm_length_m / kReferenceArm_m;
+  const Eigen::Vector3d d = a.tip_W - a.tail_W;
+  const double len = d.norm();
+  const double head = std::min(0.10 * sc, 0.4 * len);
+  const Eigen::Vector3d dir = d / std::max(len, 1e-9);
+  const Eigen::Vector3d b = a.tip_W - head * dir;
+  const Eigen::Vector4f col(0.15f, 0.70f, 0.95f, 1.0f);
+  parts.cylinders.push_back(inst(segment(a.tail_W, b, 0.018 * sc, true), col));
+  parts.cones.push_back(inst(segment(b, a.tip_W, 0.06 * sc, false), col));
+}
+
+void addGhost(SceneParts& parts, const SimSample& s, const SceneInfo& scene) {
+  const Eigen::Vector3d p = s.reference.p_W;
+  if (!p.allFinite()) return;
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(s.reference.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const double d = scene.arm_length_m, sc = d / kReferenceArm_m;
+  constexpr float kAlpha = 0.35f;
+  addFrame(parts.ghost_boxes, nullptr, p, R, d, kAlpha);
+  for (const Eigen::Vector3d& r_B : rotorPositions_B(d)) {
+    parts.ghost_cylinders.push_back(inst(
+        trs(p + R * (r_B + Eigen::Vector3d(0, 0, 0.03 * sc)), R, {0.84 * d, 0.84 * d, 0.002 * sc}),
+        Eigen::Vector4f(0.55f, 0.80f, 1.0f, kAlpha)));
+  }
+}
+
+}  // namespace slungsim
