@@ -21,6 +21,12 @@ std::string format(const char* fmt, double v) {
   return buf;
 }
 
+/// Degrees to one decimal with a sign, "+0.0" for anything that rounds to zero (never "-0.0").
+double tenthsDeg(double rad) {
+  const double tenths = std::round(rad * 1800.0 / std::numbers::pi);
+  return tenths == 0.0 ? 0.0 : tenths / 10.0;
+}
+
 Eigen::Vector4f opaque(const Eigen::Vector3f& c) {
   return {c.x(), c.y(), c.z(), 1.0f};
 }
@@ -36,12 +42,11 @@ std::string Hud::defaultFontPath() {
 }
 
 std::vector<std::string> Hud::panelLines(const SimSample& s, const SceneInfo& scene) {
-  const double deg = 180.0 / std::numbers::pi;
   return {format("t       %.2f s", s.t_s),
           format("speed  %.2f m/s", s.body.v_vehicle_W.norm()),
           format("alt      %.2f m", s.body.p_vehicle_W.z()),
-          format("α        %+.1f°", s.alpha_rad * deg),
-          format("β        %+.1f°", s.beta_rad * deg),
+          format("α        %+.1f°", tenthsDeg(s.alpha_rad)),
+          format("β        %+.1f°", tenthsDeg(s.beta_rad)),
           format("wind   %.1f m/s", s.aero.wind_vehicle_W.norm()),
           "ctrl    " + (scene.controller_name.empty() ? std::string("?") : scene.controller_name)};
 }

@@ -100,6 +100,28 @@ TEST(FlightRecorderTest, RejectsBadConfig) {
   EXPECT_THROW(FlightRecorder(cfg, test::makeScene()), std::invalid_argument);
 }
 
+TEST(FlightRecorderTest, UsesTheRequestedGlBackEnd) {
+  for (const char* gl : {"egl", "osmesa", "auto"}) {
+    RenderConfig cfg = smallConfig();
+    cfg.gl = gl;
+    FlightRecorder rec(cfg, test::makeScene());
+    rec.addSample(test::flightSample(0, cfg.fps));
+    rec.finish();
+    // auto is EGL on this machine (surfaceless Mesa); it says why if it fell back.
+    EXPECT_STREQ(rec.backendName(), std::string(gl) == "osmesa" ? "osmesa" : "egl")
+        << gl << ": " << rec.fallbackReason();
+    EXPECT_NE(rec.contextDescription().find("Core Profile"), std::string::npos);
+  }
+  RenderConfig cfg = smallConfig();
+  cfg.gl = "vulkan";
+  try {
+    FlightRecorder rec(cfg, test::makeScene());
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'vulkan'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(FlightRecorderTest, EveryCameraAndMsaaRender) {
   for (const char* camera : {"chase", "side", "side-ortho", "fixed"}) {
     RenderConfig cfg = smallConfig();

@@ -33,6 +33,12 @@ TEST(HudTest, PanelShowsAlphaAndBetaInDegreesWindAndController) {
   EXPECT_NE(lines[4].find("-11.5°"), std::string::npos) << lines[4];
   EXPECT_NE(lines[5].find("3.2 m/s"), std::string::npos) << lines[5];  // |(-3, 1, 0)| = 3.16
   EXPECT_NE(lines[6].find("smc"), std::string::npos) << lines[6];      // the scene's controller
+  // A negative zero (or -0.00001) is shown as +0.0, not as a flickering -0.0.
+  s.alpha_rad = -0.0;
+  s.beta_rad = -1e-5;
+  const auto zero = Hud::panelLines(s, test::makeScene());
+  EXPECT_NE(zero[3].find("+0.0°"), std::string::npos) << zero[3];
+  EXPECT_NE(zero[4].find("+0.0°"), std::string::npos) << zero[4];
 }
 
 TEST(HudTest, LegendNamesTrailReferenceAxesWindScaleAndGhost) {

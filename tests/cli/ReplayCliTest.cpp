@@ -1,0 +1,186 @@
+// slungsim render --from RUN_DIR (a run rendered from its telemetry alone) and the GL back end
+// choice (--gl, SLUNGSIM_GL), end to end through the binary.
+//
+// Replay = live: a run rendered live with one frame per log row (--fps = log rate) and the same
+// run replayed give the same frames within kTolerance grey levels per channel and pixel (the
+// replay rebuilds the attitude from the logged roll/pitch/yaw, so the last bits of the pose
+// differ; everything else is the same data through the same FlightRecorder).
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "cli/CliTestSupport.hpp"
+#include "render/PngReader.hpp"
+#include "render/VideoProbe.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using slungsim::testing::CliResult;
+using slungsim::testing::readFile;
+using slungsim::testing::runCli;
+using slungsim::testing::runShell;
+using slungsim::testing::TempDir;
+
+constexpr int kTolerance = 3;
+const std::string kSmall = " --width 320 --height 180 ";
+
+std::string q(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
+
+std::string frameName(int k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%06d.png", k);
+  return name;
+}
+
+int countPngs(const fs::path& dir) {
+  int n = 0;
+  if (!fs::is_directory(dir)) return 0;
+  for (const auto& e : fs::directory_iterator(dir)) n += e.path().extension() == ".png";
+  return n;
+}
+
+/// A 1 s crosswind-hover run rendered live at the 100 Hz log rate (101 frames), with the ghost.
+CliResult liveRun(const fs::path& dir) {
+  return runCli("render crosswind-hover --set duration_s=1 --out " + q(dir) + kSmall +
+                "--fps 100 --frames --no-video --ghost");
+}
+
+TEST(ReplayCliTest, ReplayAtTheLogRateGivesTheLiveFrames) {
+  TempDir tmp("replay-equal");
+  const fs::path live = tmp.path / "live", replay = tmp.path / "replay";
+  const CliResult a = liveRun(live);
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const CliResult b = runCli("render --from " + q(live) + " --out " + q(replay) + kSmall +
+                             "--fps 100 --frames --no-video --ghost");
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  ASSERT_EQ(countPngs(live / "frames"), 101);
+  ASSERT_EQ(countPngs(replay / "frames"), 101);
+  int worst = 0;
+  for (int k = 0; k < 101; ++k) {
+    const auto x = slungsim::readPng((live / "frames" / frameName(k)).string());
+    const auto y = slungsim::readPng((replay / "frames" / frameName(k)).string());
+    const auto d = slungsim::compareImages(x, y, kTolerance);
+    worst = std::max(worst, d.max_channel_diff);
+    EXPECT_EQ(d.pixels_over_tolerance, 0)
+        << frameName(k) << ": max difference " << d.max_channel_diff;
+  }
+  RecordProperty("max_channel_difference", worst);
+  // The frames are not all alike (the comparison can fail): the first and last differ.
+  const auto first = slungsim::readPng((replay / "frames" / frameName(0)).string());
+  const auto last = slungsim::readPng((replay / "frames" / frameName(100)).string());
+  EXPECT_GT(slungsim::compareImages(first, last, kTolerance).pixels_over_tolerance, 100);
+  // Replay runs no physics and leaves the run's files alone.
+  EXPECT_FALSE(fs::exists(replay / "telemetry.csv"));
+  EXPECT_FALSE(fs::exists(replay / "summary.json"));
+}
+
+TEST(ReplayCliTest, ReplayWritesTheVideoIntoTheRunFolderAtTheDefaultRate) {
+  TempDir tmp("replay-video");
+  const fs::path run = tmp.path / "run";
+  ASSERT_EQ(runCli("run hover --set duration_s=1 --out " + q(run)).exit_code, 0);
+  const std::string telemetry = readFile(run / "telemetry.csv");
+  const CliResult r = runCli("render --from " + q(run) + kSmall);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const slungsim::VideoProbe p = slungsim::VideoProbe::probe((run / "flight.mp4").string());
+  EXPECT_EQ(p.frames_decoded, 26);  // 100 Hz log, 25 fps: every 4th of 101 rows
+  EXPECT_NEAR(p.fps, 25.0, 1e-6);
+  EXPECT_EQ(p.width_px, 320);
+  EXPECT_EQ(readFile(run / "telemetry.csv"), telemetry);
+  EXPECT_NE(r.output.find("every 4 rows of the 100 Hz log"), std::string::npos) << r.output;
+}
+
+/// Runs `render --from run --out out` and checks: exit 2, the message names every word, and
+/// nothing was created under `out`.
+void expectBadRun(const fs::path& run, const fs::path& out,
+                  std::initializer_list<const char*> words, const std::string& extra = "") {
+  const CliResult r =
+      runCli("render --from " + q(run) + " --out " + q(out) + kSmall + "--frames " + extra);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  for (const char* w : words)
+    EXPECT_NE(r.output.find(w), std::string::npos) << w << ": " << r.output;
+  EXPECT_FALSE(fs::exists(out)) << r.output;
+}
+
+TEST(ReplayCliTest, ABadRunFolderIsBadInputNamingTheFileAndNothingIsWritten) {
+  TempDir tmp("replay-bad");
+  const fs::path run = tmp.path / "run", out = tmp.path / "out";
+  ASSERT_EQ(runCli("run hover --set duration_s=0.3 --out " + q(run)).exit_code, 0);
+  const std::string csv = readFile(run / "telemetry.csv");
+  const std::string summary = readFile(run / "summary.json");
+
+  expectBadRun(tmp.path / "nope", out, {"nope", "no such folder"});
+  expectBadRun(run, out, {"--fps", "log rate", "100 Hz"}, "--fps 7");
+
+  std::string renamed = csv;
+  renamed.replace(renamed.find("mass_x"), 6, "mass_q");
+  std::ofstream(run / "telemetry.csv", std::ios::binary) << renamed;
+  expectBadRun(run, out, {"telemetry.csv", "missing column 'mass_x'"});
+
+  std::ofstream(run / "telemetry.csv", std::ios::binary) << csv.substr(0, csv.size() / 2);
+  expectBadRun(run, out, {"telemetry.csv:", "truncated"});
+
+  std::ofstream(run / "telemetry.csv", std::ios::binary) << csv;
+  fs::remove(run / "summary.json");
+  expectBadRun(run, out, {"summary.json", "no such file"});
+  std::ofstream(run / "summary.json") << summary.substr(0, summary.size() / 2);
+  expectBadRun(run, out, {"summary.json", "not valid JSON"});
+}
+
+TEST(ReplayCliTest, ScenarioAndFromTogetherOrNeitherAreUsageErrors) {
+  TempDir tmp("replay-usage");
+  const fs::path out = tmp.path / "out";
+  for (const std::string& args :
+       {"render hover --from " + q(tmp.path) + " --out " + q(out),
+        "render --from " + q(tmp.path) + " --set duration_s=1 --out " + q(out),
+        "render --out " + q(out)}) {
+    const CliResult r = runCli(args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.output;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+}
+
+TEST(ReplayCliTest, GlBackEndComesFromTheFlagThenTheEnvironment) {
+  TempDir tmp("replay-gl");
+  const fs::path run = tmp.path / "run";
+  ASSERT_EQ(runCli("run hover --set duration_s=0.2 --out " + q(run)).exit_code, 0);
+  const std::string replay = " render --from " + q(run) + kSmall + "--fps 25 ";
+  const std::string cli = std::string(SLUNGSIM_CLI_PATH);
+  auto withEnv = [&](const std::string& env, const std::string& args) {
+    return runShell("env " + env + " " + cli + args + " 2>&1");
+  };
+  EXPECT_NE(withEnv("-u SLUNGSIM_GL", replay).output.find("GL egl"), std::string::npos)
+      << "auto picks EGL here";
+  EXPECT_NE(withEnv("-u SLUNGSIM_GL", replay + "--gl osmesa").output.find("GL osmesa"),
+            std::string::npos);
+  EXPECT_NE(withEnv("SLUNGSIM_GL=osmesa", replay).output.find("GL osmesa"), std::string::npos);
+  EXPECT_NE(withEnv("SLUNGSIM_GL=osmesa", replay + "--gl egl").output.find("GL egl"),
+            std::string::npos)
+      << "the flag wins";
+  // The live render reports its back end the same way.
+  const CliResult live = withEnv("SLUNGSIM_GL=osmesa", " render hover --set duration_s=0.1 --out " +
+                                                           q(tmp.path / "live") + kSmall);
+  EXPECT_EQ(live.exit_code, 0) << live.output;
+  EXPECT_NE(live.output.find("GL osmesa"), std::string::npos) << live.output;
+
+  const fs::path out = tmp.path / "out";
+  const CliResult bad_flag = runCli("render hover --gl vulkan --out " + q(out));
+  EXPECT_EQ(bad_flag.exit_code, 2) << bad_flag.output;
+  EXPECT_NE(bad_flag.output.find("--gl"), std::string::npos) << bad_flag.output;
+  EXPECT_NE(bad_flag.output.find("'vulkan'"), std::string::npos) << bad_flag.output;
+  const CliResult bad_env = withEnv("SLUNGSIM_GL=bogus", " render hover --out " + q(out));
+  EXPECT_EQ(bad_env.exit_code, 2) << bad_env.output;
+  EXPECT_NE(bad_env.output.find("SLUNGSIM_GL"), std::string::npos) << bad_env.output;
+  EXPECT_NE(bad_env.output.find("'bogus'"), std::string::npos) << bad_env.output;
+  const CliResult bad_run =
+      runCli("run hover --video " + q(out / "v.mp4") + " --gl x --out " + q(out));
+  EXPECT_EQ(bad_run.exit_code, 2) << bad_run.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace

@@ -1,0 +1,214 @@
+// FlightLog reads a run folder back: the run is written here with the engine's own CSV writer
+// (appendCsvRow) and a summary with a "scene" block, and the samples read back are checked
+// against the pose, hinge and rotor speeds computed here from first principles.
+
+#include "render/FlightLog.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <fstream>
+
+#include "RenderTestUtil.hpp"
+#include "engine/Telemetry.hpp"
+#include "render/FlightReplay.hpp"
+
+namespace slungsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kHingeOffset_m = 0.05, kKf = 2.0e-6;
+
+std::string summaryText() {
+  return R"json({"scenario": "unit-run", "status": "completed", "duration_requested_s": 1.0,
+    "rates": {"physics_hz": 1000, "log_hz": 10},
+    "scene": {"rod_length_m": 0.3, "arm_length_m": 0.2, "hinge_offset_m": 0.05,
+              "bob_radius_m": 0.04, "thrust_coefficient_N_s2": 2e-06,
+              "rotor_spin_directions": [-1, -1, 1, 1], "reference_yaw_rad": 0.25,
+              "controller_label": "pid-cascade (soft)"}})json";
+}
+
+SimSample rowSample(int k) {
+  SimSample s;
+  s.t_s = 0.1 * k;
+  s.body.p_vehicle_W = Eigen::Vector3d(1.0 + k, -0.5 * k, 2.0);
+  s.body.v_vehicle_W = Eigen::Vector3d(10.0, -5.0, 0.0);
+  s.roll_rad = 0.1;
+  s.pitch_rad = -0.2 + 0.01 * k;
+  s.yaw_rad = 0.3;
+  s.alpha_rad = 0.05 * k;
+  s.beta_rad = -0.01 * k;
+  s.body.p_mass_W = s.body.p_vehicle_W + Eigen::Vector3d(0.1, 0.0, -0.28);
+  s.rotor_thrust_N = {1.0, 2.0, 0.0, -0.5};  // a negative force is drawn as a stopped rotor
+  s.reference.p_W = Eigen::Vector3d(0.5 * k, 0.0, 2.0);
+  s.aero.wind_vehicle_W = Eigen::Vector3d(-16.0, 0.0, 0.0);
+  return s;
+}
+
+/// A run folder with `rows` rows of rowSample(k).
+void writeRun(const fs::path& dir, int rows) {
+  fs::create_directories(dir);
+  std::ofstream(dir / "summary.json") << summaryText();
+  std::string csv;
+  appendCsvHeader(csv);
+  for (int k = 0; k < rows; ++k) appendCsvRow(csv, rowSample(k));
+  std::ofstream(dir / "telemetry.csv", std::ios::binary) << csv;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(FlightLogTest, RowsBecomeTheSamplesThatWereLogged) {
+  test::TempDir dir("log_roundtrip");
+  writeRun(dir.path, 11);
+  const FlightLog log(dir.path.string());
+  EXPECT_EQ(log.rows(), 11);
+  EXPECT_DOUBLE_EQ(log.logRate_hz(), 10.0);
+  EXPECT_EQ(log.scene().scenario_name, "unit-run");
+  EXPECT_EQ(log.scene().controller_name, "pid-cascade (soft)");
+  EXPECT_DOUBLE_EQ(log.scene().rod_length_m, 0.3);
+  EXPECT_DOUBLE_EQ(log.scene().mass_radius_m, 0.04);
+  int seen = 0;
+  log.forEachSample([&](std::int64_t i, const SimSample& s) {
+    const SimSample want = rowSample(static_cast<int>(i));
+    EXPECT_DOUBLE_EQ(s.t_s, want.t_s);
+    EXPECT_EQ(s.body.p_vehicle_W, want.body.p_vehicle_W);
+    EXPECT_EQ(s.body.p_mass_W, want.body.p_mass_W);
+    // ZYX: R = Rz(yaw) Ry(pitch) Rx(roll), written out.
+    const double cr = std::cos(want.roll_rad), sr = std::sin(want.roll_rad);
+    const double cp = std::cos(want.pitch_rad), sp = std::sin(want.pitch_rad);
+    const double cy = std::cos(want.yaw_rad), sy = std::sin(want.yaw_rad);
+    Eigen::Matrix3d R;
+    R << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,  //
+        sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,   //
+        -sp, cp * sr, cp * cr;
+    EXPECT_LT((s.q_WB.toRotationMatrix() - R).norm(), 1e-12);
+    // The hinge sits hinge_offset below the CoM along body -z.
+    const Eigen::Vector3d hinge = want.body.p_vehicle_W - kHingeOffset_m * R.col(2);
+    EXPECT_LT((s.body.p_hinge_W - hinge).norm(), 1e-12);
+    // Rotor speed = spin * sqrt(f / k); a negative force is a stopped rotor.
+    EXPECT_NEAR(s.rotor_speed_rad_s[0], -std::sqrt(1.0 / kKf), 1e-9);
+    EXPECT_NEAR(s.rotor_speed_rad_s[1], -std::sqrt(2.0 / kKf), 1e-9);
+    EXPECT_EQ(s.rotor_speed_rad_s[2], 0.0);
+    EXPECT_EQ(s.rotor_speed_rad_s[3], 0.0);
+    EXPECT_EQ(s.aero.wind_vehicle_W, want.aero.wind_vehicle_W);
+    EXPECT_EQ(s.reference.p_W, want.reference.p_W);
+    EXPECT_DOUBLE_EQ(s.reference.yaw_rad, 0.25);
+    EXPECT_DOUBLE_EQ(s.alpha_rad, want.alpha_rad);
+    EXPECT_DOUBLE_EQ(s.beta_rad, want.beta_rad);
+    ++seen;
+    return true;
+  });
+  EXPECT_EQ(seen, 11);
+}
+
+TEST(FlightLogTest, ReferencePathAndFlightExtentComeFromTheRows) {
+  test::TempDir dir("log_extent");
+  writeRun(dir.path, 11);  // t = 0..1 s, the requested duration
+  const FlightLog log(dir.path.string());
+  const SceneInfo& scene = log.scene();
+  // 20 points per second of the duration (+1), interpolated: x_ref = 5 t.
+  ASSERT_EQ(scene.reference_path_W.size(), 21u);
+  for (std::size_t i = 0; i < 21; ++i) {
+    EXPECT_NEAR(scene.reference_path_W[i].x(), 5.0 * 0.05 * i, 1e-9) << i;
+  }
+  ASSERT_TRUE(scene.has_flight_extent);
+  EXPECT_DOUBLE_EQ(scene.flight_lo_W.x(), 1.0);
+  EXPECT_DOUBLE_EQ(scene.flight_hi_W.x(), 11.1);  // the mass at the last row
+  EXPECT_DOUBLE_EQ(scene.flight_lo_W.y(), -5.0);
+  EXPECT_DOUBLE_EQ(scene.flight_lo_W.z(), 2.0 - 0.28);
+}
+
+/// The message of the FlightLogError that opening `dir` throws ("" if none).
+std::string openError(const fs::path& dir) {
+  try {
+    FlightLog log(dir.string());
+  } catch (const FlightLogError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expectMentions(const std::string& message, std::initializer_list<const char*> words) {
+  EXPECT_FALSE(message.empty()) << "no error";
+  for (const char* w : words) EXPECT_NE(message.find(w), std::string::npos) << w << ": " << message;
+}
+
+TEST(FlightLogTest, BadRunFoldersAreErrorsNamingTheFileAndTheColumn) {
+  test::TempDir dir("log_errors");
+  expectMentions(openError(dir.path / "missing"), {"missing", "no such folder"});
+
+  const fs::path run = dir.path / "run";
+  writeRun(run, 5);
+  fs::remove(run / "summary.json");
+  expectMentions(openError(run), {"summary.json", "no such file"});
+
+  writeRun(run, 5);
+  std::ofstream(run / "summary.json") << R"({"scenario": "x", "status": "completed")";
+  expectMentions(openError(run), {"summary.json", "not valid JSON"});
+
+  std::ofstream(run / "summary.json") << R"({"scenario": "x", "status": "completed",
+      "duration_requested_s": 1, "rates": {"log_hz": 10}})";
+  expectMentions(openError(run), {"summary.json", "'scene'"});
+
+  writeRun(run, 5);
+  fs::remove(run / "telemetry.csv");
+  expectMentions(openError(run), {"telemetry.csv", "no such file"});
+
+  writeRun(run, 5);
+  std::string csv = slurp(run / "telemetry.csv");
+  csv.replace(csv.find("mass_x"), 6, "mass_q");
+  std::ofstream(run / "telemetry.csv", std::ios::binary) << csv;
+  expectMentions(openError(run), {"telemetry.csv", "missing column 'mass_x'"});
+
+  writeRun(run, 5);
+  csv = slurp(run / "telemetry.csv");
+  std::ofstream(run / "telemetry.csv", std::ios::binary) << csv.substr(0, csv.size() - 40);
+  expectMentions(openError(run), {"telemetry.csv:6", "truncated"});
+
+  csv = slurp(run / "telemetry.csv");
+  const std::size_t cut = csv.rfind('\n', csv.size() - 2) + 1;  // the last complete line
+  std::ofstream(run / "telemetry.csv", std::ios::binary)
+      << csv.substr(0, cut) + csv.substr(cut, 30) + "\n";
+  expectMentions(openError(run), {"telemetry.csv:", "truncated row", "fields"});
+
+  writeRun(run, 5);
+  csv = slurp(run / "telemetry.csv");
+  csv.replace(csv.find('\n') + 1, 1, "x");  // the first row's t
+  std::ofstream(run / "telemetry.csv", std::ios::binary) << csv;
+  expectMentions(openError(run), {"telemetry.csv:2", "column 't'", "expected a number"});
+
+  writeRun(run, 0);
+  expectMentions(openError(run), {"telemetry.csv", "no rows"});
+}
+
+TEST(FlightLogTest, NonFiniteNumbersOfADivergedRunAreRead) {
+  test::TempDir dir("log_nan");
+  writeRun(dir.path, 3);
+  std::string csv;
+  appendCsvHeader(csv);
+  SimSample s = rowSample(0);
+  s.body.p_vehicle_W.x() = NAN;
+  s.body.v_vehicle_W.x() = INFINITY;
+  appendCsvRow(csv, rowSample(0));
+  appendCsvRow(csv, s);
+  std::ofstream(dir.path / "telemetry.csv", std::ios::binary) << csv;
+  const FlightLog log(dir.path.string());
+  EXPECT_EQ(log.rows(), 2);
+  EXPECT_DOUBLE_EQ(log.scene().flight_lo_W.x(), 1.0) << "the NaN row is left out of the extent";
+}
+
+TEST(FlightReplayTest, OneFrameEveryStrideRowsPlusTheLastRow) {
+  EXPECT_EQ(replayFrameCount(101, 4), 26);  // rows 0, 4, ..., 100
+  EXPECT_EQ(replayFrameCount(102, 4), 27);  // ... and row 101
+  EXPECT_EQ(replayFrameCount(1, 4), 1);
+  EXPECT_EQ(replayFrameCount(0, 4), 0);
+  EXPECT_EQ(replayFrameCount(7, 1), 7);
+  EXPECT_THROW(replayFrameCount(7, 0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace slungsim
