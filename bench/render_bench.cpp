@@ -1,4 +1,7 @@
 // Render throughput at 1280x720 on llvmpipe (set LP_NUM_THREADS to pin the rasteriser threads).
+// The *_EGL / *_OSMesa pairs run the same case on each GL back end (surfaceless EGL rendering
+// into an FBO + glReadPixels, OSMesa into client memory), side by side in one run; the other
+// cases use the default back end (auto = EGL here).
 // Each iteration renders kFrames frames of a synthetic flight through FlightRecorder (including
 // the HUD and the readback) and, for the encode cases, finishes the MP4; items/s = frames/s.
 // The machine is shared: besides wall-clock fps, `cpu_ms` is the process CPU time per frame over
@@ -89,8 +92,31 @@ RenderConfig withVideo(bool aa, int msaa, const char* preset) {
   return c;
 }
 
+RenderConfig on(RenderConfig c, const char* gl) {
+  c.gl = gl;
+  return c;
+}
+
 void BM_Render_NoAA(benchmark::State& s) {
   run(s, renderOnly(false, 0));
+}
+void BM_Render_NoAA_EGL(benchmark::State& s) {
+  run(s, on(renderOnly(false, 0), "egl"));
+}
+void BM_Render_NoAA_OSMesa(benchmark::State& s) {
+  run(s, on(renderOnly(false, 0), "osmesa"));
+}
+void BM_Render_FXAA_EGL(benchmark::State& s) {
+  run(s, on(renderOnly(true, 0), "egl"));
+}
+void BM_Render_FXAA_OSMesa(benchmark::State& s) {
+  run(s, on(renderOnly(true, 0), "osmesa"));
+}
+void BM_RenderEncode_FXAA_superfast_EGL(benchmark::State& s) {
+  run(s, on(withVideo(true, 0, "superfast"), "egl"));
+}
+void BM_RenderEncode_FXAA_superfast_OSMesa(benchmark::State& s) {
+  run(s, on(withVideo(true, 0, "superfast"), "osmesa"));
 }
 void BM_Render_FXAA(benchmark::State& s) {
   run(s, renderOnly(true, 0));
@@ -143,6 +169,18 @@ BENCHMARK(BM_RenderEncode_FXAA_superfast)
     ->Iterations(2)
     ->UseRealTime();
 BENCHMARK(BM_RenderEncode_MSAA4_veryfast)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
+BENCHMARK(BM_Render_NoAA_EGL)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_Render_NoAA_OSMesa)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_Render_FXAA_EGL)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_Render_FXAA_OSMesa)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_RenderEncode_FXAA_superfast_EGL)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
+BENCHMARK(BM_RenderEncode_FXAA_superfast_OSMesa)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2)
     ->UseRealTime();

@@ -15,6 +15,9 @@ PACKAGES=(
   libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libtbb-dev
   libgtest-dev libbenchmark-dev
   libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
+  # surfaceless EGL: libEGL + headers (GLVND), Mesa's EGL vendor with EGL_PLATFORM_SURFACELESS_MESA
+  # (libEGL_mesa.so.0), and the llvmpipe driver it loads at run time (swrast_dri.so)
+  libegl-dev libegl-mesa0 libgl1-mesa-dri
   libpng-dev libfreetype-dev fonts-dejavu-core
   gnuplot-nox time
   slurm-wlm munge parallel
