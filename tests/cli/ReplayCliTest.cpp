@@ -7,7 +7,9 @@
 // differ; everything else is the same data through the same FlightRecorder).
 
 #include <gtest/gtest.h>
+#include <signal.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -20,10 +22,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using slungsim::testing::CliResult;
+using slungsim::testing::fileSize;
 using slungsim::testing::readFile;
 using slungsim::testing::runCli;
 using slungsim::testing::runShell;
+using slungsim::testing::spawnCli;
 using slungsim::testing::TempDir;
+using slungsim::testing::waitExitCode;
+using slungsim::testing::waitFor;
 
 constexpr int kTolerance = 3;
 const std::string kSmall = " --width 320 --height 180 ";
@@ -130,6 +136,29 @@ TEST(ReplayCliTest, ABadRunFolderIsBadInputNamingTheFileAndNothingIsWritten) {
   expectBadRun(run, out, {"summary.json", "no such file"});
   std::ofstream(run / "summary.json") << summary.substr(0, summary.size() / 2);
   expectBadRun(run, out, {"summary.json", "not valid JSON"});
+}
+
+TEST(ReplayCliTest, InterruptFinishesAValidVideoWithTheFramesSoFar) {
+  TempDir tmp("replay-interrupt");
+  const fs::path run = tmp.path / "run";
+  ASSERT_EQ(runCli("run hover --set duration_s=120 --out " + q(run)).exit_code, 0);
+  const fs::path out = tmp.path / "out";
+  fs::create_directories(out);
+  const pid_t pid = spawnCli({"render", "--from", run.string(), "--out", out.string(), "--width",
+                              "320", "--height", "180"},
+                             tmp.path / "stderr.txt");
+  ASSERT_GT(pid, 0);
+  const fs::path part = out / ("flight.mp4.tmp" + std::to_string(pid));
+  const bool encoding = waitFor(
+      out, [&] { return fileSize(part) > 4096; }, std::chrono::seconds(60));
+  ::kill(pid, SIGINT);
+  const int exit_code = waitExitCode(pid);
+  ASSERT_TRUE(encoding) << readFile(tmp.path / "stderr.txt");
+  EXPECT_EQ(exit_code, 130) << readFile(tmp.path / "stderr.txt");
+  const slungsim::VideoProbe p = slungsim::VideoProbe::probe((out / "flight.mp4").string());
+  EXPECT_GE(p.frames_decoded, 2);
+  EXPECT_LT(p.frames_decoded, 3001);  // 120 s at 25 fps would be 3001
+  EXPECT_FALSE(fs::exists(part));
 }
 
 TEST(ReplayCliTest, ScenarioAndFromTogetherOrNeitherAreUsageErrors) {
