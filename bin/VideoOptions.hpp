@@ -45,8 +45,9 @@ const std::vector<std::string>& x264Presets();
 
 /// Checks every option against its rule before anything is created or simulated: --width and
 /// --height in 16..8192 (even when a video is written), --fps finite, 0 (auto) or in (0, 1000]
-/// and a whole number of physics ticks, --camera / --aa / --x264-preset from their lists.
-/// Throws std::invalid_argument naming the option, the rule and the value (exit 2).
+/// and a whole number of physics ticks, --camera / --aa / --x264-preset from their lists, --gl
+/// (or $SLUNGSIM_GL) auto | egl | osmesa. Throws std::invalid_argument naming the option, the rule
+/// and the value (exit 2).
 void validateVideoOptions(const Scenario& scenario, const VideoOptions& opts, bool writes_video);
 
 /// A frame clock: frames come every `period` steps of a base rate (the physics rate when

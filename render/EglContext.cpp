@@ -21,10 +21,11 @@ std::string eglError(const char* call) {
   return std::string("EglContext: ") + call + " failed (EGL error " + code + ")";
 }
 
-// eglGetPlatformDisplayEXT returns one display per platform, and eglTerminate ends it for every
-// context on it: the display is initialised by the first EglContext and terminated by the last.
+// eglGetPlatformDisplayEXT returns one display per platform, shared by every EglContext. It is
+// initialised once and never terminated: eglTerminate would end it under any other live context,
+// and it unloads Mesa's driver, whose once-per-process allocations LeakSanitizer then reports
+// from an "<unknown module>" it cannot attribute (or suppress). The process exit reclaims it.
 std::mutex g_display_mutex;
-int g_display_users = 0;
 
 EGLDisplay acquireDisplay() {
   const char* client_exts = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
@@ -39,20 +40,11 @@ EGLDisplay acquireDisplay() {
   std::lock_guard<std::mutex> lock(g_display_mutex);
   EGLDisplay display = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
   if (display == EGL_NO_DISPLAY) throw std::runtime_error(eglError("eglGetPlatformDisplayEXT"));
-  EGLint major = 0, minor = 0;
+  EGLint major = 0, minor = 0;  // a no-op on an initialised display
   if (!eglInitialize(display, &major, &minor)) {
     throw std::runtime_error(eglError("eglInitialize (surfaceless)"));
   }
-  ++g_display_users;
   return display;
-}
-
-void releaseDisplay(EGLDisplay display) {
-  std::lock_guard<std::mutex> lock(g_display_mutex);
-  if (--g_display_users == 0) {
-    eglTerminate(display);
-    eglReleaseThread();
-  }
 }
 
 EGLContext createCore(EGLDisplay display, int major, int minor) {
@@ -142,7 +134,6 @@ void EglContext::release() noexcept {
   }
   context_ = nullptr;
   fbo_ = color_rb_ = depth_rb_ = 0;
-  releaseDisplay(display);
   display_ = nullptr;
 }
 
