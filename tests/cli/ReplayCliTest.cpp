@@ -138,6 +138,23 @@ TEST(ReplayCliTest, ABadRunFolderIsBadInputNamingTheFileAndNothingIsWritten) {
   expectBadRun(run, out, {"summary.json", "not valid JSON"});
 }
 
+// Without a usable EGL vendor (GLVND told to load none), auto falls back to OSMesa and says
+// why; asking for egl explicitly is then an error (exit 1, not a usage error).
+TEST(ReplayCliTest, AutoFallsBackToOsmesaWithoutEglAndSaysWhy) {
+  TempDir tmp("replay-fallback");
+  const fs::path run = tmp.path / "run";
+  ASSERT_EQ(runCli("run hover --set duration_s=0.2 --out " + q(run)).exit_code, 0);
+  const std::string no_egl = "env -u SLUNGSIM_GL __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json ";
+  const std::string replay = std::string(SLUNGSIM_CLI_PATH) + " render --from " + q(run) + kSmall;
+  const CliResult fallback = runShell(no_egl + replay + " 2>&1");
+  EXPECT_EQ(fallback.exit_code, 0) << fallback.output;
+  EXPECT_NE(fallback.output.find("GL osmesa"), std::string::npos) << fallback.output;
+  EXPECT_NE(fallback.output.find("EGL not used: EglContext"), std::string::npos) << fallback.output;
+  const CliResult forced = runShell(no_egl + replay + " --gl egl 2>&1");
+  EXPECT_EQ(forced.exit_code, 1) << forced.output;
+  EXPECT_NE(forced.output.find("EglContext"), std::string::npos) << forced.output;
+}
+
 TEST(ReplayCliTest, InterruptFinishesAValidVideoWithTheFramesSoFar) {
   TempDir tmp("replay-interrupt");
   const fs::path run = tmp.path / "run";
