@@ -100,10 +100,14 @@ struct Hud::Impl {
     const WindArrow a = windArrow(s, scene);
     if (!a.visible) return;
     const auto px = cam.project_px(a.tip_W);
+    const auto tail = cam.project_px(a.tail_W);
     if (!px || !onScreen(*px)) return;
     const std::string label = format(a.saturated ? "%.1f m/s (capped)" : "%.1f m/s", a.speed_m_s);
-    const float x = static_cast<float>(px->x()) + 6.0f, y = static_cast<float>(px->y()) - 6.0f;
     const float w = static_cast<float>(small.textWidth_px(label)), lh = small.lineHeight_px();
+    // Beyond the tip, on the side the arrow points to, so the label does not cover the arrow.
+    const bool points_left = tail && tail->x() > px->x();
+    const float x = static_cast<float>(px->x()) + (points_left ? -6.0f - w : 6.0f);
+    const float y = static_cast<float>(px->y()) - 6.0f;
     batch.rect(small_id, x - 3, y - small.ascender_px() - 2, x + w + 3, y + 0.3f * lh, kPanel);
     batch.text(small_id, label, x, y, kWhite);
   }
