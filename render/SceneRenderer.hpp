@@ -1,15 +1,14 @@
 #pragma once
 // Draws the 3-D scene into the current context's framebuffer (Options::target_framebuffer): sky
 // (one full-screen pass), ground (one quad, procedural grid, distance fade and shadow blobs in the
-// fragment shader), the quadrotor (body, arms, hubs, turning blades, translucent rotor discs), rod,
-// mass, trajectory trail, reference path, a wind arrow (saturating) and an optional ghost at the
-// reference, with directional + hemispheric lighting and
-// antialiasing: ground, backdrop and sky are antialiased in their shaders and the ribbons
-// analytically, so FXAA filters only the screen rectangle of the meshes (copied with a blit and
-// filtered back under a scissor: ~6 % of a 720p frame in the chase view); or MSAA resolved with a
-// blit. The HUD is drawn on top by Hud. Requires a current GL 3.3+ core context that outlives
-// this object. GLSL sources: render/shaders/ (embedded at build time); mesh instances:
-// render/SceneParts.hpp.
+// fragment shader), the quadrotor (body, arms, hubs, turning blades, translucent rotor discs),
+// rod, mass, trajectory trail, reference path, a wind arrow (saturating) and an optional ghost at
+// the reference, with directional + hemispheric lighting and antialiasing: ground, backdrop and
+// sky are antialiased in their shaders and the ribbons analytically, so FXAA filters only the
+// screen rectangle of the meshes (copied with a blit and filtered back under a scissor: ~6 % of a
+// 720p frame in the chase view); or MSAA resolved with a blit. The HUD is drawn on top by Hud.
+// Requires a current GL 3.3+ core context that outlives this object. GLSL sources:
+// render/shaders/ (embedded at build time); mesh instances: render/SceneParts.hpp.
 
 #include <Eigen/Core>
 #include <memory>
