@@ -75,9 +75,18 @@ def main():
         for _ in range(ticks):
             step()
 
+    def empty_calls():
+        step = empty.step
+        for _ in range(ticks):
+            step(0)
+
+    empty = slungsim.Simulation(hover_sc)
     bulk, loop = median_time(one_call, args.repeat), median_time(many_calls, args.repeat)
-    print(f"Simulation.step() call overhead: {(loop - bulk) / ticks * 1e6:.2f} µs per call "
-          f"(physics {bulk / ticks * 1e6:.2f} µs per tick)")
+    call = median_time(empty_calls, args.repeat)
+    print(f"Simulation.step(): {loop / ticks * 1e6:.2f} µs per one-tick call against "
+          f"{bulk / ticks * 1e6:.2f} µs per tick inside step({ticks}) "
+          f"(difference {(loop - bulk) / ticks * 1e6:+.2f} µs); the call alone (step(0)): "
+          f"{call / ticks * 1e6:.2f} µs")
 
     sim = slungsim.Simulation(sc)
     sim.run()
