@@ -9,6 +9,7 @@ constexpr int kBadInput = 2;         ///< usage error, bad scenario file, bad --
 constexpr int kDiverged = 3;         ///< NaN/Inf or state out of bounds; telemetry kept
 constexpr int kRodLimitHit = 4;      ///< rod hit its stop with payload.alpha_limit.fatal = true
 constexpr int kControllerError = 5;  ///< the controller threw; telemetry up to then is written
+constexpr int kCrashed = 6;          ///< touched down faster than limits.max_touchdown_speed_m_s
 constexpr int kInterrupted = 130;    ///< SIGINT/SIGTERM; telemetry up to then is written
 }  // namespace slungsim::exit_code
 
@@ -26,6 +27,8 @@ inline int exitCodeFor(RunStatus status) {
       return exit_code::kInterrupted;
     case RunStatus::ControllerError:
       return exit_code::kControllerError;
+    case RunStatus::Crashed:
+      return exit_code::kCrashed;
   }
   return exit_code::kInternalError;
 }

@@ -4,22 +4,61 @@
 // documented, typical values for a 0.6 kg vehicle with 0.16 m arms (see README, "Model choices").
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 
 namespace slungsim {
 
+/// One rotor of the layout: where it sits, where it pushes, which way it spins (engine/Mixer.hpp
+/// turns the four into the effectiveness matrix).
+struct RotorArm {
+  double angle_rad = 0.0;  ///< arm azimuth in the body x-y plane, from +x_B toward +y_B
+  double length_m = 0.0;   ///< hub distance from the CoM [m]; 0 = RotorParams::arm_length_m
+  int spin = +1;           ///< +1 counter-clockwise seen from above (+z_B), -1 clockwise
+  Eigen::Vector3d thrust_axis_B = Eigen::Vector3d::UnitZ();  ///< unit direction of its force
+};
+
+/// The paper's "+" layout (Section 2.1): rotor 1 at +y, 2 at -y, 3 at -x, 4 at +x; rotors 1, 2
+/// spin clockwise, 3, 4 counter-clockwise; every arm arm_length_m long, thrust along +z_B.
+inline std::array<RotorArm, 4> plusLayout() {
+  constexpr double kHalfPi = 1.5707963267948966;
+  return {{{kHalfPi, 0.0, -1}, {-kHalfPi, 0.0, -1}, {2 * kHalfPi, 0.0, +1}, {0.0, 0.0, +1}}};
+}
+
+/// The "x" layout: the "+" turned 45 degrees counter-clockwise seen from above, each rotor keeping
+/// its number and spin: 1 at 135 deg (rear left), 2 at -45 deg (front right), 3 at -135 deg (rear
+/// right), 4 at 45 deg (front left).
+inline std::array<RotorArm, 4> xLayout() {
+  constexpr double kQuarterPi = 0.7853981633974483;
+  return {{{3 * kQuarterPi, 0.0, -1},
+           {-kQuarterPi, 0.0, -1},
+           {-3 * kQuarterPi, 0.0, +1},
+           {kQuarterPi, 0.0, +1}}};
+}
+
 struct RotorParams {
-  double arm_length_m = 0.16;               ///< d: CoM to each rotor, "+" layout (paper Table 1)
-  double max_thrust_N = 4.0;                ///< per rotor; thrust range [0, max_thrust_N]
-  double motor_time_constant_s = 0.0;       ///< first-order lag on rotor force; 0 = ideal
-  double yaw_moment_per_thrust_m = 0.016;   ///< reaction torque per unit rotor force
-  double thrust_coefficient_N_s2 = 1.5e-6;  ///< f = k w^2, only used to report rotor speed
+  double arm_length_m = 0.16;  ///< d: CoM to each rotor unless an arm says otherwise (Table 1)
+  std::array<RotorArm, 4> arms = plusLayout();  ///< the layout; default the paper's "+"
+  double max_thrust_N = 4.0;                    ///< per rotor; thrust range [0, max_thrust_N]
+  double motor_time_constant_s = 0.0;           ///< first-order lag on rotor force; 0 = ideal
+  double yaw_moment_per_thrust_m = 0.016;       ///< reaction torque per unit rotor force
+  double thrust_coefficient_N_s2 = 1.5e-6;      ///< f = k w^2, only used to report rotor speed
 };
 
 struct VehicleParams {
   double mass_kg = 0.6;                                   ///< M (paper Table 1)
   Eigen::Vector3d inertia_B_kgm2{0.0075, 0.0075, 0.013};  ///< principal (Ixx, Iyy, Izz)
   RotorParams rotors;
+  double collision_radius_m = 0.05;  ///< sphere about the CoM that touches the ground
+};
+
+/// A flat ground z = height_m with contact for the vehicle and the load (off by default: the
+/// paper's model has no ground, and its flights start at z = 0 with the mass below it).
+struct GroundParams {
+  bool enabled = false;
+  double height_m = 0.0;     ///< plane height, world z [m]
+  double friction = 0.8;     ///< Coulomb coefficient of both bodies against the ground
+  double restitution = 0.0;  ///< normal rebound speed / impact speed, in [0, 1]
 };
 
 struct PayloadParams {
@@ -66,6 +105,9 @@ struct DivergenceLimits {
   double max_distance_m = 10000.0;  ///< from the origin
   double max_speed_m_s = 200.0;
   double max_body_rate_rad_s = 200.0;
+  /// With the ground enabled, a vehicle touching down faster than this (along the ground normal)
+  /// ends the run with status Crashed.
+  double max_touchdown_speed_m_s = 2.0;
 };
 
 /// Run-wide settings; sensor realism lives in SimulationSetup::sensors (engine/SensorModel.hpp).
@@ -75,6 +117,7 @@ struct SimulationParams {
   RateParams rates;
   InputNoiseParams input_noise;
   DivergenceLimits limits;
+  GroundParams ground;
   std::uint64_t seed = 1;
 };
 

@@ -17,13 +17,15 @@ std::string_view toString(RunStatus status) {
       return "interrupted";
     case RunStatus::ControllerError:
       return "controller_error";
+    case RunStatus::Crashed:
+      return "crashed";
   }
   return "unknown";
 }
 
 RunStatus runStatusFromString(std::string_view text) {
   for (RunStatus s : {RunStatus::Completed, RunStatus::Diverged, RunStatus::RodLimitHit,
-                      RunStatus::Interrupted, RunStatus::ControllerError}) {
+                      RunStatus::Interrupted, RunStatus::ControllerError, RunStatus::Crashed}) {
     if (toString(s) == text) return s;
   }
   throw std::invalid_argument("unknown run status '" + std::string(text) + "'");

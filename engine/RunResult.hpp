@@ -9,7 +9,9 @@ namespace slungsim {
 /// A failed run is data, not a crash.
 /// ControllerError: the control law threw (e.g. an exception in a Python controller, or a value
 /// that is not a command); the message says what, the telemetry up to then is kept.
-enum class RunStatus { Completed, Diverged, RodLimitHit, Interrupted, ControllerError };
+/// Crashed: with the ground enabled, the vehicle touched down faster than
+/// limits.max_touchdown_speed_m_s; the message gives the speed.
+enum class RunStatus { Completed, Diverged, RodLimitHit, Interrupted, ControllerError, Crashed };
 
 std::string_view toString(RunStatus status);
 /// The inverse of toString; throws std::invalid_argument for any other text.
@@ -25,6 +27,11 @@ struct RunResult {
   /// and the simulated time of the first one (NaN when there was none).
   std::int64_t controller_failsafe_count = 0;
   double first_failsafe_time_s = std::numeric_limits<double>::quiet_NaN();
+  /// With the ground enabled: how often the vehicle touched down (first contact after none),
+  /// when first, and the fastest touchdown speed along the ground normal (NaN: never).
+  std::int64_t touchdown_count = 0;
+  double first_touchdown_time_s = std::numeric_limits<double>::quiet_NaN();
+  double max_touchdown_speed_m_s = std::numeric_limits<double>::quiet_NaN();
   double realTimeFactor() const { return wall_time_s > 0 ? t_end_s / wall_time_s : 0.0; }
 };
 

@@ -59,8 +59,9 @@ struct SimState {
   /// cannot be copied (Controller::clone returns null: e.g. a Python controller, which keeps its
   /// own state): setState then leaves the controller as it is.
   std::shared_ptr<const Controller> controller;
-  RunResult progress;     ///< status, message and fail-safe counts so far
-  bool finished = false;  ///< the run has ended (completed, diverged, ...)
+  RunResult progress;           ///< status, message and fail-safe counts so far
+  bool finished = false;        ///< the run has ended (completed, diverged, ...)
+  bool ground_contact = false;  ///< the ground pushed the vehicle in the last step
 };
 
 }  // namespace slungsim

@@ -66,6 +66,9 @@ Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller>
         << " ticks)";
     throw std::invalid_argument(msg.str());
   }
+  if (!(setup.sim.limits.max_touchdown_speed_m_s >= 0)) {
+    throw std::invalid_argument("limits.max_touchdown_speed_m_s must be >= 0");
+  }
   if (setup.vehicle.rotors.motor_time_constant_s < 0) {
     throw std::invalid_argument("vehicle.rotors.motor_time_constant_s must be >= 0");
   }
@@ -74,8 +77,8 @@ Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller>
     throw std::invalid_argument("noise variances must be >= 0");
   }
   total_ticks_ = std::llround(setup.sim.duration_s * setup.sim.rates.physics_rate_hz);
-  vehicle_ =
-      std::make_unique<VehicleModel>(setup.vehicle, setup.payload, setup.sim.gravity_m_s2, dt_s_);
+  vehicle_ = std::make_unique<VehicleModel>(setup.vehicle, setup.payload, setup.sim.gravity_m_s2,
+                                            dt_s_, setup.sim.ground);
   vehicle_->setInitialState(setup.initial);
   if (setup.aero.enabled()) aero_ = makeAeroFields(setup.aero, RandomStreams(setup.sim.seed));
   controller_->reset();
@@ -159,7 +162,7 @@ SimSample Simulation::sample() const {
   s.rotor_thrust_N = act_.rotor_force_N;
   const double kf = setup_.vehicle.rotors.thrust_coefficient_N_s2;
   for (int i = 0; i < 4; ++i) {
-    s.rotor_speed_rad_s[i] = Mixer::kSpinDirection[i] *
+    s.rotor_speed_rad_s[i] = mixer_.rotors()[i].spin *
                              (kf > 0 ? std::sqrt(std::max(0.0, act_.rotor_force_N[i]) / kf) : 0);
   }
   s.reference = reference_->at(s.t_s);  // the reference at this sample's time, not the held one
@@ -245,6 +248,7 @@ bool Simulation::step() {
   }
   vehicle_->applyRotorForces(act_.rotor_force_N);
   vehicle_->applyPointForces(accumulator_.forces);
+  const double approach_speed_m_s = -vehicle_->kinematics().v_vehicle_W.z();
   vehicle_->step();
   ++tick_;
 
@@ -255,6 +259,7 @@ bool Simulation::step() {
     finish(RunStatus::Diverged, msg.str());
     return false;
   }
+  if (setup_.sim.ground.enabled && checkTouchdown(approach_speed_m_s)) return false;
   if (setup_.payload.alpha_limit_enabled && setup_.payload.alpha_limit_fatal) {
     const HingeState h = vehicle_->hinges();
     const double margin = 1e-3;
@@ -268,6 +273,26 @@ bool Simulation::step() {
       return false;
     }
   }
+  return true;
+}
+
+bool Simulation::checkTouchdown(double approach_speed_m_s) {
+  const bool touching = vehicle_->groundContact().vehicle_touching;
+  const bool touchdown = touching && !ground_contact_;
+  ground_contact_ = touching;
+  if (!touchdown) return false;
+  // The speed toward the ground over the step in which the ground first pushed back.
+  const double speed = std::max(0.0, approach_speed_m_s);
+  if (result_.touchdown_count == 0) result_.first_touchdown_time_s = time_s();
+  ++result_.touchdown_count;
+  if (!(speed <= result_.max_touchdown_speed_m_s)) result_.max_touchdown_speed_m_s = speed;
+  const double limit = setup_.sim.limits.max_touchdown_speed_m_s;
+  if (speed <= limit) return false;
+  notifyObservers(true);
+  std::ostringstream msg;
+  msg << "crashed at t = " << time_s() << " s: the vehicle touched down at " << speed
+      << " m/s (limits.max_touchdown_speed_m_s = " << limit << ")";
+  finish(RunStatus::Crashed, msg.str());
   return true;
 }
 
@@ -316,6 +341,7 @@ SimState Simulation::state() const {
   s.controller = controller_->clone();
   s.progress = result_;
   s.finished = finished_;
+  s.ground_contact = ground_contact_;
   return s;
 }
 
@@ -340,6 +366,7 @@ void Simulation::setState(const SimState& s) {
   if (s.controller) controller_ = s.controller->clone();
   result_ = s.progress;
   finished_ = s.finished;
+  ground_contact_ = s.ground_contact;
 }
 
 std::unique_ptr<Simulation> makeSimulation(const SimulationSetup& setup,

@@ -8,8 +8,9 @@
 //   4. motor lag, rotor forces, field forces applied; exactly one Bullet step of dt.
 // After the last tick observers get the final state. A diverged state (NaN/Inf, out of bounds)
 // stops the run cleanly with status Diverged; an external stop flag gives Interrupted; a
-// controller that throws gives ControllerError. The setup is immutable; everything that moves is
-// one copyable SimState (state() / setState(), engine/SimState.hpp).
+// controller that throws gives ControllerError; with a ground, a vehicle touching down faster
+// than limits.max_touchdown_speed_m_s gives Crashed. The setup is immutable; everything that moves
+// is one copyable SimState (state() / setState(), engine/SimState.hpp).
 
 #include <atomic>
 #include <functional>
@@ -103,6 +104,9 @@ class Simulation {
   void applyCommand(const Command& command);
   void notifyObservers(bool final_sample);
   bool checkDivergence(std::string& why) const;
+  /// Records a touchdown (the vehicle's first contact after none) and ends the run with Crashed
+  /// when it was faster than the limit; true then.
+  bool checkTouchdown(double approach_speed_m_s);
 
   SimulationSetup setup_;
   double dt_s_;
@@ -123,6 +127,7 @@ class Simulation {
   ForceAccumulator accumulator_;
   RunResult result_;
   bool finished_ = false;
+  bool ground_contact_ = false;  ///< the ground pushed the vehicle in the last step
 };
 
 /// The controller-facing plant model implied by vehicle and payload parameters.

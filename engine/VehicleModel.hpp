@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "engine/ForceField.hpp"
+#include "engine/Mixer.hpp"
 #include "engine/Params.hpp"
 #include "engine/RodAngles.hpp"
 #include "engine/SimSample.hpp"
@@ -20,10 +21,23 @@
 
 namespace slungsim {
 
+/// The ground's contact with the two bodies over the last step (zero without a ground).
+struct GroundContact {
+  bool vehicle_touching = false;  ///< the ground pushed the vehicle during the last step
+  bool payload_touching = false;
+  double vehicle_impulse_Ns = 0.0;  ///< normal impulse of the last step
+  double payload_impulse_Ns = 0.0;
+};
+
+/// Radius of the payload's contact sphere at the mass centre: the bob, or 1 cm for a point mass.
+inline double payloadCollisionRadius_m(const PayloadParams& payload) {
+  return payload.bob_radius_m > 0 ? payload.bob_radius_m : 0.01;
+}
+
 class VehicleModel {
  public:
   VehicleModel(const VehicleParams& vehicle, const PayloadParams& payload, double gravity_m_s2,
-               double dt_s);
+               double dt_s, const GroundParams& ground = {});
   ~VehicleModel();
   VehicleModel(const VehicleModel&) = delete;
   VehicleModel& operator=(const VehicleModel&) = delete;
@@ -37,10 +51,14 @@ class VehicleModel {
   /// The generalised coordinates exactly as Bullet stores them, and their exact restore (the
   /// kinematics, colliders and joint caches are recomputed as a step would).
   MultibodyState state() const;
-  /// Throws std::invalid_argument when the joint count does not match this model.
+  /// Throws std::invalid_argument when the joint count does not match this model. With a ground
+  /// the Bullet world is rebuilt first, so contact caches (persistent manifolds, warm-start
+  /// impulses) start empty as in a fresh model, whichever model the state came from. Measured:
+  /// such a continuation equals the uninterrupted one bit for bit, in contact too (README).
   void setState(const MultibodyState& state);
 
-  /// Rotor forces along +z_B at the rotor positions plus the rotors' reaction torque about z_B.
+  /// Rotor forces along their thrust axes at the rotor positions (the layout of
+  /// VehicleParams::rotors) plus each rotor's reaction torque about its axis.
   /// Accumulates until the next step().
   void applyRotorForces(const std::array<double, 4>& rotor_forces_N);
   /// Forces at world points on the vehicle body or on the payload link (each gives its moment
@@ -53,6 +71,8 @@ class VehicleModel {
   /// (the loop, the force fields and the telemetry all ask for it every tick).
   const BodyKinematics& kinematics() const;
   HingeState hinges() const;
+  /// Contact with the ground during the last step.
+  GroundContact groundContact() const;
   /// Absolute rod angles and rates from the current state (MODEL.md convention).
   void rodAngles(double& alpha_rad, double& alpha_rate_rad_s, double& beta_rad,
                  double& beta_rate_rad_s) const;
@@ -67,10 +87,13 @@ class VehicleModel {
 
  private:
   struct Bullet;
+  std::unique_ptr<Bullet> buildBullet() const;
   VehicleParams vehicle_;
   PayloadParams payload_;
+  GroundParams ground_;
   double gravity_m_s2_;
   double dt_s_;
+  std::array<RotorGeometry, 4> rotors_;
   std::unique_ptr<Bullet> bullet_;
   mutable std::optional<BodyKinematics> kinematics_;  ///< cache; reset when the state changes
 };

@@ -12,6 +12,7 @@
 #include "worlds/InputText.hpp"
 #include "worlds/References.hpp"
 #include "worlds/ScenarioText.hpp"
+#include "worlds/VehicleSection.hpp"
 #include "worlds/YamlSection.hpp"
 
 namespace slungsim {
@@ -47,24 +48,6 @@ void readRates(YamlSection& root, SimulationParams& sim) {
   sim.rates.control_period_ticks = ticks("control_hz", 250.0);
   sim.rates.log_period_ticks = ticks("log_hz", 100.0);
   r.finish();
-}
-
-void readVehicle(YamlSection& root, VehicleParams& v) {
-  YamlSection s = root.section("vehicle");
-  v.mass_kg = s.number("mass_kg", v.mass_kg, NumberRule::positive());
-  v.inertia_B_kgm2 = s.vector3("inertia_kgm2", v.inertia_B_kgm2, NumberRule::positive());
-  YamlSection r = s.section("rotors");
-  RotorParams& p = v.rotors;
-  p.arm_length_m = r.number("arm_length_m", p.arm_length_m, NumberRule::positive());
-  p.max_thrust_N = r.number("max_thrust_N", p.max_thrust_N, NumberRule::positive());
-  p.motor_time_constant_s =
-      r.number("motor_time_constant_s", p.motor_time_constant_s, NumberRule::nonNegative());
-  p.yaw_moment_per_thrust_m =
-      r.number("yaw_moment_per_thrust_m", p.yaw_moment_per_thrust_m, NumberRule::positive());
-  p.thrust_coefficient_N_s2 =
-      r.number("thrust_coefficient_N_s2", p.thrust_coefficient_N_s2, NumberRule::positive());
-  r.finish();
-  s.finish();
 }
 
 void readPayload(YamlSection& root, PayloadParams& p) {
@@ -211,6 +194,10 @@ void readLimits(YamlSection& root, DivergenceLimits& l) {
   l.max_speed_m_s = s.number("max_speed_m_s", l.max_speed_m_s, NumberRule::positive());
   l.max_body_rate_rad_s =
       s.number("max_body_rate_rad_s", l.max_body_rate_rad_s, NumberRule::positive());
+  NumberRule touchdown = NumberRule::nonNegative();
+  touchdown.allow_infinity = true;  // .inf: never crash
+  l.max_touchdown_speed_m_s =
+      s.number("max_touchdown_speed_m_s", l.max_touchdown_speed_m_s, touchdown);
   s.finish();
 }
 
@@ -279,7 +266,7 @@ Scenario parse(YAML::Node root_node, const std::string& file,
   sim.gravity_m_s2 = root.number("gravity_m_s2", sim.gravity_m_s2, NumberRule::nonNegative(100));
   sim.seed = root.unsignedInteger("seed", 1);
   readRates(root, sim);
-  readVehicle(root, sc.setup.vehicle);
+  readVehicleSection(root, sc.setup.vehicle);
   readPayload(root, sc.setup.payload);
   readInitial(root, sc.setup.initial);
   readController(root, sc.controller);
@@ -288,10 +275,12 @@ Scenario parse(YAML::Node root_node, const std::string& file,
   readLimits(root, sim.limits);
   readSensors(root, sc.setup.sensors, sim.rates.control_period_ticks);
   readAeroSections(root, sc.setup.aero);
+  readGroundSection(root, sim.ground);
   root.finish();
   // Cross-field checks the individual keys cannot make.
   checkRunLength(root, sim);
   checkInitialAngles(root, sc.setup);
+  checkGroundClearance(root, sc.setup);
   return sc;
 }
 

@@ -211,6 +211,14 @@ std::string summaryJson(const Scenario& sc, const RunOutput& out,
   j["metrics"] = metrics;
   j["warnings"] = {{"controller_failsafe", out.result.controller_failsafe_count},
                    {"first_failsafe_time_s", number(out.result.first_failsafe_time_s)}};
+  if (sc.setup.sim.ground.enabled) {  // only then: worlds without a ground keep their summary
+    j["ground"] = {
+        {"height_m", sc.setup.sim.ground.height_m},
+        {"touchdowns", out.result.touchdown_count},
+        {"first_touchdown_time_s", number(out.result.first_touchdown_time_s)},
+        {"touchdown_speed_m_s", number(out.result.max_touchdown_speed_m_s)},
+        {"max_touchdown_speed_m_s", number(sc.setup.sim.limits.max_touchdown_speed_m_s)}};
+  }
   return j.dump(2) + "\n";
 }
 

@@ -28,12 +28,12 @@ TEST(Mixer, MatchesThePapersPlusLayoutEquations) {
 TEST(Mixer, TorqueFromRotorPositionsEqualsTheMixerMap) {
   // The pitch torque of a +z force at the rotor positions, r x f, must equal (f3 - f4) d:
   // positive pitch torque (about +y) comes from the rear rotor (-x).
-  const auto r = Mixer::rotorPositions_B(0.16);
+  const auto g = rotorGeometry(rotors());
   const Eigen::Vector3d f(0, 0, 1.0);
-  EXPECT_NEAR(r[2].cross(f).y(), 0.16, 1e-15);
-  EXPECT_NEAR(r[3].cross(f).y(), -0.16, 1e-15);
-  EXPECT_NEAR(r[0].cross(f).x(), 0.16, 1e-15);
-  EXPECT_NEAR(r[1].cross(f).x(), -0.16, 1e-15);
+  EXPECT_NEAR(g[2].position_B_m.cross(f).y(), 0.16, 1e-15);
+  EXPECT_NEAR(g[3].position_B_m.cross(f).y(), -0.16, 1e-15);
+  EXPECT_NEAR(g[0].position_B_m.cross(f).x(), 0.16, 1e-15);
+  EXPECT_NEAR(g[1].position_B_m.cross(f).x(), -0.16, 1e-15);
 }
 
 TEST(Mixer, InvertsFeasibleCommandsExactly) {

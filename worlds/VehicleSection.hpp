@@ -1,0 +1,17 @@
+#pragma once
+// The `vehicle:` (with the rotor layout) and `ground:` sections of a scenario (schema in
+// worlds/README.md), and the ground-clearance check of the initial state.
+#include "engine/Simulation.hpp"
+#include "worlds/YamlSection.hpp"
+
+namespace slungsim {
+
+/// Reads `vehicle` from the scenario root; throws ScenarioError.
+void readVehicleSection(YamlSection& root, VehicleParams& vehicle);
+/// Reads `ground` from the scenario root; throws ScenarioError.
+void readGroundSection(YamlSection& root, GroundParams& ground);
+/// With the ground enabled, neither the vehicle's nor the load's contact sphere may start below
+/// it (resting on it is allowed); throws ScenarioError at initial.position_m or ground.height_m.
+void checkGroundClearance(YamlSection& root, const SimulationSetup& setup);
+
+}  // namespace slungsim
