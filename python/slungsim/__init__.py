@@ -93,7 +93,7 @@ def load_scenario(
 class RunResult:
     """How a run (so far) ended, with the summary's metrics."""
 
-    status: str  #: completed, diverged, rod_limit_hit, interrupted, controller_error, running
+    status: str  #: completed, diverged, rod_limit_hit, interrupted, controller_error, crashed, running
     message: str
     simulated_time_s: float
     ticks: int
