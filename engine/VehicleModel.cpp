@@ -34,7 +34,7 @@ Eigen::Matrix3d rotX(double a) {
   return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix();
 }
 
-constexpr double kGimbalMass_kg = 1e-6;  // the beta gimbal is (almost) massless
+constexpr double kGimbalMass_kg = VehicleModel::kGimbalMass_kg;
 constexpr double kGimbalInertia_kgm2 = 1e-10;
 constexpr double kIslandColliderRadius_m = 0.01;  // colliders that never collide
 constexpr int kGroupBodies = 1;                   // collision filter groups
@@ -196,7 +196,8 @@ VehicleModel::VehicleModel(const VehicleParams& vehicle, const PayloadParams& pa
       ground_(ground),
       gravity_m_s2_(gravity_m_s2),
       dt_s_(dt_s),
-      rotors_(rotorGeometry(vehicle.rotors)) {
+      rotors_(rotorGeometry(vehicle.rotors)),
+      mass_props_(SlungPayload::massProperties(payload)) {
   if (!(vehicle.mass_kg > 0)) throw std::invalid_argument("vehicle.mass_kg must be > 0");
   if (!((vehicle.inertia_B_kgm2.array() > 0).all())) {
     throw std::invalid_argument("vehicle.inertia_kgm2 must be > 0 on every axis");
@@ -411,51 +412,6 @@ const BodyKinematics& VehicleModel::kinematics() const {
   k.v_mass_W = v_hinge_W + w_rod_W.cross(l * k.rod_dir_W);
   k.w_rod_W = w_rod_W;
   return k;
-}
-
-void VehicleModel::rodAngles(double& alpha, double& alpha_rate, double& beta,
-                             double& beta_rate) const {
-  const BodyKinematics& k = kinematics();
-  const RodAngles r = rodAnglesOf(k.rod_dir_W, k.w_rod_W.cross(k.rod_dir_W));
-  alpha = r.alpha_rad;
-  alpha_rate = r.alpha_rate_rad_s;
-  beta = r.beta_rad;
-  beta_rate = r.beta_rate_rad_s;
-}
-
-Eigen::Vector3d VehicleModel::linearMomentum_W() const {
-  const Bullet& b = *bullet_;
-  const BodyKinematics& k = kinematics();
-  const double lc = b.mass_props.com_distance_m;
-  const Eigen::Vector3d v_hinge_W =
-      k.v_vehicle_W + (k.R_WB * k.w_B).cross(k.p_hinge_W - k.p_vehicle_W);
-  const Eigen::Vector3d v_com_W = v_hinge_W + k.w_rod_W.cross(lc * k.rod_dir_W);
-  Eigen::Vector3d p = vehicle_.mass_kg * k.v_vehicle_W + b.mass_props.link_mass_kg * v_com_W;
-  if (b.has_beta) p += kGimbalMass_kg * v_hinge_W;
-  return p;
-}
-
-double VehicleModel::mechanicalEnergy_J() const {
-  const Bullet& b = *bullet_;
-  const BodyKinematics& k = kinematics();
-  const HingeState h = hinges();
-  const double lc = b.mass_props.com_distance_m;
-  const Eigen::Vector3d w_W = k.R_WB * k.w_B;
-  const Eigen::Vector3d v_hinge_W = k.v_vehicle_W + w_W.cross(k.p_hinge_W - k.p_vehicle_W);
-  const Eigen::Vector3d v_com_W = v_hinge_W + k.w_rod_W.cross(lc * k.rod_dir_W);
-  const Eigen::Vector3d p_com_W = k.p_hinge_W + lc * k.rod_dir_W;
-  Eigen::Matrix3d R_WL = k.R_WB * rotY(h.alpha_q_rad);
-  if (b.has_beta) R_WL = R_WL * rotX(h.beta_q_rad);
-  const Eigen::Vector3d w_rod_L = R_WL.transpose() * k.w_rod_W;
-  const Eigen::Vector3d I_L(b.mass_props.inertia_perp_kgm2, b.mass_props.inertia_perp_kgm2,
-                            b.mass_props.inertia_axial_kgm2);
-  const double kinetic = 0.5 * vehicle_.mass_kg * k.v_vehicle_W.squaredNorm() +
-                         0.5 * k.w_B.dot(vehicle_.inertia_B_kgm2.cwiseProduct(k.w_B)) +
-                         0.5 * b.mass_props.link_mass_kg * v_com_W.squaredNorm() +
-                         0.5 * w_rod_L.dot(I_L.cwiseProduct(w_rod_L));
-  const double potential = gravity_m_s2_ * (vehicle_.mass_kg * k.p_vehicle_W.z() +
-                                            b.mass_props.link_mass_kg * p_com_W.z());
-  return kinetic + potential;
 }
 
 // BuildInfo's Bullet version lives here: this is the one file that includes Bullet.

@@ -18,6 +18,7 @@
 #include "engine/RodAngles.hpp"
 #include "engine/SimSample.hpp"
 #include "engine/SimState.hpp"
+#include "engine/SlungPayload.hpp"
 
 namespace slungsim {
 
@@ -84,6 +85,7 @@ class VehicleModel {
 
   const VehicleParams& vehicleParams() const { return vehicle_; }
   const PayloadParams& payloadParams() const { return payload_; }
+  static constexpr double kGimbalMass_kg = 1e-6;  ///< the beta gimbal is (almost) massless
 
  private:
   struct Bullet;
@@ -94,6 +96,7 @@ class VehicleModel {
   double gravity_m_s2_;
   double dt_s_;
   std::array<RotorGeometry, 4> rotors_;
+  PayloadMassProperties mass_props_;
   std::unique_ptr<Bullet> bullet_;
   mutable std::optional<BodyKinematics> kinematics_;  ///< cache; reset when the state changes
 };

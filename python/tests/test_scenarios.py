@@ -7,7 +7,8 @@ import slungsim
 
 def test_shipped_worlds_and_controllers_are_listed():
     assert "abrupt-stop" in slungsim.worlds()
-    assert len(slungsim.worlds()) == 10
+    assert "x-frame-hover" in slungsim.worlds()
+    assert len(slungsim.worlds()) == 11
     assert {"sliding-mode", "pid-cascade", "lqr", "constant"} <= set(slungsim.controllers())
 
 
