@@ -260,19 +260,23 @@ bool Simulation::step() {
     return false;
   }
   if (setup_.sim.ground.enabled && checkTouchdown(approach_speed_m_s)) return false;
-  if (setup_.payload.alpha_limit_enabled && setup_.payload.alpha_limit_fatal) {
-    const HingeState h = vehicle_->hinges();
-    const double margin = 1e-3;
-    if (std::abs(h.alpha_q_rad) >= setup_.payload.alpha_limit_rad - margin ||
-        std::abs(h.beta_q_rad) >= setup_.payload.alpha_limit_rad - margin) {
-      notifyObservers(true);
-      std::ostringstream msg;
-      msg << "rod reached its mechanical stop (" << setup_.payload.alpha_limit_rad
-          << " rad) at t = " << time_s() << " s";
-      finish(RunStatus::RodLimitHit, msg.str());
-      return false;
-    }
+  if (setup_.payload.alpha_limit_enabled && setup_.payload.alpha_limit_fatal && checkRodLimit()) {
+    return false;
   }
+  return true;
+}
+
+bool Simulation::checkRodLimit() {
+  const HingeState h = vehicle_->hinges();
+  const double margin = 1e-3;
+  const bool at_stop = std::abs(h.alpha_q_rad) >= setup_.payload.alpha_limit_rad - margin ||
+                       std::abs(h.beta_q_rad) >= setup_.payload.alpha_limit_rad - margin;
+  if (!at_stop) return false;
+  notifyObservers(true);
+  std::ostringstream msg;
+  msg << "rod reached its mechanical stop (" << setup_.payload.alpha_limit_rad
+      << " rad) at t = " << time_s() << " s";
+  finish(RunStatus::RodLimitHit, msg.str());
   return true;
 }
 

@@ -107,6 +107,8 @@ class Simulation {
   /// Records a touchdown (the vehicle's first contact after none) and ends the run with Crashed
   /// when it was faster than the limit; true then.
   bool checkTouchdown(double approach_speed_m_s);
+  /// With a fatal hinge stop: ends the run with RodLimitHit at the stop; true then.
+  bool checkRodLimit();
 
   SimulationSetup setup_;
   double dt_s_;
