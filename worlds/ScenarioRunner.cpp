@@ -217,7 +217,7 @@ std::string summaryJson(const Scenario& sc, const RunOutput& out,
         {"touchdowns", out.result.touchdown_count},
         {"first_touchdown_time_s", number(out.result.first_touchdown_time_s)},
         {"touchdown_speed_m_s", number(out.result.max_touchdown_speed_m_s)},
-        {"max_touchdown_speed_m_s", number(sc.setup.sim.limits.max_touchdown_speed_m_s)}};
+        {"touchdown_speed_limit_m_s", number(sc.setup.sim.limits.max_touchdown_speed_m_s)}};
   }
   return j.dump(2) + "\n";
 }
