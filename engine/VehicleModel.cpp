@@ -44,7 +44,7 @@ constexpr double kSpeculativeGap_m = 1e-4;  // contacts solved from this gap on
 
 }  // namespace
 
-/// Everything Bullet: built whole from the parameters (construction, and setState with contacts).
+/// Everything Bullet, built whole from the parameters.
 struct VehicleModel::Bullet {
   btDefaultCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher{&collision_config};
@@ -69,6 +69,11 @@ struct VehicleModel::Bullet {
     if (body) world->removeMultiBody(body.get());
   }
   void addMultiBody(const VehicleParams& vehicle, const PayloadParams& payload);
+  /// Frees every contact manifold (and its collision algorithm) of the ground's pairs.
+  void clearContacts() {
+    btOverlappingPairCache* pairs = world->getBroadphase()->getOverlappingPairCache();
+    pairs->cleanProxyFromPairs(ground->getBroadphaseHandle(), &dispatcher);
+  }
   /// Link frames and collider transforms from the current coordinates (the world's
   /// forwardKinematics moves the links only; the colliders would stay where the last step left
   /// them, and the first contact check would see them at the origin).
@@ -274,14 +279,12 @@ void VehicleModel::setState(const MultibodyState& s) {
         std::to_string(links) + " joints");
   }
   // Contacts keep state of their own in Bullet (persistent manifolds: cached points and applied
-  // impulses). It is not part of MultibodyState, so with a ground the world is rebuilt and the
-  // caches start empty, exactly as in a fresh model. (Measured: the continuation also equals the
-  // uninterrupted run bit for bit, resting, rolling and bouncing: Bullet 3.24 does not warm-start
-  // multibody contacts from them; tests/engine/GroundContactTest.cpp.)
-  if (bullet_->ground) {
-    bullet_.reset();
-    bullet_ = buildBullet();
-  }
+  // impulses). It is not part of MultibodyState, so with a ground the caches are emptied, as in
+  // a fresh model: the collision algorithms and their manifolds are freed and rebuilt by the next
+  // step. (Measured: the continuation also equals the uninterrupted run bit for bit, resting,
+  // rolling and bouncing: Bullet 3.24 does not warm-start multibody contacts from them;
+  // tests/engine/GroundContactTest.cpp.)
+  if (bullet_->ground) bullet_->clearContacts();
   Bullet& b = *bullet_;
   const Eigen::Vector4d& q = s.base_rotation_BW_xyzw;
   b.body->setBasePos(toBt(s.base_position_W_m));

@@ -53,9 +53,9 @@ class VehicleModel {
   /// kinematics, colliders and joint caches are recomputed as a step would).
   MultibodyState state() const;
   /// Throws std::invalid_argument when the joint count does not match this model. With a ground
-  /// the Bullet world is rebuilt first, so contact caches (persistent manifolds, warm-start
-  /// impulses) start empty as in a fresh model, whichever model the state came from. Measured:
-  /// such a continuation equals the uninterrupted one bit for bit, in contact too (README).
+  /// the contact caches (persistent manifolds and their cached impulses) are emptied first, as
+  /// in a fresh model, whichever model the state came from. Measured: such a continuation equals
+  /// the uninterrupted one bit for bit, in contact too (README, "SimState and contacts").
   void setState(const MultibodyState& state);
 
   /// Rotor forces along their thrust axes at the rotor positions (the layout of

@@ -250,8 +250,8 @@ TEST(GroundSimState, WithTheLoadRestingARestoreContinuesAsAFreshSimulationWould)
   const Rows restored = stepRows(*fresh, 1200);
   original->setState(snapshot);
   const Rows rewound = stepRows(*original, 1200);
-  // THEN both continue bit-for-bit alike (setState rebuilds the contact caches empty, so where
-  // the state came from does not matter), through the lift-off at 0.5 s
+  // THEN both continue bit-for-bit alike (setState empties the contact caches, so where the
+  // state came from does not matter), through the lift-off at 0.5 s
   ASSERT_EQ(restored.size(), 900u);
   EXPECT_TRUE(bitIdentical(restored, rewound));
   // and they stay within 1e-9 of the uninterrupted run, whose contact caches were warm: Bullet's
