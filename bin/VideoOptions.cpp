@@ -1,5 +1,7 @@
 #include "VideoOptions.hpp"
 
+#include "engine/Mixer.hpp"
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -209,6 +211,8 @@ SceneInfo sceneInfoFor(const Scenario& sc) {
   info.reference_yaw_rad = sc.reference.yaw_rad;
   info.rod_length_m = sc.setup.payload.rod_length_m;
   info.arm_length_m = sc.setup.vehicle.rotors.arm_length_m;
+  const auto rotors = rotorGeometry(sc.setup.vehicle.rotors);
+  for (int i = 0; i < 4; ++i) info.rotor_positions_B_m[i] = rotors[i].position_B_m;
   info.hinge_offset_m = sc.setup.payload.hinge_offset_m;
   info.mass_radius_m = sc.setup.payload.bob_radius_m;  // 0 = the renderer's default size
   const auto reference = makeReference(sc.reference);

@@ -15,6 +15,8 @@ namespace {
 
 using Json = nlohmann::json;
 
+void readRotorPositions(const Json& scene, const std::string& file, SceneInfo& out);
+
 const Json& key(const Json& j, const std::string& path, const std::string& name,
                 const std::string& file) {
   if (!j.is_object() || !j.contains(name)) {
@@ -130,12 +132,39 @@ void FlightLog::readSummary() {
     throw FlightLogError(file + ": key 'scene.rotor_spin_directions': expected 4 numbers");
   }
   for (int i = 0; i < 4; ++i) spin_[i] = spins[i].is_number() ? spins[i].get<int>() : 0;
+  readRotorPositions(s, file, scene_);
   const Json& label = key(s, "scene.", "controller_label", file);
   scene_.controller_name = label.is_string() ? label.get<std::string>() : "";
   if (!(scene_.rod_length_m > 0.0) || !(scene_.arm_length_m > 0.0)) {
     throw FlightLogError(file + ": keys 'scene.rod_length_m' and 'scene.arm_length_m' must be > 0");
   }
 }
+
+namespace {
+
+/// scene.rotor_positions_B_m, or the "+" layout of scene.arm_length_m for a summary written
+/// before rotor layouts were data.
+void readRotorPositions(const Json& scene, const std::string& file, SceneInfo& out) {
+  const double d = out.arm_length_m;
+  out.rotor_positions_B_m = {Eigen::Vector3d(0, d, 0), Eigen::Vector3d(0, -d, 0),
+                             Eigen::Vector3d(-d, 0, 0), Eigen::Vector3d(d, 0, 0)};
+  if (!scene.contains("rotor_positions_B_m")) return;  // a summary from before rotor layouts
+  const Json& hubs = scene["rotor_positions_B_m"];
+  auto vector3 = [](const Json& v) {
+    return v.is_array() && v.size() == 3 && v[0].is_number() && v[1].is_number() &&
+           v[2].is_number();
+  };
+  if (!hubs.is_array() || hubs.size() != 4 || !std::all_of(hubs.begin(), hubs.end(), vector3)) {
+    throw FlightLogError(file +
+                         ": key 'scene.rotor_positions_B_m': expected 4 positions [x, y, z] [m]");
+  }
+  for (int i = 0; i < 4; ++i) {
+    out.rotor_positions_B_m[i] = {hubs[i][0].get<double>(), hubs[i][1].get<double>(),
+                                  hubs[i][2].get<double>()};
+  }
+}
+
+}  // namespace
 
 void FlightLog::scanTelemetry() {
   TelemetryRows rows(telemetry_path_);

@@ -2,6 +2,7 @@
 // Static things about a run that the renderer needs before the first sample.
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -10,8 +11,13 @@ namespace slungsim {
 struct SceneInfo {
   std::string scenario_name;
   std::string controller_name;
-  double rod_length_m = 0.2;    ///< hinge to mass centre
-  double arm_length_m = 0.16;   ///< CoM to each rotor ("+" layout)
+  double rod_length_m = 0.2;   ///< hinge to mass centre
+  double arm_length_m = 0.16;  ///< the vehicle's size (CoM to a rotor of the "+" layout)
+  /// Rotor hubs in the body frame, rotor 1..4, as the physics applies them (the layout); the
+  /// default is the paper's "+" with 0.16 m arms.
+  std::array<Eigen::Vector3d, 4> rotor_positions_B_m{
+      Eigen::Vector3d(0, 0.16, 0), Eigen::Vector3d(0, -0.16, 0), Eigen::Vector3d(-0.16, 0, 0),
+      Eigen::Vector3d(0.16, 0, 0)};
   double hinge_offset_m = 0.0;  ///< hinge below the CoM along -z_B
   double mass_radius_m = 0.0;   ///< drawn radius of the slung mass; 0 = a default visual size
   std::vector<Eigen::Vector3d> reference_path_W;  ///< sampled reference positions, whole run [m]

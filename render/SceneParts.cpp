@@ -36,15 +36,11 @@ MeshInstance inst(const Eigen::Matrix4d& m, const Eigen::Vector4f& rgba, float u
   return i;
 }
 
-/// Rotor i's hub in the body frame ("+" layout: f1 +y, f2 -y, f3 -x, f4 +x as the mixer).
-std::array<Eigen::Vector3d, 4> rotorPositions_B(double d) {
-  return {Eigen::Vector3d(0, d, 0), Eigen::Vector3d(0, -d, 0), Eigen::Vector3d(-d, 0, 0),
-          Eigen::Vector3d(d, 0, 0)};
-}
-
-/// The frame (shell, arms) at pose (p, R) with colours scaled by `alpha`.
+/// The frame (shell, one arm to each rotor hub of the layout) at pose (p, R) with colours scaled
+/// by `alpha`.
 void addFrame(std::vector<MeshInstance>& boxes, std::vector<MeshInstance>* spheres,
-              const Eigen::Vector3d& p, const Eigen::Matrix3d& R, double d, float alpha) {
+              const Eigen::Vector3d& p, const Eigen::Matrix3d& R, double d,
+              const std::array<Eigen::Vector3d, 4>& rotors_B, float alpha) {
   const double sc = d / kReferenceArm_m;
   auto body = [&](const Eigen::Vector3d& t_B, const Eigen::Vector3d& size) {
     return trs(p + R * t_B, R, size);
@@ -54,8 +50,14 @@ void addFrame(std::vector<MeshInstance>& boxes, std::vector<MeshInstance>* spher
     spheres->push_back(inst(body({0, 0, 0}, Eigen::Vector3d(0.11, 0.09, 0.05) * sc), shell));
   boxes.push_back(inst(body({0, 0, 0.022 * sc}, Eigen::Vector3d(0.07, 0.05, 0.012) * sc),
                        Eigen::Vector4f(0.95f, 0.45f, 0.10f, alpha)));
-  boxes.push_back(inst(body({0, 0, 0}, {2.0 * d, 0.016 * sc, 0.012 * sc}), dark));
-  boxes.push_back(inst(body({0, 0, 0}, {0.016 * sc, 2.0 * d, 0.012 * sc}), dark));
+  for (const Eigen::Vector3d& r_B : rotors_B) {
+    const Eigen::Vector3d arm(r_B.x(), r_B.y(), 0.0);
+    const Eigen::Matrix3d along =
+        Eigen::AngleAxisd(std::atan2(arm.y(), arm.x()), Eigen::Vector3d::UnitZ())
+            .toRotationMatrix();
+    boxes.push_back(
+        inst(trs(p + R * (0.5 * arm), R * along, {arm.norm(), 0.016 * sc, 0.012 * sc}), dark));
+  }
 }
 
 }  // namespace
@@ -75,8 +77,8 @@ void addVehicle(SceneParts& parts, const SimSample& s, const SceneInfo& scene,
   auto body = [&](const Eigen::Vector3d& t_B, const Eigen::Matrix3d& R_B,
                   const Eigen::Vector3d& size) { return trs(p + R * t_B, R * R_B, size); };
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
-  addFrame(parts.boxes, &parts.spheres, p, R, d, 1.0f);
-  const auto rotor_B = rotorPositions_B(d);
+  const auto& rotor_B = scene.rotor_positions_B_m;
+  addFrame(parts.boxes, &parts.spheres, p, R, d, rotor_B, 1.0f);
   const double prop_r = 0.42 * d;
   for (int i = 0; i < 4; ++i) {
     const Eigen::Vector4f hub = i == 3 ? Eigen::Vector4f(0.85f, 0.15f, 0.10f, 1.0f)
@@ -156,8 +158,8 @@ void addGhost(SceneParts& parts, const SimSample& s, const SceneInfo& scene) {
       Eigen::AngleAxisd(s.reference.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const double d = scene.arm_length_m, sc = d / kReferenceArm_m;
   constexpr float kAlpha = 0.35f;
-  addFrame(parts.ghost_boxes, nullptr, p, R, d, kAlpha);
-  for (const Eigen::Vector3d& r_B : rotorPositions_B(d)) {
+  addFrame(parts.ghost_boxes, nullptr, p, R, d, scene.rotor_positions_B_m, kAlpha);
+  for (const Eigen::Vector3d& r_B : scene.rotor_positions_B_m) {
     parts.ghost_cylinders.push_back(inst(
         trs(p + R * (r_B + Eigen::Vector3d(0, 0, 0.03 * sc)), R, {0.84 * d, 0.84 * d, 0.002 * sc}),
         Eigen::Vector4f(0.55f, 0.80f, 1.0f, kAlpha)));
