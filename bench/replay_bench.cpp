@@ -62,8 +62,8 @@ RenderConfig config(bool encode) {
 
 void report(benchmark::State& state, long frames, double cpu_s) {
   state.SetItemsProcessed(frames);
-  state.counters["fps"] = benchmark::Counter(static_cast<double>(frames),
-                                             benchmark::Counter::kIsRate);
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
   state.counters["cpu_ms"] = 1e3 * cpu_s / static_cast<double>(std::max(frames, 1L));
 }
 
