@@ -5,9 +5,11 @@
 // test dies); a cluster that does not start says why, with the daemons' logs.
 #include <fcntl.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/socket.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -102,10 +104,14 @@ class Daemon {
 
   void stop() {
     if (pid_ <= 0) return;
+    // Wait for the daemon's exit itself (a pidfd becomes readable when it exits), at most 20 s.
+    const int pidfd = static_cast<int>(::syscall(SYS_pidfd_open, pid_, 0));
     ::kill(-pid_, SIGTERM);
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (alive() && std::chrono::steady_clock::now() < deadline)
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (pidfd >= 0) {
+      pollfd exited{pidfd, POLLIN, 0};
+      ::poll(&exited, 1, 20000);
+      ::close(pidfd);
+    }
     ::kill(-pid_, SIGKILL);  // what is left of the group (slurmctld's slurmscriptd), or all
     ::waitpid(pid_, nullptr, 0);
     pid_ = -1;
