@@ -9,7 +9,6 @@
 #include "engine/BuildInfo.hpp"
 #include "engine/MetricsAccumulator.hpp"
 #include "engine/OutputFiles.hpp"
-#include "engine/RandomStreams.hpp"
 #include "engine/TelemetryCsvWriter.hpp"
 #include "worlds/SceneSummary.hpp"
 
@@ -32,6 +31,16 @@ std::unique_ptr<Simulation> buildSimulation(const Scenario& scenario) {
   auto controller = ControllerRegistry::builtIn().make(
       scenario.controller.name, scenario.controller.preset, scenario.controller.gains, plant);
   return makeSimulation(scenario.setup, std::move(controller), makeReference(scenario.reference));
+}
+
+MetricsAccumulator metricsAccumulatorFor(const Scenario& scenario,
+                                         const ReferenceTrajectory& reference,
+                                         const MetricsOptions& options) {
+  // Stops within the run only, no closer than one log period (what the metrics can resolve).
+  const double log_period_s = 1.0 / scenario.setup.sim.rates.logRate_hz();
+  return MetricsAccumulator(
+      reference.abruptChangeTimes_s(scenario.setup.sim.duration_s, log_period_s),
+      scenario.setup.vehicle.rotors.max_thrust_N, options);
 }
 
 namespace {
@@ -94,11 +103,7 @@ RunOutput runScenario(const Scenario& scenario, const RunOptions& options) {
   if (!options.out_dir.empty()) {
     files = std::make_unique<RunOutputFiles>(options.out_dir, options.write_telemetry);
   }
-  const auto& rates = scenario.setup.sim.rates;
-  // Stops within the run only, no closer than one log period (what the metrics can resolve).
-  MetricsAccumulator metrics(
-      sim->reference().abruptChangeTimes_s(scenario.setup.sim.duration_s, 1.0 / rates.logRate_hz()),
-      scenario.setup.vehicle.rotors.max_thrust_N, options.metrics);
+  MetricsAccumulator metrics = metricsAccumulatorFor(scenario, sim->reference(), options.metrics);
   const bool keep = options.keep_samples;
   TelemetryCsvWriter* csv = files ? files->telemetry() : nullptr;
   sim->addObserver(scenario.setup.sim.rates.log_period_ticks,

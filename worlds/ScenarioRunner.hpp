@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/Metrics.hpp"
+#include "engine/MetricsAccumulator.hpp"
 #include "engine/Simulation.hpp"
 #include "engine/Telemetry.hpp"
 #include "worlds/Scenario.hpp"
@@ -42,6 +43,12 @@ struct RunOutput {
 
 /// The pieces of a run, built but not yet run (for callers that need to attach things).
 std::unique_ptr<Simulation> buildSimulation(const Scenario& scenario);
+
+/// The metrics of a run of `scenario` as summary.json reports them (its abrupt stops, its rotor
+/// limit), for samples added one by one.
+MetricsAccumulator metricsAccumulatorFor(const Scenario& scenario,
+                                         const ReferenceTrajectory& reference,
+                                         const MetricsOptions& options = {});
 
 /// Throws std::invalid_argument for parameters the engine rejects.
 RunOutput runScenario(const Scenario& scenario, const RunOptions& options = {});

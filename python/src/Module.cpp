@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -70,8 +71,7 @@ void bindScenario(py::module_& m) {
       [] {
         std::vector<std::string> names;
         for (const std::string& path : ScenarioLoader::shippedWorlds()) {
-          const auto slash = path.find_last_of('/');
-          names.push_back(path.substr(slash + 1, path.size() - slash - 1 - 5));
+          names.push_back(std::filesystem::path(path).stem().string());
         }
         return names;
       },

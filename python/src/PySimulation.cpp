@@ -7,7 +7,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "engine/MetricsAccumulator.hpp"
 #include "engine/Telemetry.hpp"
 #include "python/src/PythonController.hpp"
 #include "worlds/ScenarioRunner.hpp"
@@ -117,10 +116,7 @@ py::dict PySimulation::telemetry() const {
 }
 
 std::string PySimulation::summaryJson() const {
-  const auto& rates = scenario_.setup.sim.rates;
-  MetricsAccumulator metrics(sim_->reference().abruptChangeTimes_s(scenario_.setup.sim.duration_s,
-                                                                   1.0 / rates.logRate_hz()),
-                             scenario_.setup.vehicle.rotors.max_thrust_N, MetricsOptions{});
+  MetricsAccumulator metrics = metricsAccumulatorFor(scenario_, sim_->reference());
   for (const SimSample& s : samples_) metrics.add(s);
   RunOutput out;
   out.result = result();
