@@ -18,7 +18,6 @@ period, zero-order hold, sensor model, latency and jitter). See README.md, "Pyth
 from __future__ import annotations
 
 import json
-import math
 import os
 from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, Mapping, Optional, Union
@@ -65,10 +64,8 @@ def _override_text(value: Any) -> str:
     """The --set text of a Python value (YAML flow syntax)."""
     if isinstance(value, bool):
         return "true" if value else "false"
-    if isinstance(value, (int, float)) and not isinstance(value, bool):
-        if isinstance(value, float) and not math.isfinite(value):
-            return repr(value)  # the loader rejects it with the key's domain
-        return repr(value)
+    if isinstance(value, (int, float)):
+        return repr(value)  # shortest round trip; inf/nan are left to the loader's domains
     if isinstance(value, str):
         return value
     if hasattr(value, "tolist"):  # NumPy arrays and scalars
