@@ -31,8 +31,8 @@ SimSample sampleAt(int k) {
   s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.1 * std::sin(t), Eigen::Vector3d::UnitY()));
   const double a = 0.3 * std::sin(4.0 * t);
   s.body.p_hinge_W = s.body.p_vehicle_W;
-  s.body.rod_dir_W = Eigen::Vector3d(std::sin(a), 0.0, -std::cos(a));
-  s.body.p_mass_W = s.body.p_hinge_W + 0.2 * s.body.rod_dir_W;
+  s.body.links[0].dir_W = Eigen::Vector3d(std::sin(a), 0.0, -std::cos(a));
+  s.body.p_mass_W = s.body.p_hinge_W + 0.2 * s.body.links[0].dir_W;
   s.alpha_rad = a;
   s.rotor_speed_rad_s = {950.0, 950.0, -940.0, -960.0};
   s.aero.wind_vehicle_W = Eigen::Vector3d(-2.0 - std::sin(t), 0.5, 0.0);

@@ -13,6 +13,21 @@
 
 namespace slungsim {
 
+/// The payload as a controller may see it (world frame): every link's direction and how it
+/// turns, the load, and the direction at the attachment, from which alpha and beta are derived.
+/// For the rod it is one link; for the cable the straight line from the attachment to the load.
+struct PayloadObservation {
+  std::vector<Eigen::Vector3d> link_dir_W{Eigen::Vector3d(0.0, 0.0, -1.0)};  ///< unit, top -> end
+  std::vector<Eigen::Vector3d> link_dir_rate_W{Eigen::Vector3d::Zero()};     ///< d/dt [1/s]
+  Eigen::Vector3d load_p_W = Eigen::Vector3d::Zero();  ///< the load's centre [m]
+  Eigen::Vector3d load_v_W = Eigen::Vector3d::Zero();  ///< [m/s]
+  /// Unit vector from the attachment along the payload (the first link, the cable's line).
+  Eigen::Vector3d attachment_dir_W{0.0, 0.0, -1.0};
+  Eigen::Vector3d attachment_dir_rate_W = Eigen::Vector3d::Zero();  ///< d/dt [1/s]
+  double line_tension_N = 0.0;  ///< cable: its pull at the attachment (>= 0); 0 otherwise
+  bool line_taut = true;        ///< cable: the line is at (or beyond) its length
+};
+
 /// What the controller measures at a control tick (true state unless a sensor model is added).
 struct Observation {
   double t_s = 0.0;                                          ///< simulated time
@@ -24,6 +39,9 @@ struct Observation {
   double alpha_rate_rad_s = 0.0;  ///< d(alpha)/dt
   double beta_rad = 0.0;          ///< rod angle from down-vertical in world y–z, + toward +y
   double beta_rate_rad_s = 0.0;   ///< d(beta)/dt
+  /// The payload block (true state; the sensor model delays it with the rest but adds its
+  /// noise to alpha and beta only). alpha and beta are the angles of attachment_dir_W.
+  PayloadObservation payload;
 };
 
 /// What the vehicle should do at time t (position, velocity, acceleration feed-forward, yaw).
@@ -46,8 +64,8 @@ struct Command {
 /// What a controller may know about the plant it flies (nominal model values, SI units).
 struct PlantModel {
   double vehicle_mass_kg = 0.6;
-  double payload_mass_kg = 0.1;                           ///< slung mass (plus rod mass, if any)
-  double rod_length_m = 0.2;                              ///< hinge to slung mass
+  double payload_mass_kg = 0.1;  ///< slung mass (plus rod mass, if any)
+  double rod_length_m = 0.2;     ///< attachment to the load (the rod; a chain's or cable's length)
   Eigen::Vector3d inertia_B_kgm2{0.0075, 0.0075, 0.013};  ///< vehicle principal inertia
   double gravity_m_s2 = 9.81;
   double arm_length_m = 0.16;

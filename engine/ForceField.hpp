@@ -11,10 +11,15 @@
 
 namespace slungsim {
 
-enum class BodyId { Vehicle, Payload };
+/// Bodies are indexed: the vehicle is 0, the payload's links follow top to bottom (the rod and
+/// the cable are one link; a force on the cable's massless line is carried by its two ends).
+constexpr int kVehicleBody = 0;
+constexpr int payloadLinkBody(int link) {
+  return 1 + link;
+}
 
 struct PointForce {
-  BodyId body = BodyId::Vehicle;
+  int body = kVehicleBody;                            ///< kVehicleBody or payloadLinkBody(i)
   Eigen::Vector3d point_W = Eigen::Vector3d::Zero();  ///< application point [m]
   Eigen::Vector3d force_W = Eigen::Vector3d::Zero();  ///< [N]
 };

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <vector>
 
 namespace slungsim {
 
@@ -61,18 +62,69 @@ struct GroundParams {
   double restitution = 0.0;  ///< normal rebound speed / impact speed, in [0, 1]
 };
 
+/// What hangs under the vehicle (payload.kind): the paper's rigid rod on a hinge; a chain of
+/// rigid links on spherical joints; or a cable, a straight line that can go slack.
+enum class PayloadKind { Rod, Chain, Cable };
+
+/// One link of a chain, top to bottom: a straight segment from its upper joint to its lower end,
+/// with a point mass at that end and a uniform line mass along it.
+struct ChainLink {
+  double length_m = 0.2;
+  double end_mass_kg = 0.0;   ///< point mass at the lower end (the load's is added to the last)
+  double line_mass_kg = 0.0;  ///< uniform along the segment
+};
+
+/// The cable kind: a massless line from the attachment to the load that pulls only when taut.
+/// Inextensible (stiffness_EA_N = 0): a unilateral constraint, distance <= length_m, whose
+/// impulse is the tension (never negative). Elastic: a tension-only spring-damper,
+/// T = max(0, EA/L (d - L) + c d_dot) with c = 2 damping_ratio sqrt(k m_reduced).
+struct CableParams {
+  double length_m = 1.0;        ///< unstretched length, attachment to the load centre
+  double stiffness_EA_N = 0.0;  ///< axial stiffness E A; 0 = inextensible
+  double damping_ratio = 0.0;   ///< of the elastic line's axial mode (elastic only)
+};
+
 struct PayloadParams {
-  double mass_kg = 0.1;             ///< m: the slung point mass (paper Table 1)
-  double rod_length_m = 0.2;        ///< l: hinge to the mass centre (paper Table 1)
+  PayloadKind kind = PayloadKind::Rod;
+  double mass_kg = 0.1;             ///< m: the slung point mass, the load (paper Table 1)
+  double rod_length_m = 0.2;        ///< l: hinge to the mass centre (paper Table 1; kind rod)
   double rod_mass_kg = 0.0;         ///< uniform rod, 0 = massless (the paper's model)
   double bob_radius_m = 0.0;        ///< solid-sphere bob inertia 2/5 m r^2; 0 = point mass
-  double hinge_offset_m = 0.0;      ///< hinge below the vehicle CoM along -z_B; 0 = paper
-  bool alpha_limit_enabled = true;  ///< mechanical stop on the hinge (joint-limit constraint)
+  double hinge_offset_m = 0.0;      ///< attachment below the vehicle CoM along -z_B; 0 = paper
+  bool alpha_limit_enabled = true;  ///< mechanical stop on the hinge (kind rod only)
   double alpha_limit_rad = 0.7853981633974483;  ///< |hinge angle| bound, pi/4 (paper)
   bool alpha_limit_fatal = false;               ///< hitting the stop ends the run with RodLimitHit
   bool beta_enabled = false;           ///< second hinge about x; locked by a bearing in the paper
-  double bearing_friction_Nm_s = 0.0;  ///< viscous hinge friction, applied by the engine
+  double bearing_friction_Nm_s = 0.0;  ///< viscous hinge friction (rod; chain: every joint)
+  std::vector<ChainLink> chain;        ///< kind chain: the links, top to bottom
+  CableParams cable;                   ///< kind cable
 };
+
+/// The payload's links, top to bottom, as the engine builds them: the rod is one link (its mass
+/// the load plus the rod mass), the cable one massless line with the load at its end.
+inline int payloadLinkCount(const PayloadParams& p) {
+  return p.kind == PayloadKind::Chain ? static_cast<int>(p.chain.size()) : 1;
+}
+/// Attachment to the load along the links when straight (and taut) [m].
+inline double payloadLength_m(const PayloadParams& p) {
+  if (p.kind == PayloadKind::Cable) return p.cable.length_m;
+  if (p.kind == PayloadKind::Rod) return p.rod_length_m;
+  double total = 0.0;
+  for (const ChainLink& link : p.chain) total += link.length_m;
+  return total;
+}
+/// Load plus every link's and the rod's mass [kg].
+inline double payloadMass_kg(const PayloadParams& p) {
+  if (p.kind == PayloadKind::Cable) return p.mass_kg;
+  if (p.kind == PayloadKind::Rod) return p.mass_kg + p.rod_mass_kg;
+  double total = p.mass_kg;
+  for (const ChainLink& link : p.chain) total += link.end_mass_kg + link.line_mass_kg;
+  return total;
+}
+/// "rod", "chain" or "cable".
+inline const char* payloadKindName(PayloadKind kind) {
+  return kind == PayloadKind::Rod ? "rod" : kind == PayloadKind::Chain ? "chain" : "cable";
+}
 
 /// Rates are integers of physics ticks: nothing is scheduled by adding floats.
 struct RateParams {
@@ -98,6 +150,9 @@ struct InitialState {
   double alpha_rad = 0.1;  ///< absolute rod angle in x–z (Table 1)
   double alpha_rate_rad_s = 0.0;
   double beta_rad = 0.0, beta_rate_rad_s = 0.0;
+  /// Kind cable: attachment-to-load distance at the start; 0 = the cable's length (taut). Below
+  /// it the line starts slack (e.g. the load resting on the ground under the vehicle).
+  double load_distance_m = 0.0;
 };
 
 /// A run stops with status Diverged when the state leaves these bounds (or is not finite).

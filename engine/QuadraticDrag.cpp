@@ -54,35 +54,41 @@ void QuadraticDrag::accumulate(double t_s, const BodyKinematics& body, ForceAccu
     const Eigen::Vector3d v_rel = body.v_vehicle_W - wind(t_s, body.p_vehicle_W);
     const Eigen::Vector3d f_W =
         vehicleDrag_W_N(rho, params_.vehicle_cd_area_B_m2, body.R_WB, v_rel);
-    out.forces.push_back({BodyId::Vehicle, body.p_vehicle_W, f_W});
+    out.forces.push_back({kVehicleBody, body.p_vehicle_W, f_W});
     out.aero.drag_vehicle_W += f_W;
   }
 
+  const int last_link = static_cast<int>(body.links.size()) - 1;
   if (params_.massEnabled()) {
     const Eigen::Vector3d v_rel = body.v_mass_W - wind(t_s, body.p_mass_W);
     const double area_m2 =
         0.25 * std::numbers::pi * params_.mass_diameter_m * params_.mass_diameter_m;
     const Eigen::Vector3d f_W = quadraticDrag_N(rho, params_.mass_cd * area_m2, v_rel);
-    out.forces.push_back({BodyId::Payload, body.p_mass_W, f_W});
+    out.forces.push_back({payloadLinkBody(last_link), body.p_mass_W, f_W});
     out.aero.drag_mass_W += f_W;
   }
 
   if (params_.rodEnabled()) {
-    const double exposed_m = std::max(0.0, body.rod_length_m - 0.5 * params_.mass_diameter_m);
-    if (exposed_m > 0.0) {
-      const Eigen::Vector3d e = body.rod_dir_W.normalized();
-      const double half_l = 0.5 * body.rod_length_m;
-      // Rigid rod: v(s) = v_mid + (s - l/2) (v_mass - v_mid) / (l/2).
-      const Eigen::Vector3d dv_ds = (body.v_mass_W - body.v_rod_mid_W) / half_l;
+    for (int link = 0; link <= last_link; ++link) {
+      // Every link's line, from its top; the last stops at the load's surface.
+      const LinkKinematics& k = body.links[link];
+      const double exposed_m = link == last_link
+                                   ? std::max(0.0, k.length_m - 0.5 * params_.mass_diameter_m)
+                                   : k.length_m;
+      if (!(exposed_m > 0.0)) continue;
+      const Eigen::Vector3d e = k.dir_W.normalized();
+      const double half_l = 0.5 * k.length_m;
+      // A straight link: v(s) = v_mid + (s - l/2) (v_end - v_mid) / (l/2).
+      const Eigen::Vector3d dv_ds = (k.v_end_W - k.v_mid_W) / half_l;
       for (std::size_t i = 0; i < kGaussNodes.size(); ++i) {
         const double s = 0.5 * exposed_m * (kGaussNodes[i] + 1.0);
-        const Eigen::Vector3d p = body.p_hinge_W + s * e;
-        const Eigen::Vector3d v = body.v_rod_mid_W + (s - half_l) * dv_ds;
+        const Eigen::Vector3d p = k.p_top_W + s * e;
+        const Eigen::Vector3d v = k.v_mid_W + (s - half_l) * dv_ds;
         const Eigen::Vector3d f_W =
             0.5 * exposed_m * kGaussWeights[i] *
             crossFlowDragPerLength_N_m(rho, params_.rod_cd, params_.rod_diameter_m, e,
                                        v - wind(t_s, p));
-        out.forces.push_back({BodyId::Payload, p, f_W});
+        out.forces.push_back({payloadLinkBody(link), p, f_W});
         out.aero.drag_rod_W += f_W;
       }
     }

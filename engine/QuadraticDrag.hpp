@@ -1,16 +1,17 @@
 #pragma once
-// Quadratic (form) drag on the vehicle body, the slung mass and the rod, with v_rel = v_body -
-// v_wind (engine/AERO.md):
-//   vehicle (at the CoM, BodyId::Vehicle):  F_B = -1/2 rho |v_rel| diag(CdA_B) v_rel_B,
+// Quadratic (form) drag on the vehicle body, the load and every payload link's line, with
+// v_rel = v_body - v_wind (engine/AERO.md):
+//   vehicle (at the CoM, kVehicleBody):     F_B = -1/2 rho |v_rel| diag(CdA_B) v_rel_B,
 //                                           v_rel_B = R_WB^T v_rel, F_W = R_WB F_B;
-//   mass (sphere at p_mass_W, Payload):     F = -1/2 rho C_d (pi D^2/4) |v_rel| v_rel;
-//   rod (cylinder in cross-flow, Payload):  dF/ds = -1/2 rho C_d D |v_n| v_n, v_n = v_rel minus
-//       its component along the rod, integrated by 5-point Gauss–Legendre over the exposed rod
-//       s in [0, l - D_mass/2] from the hinge; one PointForce per node, so the moment about the
-//       hinge is that of the distributed load. The rod's velocity is affine along it (rigid
-//       body), taken through v_rod_mid_W and v_mass_W; the wind is sampled at every node.
-// The wind is sampled at the vehicle CoM, along the rod and at the mass; a null wind is still air.
-// Reports drag_vehicle_W, drag_mass_W, drag_rod_W (added) in ForceAccumulator::aero.
+//   load (sphere at p_mass_W, last link):   F = -1/2 rho C_d (pi D^2/4) |v_rel| v_rel;
+//   line (cylinder in cross-flow, per link): dF/ds = -1/2 rho C_d D |v_n| v_n, v_n = v_rel minus
+//       its component along the link, integrated by 5-point Gauss–Legendre over the exposed link
+//       s in [0, l] from its top (the last link stops at the load's surface, l - D_mass/2); one
+//       PointForce per node on that link, so the moment about its joint is that of the
+//       distributed load. A straight link's velocity is affine along it, taken through its
+//       v_mid_W and v_end_W; the wind is sampled at every node. The rod is one such link.
+// The wind is sampled at the vehicle CoM, along every link and at the load; a null wind is still
+// air. Reports drag_vehicle_W, drag_mass_W, drag_rod_W (added) in ForceAccumulator::aero.
 
 #include <memory>
 

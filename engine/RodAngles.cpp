@@ -23,7 +23,7 @@ std::string attitudeText(const InitialState& s) {
   return out.str();
 }
 
-void checkRequest(const InitialState& s, const PayloadParams& payload) {
+void checkAngles(const InitialState& s) {
   auto angle = [](double v, const char* name) {
     if (!(std::abs(v) < M_PI / 2)) {
       std::ostringstream out;
@@ -38,6 +38,10 @@ void checkRequest(const InitialState& s, const PayloadParams& payload) {
   angle(s.beta_rad, "initial.beta_rad");
   rate(s.alpha_rate_rad_s, "initial.alpha_rate_rad_s");
   rate(s.beta_rate_rad_s, "initial.beta_rate_rad_s");
+}
+
+void checkRequest(const InitialState& s, const PayloadParams& payload) {
+  checkAngles(s);
   if (!payload.beta_enabled && (s.beta_rad != 0.0 || s.beta_rate_rad_s != 0.0)) {
     std::ostringstream out;
     out << "initial.beta_rad = " << s.beta_rad
@@ -101,11 +105,24 @@ HingeState solveAlphaOnly(const InitialState& s, const Eigen::Matrix3d& R_WB,
   return h;
 }
 
+/// d = u / |u|, u = (tan alpha, tan beta, -1), and d_dot from the requested rates.
+LineDirection lineDirection(const InitialState& s) {
+  const Eigen::Vector3d u(std::tan(s.alpha_rad), std::tan(s.beta_rad), -1.0);
+  LineDirection line;
+  line.d_W = u.normalized();
+  const Eigen::Vector3d& d = line.d_W;
+  const Eigen::Vector3d u_dot(s.alpha_rate_rad_s / (std::cos(s.alpha_rad) * std::cos(s.alpha_rad)),
+                              s.beta_rate_rad_s / (std::cos(s.beta_rad) * std::cos(s.beta_rad)),
+                              0.0);
+  line.d_dot_W = (u_dot - d * d.dot(u_dot)) / u.norm();
+  return line;
+}
+
 /// Two hinges: any direction off the body y axis, any rates.
 HingeState solveAlphaBeta(const InitialState& s, const Eigen::Matrix3d& R_WB,
                           const Eigen::Vector3d& w_W) {
-  const Eigen::Vector3d u(std::tan(s.alpha_rad), std::tan(s.beta_rad), -1.0);
-  const Eigen::Vector3d d = u.normalized();
+  const LineDirection line = lineDirection(s);
+  const Eigen::Vector3d& d = line.d_W;
   const Eigen::Vector3d d_B = R_WB.transpose() * d;
   // d_B = (-sin qa cos qb, sin qb, -cos qa cos qb), cos qb >= 0.
   const double xz = std::hypot(d_B.x(), d_B.z());
@@ -117,12 +134,9 @@ HingeState solveAlphaBeta(const InitialState& s, const Eigen::Matrix3d& R_WB,
   HingeState h;
   h.alpha_q_rad = std::atan2(-d_B.x(), -d_B.z());
   h.beta_q_rad = std::atan2(d_B.y(), xz);
-  // d_dot from the requested rates (d = u / |u|), then the two hinge rates: exact, since both
-  // sides lie in the plane normal to d and the two joint axes span it off gimbal lock.
-  const Eigen::Vector3d u_dot(s.alpha_rate_rad_s / (std::cos(s.alpha_rad) * std::cos(s.alpha_rad)),
-                              s.beta_rate_rad_s / (std::cos(s.beta_rad) * std::cos(s.beta_rad)),
-                              0.0);
-  const Eigen::Vector3d d_dot = (u_dot - d * d.dot(u_dot)) / u.norm();
+  // The two hinge rates from d_dot: exact, since both sides lie in the plane normal to d and
+  // the two joint axes span it off gimbal lock.
+  const Eigen::Vector3d& d_dot = line.d_dot_W;
   const Eigen::Vector3d axis_a_W = R_WB.col(1);
   const Eigen::Vector3d axis_b_W =
       R_WB * Eigen::AngleAxisd(h.alpha_q_rad, Eigen::Vector3d::UnitY()) * Eigen::Vector3d::UnitX();
@@ -146,6 +160,11 @@ RodAngles rodAnglesOf(const Eigen::Vector3d& d, const Eigen::Vector3d& d_dot) {
   r.alpha_rate_rad_s = nxz > 0 ? (-d_dot.x() * d.z() + d.x() * d_dot.z()) / nxz : 0.0;
   r.beta_rate_rad_s = nyz > 0 ? (-d_dot.y() * d.z() + d.y() * d_dot.z()) / nyz : 0.0;
   return r;
+}
+
+LineDirection initialLineDirection(const InitialState& initial) {
+  checkAngles(initial);
+  return lineDirection(initial);
 }
 
 HingeState hingeStateFor(const InitialState& s, const PayloadParams& payload,

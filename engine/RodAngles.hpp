@@ -37,6 +37,17 @@ struct RodAngles {
 /// Angles of the unit rod direction d_W and their rates from its derivative d_dot_W.
 RodAngles rodAnglesOf(const Eigen::Vector3d& d_W, const Eigen::Vector3d& d_dot_W);
 
+/// A direction and its time derivative, world frame.
+struct LineDirection {
+  Eigen::Vector3d d_W{0.0, 0.0, -1.0};  ///< unit
+  Eigen::Vector3d d_dot_W = Eigen::Vector3d::Zero();
+};
+
+/// The straight payload's direction with the requested initial.alpha/beta and their rates, for
+/// every kind: d = u/|u|, u = (tan alpha, tan beta, -1). Throws std::invalid_argument naming the
+/// field for angles outside (-pi/2, pi/2) or non-finite rates.
+LineDirection initialLineDirection(const InitialState& initial);
+
 /// Hinge coordinates and rates giving the requested initial.alpha/beta (and rates) for the
 /// vehicle attitude R_WB and angular velocity w_W [rad/s, world frame]. Throws
 /// std::invalid_argument naming the fields when the request cannot be realised (see above).

@@ -24,7 +24,7 @@ void RotorDrag::accumulate(double t_s, const BodyKinematics& body, ForceAccumula
       wind_ ? wind_->velocity_W(t_s, body.p_vehicle_W) : Eigen::Vector3d::Zero();
   const Eigen::Vector3d f_W =
       force_W_N(coefficients_B_N_s_m_, body.R_WB, body.v_vehicle_W - wind_W);
-  out.forces.push_back({BodyId::Vehicle, body.p_vehicle_W, f_W});
+  out.forces.push_back({kVehicleBody, body.p_vehicle_W, f_W});
   out.aero.drag_vehicle_W += f_W;
 }
 

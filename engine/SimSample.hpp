@@ -6,34 +6,48 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "controllers/Controller.hpp"
 
 namespace slungsim {
 
-/// Positions and velocities of the points that force fields act on, world frame.
-struct BodyKinematics {
-  Eigen::Vector3d p_vehicle_W = Eigen::Vector3d::Zero();  ///< vehicle CoM [m]
-  Eigen::Vector3d v_vehicle_W = Eigen::Vector3d::Zero();  ///< [m/s]
-  Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();     ///< body-to-world rotation
-  Eigen::Vector3d w_B = Eigen::Vector3d::Zero();          ///< body rate [rad/s]
-  Eigen::Vector3d p_hinge_W = Eigen::Vector3d::Zero();
-  Eigen::Vector3d p_rod_mid_W = Eigen::Vector3d::Zero();
-  Eigen::Vector3d v_rod_mid_W = Eigen::Vector3d::Zero();
-  Eigen::Vector3d p_mass_W = Eigen::Vector3d::Zero();  ///< slung-mass centre
-  Eigen::Vector3d v_mass_W = Eigen::Vector3d::Zero();
-  Eigen::Vector3d rod_dir_W{0.0, 0.0, -1.0};          ///< unit vector hinge -> mass
-  Eigen::Vector3d w_rod_W = Eigen::Vector3d::Zero();  ///< rod angular velocity [rad/s]
-  double rod_length_m = 0.2;
+/// One payload link, world frame: a straight segment from its upper joint (the attachment, for
+/// the first) to its lower end, where its end mass (for the last link: the load) sits.
+struct LinkKinematics {
+  Eigen::Vector3d p_top_W = Eigen::Vector3d::Zero();  ///< upper joint [m]
+  Eigen::Vector3d v_top_W = Eigen::Vector3d::Zero();  ///< [m/s]
+  Eigen::Vector3d p_mid_W = Eigen::Vector3d::Zero();  ///< midpoint [m]
+  Eigen::Vector3d v_mid_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_end_W = Eigen::Vector3d::Zero();  ///< lower end [m]
+  Eigen::Vector3d v_end_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d dir_W{0.0, 0.0, -1.0};          ///< unit vector top -> end
+  Eigen::Vector3d w_W = Eigen::Vector3d::Zero();  ///< angular velocity [rad/s]; cable: of dir_W
+  double length_m = 0.2;                          ///< top to end now (a cable's distance)
+  double length_rate_m_s = 0.0;                   ///< d(length)/dt (0 for a rigid link)
 };
 
+/// Positions and velocities of the bodies force fields act on, world frame: the vehicle (body
+/// index kVehicleBody) and the payload's links (payloadLinkBody(i)), top to bottom.
+struct BodyKinematics {
+  Eigen::Vector3d p_vehicle_W = Eigen::Vector3d::Zero();               ///< vehicle CoM [m]
+  Eigen::Vector3d v_vehicle_W = Eigen::Vector3d::Zero();               ///< [m/s]
+  Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();                  ///< body-to-world rotation
+  Eigen::Vector3d w_B = Eigen::Vector3d::Zero();                       ///< body rate [rad/s]
+  Eigen::Vector3d p_hinge_W = Eigen::Vector3d::Zero();                 ///< the attachment point
+  std::vector<LinkKinematics> links = std::vector<LinkKinematics>(1);  ///< top to bottom, >= 1
+  Eigen::Vector3d p_mass_W = Eigen::Vector3d::Zero();                  ///< the load's centre
+  Eigen::Vector3d v_mass_W = Eigen::Vector3d::Zero();
+  /// The first link: its direction is the payload's direction at the attachment (alpha, beta).
+  const LinkKinematics& attachment() const { return links.front(); }
+};
 /// Aerodynamic quantities reported by the force fields (zero when none are configured).
 struct AeroSample {
   Eigen::Vector3d wind_vehicle_W = Eigen::Vector3d::Zero();  ///< air velocity at vehicle [m/s]
   Eigen::Vector3d wind_mass_W = Eigen::Vector3d::Zero();     ///< air velocity at mass [m/s]
   Eigen::Vector3d drag_vehicle_W = Eigen::Vector3d::Zero();  ///< total aero force on vehicle [N]
   Eigen::Vector3d drag_mass_W = Eigen::Vector3d::Zero();     ///< aero force on the mass [N]
-  Eigen::Vector3d drag_rod_W = Eigen::Vector3d::Zero();      ///< aero force on the rod [N]
+  Eigen::Vector3d drag_rod_W = Eigen::Vector3d::Zero();  ///< on the rod, or every link's line [N]
 };
 
 struct SimSample {
@@ -42,10 +56,13 @@ struct SimSample {
   BodyKinematics body;
   Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();
   double roll_rad = 0.0, pitch_rad = 0.0, yaw_rad = 0.0;  ///< ZYX Euler angles
-  double alpha_rad = 0.0, alpha_rate_rad_s = 0.0;         ///< absolute rod angle, world x–z plane
-  double beta_rad = 0.0, beta_rate_rad_s = 0.0;           ///< absolute rod angle, world y–z plane
-  double hinge_alpha_rad = 0.0;               ///< relative joint angle (the stop acts on it)
-  Command command;                            ///< held command (after input noise)
+  /// Absolute angles of the payload's direction at the attachment (the rod; the first link; the
+  /// cable's line), world x–z and y–z planes (MODEL.md).
+  double alpha_rad = 0.0, alpha_rate_rad_s = 0.0;
+  double beta_rad = 0.0, beta_rate_rad_s = 0.0;
+  double hinge_alpha_rad = 0.0;  ///< relative joint angle (rod: the stop acts on it; else 0)
+  double line_tension_N = 0.0;   ///< cable: the line's pull at the attachment (>= 0); else 0
+  Command command;               ///< held command (after input noise)
   std::array<double, 4> rotor_thrust_N{};     ///< actual rotor forces (after lag, limits)
   std::array<double, 4> rotor_speed_rad_s{};  ///< sqrt(f/k), signed by spin direction
   Reference reference;

@@ -31,8 +31,13 @@ struct MultibodyState {
   Eigen::Vector4d base_rotation_BW_xyzw{0.0, 0.0, 0.0, 1.0};
   Eigen::Vector3d base_velocity_W_m_s = Eigen::Vector3d::Zero();
   Eigen::Vector3d base_angular_velocity_W_rad_s = Eigen::Vector3d::Zero();
-  std::vector<double> joint_position_rad;    ///< one per joint, payload order
-  std::vector<double> joint_velocity_rad_s;  ///< one per joint
+  /// The joints' position variables, link order: one angle per hinge [rad], a quaternion
+  /// (x, y, z, w) per spherical joint, the cable's length coordinate [m].
+  std::vector<double> joint_positions;
+  /// The joints' velocity variables, link order: one rate per hinge [rad/s], three per spherical
+  /// joint (the relative angular velocity in the link frame) [rad/s], the cable's [m/s].
+  std::vector<double> joint_velocities;
+  double line_tension_N = 0.0;  ///< the cable's tension over the last step (reported, not state)
 };
 
 /// The held command and motor state of the vehicle.

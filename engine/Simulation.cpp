@@ -27,13 +27,22 @@ void validateRates(const RateParams& r) {
   }
 }
 
+/// The largest angular rate of a payload link [rad/s] (their turning, not spin about their axis).
+double fastestLink_rad_s(const BodyKinematics& k) {
+  double fastest = 0.0;
+  for (const LinkKinematics& l : k.links) {
+    fastest = std::max(fastest, l.w_W.cross(l.dir_W).norm());
+  }
+  return fastest;
+}
+
 }  // namespace
 
 PlantModel plantModelFor(const SimulationSetup& s) {
   PlantModel p;
   p.vehicle_mass_kg = s.vehicle.mass_kg;
-  p.payload_mass_kg = s.payload.mass_kg + s.payload.rod_mass_kg;
-  p.rod_length_m = s.payload.rod_length_m;
+  p.payload_mass_kg = payloadMass_kg(s.payload);
+  p.rod_length_m = payloadLength_m(s.payload);
   p.inertia_B_kgm2 = s.vehicle.inertia_B_kgm2;
   p.gravity_m_s2 = s.sim.gravity_m_s2;
   p.arm_length_m = s.vehicle.rotors.arm_length_m;
@@ -108,6 +117,20 @@ Observation Simulation::trueObservation() const {
   o.q_WB = vehicle_->attitude_WB();
   o.w_B = k.w_B;
   vehicle_->rodAngles(o.alpha_rad, o.alpha_rate_rad_s, o.beta_rad, o.beta_rate_rad_s);
+  PayloadObservation& payload = o.payload;
+  payload.link_dir_W.resize(k.links.size());
+  payload.link_dir_rate_W.resize(k.links.size());
+  for (std::size_t i = 0; i < k.links.size(); ++i) {
+    payload.link_dir_W[i] = k.links[i].dir_W;
+    payload.link_dir_rate_W[i] = k.links[i].w_W.cross(k.links[i].dir_W);
+  }
+  payload.attachment_dir_W = payload.link_dir_W.front();
+  payload.attachment_dir_rate_W = payload.link_dir_rate_W.front();
+  payload.load_p_W = k.p_mass_W;
+  payload.load_v_W = k.v_mass_W;
+  payload.line_tension_N = vehicle_->lineTension_N();
+  payload.line_taut = setup_.payload.kind != PayloadKind::Cable ||
+                      k.links.front().length_m >= setup_.payload.cable.length_m * (1.0 - 1e-9);
   return o;
 }
 
@@ -158,6 +181,7 @@ SimSample Simulation::sample() const {
   s.yaw_rad = e.yaw_rad;
   vehicle_->rodAngles(s.alpha_rad, s.alpha_rate_rad_s, s.beta_rad, s.beta_rate_rad_s);
   s.hinge_alpha_rad = vehicle_->hinges().alpha_q_rad;
+  s.line_tension_N = vehicle_->lineTension_N();
   s.command = act_.held_command;
   s.rotor_thrust_N = act_.rotor_force_N;
   const double kf = setup_.vehicle.rotors.thrust_coefficient_N_s2;
@@ -188,7 +212,8 @@ bool Simulation::checkDivergence(std::string& why) const {
   std::ostringstream msg;
   if (!k.p_vehicle_W.allFinite() || !k.v_vehicle_W.allFinite() || !k.w_B.allFinite() ||
       !k.R_WB.allFinite() || !std::isfinite(h.alpha_q_rad) || !std::isfinite(h.alpha_qd_rad_s) ||
-      !std::isfinite(h.beta_q_rad) || !std::isfinite(h.beta_qd_rad_s)) {
+      !std::isfinite(h.beta_q_rad) || !std::isfinite(h.beta_qd_rad_s) ||
+      !std::isfinite(k.p_mass_W.squaredNorm() + k.v_mass_W.squaredNorm())) {
     msg << "state became NaN/Inf";
   } else if (k.p_vehicle_W.norm() > setup_.sim.limits.max_distance_m) {
     msg << "vehicle " << k.p_vehicle_W.norm()
@@ -198,7 +223,9 @@ bool Simulation::checkDivergence(std::string& why) const {
     msg << "vehicle speed " << k.v_vehicle_W.norm()
         << " m/s (limits.max_speed_m_s = " << setup_.sim.limits.max_speed_m_s << ")";
   } else if (k.w_B.norm() > setup_.sim.limits.max_body_rate_rad_s ||
-             std::abs(h.alpha_qd_rad_s) > setup_.sim.limits.max_body_rate_rad_s) {
+             std::abs(h.alpha_qd_rad_s) > setup_.sim.limits.max_body_rate_rad_s ||
+             (setup_.payload.kind != PayloadKind::Rod &&
+              fastestLink_rad_s(k) > setup_.sim.limits.max_body_rate_rad_s)) {
     msg << "angular rate above limits.max_body_rate_rad_s = "
         << setup_.sim.limits.max_body_rate_rad_s << " rad/s";
   } else {
@@ -260,7 +287,8 @@ bool Simulation::step() {
     return false;
   }
   if (setup_.sim.ground.enabled && checkTouchdown(approach_speed_m_s)) return false;
-  if (setup_.payload.alpha_limit_enabled && setup_.payload.alpha_limit_fatal && checkRodLimit()) {
+  if (setup_.payload.kind == PayloadKind::Rod && setup_.payload.alpha_limit_enabled &&
+      setup_.payload.alpha_limit_fatal && checkRodLimit()) {
     return false;
   }
   return true;

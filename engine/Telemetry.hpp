@@ -9,29 +9,39 @@
 #include <vector>
 
 #include "engine/OutputFiles.hpp"
+#include "engine/Params.hpp"
 #include "engine/SimSample.hpp"
 
 namespace slungsim {
 
 /// One telemetry column: its name in the CSV header, its unit, a one-line meaning (empty for the
-/// later components of a vector) and how to read it from a sample.
+/// later components of a vector) and how to read it from a sample (`index`: which link, for the
+/// generated per-link columns).
 struct TelemetryColumn {
-  const char* name;
-  const char* unit;
-  const char* meaning;
-  double (*value)(const SimSample& sample);
+  std::string name;
+  std::string unit;
+  std::string meaning;
+  double (*reader)(const SimSample& sample, int index);
+  int index = 0;
+  double value(const SimSample& sample) const { return reader(sample, index); }
 };
 
-/// Every column, in file order (the CSV and Python's telemetry() both use this table).
+/// The columns every run has, in file order: the rod's 47 (the paper's worlds log these only).
 const std::vector<TelemetryColumn>& telemetryColumns();
+/// The columns of a run with this payload, in file order (the CSV and Python's telemetry() both
+/// use them): the 47, then, for a chain, each link's lower end link<i>_x/_y/_z (i = 1..N, the
+/// last is the load), and, for a cable, its tension and the attachment-to-load distance.
+std::vector<TelemetryColumn> telemetryColumns(const PayloadParams& payload);
 
 class Telemetry {
  public:
+  explicit Telemetry(std::vector<TelemetryColumn> columns = telemetryColumns())
+      : columns_(std::move(columns)) {}
   void record(const SimSample& sample) { samples_.push_back(sample); }
   const std::vector<SimSample>& samples() const { return samples_; }
   void reserve(std::size_t n) { samples_.reserve(n); }
 
-  /// Column names, in file order.
+  /// The base column names, in file order (telemetryColumns()).
   static const std::vector<std::string>& columns();
   /// The CSV text (header + one row per sample).
   std::string csv() const;
@@ -40,13 +50,16 @@ class Telemetry {
   void writeCsv(const std::string& path) const;
 
  private:
+  std::vector<TelemetryColumn> columns_;
   std::vector<SimSample> samples_;
 };
 
 /// The CSV header line (with its newline).
-void appendCsvHeader(std::string& out);
-/// One CSV row for `sample` (with its newline), in columns() order.
-void appendCsvRow(std::string& out, const SimSample& sample);
+void appendCsvHeader(std::string& out,
+                     const std::vector<TelemetryColumn>& columns = telemetryColumns());
+/// One CSV row for `sample` (with its newline), in `columns` order.
+void appendCsvRow(std::string& out, const SimSample& sample,
+                  const std::vector<TelemetryColumn>& columns = telemetryColumns());
 /// Shortest round-trip decimal text of a double ("nan"/"inf" for non-finite values).
 std::string formatNumber(double value);
 

@@ -15,8 +15,8 @@ namespace {
 constexpr std::size_t kBufferBytes = 64 * 1024;
 }
 
-TelemetryCsvWriter::TelemetryCsvWriter(std::string path)
-    : path_(std::move(path)), temporary_(temporaryPathFor(path_)) {
+TelemetryCsvWriter::TelemetryCsvWriter(std::string path, std::vector<TelemetryColumn> columns)
+    : path_(std::move(path)), temporary_(temporaryPathFor(path_)), columns_(std::move(columns)) {
   fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) {
     failed_ = true;
@@ -25,7 +25,7 @@ TelemetryCsvWriter::TelemetryCsvWriter(std::string path)
     throw std::runtime_error(message);
   }
   buffer_.reserve(kBufferBytes + 1024);
-  appendCsvHeader(buffer_);
+  appendCsvHeader(buffer_, columns_);
 }
 
 TelemetryCsvWriter::~TelemetryCsvWriter() {
@@ -56,7 +56,7 @@ void TelemetryCsvWriter::flushBuffer() {
 
 void TelemetryCsvWriter::write(const SimSample& sample) {
   if (failed_ || fd_ < 0) throw std::logic_error("TelemetryCsvWriter: write after finish/failure");
-  appendCsvRow(buffer_, sample);
+  appendCsvRow(buffer_, sample, columns_);
   ++rows_;
   if (buffer_.size() >= kBufferBytes) flushBuffer();
 }

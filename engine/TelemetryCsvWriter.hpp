@@ -8,14 +8,18 @@
 #include <cstdint>
 #include <string>
 
+#include <vector>
+
 #include "engine/SimSample.hpp"
+#include "engine/Telemetry.hpp"
 
 namespace slungsim {
 
 class TelemetryCsvWriter {
  public:
   /// Creates the temporary and writes the header. Throws std::runtime_error on I/O failure.
-  explicit TelemetryCsvWriter(std::string path);
+  explicit TelemetryCsvWriter(std::string path,
+                              std::vector<TelemetryColumn> columns = telemetryColumns());
   ~TelemetryCsvWriter();
   TelemetryCsvWriter(const TelemetryCsvWriter&) = delete;
   TelemetryCsvWriter& operator=(const TelemetryCsvWriter&) = delete;
@@ -41,6 +45,7 @@ class TelemetryCsvWriter {
 
   std::string path_;
   std::string temporary_;
+  std::vector<TelemetryColumn> columns_;
   std::string buffer_;
   int fd_ = -1;
   std::int64_t rows_ = 0;

@@ -1,16 +1,24 @@
 #pragma once
 // The Bullet side of the simulation, and the only place Bullet types live (pimpl): a
 // btMultiBodyDynamicsWorld (double precision) holding one btMultiBody whose floating base is the
-// vehicle and whose link(s) are the slung payload:
-//   - beta disabled (default): link 0 = rod+mass on a revolute joint about body y (alpha hinge);
-//   - beta enabled: link 0 = massless-ish gimbal on the alpha hinge (about body y), link 1 =
-//     rod+mass on a revolute joint about the gimbal's x axis (beta), both at the hinge point.
-// The hinge sits `hinge_offset_m` below the vehicle CoM. Bullet's default multibody damping is
-// zeroed, sleeping disabled, and each step() is exactly one internal step of dt.
+// vehicle and whose links are the payload (engine/SlungPayload.hpp), by payload.kind:
+//   - rod, beta disabled (default): link 0 = rod+mass on a revolute joint about body y (alpha);
+//   - rod, beta enabled: link 0 = massless-ish gimbal on the alpha hinge (about body y), link 1 =
+//     rod+mass on a revolute joint about the gimbal's x axis (beta), both at the hinge point;
+//   - chain: link i = chain link i on a spherical joint at the lower end of link i-1 (the first
+//     at the attachment), each with its mass, centre of mass and inertia;
+//   - cable: link 0 = massless-ish direction link on a spherical joint at the attachment, link 1
+//     = the load on a prismatic joint along it (its coordinate is the attachment-to-load
+//     distance). Inextensible: a joint-limit constraint keeps the distance <= the length, a
+//     unilateral constraint whose impulse is the tension; elastic: a tension-only spring-damper
+//     on that joint. Slack, the load flies free.
+// A link whose inertia about its own axis is zero (point masses) gets a tiny one (1e-6 m l^2):
+// the spherical joint needs an invertible inertia, and nothing turns a link about its own axis.
+// The attachment sits `hinge_offset_m` below the vehicle CoM. Bullet's default multibody
+// damping is zeroed, sleeping disabled, and each step() is exactly one internal step of dt.
 
 #include <array>
 #include <memory>
-#include <optional>
 
 #include "engine/ForceField.hpp"
 #include "engine/Mixer.hpp"
@@ -62,8 +70,10 @@ class VehicleModel {
   /// VehicleParams::rotors) plus each rotor's reaction torque about its axis.
   /// Accumulates until the next step().
   void applyRotorForces(const std::array<double, 4>& rotor_forces_N);
-  /// Forces at world points on the vehicle body or on the payload link (each gives its moment
-  /// about the body's centre of mass). Accumulates until the next step().
+  /// Forces at world points on indexed bodies (ForceField.hpp: the vehicle, or a payload link),
+  /// each with its moment about that body's centre of mass; a force on the cable's massless
+  /// line is shared by its ends (the load and, at the attachment, the vehicle) in proportion to
+  /// where it acts. Accumulates until the next step().
   void applyPointForces(const std::vector<PointForce>& forces);
   /// Advances exactly one physics step of dt (one Bullet internal step); clears applied forces.
   void step();
@@ -74,7 +84,9 @@ class VehicleModel {
   HingeState hinges() const;
   /// Contact with the ground during the last step.
   GroundContact groundContact() const;
-  /// Absolute rod angles and rates from the current state (MODEL.md convention).
+  /// The cable's pull at the attachment over the last step (>= 0; 0 for the other kinds).
+  double lineTension_N() const;
+  /// Absolute angles and rates of the payload's direction at the attachment (MODEL.md).
   void rodAngles(double& alpha_rad, double& alpha_rate_rad_s, double& beta_rad,
                  double& beta_rate_rad_s) const;
   Eigen::Quaterniond attitude_WB() const;
@@ -97,8 +109,15 @@ class VehicleModel {
   double dt_s_;
   std::array<RotorGeometry, 4> rotors_;
   PayloadMassProperties mass_props_;
+  std::vector<PayloadMassProperties> link_props_;  ///< per payload link (SlungPayload)
   std::unique_ptr<Bullet> bullet_;
-  mutable std::optional<BodyKinematics> kinematics_;  ///< cache; reset when the state changes
+  void computeKinematics(BodyKinematics& k) const;
+  Eigen::Vector3d linkMomentum_W(const BodyKinematics& k) const;
+  double linkEnergy_J(const BodyKinematics& k) const;
+  void chainOrCableKinematics(BodyKinematics& k, const Eigen::Vector3d& w_W,
+                              const Eigen::Vector3d& v_hinge_W) const;
+  mutable BodyKinematics kinematics_;  ///< cache, valid while kinematics_valid_
+  mutable bool kinematics_valid_ = false;
 };
 
 }  // namespace slungsim

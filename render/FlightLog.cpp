@@ -223,12 +223,14 @@ void FlightLog::forEachSample(const std::function<bool(std::int64_t, const SimSa
              Eigen::AngleAxisd(s.roll_rad, Eigen::Vector3d::UnitX());
     b.R_WB = s.q_WB.toRotationMatrix();
     b.w_B = {opt(v, c.p), opt(v, c.q), opt(v, c.r)};
-    b.rod_length_m = scene_.rod_length_m;
+    b.links[0].length_m = scene_.rod_length_m;
     b.p_hinge_W = b.p_vehicle_W + b.R_WB * Eigen::Vector3d(0, 0, -scene_.hinge_offset_m);
     b.p_mass_W = {v[c.mass_x], v[c.mass_y], v[c.mass_z]};
     const Eigen::Vector3d rod = b.p_mass_W - b.p_hinge_W;
-    if (rod.norm() > 1e-12) b.rod_dir_W = rod.normalized();
-    b.p_rod_mid_W = b.p_hinge_W + 0.5 * rod;
+    if (rod.norm() > 1e-12) b.links[0].dir_W = rod.normalized();
+    b.links[0].p_mid_W = b.p_hinge_W + 0.5 * rod;
+    b.links[0].p_top_W = b.p_hinge_W;
+    b.links[0].p_end_W = b.p_mass_W;
     s.alpha_rad = v[c.alpha];
     s.beta_rad = v[c.beta];
     s.alpha_rate_rad_s = opt(v, c.alpha_dot);

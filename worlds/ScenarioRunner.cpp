@@ -49,11 +49,13 @@ namespace {
 /// written at the end, both renamed into the folder together (OutputFiles.hpp).
 class RunOutputFiles {
  public:
-  RunOutputFiles(const std::string& dir, bool with_telemetry) : dir_(dir) {
+  RunOutputFiles(const std::string& dir, bool with_telemetry, const PayloadParams& payload)
+      : dir_(dir) {
     std::filesystem::create_directories(dir_);
     removeStaleTemporaries(dir_);
     if (with_telemetry) {
-      telemetry_ = std::make_unique<TelemetryCsvWriter>(dir_ + "/telemetry.csv");
+      telemetry_ =
+          std::make_unique<TelemetryCsvWriter>(dir_ + "/telemetry.csv", telemetryColumns(payload));
     }
   }
   /// Null when the run keeps no telemetry file.
@@ -101,7 +103,8 @@ RunOutput runScenario(const Scenario& scenario, const RunOptions& options) {
   out.controller_name = std::string(sim->controller().name());
   std::unique_ptr<RunOutputFiles> files;
   if (!options.out_dir.empty()) {
-    files = std::make_unique<RunOutputFiles>(options.out_dir, options.write_telemetry);
+    files = std::make_unique<RunOutputFiles>(options.out_dir, options.write_telemetry,
+                                             scenario.setup.payload);
   }
   MetricsAccumulator metrics = metricsAccumulatorFor(scenario, sim->reference(), options.metrics);
   const bool keep = options.keep_samples;

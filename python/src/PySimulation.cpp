@@ -110,7 +110,7 @@ py::dict PySimulation::telemetry() const {
     py::array_t<double> values(n);
     double* out = values.mutable_data();
     for (py::ssize_t i = 0; i < n; ++i) out[i] = c.value(samples_[static_cast<std::size_t>(i)]);
-    columns[c.name] = std::move(values);
+    columns[py::str(c.name)] = std::move(values);
   }
   return columns;
 }

@@ -18,7 +18,7 @@ TEST(RotorDragTest, GivenLevelVehicle_ThenForceIsMinusDiagDTimesVrel) {
   ForceAccumulator acc;
   drag.accumulate(0.0, body, acc);
   ASSERT_EQ(acc.forces.size(), 1u);
-  EXPECT_EQ(acc.forces[0].body, BodyId::Vehicle);
+  EXPECT_EQ(acc.forces[0].body, kVehicleBody);
   EXPECT_TRUE(acc.forces[0].force_W.isApprox(Eigen::Vector3d(-0.1, -0.2, -0.3), 1e-14));
   EXPECT_TRUE(acc.aero.drag_vehicle_W.isApprox(Eigen::Vector3d(-0.1, -0.2, -0.3), 1e-14));
 }

@@ -25,10 +25,10 @@ inline SimSample makeSample(double t_s, const Eigen::Vector3d& p_W, double alpha
   s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()));
   s.body.R_WB = s.q_WB.toRotationMatrix();
   s.body.p_hinge_W = p_W;
-  s.body.rod_dir_W = Eigen::Vector3d(std::sin(alpha_rad), 0.0, -std::cos(alpha_rad));
-  s.body.p_mass_W = p_W + rod_length_m * s.body.rod_dir_W;
-  s.body.p_rod_mid_W = p_W + 0.5 * rod_length_m * s.body.rod_dir_W;
-  s.body.rod_length_m = rod_length_m;
+  s.body.links[0].dir_W = Eigen::Vector3d(std::sin(alpha_rad), 0.0, -std::cos(alpha_rad));
+  s.body.p_mass_W = p_W + rod_length_m * s.body.links[0].dir_W;
+  s.body.links[0].p_mid_W = p_W + 0.5 * rod_length_m * s.body.links[0].dir_W;
+  s.body.links[0].length_m = rod_length_m;
   s.alpha_rad = alpha_rad;
   s.rotor_speed_rad_s = {900.0, 900.0, -900.0, -900.0};
   s.aero.wind_vehicle_W = Eigen::Vector3d(-3.0, 1.0, 0.0);
