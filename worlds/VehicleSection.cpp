@@ -96,7 +96,11 @@ void checkGroundClearance(YamlSection& root, const SimulationSetup& setup) {
   const double hinge_z =
       i.p_W_m.z() - p.hinge_offset_m * std::cos(i.roll_rad) * std::cos(i.pitch_rad);
   const double ta = std::tan(i.alpha_rad), tb = std::tan(i.beta_rad);
-  const double mass_z = hinge_z - p.rod_length_m / std::sqrt(1 + ta * ta + tb * tb);
+  // The straight payload's length to the load (a slack cable starts at initial.load_distance_m).
+  const double length_m = p.kind == PayloadKind::Cable && i.load_distance_m > 0
+                              ? i.load_distance_m
+                              : payloadLength_m(p);
+  const double mass_z = hinge_z - length_m / std::sqrt(1 + ta * ta + tb * tb);
   const double vehicle_gap = i.p_W_m.z() - setup.vehicle.collision_radius_m - g.height_m;
   const double load_gap = mass_z - payloadCollisionRadius_m(p) - g.height_m;
   constexpr double kTolerance_m = 1e-9;
