@@ -32,6 +32,7 @@ void printRunSummary(const Scenario& sc, const RunOutput& out, const std::string
             << (sc.controller.preset.empty() ? "" : " (" + sc.controller.preset + ")")
             << " | physics " << r.physics_rate_hz << " Hz, control " << r.controlRate_hz()
             << " Hz, log " << r.logRate_hz() << " Hz\n"
+            << (out.controller_note.empty() ? "" : "note: " + out.controller_note + "\n")
             << "status " << toString(out.result.status)
             << (out.result.message.empty() ? "" : " (" + out.result.message + ")") << " | "
             << out.result.t_end_s << " s simulated in " << out.result.wall_time_s << " s ("

@@ -50,6 +50,9 @@ struct ControllerEntry {
   std::vector<GainSpec> gains;
   std::map<std::string, GainValues> presets;  ///< preset name -> gains overriding the defaults
   std::function<std::unique_ptr<Controller>(const PlantModel&, const GainValues&)> make;
+  /// What the law assumes of the payload when it is not the paper's rod (a chain, a cable);
+  /// empty when it only reads alpha/beta, the direction at the attachment, and so flies any kind.
+  std::string payload_model_note;
 
   /// Defaults, then the preset (if any), then explicit values. Throws std::invalid_argument
   /// naming an unknown gain or preset, or a value outside its gain's domain.

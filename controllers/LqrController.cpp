@@ -194,6 +194,10 @@ void registerLqrController(ControllerRegistry& registry) {
     d.use_alpha = use_alpha;
     ControllerEntry entry;
     entry.name = use_alpha ? "lqr" : "lqr-no-alpha";
+    entry.payload_model_note =
+        "the LQR keeps its rigid-rod design model: a chain or cable is designed for as a rod "
+        "from the attachment to the load carrying the whole payload mass (its alpha is the "
+        "direction at the attachment); a slack cable or a bending chain is outside that model";
     entry.description =
         use_alpha ? "discrete LQR (DARE, ZOH at the control period) on the linearised planar "
                     "slung-load model, alpha fed back"

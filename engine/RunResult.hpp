@@ -32,6 +32,12 @@ struct RunResult {
   std::int64_t touchdown_count = 0;
   double first_touchdown_time_s = std::numeric_limits<double>::quiet_NaN();
   double max_touchdown_speed_m_s = std::numeric_limits<double>::quiet_NaN();
+  /// Kind cable, over every physics step: the largest tension and when, how often the line came
+  /// taut after being slack (a snatch), and when it first was taut (NaN: never).
+  double max_line_tension_N = 0.0;
+  double max_line_tension_time_s = std::numeric_limits<double>::quiet_NaN();
+  std::int64_t line_snatch_count = 0;
+  double first_taut_time_s = std::numeric_limits<double>::quiet_NaN();
   double realTimeFactor() const { return wall_time_s > 0 ? t_end_s / wall_time_s : 0.0; }
 };
 

@@ -67,6 +67,7 @@ struct SimState {
   RunResult progress;           ///< status, message and fail-safe counts so far
   bool finished = false;        ///< the run has ended (completed, diverged, ...)
   bool ground_contact = false;  ///< the ground pushed the vehicle in the last step
+  bool line_taut = true;        ///< kind cable: the line was taut after the last step
 };
 
 }  // namespace slungsim

@@ -89,6 +89,9 @@ Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller>
   vehicle_ = std::make_unique<VehicleModel>(setup.vehicle, setup.payload, setup.sim.gravity_m_s2,
                                             dt_s_, setup.sim.ground);
   vehicle_->setInitialState(setup.initial);
+  line_taut_ =
+      setup.payload.kind != PayloadKind::Cable ||
+      vehicle_->kinematics().links.front().length_m >= setup.payload.cable.length_m * (1.0 - 1e-9);
   if (setup.aero.enabled()) aero_ = makeAeroFields(setup.aero, RandomStreams(setup.sim.seed));
   controller_->reset();
 }
@@ -286,6 +289,7 @@ bool Simulation::step() {
     finish(RunStatus::Diverged, msg.str());
     return false;
   }
+  if (setup_.payload.kind == PayloadKind::Cable) trackLine();
   if (setup_.sim.ground.enabled && checkTouchdown(approach_speed_m_s)) return false;
   if (setup_.payload.kind == PayloadKind::Rod && setup_.payload.alpha_limit_enabled &&
       setup_.payload.alpha_limit_fatal && checkRodLimit()) {
@@ -306,6 +310,20 @@ bool Simulation::checkRodLimit() {
       << " rad) at t = " << time_s() << " s";
   finish(RunStatus::RodLimitHit, msg.str());
   return true;
+}
+
+void Simulation::trackLine() {
+  const double tension = vehicle_->lineTension_N();
+  const double length = setup_.payload.cable.length_m;
+  const bool taut =
+      tension > 0 || vehicle_->kinematics().links.front().length_m >= length * (1.0 - 1e-9);
+  if (tension > result_.max_line_tension_N) {
+    result_.max_line_tension_N = tension;
+    result_.max_line_tension_time_s = time_s();
+  }
+  if (taut && std::isnan(result_.first_taut_time_s)) result_.first_taut_time_s = time_s();
+  if (taut && !line_taut_) ++result_.line_snatch_count;
+  line_taut_ = taut;
 }
 
 bool Simulation::checkTouchdown(double approach_speed_m_s) {
@@ -374,6 +392,7 @@ SimState Simulation::state() const {
   s.progress = result_;
   s.finished = finished_;
   s.ground_contact = ground_contact_;
+  s.line_taut = line_taut_;
   return s;
 }
 
@@ -399,6 +418,7 @@ void Simulation::setState(const SimState& s) {
   result_ = s.progress;
   finished_ = s.finished;
   ground_contact_ = s.ground_contact;
+  line_taut_ = s.line_taut;
 }
 
 std::unique_ptr<Simulation> makeSimulation(const SimulationSetup& setup,

@@ -107,6 +107,8 @@ class Simulation {
   /// Records a touchdown (the vehicle's first contact after none) and ends the run with Crashed
   /// when it was faster than the limit; true then.
   bool checkTouchdown(double approach_speed_m_s);
+  /// Kind cable: the largest tension, the slack-to-taut snatches, the first taut time.
+  void trackLine();
   /// With a fatal hinge stop: ends the run with RodLimitHit at the stop; true then.
   bool checkRodLimit();
 
@@ -130,6 +132,7 @@ class Simulation {
   RunResult result_;
   bool finished_ = false;
   bool ground_contact_ = false;  ///< the ground pushed the vehicle in the last step
+  bool line_taut_ = true;        ///< kind cable: the line was taut after the last step
 };
 
 /// The controller-facing plant model implied by vehicle and payload parameters.

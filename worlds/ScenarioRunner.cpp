@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "controllers/ControllerRegistry.hpp"
 #include "engine/BuildInfo.hpp"
 #include "engine/MetricsAccumulator.hpp"
 #include "engine/OutputFiles.hpp"
@@ -101,6 +102,11 @@ RunOutput runScenario(const Scenario& scenario, const RunOptions& options) {
   std::unique_ptr<Simulation> sim = buildSimulation(scenario);
   RunOutput out;
   out.controller_name = std::string(sim->controller().name());
+  if (scenario.setup.payload.kind != PayloadKind::Rod) {
+    if (const ControllerEntry* e = ControllerRegistry::builtIn().find(scenario.controller.name)) {
+      out.controller_note = e->payload_model_note;
+    }
+  }
   std::unique_ptr<RunOutputFiles> files;
   if (!options.out_dir.empty()) {
     files = std::make_unique<RunOutputFiles>(options.out_dir, options.write_telemetry,
@@ -228,6 +234,22 @@ std::string summaryJson(const Scenario& sc, const RunOutput& out,
         {"first_touchdown_time_s", number(out.result.first_touchdown_time_s)},
         {"touchdown_speed_m_s", number(out.result.max_touchdown_speed_m_s)},
         {"touchdown_speed_limit_m_s", number(sc.setup.sim.limits.max_touchdown_speed_m_s)}};
+  }
+  const PayloadParams& payload = sc.setup.payload;
+  if (payload.kind != PayloadKind::Rod) {  // only then: the rod worlds keep their summary
+    nlohmann::ordered_json p = {{"kind", payloadKindName(payload.kind)},
+                                {"links", payloadLinkCount(payload)},
+                                {"length_m", payloadLength_m(payload)},
+                                {"mass_kg", payloadMass_kg(payload)}};
+    if (payload.kind == PayloadKind::Cable) {
+      p["stiffness_EA_N"] = payload.cable.stiffness_EA_N;
+      p["max_tension_N"] = number(out.result.max_line_tension_N);
+      p["max_tension_time_s"] = number(out.result.max_line_tension_time_s);
+      p["snatches"] = out.result.line_snatch_count;
+      p["first_taut_time_s"] = number(out.result.first_taut_time_s);
+    }
+    if (!out.controller_note.empty()) p["controller_note"] = out.controller_note;
+    j["payload"] = p;
   }
   return j.dump(2) + "\n";
 }

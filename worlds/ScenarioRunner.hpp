@@ -39,6 +39,9 @@ struct RunOutput {
   Telemetry telemetry;  ///< the logged samples when RunOptions::keep_samples
   Metrics metrics;
   std::string controller_name;
+  /// For a payload other than the rod: what the controller assumes of it (ControllerEntry::
+  /// payload_model_note), empty when nothing.
+  std::string controller_note;
 };
 
 /// The pieces of a run, built but not yet run (for callers that need to attach things).

@@ -106,6 +106,16 @@ Command commandFromPython(py::handle returned, const std::string& controller_nam
   return c;
 }
 
+/// A list of 3-vectors as an N x 3 array.
+py::array_t<double> rows(const std::vector<Eigen::Vector3d>& vectors) {
+  py::array_t<double> a({static_cast<py::ssize_t>(vectors.size()), py::ssize_t{3}});
+  auto w = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < vectors.size(); ++i) {
+    for (int j = 0; j < 3; ++j) w(static_cast<py::ssize_t>(i), j) = vectors[i][j];
+  }
+  return a;
+}
+
 void bindPlainTypes(py::module_& m) {
   py::class_<Observation>(m, "Observation",
                           "What a controller measures at a control tick (after the sensor "
@@ -152,6 +162,33 @@ void bindPlainTypes(py::module_& m) {
       .def_readwrite("beta_rad", &Observation::beta_rad,
                      "rod angle from the down-vertical in world y-z, + toward +y [rad]")
       .def_readwrite("beta_rate_rad_s", &Observation::beta_rate_rad_s, "d(beta)/dt [rad/s]")
+      .def_property_readonly(
+          "link_dir_W", [](const Observation& o) { return rows(o.payload.link_dir_W); },
+          "payload block: each link's unit direction top -> end, world (N x 3; the rod and the "
+          "cable are one link)")
+      .def_property_readonly(
+          "link_dir_rate_W_1_s",
+          [](const Observation& o) { return rows(o.payload.link_dir_rate_W); },
+          "d/dt of each link's direction (N x 3) [1/s]")
+      .def_property_readonly(
+          "attachment_dir_W", [](const Observation& o) { return vec(o.payload.attachment_dir_W); },
+          "unit direction of the payload at the attachment (alpha and beta are its angles)")
+      .def_property_readonly(
+          "attachment_dir_rate_W_1_s",
+          [](const Observation& o) { return vec(o.payload.attachment_dir_rate_W); },
+          "d/dt of the attachment direction [1/s]")
+      .def_property_readonly(
+          "load_p_W_m", [](const Observation& o) { return vec(o.payload.load_p_W); },
+          "the load's centre, world [m]")
+      .def_property_readonly(
+          "load_v_W_m_s", [](const Observation& o) { return vec(o.payload.load_v_W); },
+          "the load's velocity, world [m/s]")
+      .def_property_readonly(
+          "line_tension_N", [](const Observation& o) { return o.payload.line_tension_N; },
+          "kind cable: the line's pull at the attachment (0 slack; 0 for the other kinds) [N]")
+      .def_property_readonly(
+          "line_taut", [](const Observation& o) { return o.payload.line_taut; },
+          "kind cable: the line is at its length (always True for the other kinds)")
       .def("__repr__", [](const Observation& o) {
         return "Observation(t_s=" + std::to_string(o.t_s) + ", p_W_m=(" +
                std::to_string(o.p_W.x()) + ", " + std::to_string(o.p_W.y()) + ", " +

@@ -86,13 +86,16 @@ void bindScenario(py::module_& m) {
       "Names of the registered C++ controllers.");
   m.def(
       "telemetry_columns",
-      [] {
+      [](const Scenario* scenario) {
         std::vector<std::tuple<std::string, std::string, std::string>> out;
-        for (const TelemetryColumn& c : telemetryColumns())
+        for (const TelemetryColumn& c :
+             scenario ? telemetryColumns(scenario->setup.payload) : telemetryColumns())
           out.emplace_back(c.name, c.unit, c.meaning);
         return out;
       },
-      "(name, unit, meaning) of every telemetry column, in CSV order.");
+      py::arg("scenario") = py::none(),
+      "(name, unit, meaning) of every telemetry column, in CSV order: the 47 every run has, or "
+      "all of a scenario's (a chain adds link<i>_x/_y/_z, a cable tension and cable_distance).");
 }
 
 void bindSimulation(py::module_& m) {

@@ -106,7 +106,7 @@ void PySimulation::setState(const SimState& state) {
 py::dict PySimulation::telemetry() const {
   py::dict columns;
   const auto n = static_cast<py::ssize_t>(samples_.size());
-  for (const TelemetryColumn& c : telemetryColumns()) {
+  for (const TelemetryColumn& c : telemetryColumns(scenario_.setup.payload)) {
     py::array_t<double> values(n);
     double* out = values.mutable_data();
     for (py::ssize_t i = 0; i < n; ++i) out[i] = c.value(samples_[static_cast<std::size_t>(i)]);

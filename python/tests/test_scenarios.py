@@ -1,14 +1,19 @@
 """load_scenario: the CLI's loader and validation, errors as ScenarioError with file:line:col."""
 
+import pathlib
+
 import pytest
 
 import slungsim
+
+WORLDS_DIR = pathlib.Path(__file__).resolve().parents[2] / "worlds"
 
 
 def test_shipped_worlds_and_controllers_are_listed():
     assert "abrupt-stop" in slungsim.worlds()
     assert "x-frame-hover" in slungsim.worlds()
-    assert len(slungsim.worlds()) == 11
+    assert "long-cable-abrupt-stop" in slungsim.worlds()
+    assert sorted(slungsim.worlds()) == sorted(p.stem for p in WORLDS_DIR.glob("*.yaml"))
     assert {"sliding-mode", "pid-cascade", "lqr", "constant"} <= set(slungsim.controllers())
 
 
