@@ -45,6 +45,49 @@ constexpr double kSpeculativeGap_m = 1e-4;   // contacts solved from this gap on
 constexpr double kAxialInertiaFloor = 1e-6;  // x m l^2, for links without an axial inertia
 constexpr double kCableMinDistance = 1e-3;   // x length: the load never reaches the attachment
 
+/// The inextensible cable's limits, kCableMinDistance L <= distance <= L, solved speculatively.
+/// Bullet's joint limit adds a row only once the limit is passed and then pushes the overshoot
+/// (up to the approach speed times dt) back out with its error reduction (m_erp = 0.2): a line
+/// jerking taut stretched past its length and rebounded at 0.2 overshoot / dt, a restitution of 0
+/// to 0.2 depending on where in the step the line tightened (measured: a 1.5 m/s jerk came back
+/// at 0.1 m/s, 0.4 % of the collision's energy returned). Here each row is always present and
+/// asks that the step end no further than the limit: approach speed <= gap / dt (the impulse
+/// stays >= 0, so a slack line still does nothing). The step then ends exactly at the length
+/// and the next one stops the relative motion: a perfectly inelastic jerk, without stretch.
+class CableLimitConstraint final : public btMultiBodyJointLimitConstraint {
+ public:
+  using btMultiBodyJointLimitConstraint::btMultiBodyJointLimitConstraint;
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
+    const btScalar q = m_bodyA->getJointPos(m_linkA);
+    setPosition(0, q - m_lowerBound);
+    setPosition(1, m_upperBound - q);
+    const btMultibodyLink& link = m_bodyA->getLink(m_linkA);
+    const btVector3 zero(0, 0, 0);
+    for (int row = 0; row < getNumRows(); ++row) {
+      btMultiBodySolverConstraint& c = rows.expandNonInitializing();
+      c.m_orgConstraint = this;
+      c.m_orgDofIndex = row;
+      c.m_multiBodyA = m_bodyA;
+      c.m_multiBodyB = m_bodyB;
+      const btScalar rel_vel =
+          fillMultiBodyConstraint(c, data, jacobianA(row), jacobianB(row), zero, zero, zero, zero,
+                                  0, info, 0, m_maxAppliedImpulse);
+      const btVector3 axis =
+          (row ? -1.0 : 1.0) *
+          quatRotate(link.m_cachedWorldTransform.getRotation(), link.m_axes[0].m_bottomVec);
+      c.m_contactNormal1 = axis;
+      c.m_contactNormal2 = -axis;
+      c.m_relpos1CrossNormal.setZero();
+      c.m_relpos2CrossNormal.setZero();
+      // rel_vel is the rate toward the free side; end the step at the limit at the latest.
+      c.m_rhs = (-getPosition(row) / info.m_timeStep - rel_vel) * c.m_jacDiagABInv;
+      c.m_rhsPenetration = 0;
+    }
+  }
+};
+
 }  // namespace
 
 /// Everything Bullet, built whole from the parameters.
@@ -180,8 +223,8 @@ void VehicleModel::Bullet::addMultiBody(const VehicleParams& vehicle,
     // line keeps only the lower bound (its upper one is far beyond any stretch).
     const double L = payload.cable.length_m;
     const double upper = payload.cable.stiffness_EA_N > 0 ? 1e6 * L : L;
-    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(body.get(), 1,
-                                                                   kCableMinDistance * L, upper);
+    auto limit =
+        std::make_unique<CableLimitConstraint>(body.get(), 1, kCableMinDistance * L, upper);
     cable_limit = limit.get();
     world->addMultiBodyConstraint(limit.get());
     limits.push_back(std::move(limit));
