@@ -164,8 +164,7 @@ EnergyMomentum sumOverBodies(const VehicleParams& v, const BodyKinematics& k) {
     const double end = c.end_mass_kg + (i + 1 == kTumblingChain.size() ? kTumblingLoad_kg : 0.0);
     const double axial = l.w_W.dot(l.dir_W);
     const double perp2 = l.w_W.squaredNorm() - axial * axial;
-    const double axial_inertia = std::max(
-        0.0, 1e-6 * (end + c.line_mass_kg) * c.length_m * c.length_m);  // no own axial inertia
+    const double axial_inertia = 1e-6 * (end + c.line_mass_kg) * c.length_m * c.length_m;
     s.energy_J += 0.5 * end * l.v_end_W.squaredNorm() +
                   0.5 * c.line_mass_kg * l.v_mid_W.squaredNorm() +
                   0.5 * c.line_mass_kg * c.length_m * c.length_m / 12.0 * perp2 +
