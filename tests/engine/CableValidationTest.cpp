@@ -253,14 +253,17 @@ TEST(CableValidation, TensionNeverPushesThroughRepeatedSlackAndJerks) {
   EXPECT_LT(at_4khz.across_N / at_4khz.max_pull_N, 0.3 * at_1khz.across_N / at_1khz.max_pull_N);
 }
 
-TEST(CableValidation, ReTauteningIsAPerfectlyInelasticCollisionOfVehicleAndLoad) {
-  // GIVEN no gravity and no thrust, a free 0.6 kg vehicle moving at (0.3, -0.2, 0.1) m/s and a
-  // 0.1 kg load 0.6 m out on a slack 1 m line (at alpha 0.5), flying away from it along the line
-  // at v_rel = 1.5 m/s (a 1-D collision: no turning, so the coordinates add no error)
-  const double M = 0.6 + VehicleModel::kGimbalMass_kg;  // the line's direction link sits at the
-  const double m = 0.1, v_rel = 1.5, dt = 1e-3;         // attachment, the vehicle's CoM
-  VehicleModel model(VehicleParams{}, cablePayload(1.0, m), 0.0, dt);
-  InitialState s = at(0.5, 0.6);
+struct Jerk {
+  double momentum_error = 0.0, momentum = 0.0, peak_tension_N = 0.0, length_m = 0.0;
+  double rate_after_m_s = 0.0, speed_apart_m_s = 0.0, energy_lost_J = 0.0;
+};
+
+/// No gravity, no thrust: a free 0.6 kg vehicle moving at (0.3, -0.2, 0.1) m/s and a 0.1 kg load
+/// `distance_m` out on a slack 1 m line (at alpha 0.5), flying away from it along the line at
+/// v_rel (a 1-D collision: no turning, so the coordinates add no error), for 0.37 s.
+Jerk jerk(double distance_m, double v_rel, double M, double m) {
+  VehicleModel model(VehicleParams{}, cablePayload(1.0, m), 0.0, 1e-3);
+  InitialState s = at(0.5, distance_m);
   s.v_W_m_s = {0.3, -0.2, 0.1};
   model.setInitialState(s);
   setLoadVelocity(model, v_rel * model.kinematics().links[0].dir_W);
@@ -272,30 +275,46 @@ TEST(CableValidation, ReTauteningIsAPerfectlyInelasticCollisionOfVehicleAndLoad)
   };
   const Eigen::Vector3d p0 = momentum(model.kinematics());
   const double e0 = kinetic(model.kinematics());
-  double worst_momentum = 0.0, peak_tension = 0.0;
-  // WHEN it flies until the line is taut (0.4 m at 1.5 m/s: 0.27 s) and 0.1 s beyond
+  Jerk j;
+  j.momentum = p0.norm();
   for (int i = 0; i < 370; ++i) {
     model.step();
-    worst_momentum = std::max(worst_momentum, (momentum(model.kinematics()) - p0).norm());
-    peak_tension = std::max(peak_tension, model.lineTension_N());
+    j.momentum_error = std::max(j.momentum_error, (momentum(model.kinematics()) - p0).norm());
+    j.peak_tension_N = std::max(j.peak_tension_N, model.lineTension_N());
   }
   const BodyKinematics& k = model.kinematics();
-  const double lost = e0 - kinetic(k), mu = M * m / (M + m);
-  std::printf(
-      "jerk: |P - P0| <= %.2e kg m/s, after: d %.9f m, d_dot %.2e m/s, energy lost %.9f J "
-      "vs 1/2 mu v^2 = %.9f J, peak tension %.1f N\n",
-      worst_momentum, k.links[0].length_m, k.links[0].length_rate_m_s, lost,
-      0.5 * mu * v_rel * v_rel, peak_tension);
-  // THEN the line jerked taut (an impulsive tension) ...
-  EXPECT_GT(peak_tension, 10.0);
-  EXPECT_NEAR(k.links[0].length_m, 1.0, 1e-9);
-  // ... the total momentum is kept to round-off across it ...
-  EXPECT_LT(worst_momentum, 1e-12 * p0.norm() + 1e-14);
-  // ... the bodies move together along the line afterwards (no rebound) ...
-  EXPECT_LT(std::abs(k.links[0].length_rate_m_s), 1e-9);
-  EXPECT_LT((k.v_mass_W - k.v_vehicle_W).norm(), 1e-9);
-  // ... and the kinetic energy lost is the inelastic collision's 1/2 mu v_rel^2 (round-off)
-  EXPECT_NEAR(lost, 0.5 * mu * v_rel * v_rel, 1e-9);
+  j.length_m = k.links[0].length_m;
+  j.rate_after_m_s = k.links[0].length_rate_m_s;
+  j.speed_apart_m_s = (k.v_mass_W - k.v_vehicle_W).norm();
+  j.energy_lost_J = e0 - kinetic(k);
+  return j;
+}
+
+TEST(CableValidation, ReTauteningIsAPerfectlyInelasticCollisionOfVehicleAndLoad) {
+  // GIVEN vehicle and load flying apart along a slack line at 1.5 m/s, the gap (0.4 m less 0 to
+  // 0.75 mm) making the line tighten at different points within a 1 ms step
+  const double M = 0.6 + VehicleModel::kGimbalMass_kg;  // the line's direction link sits at the
+  const double m = 0.1, v_rel = 1.5;                    // attachment, the vehicle's CoM
+  const double mu = M * m / (M + m), closed_form = 0.5 * mu * v_rel * v_rel;
+  for (double distance_m : {0.6, 0.60025, 0.6005, 0.60075}) {
+    // WHEN it flies until the line is taut (0.27 s) and 0.1 s beyond
+    const Jerk j = jerk(distance_m, v_rel, M, m);
+    std::printf(
+        "jerk from %.5f m: |P - P0| <= %.2e kg m/s, after: d %.12f m, d_dot %.2e m/s, "
+        "energy lost %.9f J vs 1/2 mu v^2 = %.9f J, peak tension %.1f N\n",
+        distance_m, j.momentum_error, j.length_m, j.rate_after_m_s, j.energy_lost_J, closed_form,
+        j.peak_tension_N);
+    // THEN the line jerked taut (an impulsive tension) and kept its length ...
+    EXPECT_GT(j.peak_tension_N, 10.0);
+    EXPECT_NEAR(j.length_m, 1.0, 1e-9);
+    // ... the total momentum is kept to round-off across the jerk ...
+    EXPECT_LT(j.momentum_error, 1e-12 * j.momentum);
+    // ... the bodies move together afterwards, whatever the phase (no rebound) ...
+    EXPECT_LT(std::abs(j.rate_after_m_s), 1e-9);
+    EXPECT_LT(j.speed_apart_m_s, 1e-9);
+    // ... and the kinetic energy lost is the inelastic collision's 1/2 mu v_rel^2 (round-off)
+    EXPECT_NEAR(j.energy_lost_J, closed_form, 1e-9);
+  }
 }
 
 // --- Elastic line -------------------------------------------------------------------------------
