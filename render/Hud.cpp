@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "render/FontAtlas.hpp"
+#include "render/PayloadShape.hpp"
 #include "render/SceneColors.hpp"
 #include "render/SceneParts.hpp"
 #include "render/TextBatch.hpp"
@@ -42,13 +43,28 @@ std::string Hud::defaultFontPath() {
 }
 
 std::vector<std::string> Hud::panelLines(const SimSample& s, const SceneInfo& scene) {
-  return {format("t       %.2f s", s.t_s),
-          format("speed  %.2f m/s", s.body.v_vehicle_W.norm()),
-          format("alt      %.2f m", s.body.p_vehicle_W.z()),
-          format("α        %+.1f°", tenthsDeg(s.alpha_rad)),
-          format("β        %+.1f°", tenthsDeg(s.beta_rad)),
-          format("wind   %.1f m/s", s.aero.wind_vehicle_W.norm()),
-          "ctrl    " + (scene.controller_name.empty() ? std::string("?") : scene.controller_name)};
+  std::vector<std::string> lines = {
+      format("t       %.2f s", s.t_s),
+      format("speed  %.2f m/s", s.body.v_vehicle_W.norm()),
+      format("alt      %.2f m", s.body.p_vehicle_W.z()),
+      format("α        %+.1f°", tenthsDeg(s.alpha_rad)),
+      format("β        %+.1f°", tenthsDeg(s.beta_rad)),
+      format("wind   %.1f m/s", s.aero.wind_vehicle_W.norm()),
+      "ctrl    " + (scene.controller_name.empty() ? std::string("?") : scene.controller_name)};
+  const std::vector<std::string> load = payloadLines(s, scene);
+  lines.insert(lines.end(), load.begin(), load.end());
+  return lines;
+}
+
+std::vector<std::string> Hud::payloadLines(const SimSample& s, const SceneInfo& scene) {
+  if (scene.payload_kind == PayloadKind::Rod) return {};  // the paper's rod: as it always was
+  std::vector<std::string> lines = {std::string(payloadKindName(scene.payload_kind)) + " x" +
+                                    std::to_string(std::max(scene.payload_links, 1))};
+  if (scene.payload_kind == PayloadKind::Cable) {
+    lines.push_back(cableSlack(s, scene) ? std::string("tension  slack")
+                                         : format("tension %.2f N", s.line_tension_N));
+  }
+  return lines;
 }
 
 std::vector<std::string> Hud::legendLines(bool ghost) {
@@ -80,11 +96,11 @@ struct Hud::Impl {
   }
 
   /// Distance markers on the x axis (small font): every 5 m in view.
-  void distanceLabels(const Camera& cam) {
+  void distanceLabels(const Camera& cam, double ground_z_m) {
     const Eigen::Vector3d e = cam.eye_W();
     const int x_lo = static_cast<int>(std::floor((e.x() - 60.0) / 5.0)) * 5;
     for (int x = x_lo; x <= x_lo + 120; x += 5) {
-      const Eigen::Vector3d p(x, 0.0, 0.0);
+      const Eigen::Vector3d p(x, 0.0, ground_z_m);
       if ((p - e).norm() > 60.0) continue;
       const auto px = cam.project_px(p);
       if (!px || !onScreen(*px)) continue;
@@ -164,7 +180,7 @@ struct Hud::Impl {
   void draw(const SimSample& s, const SceneInfo& scene, const Camera& cam,
             std::string_view camera_name, bool ghost) {
     batch.begin(framebuffer, width, height);
-    distanceLabels(cam);
+    distanceLabels(cam, scene.groundZ_m());
     windLabel(s, scene, cam);
     legend(ghost);
     batch.flush(small_id);

@@ -1,6 +1,7 @@
 #pragma once
 // The text overlay, drawn into the target framebuffer after the scene: a panel with time, speed,
-// altitude, α and β (degrees), wind speed and the active controller; scenario, controller and
+// altitude, α and β (degrees), wind speed and the active controller (and, for a chain or a cable,
+// its kind and link count and the cable's tension or "slack"); scenario, controller and
 // camera names; a legend naming the trail, the reference path, the ground axes, the wind arrow's
 // scale (and the ghost when drawn); the wind speed beside the wind arrow; distance labels on the
 // ground's x axis every 5 m. Text is FreeType-rendered (FontAtlas) and drawn in batches
@@ -31,6 +32,9 @@ class Hud {
             std::string_view camera_name, bool ghost = false);
   /// The panel lines draw() shows for a sample (UTF-8), exposed for tests.
   static std::vector<std::string> panelLines(const SimSample& sample, const SceneInfo& scene);
+  /// The panel's last lines for a chain or a cable (none for the rod): "chain ×6"; a cable's
+  /// "tension 1.23 N", or "tension  slack" while slack (render/PayloadShape.hpp: cableSlack).
+  static std::vector<std::string> payloadLines(const SimSample& sample, const SceneInfo& scene);
   /// The legend's entries (UTF-8), exposed for tests.
   static std::vector<std::string> legendLines(bool ghost);
   static std::string defaultFontPath();

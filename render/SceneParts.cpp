@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/PayloadShape.hpp"
+
 namespace slungsim {
 
 namespace {
@@ -106,8 +108,38 @@ void addPayload(SceneParts& parts, const SimSample& s, const SceneInfo& scene, d
   const Eigen::Vector3d hinge = s.body.p_hinge_W, mass = s.body.p_mass_W;
   parts.spheres.push_back(inst(trs(hinge, I, Eigen::Vector3d::Constant(0.022 * sc)),
                                Eigen::Vector4f(0.25f, 0.28f, 0.33f, 1.0f)));
-  parts.cylinders.push_back(
-      inst(segment(hinge, mass, 0.008, true), Eigen::Vector4f(0.72f, 0.72f, 0.75f, 1.0f)));
+  const Eigen::Vector3f& lc = style.link_marker_rgb;
+  const Eigen::Vector4f link_marker(lc.x(), lc.y(), lc.z(), 1.0f);
+  const float link_unlit = style.link_marker ? 1.0f : 0.0f;
+  if (scene.payload_kind == PayloadKind::Rod) {  // exactly the instances it always had
+    parts.cylinders.push_back(inst(
+        segment(hinge, mass, 0.008, true),
+        style.link_marker ? link_marker : Eigen::Vector4f(0.72f, 0.72f, 0.75f, 1.0f), link_unlit));
+  } else {
+    // One thin cylinder per drawn segment (chain links, a taut cable, a slack cable's curve);
+    // small balls at a chain's inner joints.
+    const std::vector<Eigen::Vector3d> pts = payloadPolyline(s, scene);
+    const Eigen::Vector4f line = style.link_marker ? link_marker
+                                 : scene.payload_kind == PayloadKind::Cable
+                                     ? Eigen::Vector4f(0.30f, 0.30f, 0.32f, 1.0f)
+                                     : Eigen::Vector4f(0.72f, 0.72f, 0.75f, 1.0f);
+    const double diameter = std::max(scene.payload_kind == PayloadKind::Cable ? 0.006 : 0.008,
+                                     style.line_min_diameter_m);
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+      if (!((pts[i] - pts[i - 1]).norm() > 1e-9) || !pts[i].allFinite()) continue;
+      parts.cylinders.push_back(
+          inst(segment(pts[i - 1], pts[i], diameter, true), line, link_unlit));
+    }
+    if (scene.payload_kind == PayloadKind::Chain) {
+      const Eigen::Vector4f joint =
+          style.link_marker ? link_marker : Eigen::Vector4f(0.35f, 0.37f, 0.40f, 1.0f);
+      for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+        parts.spheres.push_back(
+            inst(trs(pts[i], I, Eigen::Vector3d::Constant(std::max(0.016 * sc, 1.8 * diameter))),
+                 joint, link_unlit));
+      }
+    }
+  }
   const Eigen::Matrix4d ball = trs(mass, I, Eigen::Vector3d::Constant(2.0 * mass_radius_m));
   if (style.mass_marker) {
     const Eigen::Vector3f& c = style.mass_marker_rgb;

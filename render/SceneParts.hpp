@@ -1,9 +1,9 @@
 #pragma once
 // The mesh instances of one frame, built from the sample and the vehicle's parameters (arm
 // length, rod length, hinge offset, bob radius): the quadrotor (body, arms, hubs, turning blades,
-// translucent rotor discs), the rod and mass, the wind arrow and the optional ghost at the
-// reference. Sizes scale with the arm length (the parts were drawn for d = 0.16 m). Include only
-// from render/*.cpp.
+// translucent rotor discs), the rod (chain links, cable) and mass, the wind arrow and the optional
+// ghost at the reference. Sizes scale with the arm length (the parts were drawn for d = 0.16 m).
+// Include only from render/*.cpp.
 
 #include <Eigen/Core>
 #include <array>
@@ -36,12 +36,18 @@ struct SceneParts {
 struct PartStyle {
   bool mass_marker = false;  ///< the mass unlit in mass_marker_rgb (tests find it by colour)
   Eigen::Vector3f mass_marker_rgb{1.0f, 0.0f, 1.0f};
+  bool link_marker = false;  ///< the rod / links / cable (and joints) unlit in link_marker_rgb
+  Eigen::Vector3f link_marker_rgb{0.0f, 1.0f, 1.0f};
+  /// A chain's or a cable's segments are drawn at least this thick, so that a payload metres
+  /// long stays visible from as far as the camera frames it (the rod keeps its 8 mm) [m].
+  double line_min_diameter_m = 0.0;
 };
 
 /// The quadrotor at the sample's pose, blades at `rotor_angle_rad`, discs by rotor speed.
 void addVehicle(SceneParts& parts, const SimSample& s, const SceneInfo& scene,
                 const std::array<double, 4>& rotor_angle_rad);
-/// Hinge ball, rod and mass.
+/// Hinge ball, rod and mass; a chain as a cylinder per link with balls at its joints; a cable as
+/// one segment when taut and its sagging curve when slack (render/PayloadShape.hpp).
 void addPayload(SceneParts& parts, const SimSample& s, const SceneInfo& scene, double mass_radius_m,
                 const PartStyle& style);
 /// The wind arrow (see windArrow()).

@@ -8,6 +8,7 @@
 
 #include "render/GlHandle.hpp"
 #include "render/InstancedMesh.hpp"
+#include "render/PayloadShape.hpp"
 #include "render/Ribbons.hpp"
 #include "render/SceneColors.hpp"
 #include "render/SceneParts.hpp"
@@ -191,7 +192,8 @@ struct SceneRenderer::Impl {
 
   void drawPlane(const Eigen::Vector3d& origin, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
                  double half, const Eigen::Vector3f& base, bool blobs,
-                 const std::array<Eigen::Vector4f, 2>& blob_data) {
+                 const std::array<Eigen::Vector4f, 2>& blob_data,
+                 const std::array<Eigen::Vector4f, 2>& rings) {
     plane.set("u_origin", Eigen::Vector3f(origin.cast<float>()));
     plane.set("u_half_u", Eigen::Vector3f((half * u).cast<float>()));
     plane.set("u_half_v", Eigen::Vector3f((half * v).cast<float>()));
@@ -200,20 +202,33 @@ struct SceneRenderer::Impl {
     plane.set("u_base", base);
     plane.set("u_blob_on", blobs ? 1.0f : 0.0f);
     glUniform4fv(plane.uniform("u_blobs"), 2, blob_data[0].data());
+    glUniform4fv(plane.uniform("u_rings"), 2, rings[0].data());
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     triangles += 2;
   }
 
   /// Soft shadows of the vehicle and the mass: {x, y, radius, strength}.
   std::array<Eigen::Vector4f, 2> shadowBlobs(const SimSample& s) const {
-    const double d = scene.arm_length_m;
+    const double d = scene.arm_length_m, g = scene.groundZ_m();
     const Eigen::Vector3d& pv = s.body.p_vehicle_W;
     const Eigen::Vector3d& pm = s.body.p_mass_W;
-    const double zv = std::max(pv.z(), 0.0), zm = std::max(pm.z(), 0.0);
+    const double zv = std::max(pv.z() - g, 0.0), zm = std::max(pm.z() - g, 0.0);
     return {
         Eigen::Vector4d(pv.x(), pv.y(), 1.3 * d + 0.25 * zv, 0.55 * std::exp(-zv / 6.0))
             .cast<float>(),
         Eigen::Vector4d(pm.x(), pm.y(), 2.0 * mass_radius_m + 0.25 * zm, 0.45 * std::exp(-zm / 6.0))
+            .cast<float>()};
+  }
+
+  /// Rings on the ground around the vehicle and the load while they touch it: {x, y, r, on}.
+  std::array<Eigen::Vector4f, 2> contactRings(const SimSample& s) const {
+    const GroundTouch touch = groundTouch(s, scene);
+    const Eigen::Vector3d& pv = s.body.p_vehicle_W;
+    const Eigen::Vector3d& pm = s.body.p_mass_W;
+    return {
+        Eigen::Vector4d(pv.x(), pv.y(), 1.6 * scene.arm_length_m, touch.vehicle ? 1.0 : 0.0)
+            .cast<float>(),
+        Eigen::Vector4d(pm.x(), pm.y(), std::max(3.0 * mass_radius_m, 0.12), touch.load ? 1.0 : 0.0)
             .cast<float>()};
   }
 
@@ -231,16 +246,19 @@ struct SceneRenderer::Impl {
     plane.set("u_fog_range", Eigen::Vector2f(40.0f, 220.0f));
     plane.set("u_color_u", scene_colors::kAxisX);
     plane.set("u_color_v", scene_colors::kAxisY);
+    plane.set("u_ring_color", scene_colors::kContact);
     const auto blobs = shadowBlobs(s);
-    const bool above = s.body.p_vehicle_W.z() > -0.01;
-    const Eigen::Vector3d ground_c(std::round(cam.eye_W().x()), std::round(cam.eye_W().y()), 0.0);
+    const double g = scene.groundZ_m();
+    const bool above = s.body.p_vehicle_W.z() > g - 0.01;
+    const Eigen::Vector3d ground_c(std::round(cam.eye_W().x()), std::round(cam.eye_W().y()), g);
     drawPlane(ground_c, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 400.0,
-              Eigen::Vector3f(0.60f, 0.64f, 0.56f), above, blobs);
+              Eigen::Vector3f(0.60f, 0.64f, 0.56f), above, blobs, contactRings(s));
     if (f.xz_backdrop) {
       const Eigen::Vector3d back_c(std::round(s.body.p_vehicle_W.x()), s.body.p_vehicle_W.y() + 8.0,
                                    0.0);
       drawPlane(back_c, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(), 300.0,
-                Eigen::Vector3f(0.86f, 0.89f, 0.93f), false, blobs);
+                Eigen::Vector3f(0.86f, 0.89f, 0.93f), false, blobs,
+                {Eigen::Vector4f::Zero(), Eigen::Vector4f::Zero()});
     }
   }
 
@@ -278,11 +296,18 @@ struct SceneRenderer::Impl {
     triangles += verts / 3;
   }
 
-  void buildParts(const SceneFrame& f) {
+  void buildParts(const SceneFrame& f, const Camera& cam) {
     parts.clear();
     PartStyle style;
     style.mass_marker = opt.mass_marker;
     style.mass_marker_rgb = opt.mass_marker_rgb;
+    style.link_marker = opt.link_marker;
+    style.link_marker_rgb = opt.link_marker_rgb;
+    if (scene.payload_kind != PayloadKind::Rod) {  // ~1.5 px where the payload hangs
+      const Eigen::Vector3d mid = 0.5 * (f.sample.body.p_hinge_W + f.sample.body.p_mass_W);
+      const double mpp = mid.allFinite() ? cam.metresPerPixel(mid) : 0.0;
+      if (std::isfinite(mpp)) style.line_min_diameter_m = std::min(1.5 * mpp, 0.2);
+    }
     addVehicle(parts, f.sample, scene, f.rotor_angle_rad);
     addPayload(parts, f.sample, scene, mass_radius_m, style);
     addWindArrow(parts, f.sample, scene);
@@ -303,7 +328,7 @@ struct SceneRenderer::Impl {
     glClear(GL_DEPTH_BUFFER_BIT);
     drawGround(f, cam, vp);
 
-    buildParts(f);
+    buildParts(f, cam);
     mesh.use();
     mesh.set("u_vp", vp);
     mesh.set("u_sun", sun);

@@ -1,14 +1,16 @@
 #pragma once
 // Draws the 3-D scene into the current context's framebuffer (Options::target_framebuffer): sky
 // (one full-screen pass), ground (one quad, procedural grid, distance fade and shadow blobs in the
-// fragment shader), the quadrotor (body, arms, hubs, turning blades, translucent rotor discs),
-// rod, mass, trajectory trail, reference path, a wind arrow (saturating) and an optional ghost at
-// the reference, with directional + hemispheric lighting and antialiasing: ground, backdrop and
-// sky are antialiased in their shaders and the ribbons analytically, so FXAA filters only the
-// screen rectangle of the meshes (copied with a blit and filtered back under a scissor: ~6 % of a
-// 720p frame in the chase view); or MSAA resolved with a blit. The HUD is drawn on top by Hud.
-// Requires a current GL 3.3+ core context that outlives this object. GLSL sources:
-// render/shaders/ (embedded at build time); mesh instances: render/SceneParts.hpp.
+// fragment shader; at the ground's height when it has one, with a white ring around the vehicle
+// and the load where they touch it), the quadrotor (body, arms, hubs, turning blades,
+// translucent rotor discs), rod (chain links, cable: render/PayloadShape.hpp), mass, trajectory
+// trail, reference path, a wind arrow (saturating) and an optional ghost at the reference, with
+// directional + hemispheric lighting and antialiasing: ground, backdrop and sky are antialiased in
+// their shaders and the ribbons analytically, so FXAA filters only the screen rectangle of the
+// meshes (copied with a blit and filtered back under a scissor: ~6 % of a 720p frame in the chase
+// view); or MSAA resolved with a blit. The HUD is drawn on top by Hud. Requires a current GL 3.3+
+// core context that outlives this object. GLSL sources: render/shaders/ (embedded at build time);
+// mesh instances: render/SceneParts.hpp.
 
 #include <Eigen/Core>
 #include <memory>
@@ -31,6 +33,9 @@ class SceneRenderer {
     /// Draw the mass unlit in mass_marker_rgb (tests locate it by colour).
     bool mass_marker = false;
     Eigen::Vector3f mass_marker_rgb{1.0f, 0.0f, 1.0f};
+    /// Draw the rod / chain links / cable unlit in link_marker_rgb (tests locate them by colour).
+    bool link_marker = false;
+    Eigen::Vector3f link_marker_rgb{0.0f, 1.0f, 1.0f};
     /// GL framebuffer to draw into: RenderContext::framebuffer() (0 = the default one).
     unsigned target_framebuffer = 0;
   };

@@ -4,6 +4,8 @@ uniform vec3 u_eye, u_axis_u, u_axis_v, u_base, u_fog, u_color_u, u_color_v;
 uniform vec2 u_fog_range;
 uniform vec4 u_blobs[2];
 uniform float u_blob_on;
+uniform vec4 u_rings[2];  // ground contact rings: x, y, radius [m], on (0/1)
+uniform vec3 u_ring_color;
 out vec4 o_color;
 float grid(vec2 c, float spacing, float width_px) {
   vec2 g = c / spacing;
@@ -31,6 +33,15 @@ void main() {
     shade *= 1.0 - u_blob_on * u_blobs[i].w * exp(-2.5 * d * d);
   }
   col *= shade;
+  for (int i = 0; i < 2; ++i) {
+    if (u_rings[i].w > 0.0) {
+      float r = length(v_p.xy - u_rings[i].xy);
+      float fw = max(fwidth(r), 1e-6);
+      float half_w = max(0.12 * u_rings[i].z, 1.5 * fw);  // at least ~3 px wide
+      col = mix(col, u_ring_color, 1.0 - clamp((abs(r - u_rings[i].z) - half_w) / fw + 0.5,
+                                               0.0, 1.0));
+    }
+  }
   float dist = length(v_p - u_eye);
   col = mix(col, u_fog, smoothstep(u_fog_range.x, u_fog_range.y, dist));
   o_color = vec4(col, 1.0);
