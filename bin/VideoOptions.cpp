@@ -1,6 +1,7 @@
 #include "VideoOptions.hpp"
 
 #include "engine/Mixer.hpp"
+#include "engine/VehicleModel.hpp"  // payloadCollisionRadius_m
 
 #include <algorithm>
 #include <climits>
@@ -209,7 +210,16 @@ SceneInfo sceneInfoFor(const Scenario& sc) {
   info.scenario_name = sc.name;
   info.controller_name = controllerLabel(sc);
   info.reference_yaw_rad = sc.reference.yaw_rad;
-  info.rod_length_m = sc.setup.payload.rod_length_m;
+  const PayloadParams& payload = sc.setup.payload;
+  info.rod_length_m = payloadLength_m(payload);  // the rod's length for a rod
+  info.payload_kind = payload.kind;
+  info.payload_links = payloadLinkCount(payload);
+  if (payload.kind == PayloadKind::Cable) info.cable_length_m = payload.cable.length_m;
+  const GroundParams& ground = sc.setup.sim.ground;
+  info.ground_enabled = ground.enabled;
+  info.ground_height_m = ground.height_m;
+  info.vehicle_contact_radius_m = sc.setup.vehicle.collision_radius_m;
+  info.load_contact_radius_m = payloadCollisionRadius_m(payload);
   info.arm_length_m = sc.setup.vehicle.rotors.arm_length_m;
   const auto rotors = rotorGeometry(sc.setup.vehicle.rotors);
   for (int i = 0; i < 4; ++i) info.rotor_positions_B_m[i] = rotors[i].position_B_m;

@@ -16,6 +16,7 @@ namespace {
 using Json = nlohmann::json;
 
 void readRotorPositions(const Json& scene, const std::string& file, SceneInfo& out);
+void readPayloadAndGround(const Json& summary, const std::string& file, SceneInfo& out);
 
 const Json& key(const Json& j, const std::string& path, const std::string& name,
                 const std::string& file) {
@@ -47,8 +48,10 @@ struct Columns {
   std::size_t t, x, y, z, vx, vy, vz, roll, pitch, yaw, alpha, beta, f[4], x_ref, y_ref, z_ref,
       mass_x, mass_y, mass_z, wind_x, wind_y, wind_z;
   std::optional<std::size_t> alpha_dot, beta_dot, p, q, r, vx_ref, vy_ref, vz_ref, thrust;
+  std::vector<std::array<std::size_t, 3>> links;  ///< chain: link<i>_x/_y/_z, i = 1..N
+  std::optional<std::size_t> tension, cable_distance;
 
-  explicit Columns(const TelemetryRows& rows) {
+  Columns(const TelemetryRows& rows, const SceneInfo& scene) {
     auto need = [&](const char* name, const char* why) { return rows.require(name, why); };
     t = need("t", "time");
     x = need("x", "vehicle position");
@@ -82,6 +85,26 @@ struct Columns {
     vy_ref = rows.find("vy_ref");
     vz_ref = rows.find("vz_ref");
     thrust = rows.find("thrust");
+    if (scene.payload_kind == PayloadKind::Chain) {
+      const std::string why_tail = " lower end: summary.json says scene.payload_kind chain with " +
+                                   std::to_string(scene.payload_links) + " links";
+      for (int i = 1; i <= scene.payload_links; ++i) {
+        const std::string link = "link" + std::to_string(i),
+                          why = "chain link " + std::to_string(i) + why_tail;
+        links.push_back({rows.require(link + "_x", why), rows.require(link + "_y", why),
+                         rows.require(link + "_z", why)});
+      }
+    }
+    if (scene.payload_kind == PayloadKind::Cable) {
+      tension = rows.require("tension",
+                             "the cable's tension, shown in the HUD: summary.json says "
+                             "scene.payload_kind cable");
+      cable_distance = rows.find("cable_distance");
+    }
+  }
+
+  Eigen::Vector3d link(const std::vector<double>& v, std::size_t i) const {
+    return {v[links[i][0]], v[links[i][1]], v[links[i][2]]};
   }
 };
 
@@ -138,6 +161,7 @@ void FlightLog::readSummary() {
   if (!(scene_.rod_length_m > 0.0) || !(scene_.arm_length_m > 0.0)) {
     throw FlightLogError(file + ": keys 'scene.rod_length_m' and 'scene.arm_length_m' must be > 0");
   }
+  readPayloadAndGround(j, file, scene_);
 }
 
 namespace {
@@ -164,11 +188,67 @@ void readRotorPositions(const Json& scene, const std::string& file, SceneInfo& o
   }
 }
 
+/// scene.payload_kind, payload_links, payload_length_m, cable_length_m and the ground
+/// (scene.ground_height_m, or the "ground" block of a summary from before it) with its contact
+/// radii. A summary without payload_kind is from before payloads were data: a rod.
+void readPayloadAndGround(const Json& summary, const std::string& file, SceneInfo& out) {
+  const Json& s = summary.at("scene");
+  if (s.contains("payload_kind")) {
+    const Json& k = s["payload_kind"];
+    const std::string kind = k.is_string() ? k.get<std::string>() : "";
+    if (kind != "rod" && kind != "chain" && kind != "cable") {
+      throw FlightLogError(file + ": key 'scene.payload_kind': expected \"rod\", \"chain\" or " +
+                           "\"cable\", got " + k.dump());
+    }
+    out.payload_kind = kind == "chain"   ? PayloadKind::Chain
+                       : kind == "cable" ? PayloadKind::Cable
+                                         : PayloadKind::Rod;
+  }
+  const bool chain = out.payload_kind == PayloadKind::Chain;
+  if (chain || s.contains("payload_links")) {
+    const double n = number(s, "scene.", "payload_links", file);
+    if (!(n >= 1.0 && n <= 100000.0 && n == std::floor(n)) || (!chain && n != 1.0)) {
+      throw FlightLogError(file + ": key 'scene.payload_links': expected " +
+                           (chain
+                                ? "a whole number >= 1"
+                                : "1 for kind " + std::string(payloadKindName(out.payload_kind))) +
+                           ", got " + s["payload_links"].dump());
+    }
+    out.payload_links = static_cast<int>(n);
+  }
+  if (out.payload_kind == PayloadKind::Cable) {
+    out.cable_length_m = number(s, "scene.", "cable_length_m", file);
+    if (!(out.cable_length_m > 0.0)) {
+      throw FlightLogError(file + ": key 'scene.cable_length_m': expected > 0");
+    }
+  }
+  if (s.contains("payload_length_m")) {
+    out.rod_length_m = number(s, "scene.", "payload_length_m", file);
+    if (!(out.rod_length_m > 0.0)) {
+      throw FlightLogError(file + ": key 'scene.payload_length_m': expected > 0");
+    }
+  }
+  if (s.contains("ground_height_m")) {
+    out.ground_enabled = true;
+    out.ground_height_m = number(s, "scene.", "ground_height_m", file);
+  } else if (summary.contains("ground")) {  // written before scene.ground_height_m
+    out.ground_enabled = true;
+    out.ground_height_m = number(summary["ground"], "ground.", "height_m", file);
+  }
+  out.load_contact_radius_m = out.mass_radius_m > 0.0 ? out.mass_radius_m : 0.01;
+  if (s.contains("vehicle_contact_radius_m")) {
+    out.vehicle_contact_radius_m = number(s, "scene.", "vehicle_contact_radius_m", file);
+  }
+  if (s.contains("load_contact_radius_m")) {
+    out.load_contact_radius_m = number(s, "scene.", "load_contact_radius_m", file);
+  }
+}
+
 }  // namespace
 
 void FlightLog::scanTelemetry() {
   TelemetryRows rows(telemetry_path_);
-  const Columns c(rows);
+  const Columns c(rows, scene_);
   std::vector<double> v;
   // The reference path at the live renderer's times: n + 1 points over the requested duration.
   const int n = static_cast<int>(std::clamp(duration_s_ * 20.0, 2.0, 4000.0));
@@ -187,12 +267,14 @@ void FlightLog::scanTelemetry() {
       if (p.allFinite()) scene_.reference_path_W.push_back(p);
       ++next_point;
     }
-    for (const Eigen::Vector3d& q : {Eigen::Vector3d(v[c.x], v[c.y], v[c.z]),
-                                     Eigen::Vector3d(v[c.mass_x], v[c.mass_y], v[c.mass_z])}) {
-      if (!q.allFinite()) continue;
+    auto include = [&](const Eigen::Vector3d& q) {
+      if (!q.allFinite()) return;
       lo = lo.cwiseMin(q);
       hi = hi.cwiseMax(q);
-    }
+    };
+    include(Eigen::Vector3d(v[c.x], v[c.y], v[c.z]));
+    include(Eigen::Vector3d(v[c.mass_x], v[c.mass_y], v[c.mass_z]));
+    for (std::size_t i = 0; i < c.links.size(); ++i) include(c.link(v, i));
     prev = v;
     ++rows_;
   }
@@ -204,9 +286,41 @@ void FlightLog::scanTelemetry() {
   }
 }
 
+namespace {
+
+/// A link from `top` to `end` (positions only: telemetry has no link velocities).
+LinkKinematics linkBetween(const Eigen::Vector3d& top, const Eigen::Vector3d& end) {
+  LinkKinematics k;
+  const Eigen::Vector3d d = end - top;
+  k.p_top_W = top;
+  k.p_end_W = end;
+  k.p_mid_W = top + 0.5 * d;
+  k.length_m = d.norm();
+  if (k.length_m > 1e-12) k.dir_W = d / k.length_m;
+  return k;
+}
+
+/// The sample's links from the row: a chain's from its link columns, else hinge to load.
+void setLinks(const std::vector<double>& v, const Columns& c, const SceneInfo& scene,
+              BodyKinematics& b) {
+  if (c.links.empty()) {  // rod or cable: one link from the hinge to the load
+    b.links.assign(1, linkBetween(b.p_hinge_W, b.p_mass_W));
+    if (scene.payload_kind == PayloadKind::Rod) b.links[0].length_m = scene.rod_length_m;
+    return;
+  }
+  b.links.clear();
+  Eigen::Vector3d top = b.p_hinge_W;
+  for (std::size_t i = 0; i < c.links.size(); ++i) {
+    b.links.push_back(linkBetween(top, c.link(v, i)));
+    top = b.links.back().p_end_W;
+  }
+}
+
+}  // namespace
+
 void FlightLog::forEachSample(const std::function<bool(std::int64_t, const SimSample&)>& f) const {
   TelemetryRows rows(telemetry_path_);
-  const Columns c(rows);
+  const Columns c(rows, scene_);
   std::vector<double> v;
   for (std::int64_t i = 0; rows.next(v); ++i) {
     SimSample s;
@@ -223,14 +337,11 @@ void FlightLog::forEachSample(const std::function<bool(std::int64_t, const SimSa
              Eigen::AngleAxisd(s.roll_rad, Eigen::Vector3d::UnitX());
     b.R_WB = s.q_WB.toRotationMatrix();
     b.w_B = {opt(v, c.p), opt(v, c.q), opt(v, c.r)};
-    b.links[0].length_m = scene_.rod_length_m;
     b.p_hinge_W = b.p_vehicle_W + b.R_WB * Eigen::Vector3d(0, 0, -scene_.hinge_offset_m);
     b.p_mass_W = {v[c.mass_x], v[c.mass_y], v[c.mass_z]};
-    const Eigen::Vector3d rod = b.p_mass_W - b.p_hinge_W;
-    if (rod.norm() > 1e-12) b.links[0].dir_W = rod.normalized();
-    b.links[0].p_mid_W = b.p_hinge_W + 0.5 * rod;
-    b.links[0].p_top_W = b.p_hinge_W;
-    b.links[0].p_end_W = b.p_mass_W;
+    setLinks(v, c, scene_, b);
+    if (c.tension) s.line_tension_N = v[*c.tension];
+    if (c.cable_distance) b.links[0].length_m = v[*c.cable_distance];
     s.alpha_rad = v[c.alpha];
     s.beta_rad = v[c.beta];
     s.alpha_rate_rad_s = opt(v, c.alpha_dot);
