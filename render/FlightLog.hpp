@@ -3,10 +3,11 @@
 // log rate, duration and its "scene" block: geometry, rotor constants) and DIR/telemetry.csv,
 // whose rows become SimSamples again: pose from x,y,z and the ZYX angles roll,pitch,yaw; the
 // hinge from the pose and the hinge offset; the mass from mass_x..z; rotor speeds from f1..f4
-// (spin * sqrt(f / k)); wind at the vehicle; the reference. Everything is checked when the log is
-// opened — one streaming pass over every row — so a bad file is reported before anything is
-// rendered or written; the rows are then streamed again for rendering (memory does not grow
-// with the length of the run).
+// (spin * sqrt(f / k)); wind at the vehicle; the reference; a chain's links from link<i>_x..z
+// and a cable's tension (scene.payload_kind; a summary without it is a rod's). Everything is
+// checked when the log is opened — one streaming pass over every row — so a bad file is
+// reported before anything is rendered or written; the rows are then streamed again for
+// rendering (memory does not grow with the length of the run).
 
 #include <cstdint>
 #include <functional>

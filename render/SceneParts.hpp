@@ -1,9 +1,9 @@
 #pragma once
 // The mesh instances of one frame, built from the sample and the vehicle's parameters (arm
 // length, rod length, hinge offset, bob radius): the quadrotor (body, arms, hubs, turning blades,
-// translucent rotor discs), the rod (chain links, cable) and mass, the wind arrow and the optional
-// ghost at the reference. Sizes scale with the arm length (the parts were drawn for d = 0.16 m).
-// Include only from render/*.cpp.
+// translucent rotor discs), the rod (chain links, cable) and mass, the wind arrow and the
+// optional ghost at the reference. Sizes scale with the arm length (the parts were drawn for
+// d = 0.16 m). Include only from render/*.cpp.
 
 #include <Eigen/Core>
 #include <array>
