@@ -26,7 +26,7 @@ void SlungPayload::validate(const PayloadParams& p) {
     }
     for (std::size_t i = 0; i < p.chain.size(); ++i) {
       const ChainLink& l = p.chain[i];
-      const std::string at = "payload.links[" + std::to_string(i) + "]";
+      const std::string at = "payload.links." + std::to_string(i);
       if (!(l.length_m > 0) || !std::isfinite(l.length_m)) {
         throw std::invalid_argument(at + ".length_m must be > 0");
       }

@@ -1,0 +1,195 @@
+// The `payload:` section's kinds (rod, chain, cable): what each loads to, every rule with its
+// position and key, and the shipped chain and cable worlds (columns, summary, the LQR's note).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/Telemetry.hpp"
+#include "worlds/ScenarioLoader.hpp"
+#include "worlds/ScenarioRunner.hpp"
+
+namespace slungsim {
+namespace {
+
+std::string errorOf(const std::string& yaml, const std::vector<std::string>& sets = {}) {
+  try {
+    ScenarioLoader::loadString(yaml, "test.yaml", sets);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(PayloadSection, TheRodIsTheDefaultAndKeepsItsKeys) {
+  const Scenario s =
+      ScenarioLoader::loadString("payload: {mass_kg: 0.2, rod_length_m: 0.5}\n", "test.yaml");
+  EXPECT_EQ(s.setup.payload.kind, PayloadKind::Rod);
+  EXPECT_EQ(payloadLinkCount(s.setup.payload), 1);
+  EXPECT_DOUBLE_EQ(payloadLength_m(s.setup.payload), 0.5);
+  EXPECT_EQ(telemetryColumns(s.setup.payload).size(), telemetryColumns().size());
+  EXPECT_EQ(telemetryColumns().size(), 47u);  // the columns every run had before links
+}
+
+TEST(PayloadSection, AChainCountSpreadsLengthAndLineMassEvenly) {
+  const Scenario s = ScenarioLoader::loadString(
+      "payload: {kind: chain, links: 4, length_m: 2.0, line_mass_kg: 0.04, mass_kg: 0.1}\n",
+      "test.yaml");
+  const PayloadParams& p = s.setup.payload;
+  ASSERT_EQ(p.kind, PayloadKind::Chain);
+  ASSERT_EQ(p.chain.size(), 4u);
+  for (const ChainLink& l : p.chain) {
+    EXPECT_DOUBLE_EQ(l.length_m, 0.5);
+    EXPECT_DOUBLE_EQ(l.line_mass_kg, 0.01);
+    EXPECT_DOUBLE_EQ(l.end_mass_kg, 0.0);
+  }
+  EXPECT_DOUBLE_EQ(payloadLength_m(p), 2.0);
+  EXPECT_NEAR(payloadMass_kg(p), 0.14, 1e-15);
+  EXPECT_FALSE(p.alpha_limit_enabled);  // the stop belongs to the rod
+  const auto columns = telemetryColumns(p);
+  ASSERT_EQ(columns.size(), 47u + 3 * 4);
+  EXPECT_EQ(columns[47].name, "link1_x");
+  EXPECT_EQ(columns.back().name, "link4_z");
+}
+
+TEST(PayloadSection, AChainListGivesEachLinkItsLengthAndMasses) {
+  const Scenario s = ScenarioLoader::loadString(
+      "payload:\n  kind: chain\n  mass_kg: 0.2\n  links:\n"
+      "    - {length_m: 0.3, mass_kg: 0.1}\n    - {length_m: 0.7, line_mass_kg: 0.05}\n",
+      "test.yaml");
+  const PayloadParams& p = s.setup.payload;
+  ASSERT_EQ(p.chain.size(), 2u);
+  EXPECT_DOUBLE_EQ(p.chain[0].length_m, 0.3);
+  EXPECT_DOUBLE_EQ(p.chain[0].end_mass_kg, 0.1);
+  EXPECT_DOUBLE_EQ(p.chain[1].line_mass_kg, 0.05);
+  EXPECT_DOUBLE_EQ(payloadLength_m(p), 1.0);
+  EXPECT_NEAR(payloadMass_kg(p), 0.35, 1e-15);
+}
+
+TEST(PayloadSection, ACableReadsItsLengthElasticityAndSlackStart) {
+  const Scenario s = ScenarioLoader::loadString(
+      "payload: {kind: cable, length_m: 1.5, mass_kg: 0.1, elastic: {stiffness_EA_N: 500, "
+      "damping_ratio: 0.1}}\ninitial: {load_distance_m: 1.2, position_m: [0, 0, 3]}\n",
+      "test.yaml");
+  const PayloadParams& p = s.setup.payload;
+  EXPECT_EQ(p.kind, PayloadKind::Cable);
+  EXPECT_DOUBLE_EQ(p.cable.length_m, 1.5);
+  EXPECT_DOUBLE_EQ(p.cable.stiffness_EA_N, 500.0);
+  EXPECT_DOUBLE_EQ(p.cable.damping_ratio, 0.1);
+  EXPECT_DOUBLE_EQ(s.setup.initial.load_distance_m, 1.2);
+  const auto columns = telemetryColumns(p);
+  ASSERT_EQ(columns.size(), 49u);
+  EXPECT_EQ(columns[47].name, "tension");
+  EXPECT_EQ(columns[48].name, "cable_distance");
+}
+
+TEST(PayloadSection, KeysOfAnotherKindAreErrorsAtTheirLine) {
+  const std::string rod_key = errorOf("name: t\npayload:\n  kind: cable\n  rod_length_m: 1.0\n");
+  EXPECT_TRUE(contains(rod_key, "test.yaml:4")) << rod_key;
+  EXPECT_TRUE(contains(rod_key, "payload.rod_length_m")) << rod_key;
+  EXPECT_TRUE(contains(rod_key, "its length is length_m")) << rod_key;
+  const std::string stop = errorOf(
+      "payload:\n  kind: chain\n  links: 3\n  line_mass_kg: 0.1\n"
+      "  alpha_limit: {enabled: true}\n");
+  EXPECT_TRUE(contains(stop, "payload.alpha_limit")) << stop;
+  const std::string links = errorOf("payload: {kind: rod, links: 3}\n");
+  EXPECT_TRUE(contains(links, "payload.links")) << links;
+  EXPECT_TRUE(contains(links, "kind chain")) << links;
+  const std::string elastic = errorOf(
+      "payload: {kind: chain, links: 2, line_mass_kg: 0.1, "
+      "elastic: {stiffness_EA_N: 10}}\n");
+  EXPECT_TRUE(contains(elastic, "payload.elastic")) << elastic;
+  const std::string kind = errorOf("payload: {kind: rope}\n");
+  EXPECT_TRUE(contains(kind, "payload.kind")) << kind;
+  EXPECT_TRUE(contains(kind, "chain")) << kind;
+}
+
+TEST(PayloadSection, BadChainsAndCablesNameTheirKeyAndRule) {
+  // A multi-link chain without any mass in its links cannot be a Featherstone chain.
+  EXPECT_TRUE(
+      contains(errorOf("payload: {kind: chain, links: 3, length_m: 1}\n"), "payload.links"));
+  EXPECT_TRUE(contains(errorOf("payload: {kind: chain, links: 0}\n"), "payload.links"));
+  EXPECT_TRUE(
+      contains(errorOf("payload: {kind: chain, links: 201, line_mass_kg: 1}\n"), "payload.links"));
+  const std::string massless =
+      errorOf("payload:\n  kind: chain\n  links:\n    - {length_m: 0.3}\n    - {length_m: 0.3}\n");
+  EXPECT_TRUE(contains(massless, "test.yaml:4")) << massless;
+  EXPECT_TRUE(contains(massless, "payload.links.0.mass_kg")) << massless;
+  EXPECT_TRUE(contains(errorOf("payload: {kind: cable, length_m: -1}\n"), "payload.length_m"));
+  const std::string damping = errorOf("payload: {kind: cable, elastic: {damping_ratio: 0.1}}\n");
+  EXPECT_TRUE(contains(damping, "payload.elastic.damping_ratio")) << damping;
+  // Too stiff for the step: omega dt = sqrt(1e7 / 1 / 0.0857) * 1e-3 = 10.8.
+  const std::string stiff = errorOf(
+      "payload: {kind: cable, length_m: 1, mass_kg: 0.1, elastic: {stiffness_EA_N: 1e7}}\n");
+  EXPECT_TRUE(contains(stiff, "payload.elastic.stiffness_EA_N")) << stiff;
+  EXPECT_TRUE(contains(stiff, "omega dt")) << stiff;
+  const std::string far =
+      errorOf("payload: {kind: cable, length_m: 1}\ninitial: {load_distance_m: 1.5}\n");
+  EXPECT_TRUE(contains(far, "initial.load_distance_m")) << far;
+  const std::string not_cable = errorOf("initial: {load_distance_m: 0.1}\n");
+  EXPECT_TRUE(contains(not_cable, "kind cable")) << not_cable;
+}
+
+TEST(PayloadSection, AChainOrCableMayStartDeflectedInBothPlanes) {
+  // The rod without its beta hinge must start with beta = 0; a chain or cable swings freely.
+  EXPECT_TRUE(contains(errorOf("initial: {beta_rad: 0.1}\n"), "initial.beta_rad"));
+  const Scenario s = ScenarioLoader::loadString(
+      "payload: {kind: chain, links: 2, line_mass_kg: 0.02}\ninitial: {beta_rad: 0.1}\n",
+      "test.yaml");
+  auto sim = buildSimulation(s);
+  const Observation o = sim->trueObservation();
+  EXPECT_NEAR(o.beta_rad, 0.1, 1e-12);
+  EXPECT_NEAR(o.alpha_rad, s.setup.initial.alpha_rad, 1e-12);
+  // Both links start along the same direction, the load at the chain's length.
+  ASSERT_EQ(o.payload.link_dir_W.size(), 2u);
+  EXPECT_LT((o.payload.link_dir_W[0] - o.payload.link_dir_W[1]).norm(), 1e-12);
+  const Eigen::Vector3d attachment = o.p_W;  // hinge offset 0
+  EXPECT_NEAR((o.payload.load_p_W - attachment).norm(), payloadLength_m(s.setup.payload), 1e-12);
+}
+
+TEST(PayloadSection, TheShippedRopeAndCableWorldsRunAndSayWhatTheyAre) {
+  for (const std::string name :
+       {"long-cable-abrupt-stop", "long-cable-abrupt-stop-no-feedback", "slack-cable-liftoff"}) {
+    const Scenario s =
+        ScenarioLoader::loadFile(ScenarioLoader::worldsDirectory() + "/" + name + ".yaml");
+    EXPECT_NE(s.setup.payload.kind, PayloadKind::Rod) << name;
+  }
+  const Scenario rope =
+      ScenarioLoader::loadFile(ScenarioLoader::worldsDirectory() + "/long-cable-abrupt-stop.yaml");
+  EXPECT_EQ(payloadLinkCount(rope.setup.payload), 6);
+  EXPECT_NEAR(payloadLength_m(rope.setup.payload), 3.0, 1e-12);
+  Scenario lqr =
+      ScenarioLoader::loadFile(ScenarioLoader::worldsDirectory() + "/long-cable-abrupt-stop.yaml",
+                               {"controller.name=lqr", "duration_s=2"});
+  const RunOutput out = runScenario(lqr, {});
+  EXPECT_TRUE(contains(out.controller_note, "rigid-rod")) << out.controller_note;
+  const std::string summary = summaryJson(lqr, out, {});
+  EXPECT_TRUE(contains(summary, "\"kind\": \"chain\"")) << summary;
+  EXPECT_TRUE(contains(summary, "\"controller_note\"")) << summary;
+}
+
+TEST(PayloadSection, TheLiftOffSnatchesTheLoadOnceAndHangsItAtItsWeight) {
+  const Scenario s =
+      ScenarioLoader::loadFile(ScenarioLoader::worldsDirectory() + "/slack-cable-liftoff.yaml");
+  RunOptions options;
+  options.keep_samples = true;
+  const RunOutput out = runScenario(s, options);
+  ASSERT_EQ(out.result.status, RunStatus::Completed) << out.result.message;
+  EXPECT_EQ(out.result.line_snatch_count, 1);
+  // Slack at the start: the vehicle rises 1.5 - 0.95 = 0.55 m before the line comes taut.
+  EXPECT_GT(out.result.first_taut_time_s, 0.1);
+  EXPECT_LT(out.result.first_taut_time_s, 3.0);
+  // The snatch is a one-step impulse, far above the load's weight; at the end it hangs still.
+  const double weight_N = s.setup.payload.mass_kg * s.setup.sim.gravity_m_s2;
+  EXPECT_GT(out.result.max_line_tension_N, 10 * weight_N);
+  const SimSample& last = out.telemetry.samples().back();
+  EXPECT_NEAR(last.line_tension_N, weight_N, 0.01 * weight_N);
+  for (const SimSample& sample : out.telemetry.samples()) EXPECT_GE(sample.line_tension_N, 0.0);
+}
+
+}  // namespace
+}  // namespace slungsim
