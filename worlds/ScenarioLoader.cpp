@@ -52,10 +52,18 @@ void readRates(YamlSection& root, SimulationParams& sim) {
 
 /// Keys of one kind that another kind does not have: named in the error, so a cable world with a
 /// rod_length_m is told which key it means.
+/// `--set payload.kind=X` switches the kind: the file's keys of the kind it named are dropped
+/// (as `--set controller.name` drops the file's gains); keys given with --set still must fit.
 void rejectForeignKeys(YamlSection& s, const std::string& kind,
                        const std::vector<std::string>& keys, const std::string& hint) {
+  const bool switched = s.overridden("kind");
   for (const std::string& key : keys) {
-    if (s.has(key)) s.fail(key, "not a key of payload.kind " + kind + " (" + hint + ")");
+    if (!s.has(key)) continue;
+    if (switched && !s.overridden(key)) {
+      s.ignore(key);
+      continue;
+    }
+    s.fail(key, "not a key of payload.kind " + kind + " (" + hint + ")");
   }
 }
 

@@ -108,6 +108,22 @@ TEST(PayloadSection, KeysOfAnotherKindAreErrorsAtTheirLine) {
   EXPECT_TRUE(contains(kind, "chain")) << kind;
 }
 
+TEST(PayloadSection, SwitchingTheKindWithSetDropsTheFilesKeysOfTheOldKind) {
+  const std::string rod_world =
+      "payload: {mass_kg: 0.1, rod_length_m: 0.2, alpha_limit: "
+      "{enabled: true}}\n";
+  const Scenario cable = ScenarioLoader::loadString(rod_world, "test.yaml",
+                                                    {"payload.kind=cable", "payload.length_m=0.7"});
+  EXPECT_EQ(cable.setup.payload.kind, PayloadKind::Cable);
+  EXPECT_DOUBLE_EQ(cable.setup.payload.cable.length_m, 0.7);
+  // A key of the old kind given with --set still must fit the new one.
+  const std::string bad = errorOf(rod_world, {"payload.kind=cable", "payload.rod_length_m=1"});
+  EXPECT_TRUE(contains(bad, "--set payload.rod_length_m=1")) << bad;
+  // Without the switch the file's own mix of kinds is an error at its line.
+  const std::string mixed = errorOf("payload: {kind: cable, rod_length_m: 0.2}\n");
+  EXPECT_TRUE(contains(mixed, "test.yaml:1")) << mixed;
+}
+
 TEST(PayloadSection, BadChainsAndCablesNameTheirKeyAndRule) {
   // A multi-link chain without any mass in its links cannot be a Featherstone chain.
   EXPECT_TRUE(
