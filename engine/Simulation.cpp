@@ -209,27 +209,34 @@ void Simulation::notifyObservers(bool final_sample) {
 bool Simulation::checkDivergence(std::string& why) const {
   const BodyKinematics& k = vehicle_->kinematics();
   const HingeState h = vehicle_->hinges();
+  const DivergenceLimits& limits = setup_.sim.limits;
+  const bool not_finite = !k.p_vehicle_W.allFinite() || !k.v_vehicle_W.allFinite() ||
+                          !k.w_B.allFinite() || !k.R_WB.allFinite() ||
+                          !std::isfinite(h.alpha_q_rad) || !std::isfinite(h.alpha_qd_rad_s) ||
+                          !std::isfinite(h.beta_q_rad) || !std::isfinite(h.beta_qd_rad_s) ||
+                          !std::isfinite(k.p_mass_W.squaredNorm() + k.v_mass_W.squaredNorm());
+  const bool too_far = !not_finite && k.p_vehicle_W.norm() > limits.max_distance_m;
+  const bool too_fast = !not_finite && !too_far && k.v_vehicle_W.norm() > limits.max_speed_m_s;
+  const bool turning_too_fast = !not_finite && !too_far && !too_fast &&
+                                (k.w_B.norm() > limits.max_body_rate_rad_s ||
+                                 std::abs(h.alpha_qd_rad_s) > limits.max_body_rate_rad_s ||
+                                 (setup_.payload.kind != PayloadKind::Rod &&
+                                  fastestLink_rad_s(k) > limits.max_body_rate_rad_s));
+  if (!not_finite && !too_far && !too_fast && !turning_too_fast) return false;
+  // The message stream only on the way out: constructing one every tick (its locale) cost 6 % of
+  // a 10-link chain's whole loop.
   std::ostringstream msg;
-  if (!k.p_vehicle_W.allFinite() || !k.v_vehicle_W.allFinite() || !k.w_B.allFinite() ||
-      !k.R_WB.allFinite() || !std::isfinite(h.alpha_q_rad) || !std::isfinite(h.alpha_qd_rad_s) ||
-      !std::isfinite(h.beta_q_rad) || !std::isfinite(h.beta_qd_rad_s) ||
-      !std::isfinite(k.p_mass_W.squaredNorm() + k.v_mass_W.squaredNorm())) {
+  if (not_finite) {
     msg << "state became NaN/Inf";
-  } else if (k.p_vehicle_W.norm() > setup_.sim.limits.max_distance_m) {
+  } else if (too_far) {
     msg << "vehicle " << k.p_vehicle_W.norm()
-        << " m from the origin (limits.max_distance_m = " << setup_.sim.limits.max_distance_m
-        << ")";
-  } else if (k.v_vehicle_W.norm() > setup_.sim.limits.max_speed_m_s) {
+        << " m from the origin (limits.max_distance_m = " << limits.max_distance_m << ")";
+  } else if (too_fast) {
     msg << "vehicle speed " << k.v_vehicle_W.norm()
-        << " m/s (limits.max_speed_m_s = " << setup_.sim.limits.max_speed_m_s << ")";
-  } else if (k.w_B.norm() > setup_.sim.limits.max_body_rate_rad_s ||
-             std::abs(h.alpha_qd_rad_s) > setup_.sim.limits.max_body_rate_rad_s ||
-             (setup_.payload.kind != PayloadKind::Rod &&
-              fastestLink_rad_s(k) > setup_.sim.limits.max_body_rate_rad_s)) {
-    msg << "angular rate above limits.max_body_rate_rad_s = "
-        << setup_.sim.limits.max_body_rate_rad_s << " rad/s";
+        << " m/s (limits.max_speed_m_s = " << limits.max_speed_m_s << ")";
   } else {
-    return false;
+    msg << "angular rate above limits.max_body_rate_rad_s = " << limits.max_body_rate_rad_s
+        << " rad/s";
   }
   why = msg.str();
   return true;
