@@ -69,6 +69,14 @@ struct VehicleModel::Bullet {
   std::vector<PayloadMassProperties> link_props;
   btMultiBodyJointLimitConstraint* cable_limit = nullptr;  ///< inextensible cable (in limits)
   double line_tension_N = 0.0;                             ///< cable, over the last step
+  /// No ground and no constraint (a chain, a rod without its stop): the world's collision
+  /// detection, islands and solver would have nothing to do, so step() steps the multibody
+  /// itself (stepDirect) and the body gets no colliders (they existed only to form the island of
+  /// the joint limits and to touch the ground).
+  bool direct = false;
+  btAlignedObjectArray<btScalar> scratch_r;  ///< stepDirect's articulated-body scratch
+  btAlignedObjectArray<btVector3> scratch_v;
+  btAlignedObjectArray<btMatrix3x3> scratch_m;
 
   ~Bullet() {
     for (auto& limit : limits) world->removeMultiBodyConstraint(limit.get());
@@ -95,7 +103,42 @@ struct VehicleModel::Bullet {
   }
   void addColliders(const VehicleParams& vehicle, const PayloadParams& payload,
                     const GroundParams& ground);
+  void stepDirect(double dt);
 };
+
+// What btMultiBodyDynamicsWorld::stepSimulation(dt, 0, dt) does to an awake multibody without
+// colliders and constraints, call for call, less the parts whose results nothing reads
+// (Bullet 3.24, btMultiBodyDynamicsWorld.cpp):
+//  - predictUnconstraintMotion: predictPositionsMultiDof fills the *_interpolate coordinates,
+//    read only by the colliders' interpolation transforms (for continuous collision);
+//  - collision detection and islands: no collision objects;
+//  - solveExternalForces: forwardKinematics refreshes the links' cached world transforms, which
+//    the articulated-body algorithm reads only for joint feedback (none here) and nothing of
+//    ours reads (kinematics() works from the coordinates); then, kept: the constraint forces
+//    cleared, gravity added to the accumulated forces (base, then each link, after ours),
+//    computeAccelerationsArticulatedBodyAlgorithmMultiDof (velocities), the forces cleared;
+//  - solveInternalConstraints: no constraint to solve; kept: processDeltaVeeMultiDof2 (the
+//    solver's accumulated delta-v, zero);
+//  - integrateMultiBodyTransforms: kept: addSplitV, stepPositionsMultiDof, substractSplitV (split
+//    velocities, zero); the colliders' transforms: none.
+// Kept calls that add zeros are kept so even the sign of a zero velocity is the world's.
+// tests/engine/DirectStepTest.cpp compares the two bit for bit.
+void VehicleModel::Bullet::stepDirect(double dt) {
+  btMultiBody& bod = *body;
+  const btContactSolverInfo& info = world->getSolverInfo();
+  const btVector3 gravity = world->getGravity();
+  bod.clearConstraintForces();
+  bod.addBaseForce(gravity * bod.getBaseMass());
+  for (int j = 0; j < bod.getNumLinks(); ++j) bod.addLinkForce(j, gravity * bod.getLinkMass(j));
+  bod.computeAccelerationsArticulatedBodyAlgorithmMultiDof(
+      dt, scratch_r, scratch_v, scratch_m, /*isConstraintPass=*/false,
+      info.m_jointFeedbackInWorldSpace, info.m_jointFeedbackInJointFrame);
+  bod.clearForcesAndTorques();
+  bod.processDeltaVeeMultiDof2();
+  bod.addSplitV();
+  bod.stepPositionsMultiDof(dt);
+  bod.substractSplitV();
+}
 
 /// A link's inertia in its frame (z along the link).
 btVector3 linkInertia(const PayloadMassProperties& p) {
@@ -275,7 +318,8 @@ std::unique_ptr<VehicleModel::Bullet> VehicleModel::buildBullet() const {
                                                         &b->collision_config);
   b->world->setGravity(btVector3(0, 0, -gravity_m_s2_));
   b->addMultiBody(vehicle_, payload_);
-  b->addColliders(vehicle_, payload_, ground_);
+  b->direct = !ground_.enabled && b->limits.empty();
+  if (!b->direct) b->addColliders(vehicle_, payload_, ground_);
   return b;
 }
 
@@ -547,7 +591,11 @@ void VehicleModel::step() {
     b.body->addJointTorque(1, -b.line_tension_N);
   }
   // maxSubSteps = 0: exactly one internal step of dt, no interpolation.
-  b.world->stepSimulation(dt_s_, 0, dt_s_);
+  if (b.direct) {
+    b.stepDirect(dt_s_);
+  } else {
+    b.world->stepSimulation(dt_s_, 0, dt_s_);
+  }
   if (b.kind == PayloadKind::Cable && !elastic) {
     // The limit's upper row pulls the load back toward the attachment; its impulse over dt is
     // the tension (the lower row, at kCableMinDistance, pushes and is not tension).
