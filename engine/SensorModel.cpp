@@ -63,15 +63,14 @@ void SensorModel::reset() {
   pipeline_.clear();
 }
 
-Observation SensorModel::corrupt(const Observation& truth) {
-  if (!params_.anyNoise()) return truth;
+void SensorModel::addNoise(Observation& o) {
+  if (!params_.anyNoise()) return;
   std::normal_distribution<double> unit(0.0, 1.0);
   auto gaussian3 = [&](double sigma) {
     // Always draw, so that changing one sigma does not shift the other channels' samples.
     const Eigen::Vector3d n(unit(rng_), unit(rng_), unit(rng_));
     return Eigen::Vector3d(sigma * n);
   };
-  Observation o = truth;
   o.p_W += gaussian3(params_.position_noise_m);
   o.v_W += gaussian3(params_.velocity_noise_m_s);
   const Eigen::Vector3d tilt = gaussian3(params_.attitude_noise_rad);
@@ -85,18 +84,25 @@ Observation SensorModel::corrupt(const Observation& truth) {
   o.beta_rad += params_.alpha_bias_rad + params_.alpha_noise_rad * nb;
   o.alpha_rate_rad_s += params_.alpha_rate_bias_rad_s + params_.alpha_rate_noise_rad_s * nad;
   o.beta_rate_rad_s += params_.alpha_rate_bias_rad_s + params_.alpha_rate_noise_rad_s * nbd;
-  return o;
 }
 
-Observation SensorModel::measure(const Observation& truth) {
-  pipeline_.push_back(corrupt(truth));
+const Observation& SensorModel::measure(const Observation& truth) {
   // latency is in [0, kMaxLatencyControlPeriods] (checked at construction): no overflow, and the
   // pipeline keeps at least the measurement just pushed.
   const std::size_t keep = static_cast<std::size_t>(params_.latency_control_periods) + 1;
+  if (pipeline_.size() >= keep) {
+    // Full: the oldest measurement is dropped, and its vectors' storage takes the new one.
+    Observation recycled = std::move(pipeline_.front());
+    pipeline_.pop_front();
+    recycled = truth;  // copy-assignment: the vectors keep their capacity
+    pipeline_.push_back(std::move(recycled));
+  } else {
+    pipeline_.push_back(truth);
+  }
+  addNoise(pipeline_.back());
   while (pipeline_.size() > keep) pipeline_.pop_front();
   // Until the pipeline has filled, the oldest available measurement is used.
-  Observation delayed = pipeline_.front();
-  return delayed;
+  return pipeline_.front();
 }
 
 }  // namespace slungsim

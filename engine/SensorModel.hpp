@@ -43,8 +43,10 @@ class SensorModel {
  public:
   /// Throws std::invalid_argument for a latency outside [0, kMaxLatencyControlPeriods].
   SensorModel(const SensorParams& params, std::mt19937_64 noise_stream);
-  /// The measurement the controller gets at this control tick, given the true observation.
-  Observation measure(const Observation& truth);
+  /// The measurement the controller gets at this control tick, given the true observation;
+  /// valid until the next measure(), reset() or setState(). Once the pipeline is full, the new
+  /// measurement reuses the storage of the one it drops (no allocation of its vectors).
+  const Observation& measure(const Observation& truth);
   void reset();
 
   /// The noise stream and the latency pipeline (engine/SimState.hpp).
@@ -59,7 +61,7 @@ class SensorModel {
   }
 
  private:
-  Observation corrupt(const Observation& truth);
+  void addNoise(Observation& o);
   SensorParams params_;
   std::mt19937_64 rng_;
   std::deque<Observation> pipeline_;  ///< last latency+1 measurements

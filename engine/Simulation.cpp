@@ -110,6 +110,13 @@ void Simulation::addObserver(int period_ticks, Observer callback) {
 
 Observation Simulation::trueObservation() const {
   Observation o;
+  fillTrueObservation(o);
+  return o;
+}
+
+// Every field assigned (whatever `o` held before), the payload's vectors resized in place: the
+// loop refills one Observation every control tick without allocating.
+void Simulation::fillTrueObservation(Observation& o) const {
   o.t_s = time_s();
   const BodyKinematics& k = vehicle_->kinematics();
   o.p_W = k.p_vehicle_W;
@@ -131,13 +138,13 @@ Observation Simulation::trueObservation() const {
   payload.line_tension_N = vehicle_->lineTension_N();
   payload.line_taut = setup_.payload.kind != PayloadKind::Cable ||
                       k.links.front().length_m >= setup_.payload.cable.length_m * (1.0 - 1e-9);
-  return o;
 }
 
 void Simulation::controlUpdate() {
   const double t = time_s();
   const Reference reference = reference_->at(t);
-  Command c = controller_->update(sensors_.measure(trueObservation()), reference);
+  fillTrueObservation(truth_);
+  Command c = controller_->update(sensors_.measure(truth_), reference);
   if (c.fail_safe) {
     if (result_.controller_failsafe_count == 0) result_.first_failsafe_time_s = t;
     ++result_.controller_failsafe_count;

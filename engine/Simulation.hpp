@@ -99,6 +99,7 @@ class Simulation {
     Observer callback;
   };
   void controlUpdate();
+  void fillTrueObservation(Observation& o) const;
   Command callController(const Observation& measured, const Reference& reference);
   void finish(RunStatus status, std::string message);
   void applyCommand(const Command& command);
@@ -123,6 +124,7 @@ class Simulation {
   std::mt19937_64 input_noise_rng_;
   std::mt19937_64 jitter_rng_;
   SensorModel sensors_;
+  Observation truth_;  ///< controlUpdate's true observation, refilled (not state: scratch)
   // State (all of it in SimState).
   std::int64_t tick_ = 0;
   ActuatorState act_;
