@@ -230,7 +230,7 @@ bool Simulation::checkDivergence(std::string& why) const {
                                  (setup_.payload.kind != PayloadKind::Rod &&
                                   fastestLink_rad_s(k) > limits.max_body_rate_rad_s));
   if (!not_finite && !too_far && !too_fast && !turning_too_fast) return false;
-  // The message stream only on the way out: constructing one every tick (its locale) cost 6 % of
+  // The message stream only on the way out: constructing one every tick (its locale) cost 2 % of
   // a 10-link chain's whole loop.
   std::ostringstream msg;
   if (not_finite) {
