@@ -121,7 +121,7 @@ struct VehicleModel::Bullet {
 //    solver's accumulated delta-v, zero);
 //  - integrateMultiBodyTransforms: kept: addSplitV, stepPositionsMultiDof, substractSplitV (split
 //    velocities, zero); the colliders' transforms: none.
-// Kept calls that add zeros are kept so even the sign of a zero velocity is the world's.
+// The calls that only add zeros are kept, so that even the sign of a zero velocity is the world's.
 // tests/engine/DirectStepTest.cpp compares the two bit for bit.
 void VehicleModel::Bullet::stepDirect(double dt) {
   btMultiBody& bod = *body;
