@@ -22,7 +22,6 @@
 #include <memory>
 #include <regex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "cli/CliTestSupport.hpp"
@@ -91,6 +90,8 @@ class Daemon {
       ::execv(args[0], args.data());
       ::_exit(127);
     }
+    // Readable once the daemon exits: what stop() and Cluster::waitUntil wait on.
+    if (pid_ > 0) pidfd_ = static_cast<int>(::syscall(SYS_pidfd_open, pid_, 0));
   }
   Daemon(const Daemon&) = delete;
   Daemon& operator=(const Daemon&) = delete;
@@ -102,15 +103,18 @@ class Daemon {
            info.si_pid == 0;
   }
 
+  /// The pidfd of the running daemon (-1 when there is none).
+  int exitFd() const { return pidfd_; }
+
   void stop() {
     if (pid_ <= 0) return;
-    // Wait for the daemon's exit itself (a pidfd becomes readable when it exits), at most 20 s.
-    const int pidfd = static_cast<int>(::syscall(SYS_pidfd_open, pid_, 0));
+    // Wait for the daemon's exit itself (its pidfd becomes readable), at most 20 s.
     ::kill(-pid_, SIGTERM);
-    if (pidfd >= 0) {
-      pollfd exited{pidfd, POLLIN, 0};
+    if (pidfd_ >= 0) {
+      pollfd exited{pidfd_, POLLIN, 0};
       ::poll(&exited, 1, 20000);
-      ::close(pidfd);
+      ::close(pidfd_);
+      pidfd_ = -1;
     }
     ::kill(-pid_, SIGKILL);  // what is left of the group (slurmctld's slurmscriptd), or all
     ::waitpid(pid_, nullptr, 0);
@@ -119,6 +123,7 @@ class Daemon {
 
  private:
   pid_t pid_ = -1;
+  int pidfd_ = -1;
 };
 
 /// munged + slurmctld + slurmd for this host, everything under `dir`.
@@ -173,15 +178,24 @@ class Cluster {
     return "";
   }
 
-  /// Polls `ready` (Slurm reports no events) until true, the timeout, or a daemon's death.
+  /// Until `ready`, the timeout, or a daemon's death. A daemon's exit is an event (its pidfd
+  /// becomes readable, and the wait ends at once); Slurm's state is not, so `ready` is asked
+  /// again whenever 100 ms pass without one.
   bool waitUntil(const std::function<bool()>& ready, std::chrono::seconds timeout) const {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
+    std::vector<pollfd> exits;
+    for (const auto& d : daemons_) {
+      if (d->exitFd() >= 0) exits.push_back({d->exitFd(), POLLIN, 0});
+    }
     while (!ready()) {
       for (const auto& d : daemons_) {
         if (!d->alive()) return false;
       }
-      if (std::chrono::steady_clock::now() > deadline) return false;
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+          deadline - std::chrono::steady_clock::now());
+      if (left.count() <= 0) return false;
+      const int wait_ms = static_cast<int>(std::min<long long>(100, left.count()));
+      if (::poll(exits.data(), exits.size(), wait_ms) > 0) return false;  // a daemon exited
     }
     return true;
   }
