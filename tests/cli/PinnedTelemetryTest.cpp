@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/cli/CliTestSupport.hpp"
+#include "CliTestSupport.hpp"
 
 namespace slungsim::testing {
 namespace {

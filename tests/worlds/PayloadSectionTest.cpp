@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/LoaderErrors.hpp"
+
 #include <cmath>
 
 #include "engine/Telemetry.hpp"
@@ -12,18 +14,9 @@
 namespace slungsim {
 namespace {
 
-std::string errorOf(const std::string& yaml, const std::vector<std::string>& sets = {}) {
-  try {
-    ScenarioLoader::loadString(yaml, "test.yaml", sets);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using testing::errorOf;
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using testing::contains;
 
 TEST(PayloadSection, TheRodIsTheDefaultAndKeepsItsKeys) {
   const Scenario s =

@@ -4,19 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include "support/LoaderErrors.hpp"
+
 #include <cmath>
 
 namespace slungsim {
 namespace {
 
-std::string errorOf(const std::string& yaml, const std::vector<std::string>& sets = {}) {
-  try {
-    ScenarioLoader::loadString(yaml, "test.yaml", sets);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using testing::errorOf;
 
 TEST(ScenarioLoader, DefaultsAreThePapersTable1) {
   const Scenario sc = ScenarioLoader::loadString("name: t\n", "test.yaml");
