@@ -134,6 +134,21 @@ inline int waitExitCode(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+/// `p` in single quotes for a shell command line.
+inline std::string shellQuoted(const std::filesystem::path& p) {
+  std::string out = "'";  // appended piecewise: GCC 12 warns (-Wrestrict) on "'" + s + "'"
+  out += p.string();
+  out += '\'';
+  return out;
+}
+
+/// The name of the k-th PNG frame a render writes (frames/frame_000000.png, ...).
+inline std::string frameName(int k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%06d.png", k);
+  return name;
+}
+
 inline std::string world(const std::string& name) {
   return std::string(SLUNGSIM_SOURCE_DIR) + "/worlds/" + name + ".yaml";
 }

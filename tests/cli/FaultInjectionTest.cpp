@@ -31,6 +31,7 @@ namespace fs = std::filesystem;
 using testing::CliResult;
 using testing::readFile;
 using testing::runCli;
+using testing::shellQuoted;
 
 constexpr std::size_t kPage = 4096;
 constexpr std::size_t kTinyTmpfs = 64 * 1024;
@@ -187,23 +188,16 @@ class FaultInjectionTest : public ::testing::Test {
   bool mounted_ = false;
 };
 
-std::string quoted(const fs::path& p) {
-  std::string out = "'";  // appended piecewise: GCC 12 warns (-Wrestrict) on "'" + s + "'"
-  out += p.string();
-  out += '\'';
-  return out;
-}
-
 TEST_F(FaultInjectionTest, RunOnAFullDiskExitsOneAndLeavesNothingIncomplete) {
   expectEveryFullDiskFailsCleanly([](const fs::path& root) {
-    return "run hover --set duration_s=1 --out " + quoted(root / "out");
+    return "run hover --set duration_s=1 --out " + shellQuoted(root / "out");
   });
 }
 
 TEST_F(FaultInjectionTest, RenderVideoOnAFullDiskExitsOneAndLeavesNothingIncomplete) {
   expectEveryFullDiskFailsCleanly([](const fs::path& root) {
     return "render hover --set duration_s=1 --width 64 --height 64 --fps 25 --out " +
-           quoted(root / "out");
+           shellQuoted(root / "out");
   });
 }
 
@@ -211,22 +205,22 @@ TEST_F(FaultInjectionTest, RenderFramesOnAFullDiskExitsOneAndLeavesNothingIncomp
   expectEveryFullDiskFailsCleanly([](const fs::path& root) {
     return "render hover --set duration_s=0.2 --width 64 --height 64 --fps 25 --frames "
            "--no-video --out " +
-           quoted(root / "out");
+           shellQuoted(root / "out");
   });
 }
 
 TEST_F(FaultInjectionTest, PlotOnAFullDiskExitsOneAndLeavesNoFigure) {
   const fs::path input = base_ / "input";
-  const CliResult run = runCli("run hover --set duration_s=2 --out " + quoted(input));
+  const CliResult run = runCli("run hover --set duration_s=2 --out " + shellQuoted(input));
   ASSERT_EQ(run.exit_code, 0) << run.output;
   expectEveryFullDiskFailsCleanly([input](const fs::path& root) {
-    return "plot " + quoted(input) + " -o " + quoted(root / "out" / "fig.png");
+    return "plot " + shellQuoted(input) + " -o " + shellQuoted(root / "out" / "fig.png");
   });
 }
 
 TEST_F(FaultInjectionTest, StudyDragOnAFullDiskExitsOneAndLeavesNoPartialPair) {
   expectEveryFullDiskFailsCleanly([](const fs::path& root) {
-    return "study drag --cda 0 --wind 0 --gains 0 --out " + quoted(root / "out");
+    return "study drag --cda 0 --wind 0 --gains 0 --out " + shellQuoted(root / "out");
   });
 }
 
@@ -235,7 +229,7 @@ TEST_F(FaultInjectionTest, StudyDragOnAFullDiskExitsOneAndLeavesNoPartialPair) {
 TEST_F(FaultInjectionTest, ReproduceOnAFullDiskExitsOneAndLeavesNothingIncomplete) {
   expectEveryFullDiskFailsCleanly(
       [](const fs::path& root) {
-        return "reproduce --quick --case hover-sm --out " + quoted(root / "out");
+        return "reproduce --quick --case hover-sm --out " + shellQuoted(root / "out");
       },
       [](const fs::path& ref_out) {
         const std::size_t runs = pagesOf(ref_out / "runs");

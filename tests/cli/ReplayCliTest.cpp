@@ -23,9 +23,11 @@ namespace {
 namespace fs = std::filesystem;
 using slungsim::testing::CliResult;
 using slungsim::testing::fileSize;
+using slungsim::testing::frameName;
 using slungsim::testing::readFile;
 using slungsim::testing::runCli;
 using slungsim::testing::runShell;
+using slungsim::testing::shellQuoted;
 using slungsim::testing::spawnCli;
 using slungsim::testing::TempDir;
 using slungsim::testing::waitExitCode;
@@ -33,16 +35,6 @@ using slungsim::testing::waitFor;
 
 constexpr int kTolerance = 3;
 const std::string kSmall = " --width 320 --height 180 ";
-
-std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
-}
-
-std::string frameName(int k) {
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%06d.png", k);
-  return name;
-}
 
 int countPngs(const fs::path& dir) {
   int n = 0;
@@ -53,7 +45,7 @@ int countPngs(const fs::path& dir) {
 
 /// A 1 s crosswind-hover run rendered live at the 100 Hz log rate (101 frames), with the ghost.
 CliResult liveRun(const fs::path& dir) {
-  return runCli("render crosswind-hover --set duration_s=1 --out " + q(dir) + kSmall +
+  return runCli("render crosswind-hover --set duration_s=1 --out " + shellQuoted(dir) + kSmall +
                 "--fps 100 --frames --no-video --ghost");
 }
 
@@ -62,8 +54,9 @@ TEST(ReplayCliTest, ReplayAtTheLogRateGivesTheLiveFrames) {
   const fs::path live = tmp.path / "live", replay = tmp.path / "replay";
   const CliResult a = liveRun(live);
   ASSERT_EQ(a.exit_code, 0) << a.output;
-  const CliResult b = runCli("render --from " + q(live) + " --out " + q(replay) + kSmall +
-                             "--fps 100 --frames --no-video --ghost");
+  const CliResult b =
+      runCli("render --from " + shellQuoted(live) + " --out " + shellQuoted(replay) + kSmall +
+             "--fps 100 --frames --no-video --ghost");
   ASSERT_EQ(b.exit_code, 0) << b.output;
   ASSERT_EQ(countPngs(live / "frames"), 101);
   ASSERT_EQ(countPngs(replay / "frames"), 101);
@@ -89,9 +82,9 @@ TEST(ReplayCliTest, ReplayAtTheLogRateGivesTheLiveFrames) {
 TEST(ReplayCliTest, ReplayWritesTheVideoIntoTheRunFolderAtTheDefaultRate) {
   TempDir tmp("replay-video");
   const fs::path run = tmp.path / "run";
-  ASSERT_EQ(runCli("run hover --set duration_s=1 --out " + q(run)).exit_code, 0);
+  ASSERT_EQ(runCli("run hover --set duration_s=1 --out " + shellQuoted(run)).exit_code, 0);
   const std::string telemetry = readFile(run / "telemetry.csv");
-  const CliResult r = runCli("render --from " + q(run) + kSmall);
+  const CliResult r = runCli("render --from " + shellQuoted(run) + kSmall);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const slungsim::VideoProbe p = slungsim::VideoProbe::probe((run / "flight.mp4").string());
   EXPECT_EQ(p.frames_decoded, 26);  // 100 Hz log, 25 fps: every 4th of 101 rows
@@ -105,8 +98,8 @@ TEST(ReplayCliTest, ReplayWritesTheVideoIntoTheRunFolderAtTheDefaultRate) {
 /// nothing was created under `out`.
 void expectBadRun(const fs::path& run, const fs::path& out,
                   std::initializer_list<const char*> words, const std::string& extra = "") {
-  const CliResult r =
-      runCli("render --from " + q(run) + " --out " + q(out) + kSmall + "--frames " + extra);
+  const CliResult r = runCli("render --from " + shellQuoted(run) + " --out " + shellQuoted(out) +
+                             kSmall + "--frames " + extra);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   for (const char* w : words)
     EXPECT_NE(r.output.find(w), std::string::npos) << w << ": " << r.output;
@@ -116,7 +109,7 @@ void expectBadRun(const fs::path& run, const fs::path& out,
 TEST(ReplayCliTest, ABadRunFolderIsBadInputNamingTheFileAndNothingIsWritten) {
   TempDir tmp("replay-bad");
   const fs::path run = tmp.path / "run", out = tmp.path / "out";
-  ASSERT_EQ(runCli("run hover --set duration_s=0.3 --out " + q(run)).exit_code, 0);
+  ASSERT_EQ(runCli("run hover --set duration_s=0.3 --out " + shellQuoted(run)).exit_code, 0);
   const std::string csv = readFile(run / "telemetry.csv");
   const std::string summary = readFile(run / "summary.json");
 
@@ -143,9 +136,10 @@ TEST(ReplayCliTest, ABadRunFolderIsBadInputNamingTheFileAndNothingIsWritten) {
 TEST(ReplayCliTest, AutoFallsBackToOsmesaWithoutEglAndSaysWhy) {
   TempDir tmp("replay-fallback");
   const fs::path run = tmp.path / "run";
-  ASSERT_EQ(runCli("run hover --set duration_s=0.2 --out " + q(run)).exit_code, 0);
+  ASSERT_EQ(runCli("run hover --set duration_s=0.2 --out " + shellQuoted(run)).exit_code, 0);
   const std::string no_egl = "env -u SLUNGSIM_GL __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json ";
-  const std::string replay = std::string(SLUNGSIM_CLI_PATH) + " render --from " + q(run) + kSmall;
+  const std::string replay =
+      std::string(SLUNGSIM_CLI_PATH) + " render --from " + shellQuoted(run) + kSmall;
   const CliResult fallback = runShell(no_egl + replay + " 2>&1");
   EXPECT_EQ(fallback.exit_code, 0) << fallback.output;
   EXPECT_NE(fallback.output.find("GL osmesa"), std::string::npos) << fallback.output;
@@ -158,7 +152,7 @@ TEST(ReplayCliTest, AutoFallsBackToOsmesaWithoutEglAndSaysWhy) {
 TEST(ReplayCliTest, InterruptFinishesAValidVideoWithTheFramesSoFar) {
   TempDir tmp("replay-interrupt");
   const fs::path run = tmp.path / "run";
-  ASSERT_EQ(runCli("run hover --set duration_s=120 --out " + q(run)).exit_code, 0);
+  ASSERT_EQ(runCli("run hover --set duration_s=120 --out " + shellQuoted(run)).exit_code, 0);
   const fs::path out = tmp.path / "out";
   fs::create_directories(out);
   const pid_t pid = spawnCli({"render", "--from", run.string(), "--out", out.string(), "--width",
@@ -182,9 +176,9 @@ TEST(ReplayCliTest, ScenarioAndFromTogetherOrNeitherAreUsageErrors) {
   TempDir tmp("replay-usage");
   const fs::path out = tmp.path / "out";
   for (const std::string& args :
-       {"render hover --from " + q(tmp.path) + " --out " + q(out),
-        "render --from " + q(tmp.path) + " --set duration_s=1 --out " + q(out),
-        "render --out " + q(out)}) {
+       {"render hover --from " + shellQuoted(tmp.path) + " --out " + shellQuoted(out),
+        "render --from " + shellQuoted(tmp.path) + " --set duration_s=1 --out " + shellQuoted(out),
+        "render --out " + shellQuoted(out)}) {
     const CliResult r = runCli(args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.output;
     EXPECT_FALSE(fs::exists(out)) << args;
@@ -194,8 +188,8 @@ TEST(ReplayCliTest, ScenarioAndFromTogetherOrNeitherAreUsageErrors) {
 TEST(ReplayCliTest, GlBackEndComesFromTheFlagThenTheEnvironment) {
   TempDir tmp("replay-gl");
   const fs::path run = tmp.path / "run";
-  ASSERT_EQ(runCli("run hover --set duration_s=0.2 --out " + q(run)).exit_code, 0);
-  const std::string replay = " render --from " + q(run) + kSmall + "--fps 25 ";
+  ASSERT_EQ(runCli("run hover --set duration_s=0.2 --out " + shellQuoted(run)).exit_code, 0);
+  const std::string replay = " render --from " + shellQuoted(run) + kSmall + "--fps 25 ";
   const std::string cli = std::string(SLUNGSIM_CLI_PATH);
   auto withEnv = [&](const std::string& env, const std::string& args) {
     return runShell("env " + env + " " + cli + args + " 2>&1");
@@ -210,21 +204,21 @@ TEST(ReplayCliTest, GlBackEndComesFromTheFlagThenTheEnvironment) {
       << "the flag wins";
   // The live render reports its back end the same way.
   const CliResult live = withEnv("SLUNGSIM_GL=osmesa", " render hover --set duration_s=0.1 --out " +
-                                                           q(tmp.path / "live") + kSmall);
+                                                           shellQuoted(tmp.path / "live") + kSmall);
   EXPECT_EQ(live.exit_code, 0) << live.output;
   EXPECT_NE(live.output.find("GL osmesa"), std::string::npos) << live.output;
 
   const fs::path out = tmp.path / "out";
-  const CliResult bad_flag = runCli("render hover --gl vulkan --out " + q(out));
+  const CliResult bad_flag = runCli("render hover --gl vulkan --out " + shellQuoted(out));
   EXPECT_EQ(bad_flag.exit_code, 2) << bad_flag.output;
   EXPECT_NE(bad_flag.output.find("--gl"), std::string::npos) << bad_flag.output;
   EXPECT_NE(bad_flag.output.find("'vulkan'"), std::string::npos) << bad_flag.output;
-  const CliResult bad_env = withEnv("SLUNGSIM_GL=bogus", " render hover --out " + q(out));
+  const CliResult bad_env = withEnv("SLUNGSIM_GL=bogus", " render hover --out " + shellQuoted(out));
   EXPECT_EQ(bad_env.exit_code, 2) << bad_env.output;
   EXPECT_NE(bad_env.output.find("SLUNGSIM_GL"), std::string::npos) << bad_env.output;
   EXPECT_NE(bad_env.output.find("'bogus'"), std::string::npos) << bad_env.output;
-  const CliResult bad_run =
-      runCli("run hover --video " + q(out / "v.mp4") + " --gl x --out " + q(out));
+  const CliResult bad_run = runCli("run hover --video " + shellQuoted(out / "v.mp4") +
+                                   " --gl x --out " + shellQuoted(out));
   EXPECT_EQ(bad_run.exit_code, 2) << bad_run.output;
   EXPECT_FALSE(fs::exists(out));
 }

@@ -19,25 +19,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using slungsim::testing::CliResult;
+using slungsim::testing::frameName;
 using slungsim::testing::readFile;
 using slungsim::testing::runCli;
+using slungsim::testing::shellQuoted;
 using slungsim::testing::TempDir;
 
 constexpr int kTolerance = 3;
 const std::string kSmall = " --width 320 --height 180 ";
-
-std::string q(const fs::path& p) {
-  std::string quoted = "'";  // (not "'" + ... : GCC 12's -Wrestrict false positive)
-  quoted += p.string();
-  quoted += "'";
-  return quoted;
-}
-
-std::string frameName(int k) {
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%06d.png", k);
-  return name;
-}
 
 /// A hover with this payload section (and optional extra top-level YAML), 0.6 s.
 fs::path writeWorld(const fs::path& dir, const std::string& payload, const std::string& extra) {
@@ -54,11 +43,11 @@ fs::path writeWorld(const fs::path& dir, const std::string& payload, const std::
 /// Renders `world` live at the log rate and replays it; every frame pair within kTolerance.
 void expectReplayEqualsLive(const fs::path& dir, const fs::path& world) {
   const fs::path live = dir / "live", replay = dir / "replay";
-  const CliResult a =
-      runCli("render " + q(world) + " --out " + q(live) + kSmall + "--fps 100 --frames --no-video");
+  const CliResult a = runCli("render " + shellQuoted(world) + " --out " + shellQuoted(live) +
+                             kSmall + "--fps 100 --frames --no-video");
   ASSERT_EQ(a.exit_code, 0) << a.output;
-  const CliResult b = runCli("render --from " + q(live) + " --out " + q(replay) + kSmall +
-                             "--fps 100 --frames --no-video");
+  const CliResult b = runCli("render --from " + shellQuoted(live) + " --out " +
+                             shellQuoted(replay) + kSmall + "--fps 100 --frames --no-video");
   ASSERT_EQ(b.exit_code, 0) << b.output;
   for (int k = 0; k <= 60; k += 6) {
     const auto x = slungsim::readPng((live / "frames" / frameName(k)).string());
@@ -99,12 +88,12 @@ TEST(ReplayPayloadCliTest, AChainRunWithoutItsLinkColumnsIsBadInputAndNothingIsW
   const fs::path world = writeWorld(
       tmp.path, "{kind: chain, links: 3, length_m: 0.9, line_mass_kg: 0.02, mass_kg: 0.1}", "");
   const fs::path run = tmp.path / "run", out = tmp.path / "out";
-  ASSERT_EQ(runCli("run " + q(world) + " --out " + q(run)).exit_code, 0);
+  ASSERT_EQ(runCli("run " + shellQuoted(world) + " --out " + shellQuoted(run)).exit_code, 0);
   std::string csv = readFile(run / "telemetry.csv");
   csv.replace(csv.find("link2_y"), 7, "link2_q");
   std::ofstream(run / "telemetry.csv", std::ios::binary) << csv;
-  const CliResult r =
-      runCli("render --from " + q(run) + " --out " + q(out) + kSmall + "--frames --no-video");
+  const CliResult r = runCli("render --from " + shellQuoted(run) + " --out " + shellQuoted(out) +
+                             kSmall + "--frames --no-video");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   for (const char* w : {"telemetry.csv", "missing column 'link2_y'", "chain"}) {
     EXPECT_NE(r.output.find(w), std::string::npos) << w << ": " << r.output;
