@@ -8,6 +8,7 @@
 
 #include <fstream>
 
+#include "FlightLogErrors.hpp"
 #include "RenderTestUtil.hpp"
 #include "engine/Telemetry.hpp"
 #include "render/FlightLog.hpp"
@@ -68,19 +69,8 @@ std::string chainCsv(int n, int rows, const std::vector<TelemetryColumn>& column
   return csv;
 }
 
-std::string openError(const fs::path& dir) {
-  try {
-    FlightLog log(dir.string());
-  } catch (const FlightLogError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-void expectMentions(const std::string& message, std::initializer_list<const char*> words) {
-  EXPECT_FALSE(message.empty()) << "no error";
-  for (const char* w : words) EXPECT_NE(message.find(w), std::string::npos) << w << ": " << message;
-}
+using test::expectMentions;
+using test::openError;
 
 TEST(FlightLogPayloadTest, AChainsLinkPositionsComeBackExactly) {
   test::TempDir dir("chain_roundtrip");

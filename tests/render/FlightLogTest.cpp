@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <fstream>
 
+#include "FlightLogErrors.hpp"
 #include "RenderTestUtil.hpp"
 #include "engine/Telemetry.hpp"
 #include "render/FlightReplay.hpp"
@@ -122,20 +123,8 @@ TEST(FlightLogTest, ReferencePathAndFlightExtentComeFromTheRows) {
   EXPECT_DOUBLE_EQ(scene.flight_lo_W.z(), 2.0 - 0.28);
 }
 
-/// The message of the FlightLogError that opening `dir` throws ("" if none).
-std::string openError(const fs::path& dir) {
-  try {
-    FlightLog log(dir.string());
-  } catch (const FlightLogError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-void expectMentions(const std::string& message, std::initializer_list<const char*> words) {
-  EXPECT_FALSE(message.empty()) << "no error";
-  for (const char* w : words) EXPECT_NE(message.find(w), std::string::npos) << w << ": " << message;
-}
+using test::expectMentions;
+using test::openError;
 
 TEST(FlightLogTest, BadRunFoldersAreErrorsNamingTheFileAndTheColumn) {
   test::TempDir dir("log_errors");
