@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "support/MixerChecks.hpp"
+
 namespace slungsim {
 namespace {
 
@@ -48,20 +50,8 @@ TEST(Mixer, InvertsFeasibleCommandsExactly) {
 
 TEST(Mixer, GivesUpYawBeforeRollAndPitchWhenSaturated) {
   // GIVEN a yaw request that cannot be met together with thrust and pitch
-  const Mixer mixer(rotors());
-  Command c;
-  c.thrust_N = 8.0;
-  c.torque_B_Nm = {0.0, 0.3, 0.2};
-  const auto f = mixer.rotorForces_N(c);
-  for (double v : f) {
-    EXPECT_GE(v, 0.0);
-    EXPECT_LE(v, 4.0);
-  }
-  const Command back = mixer.wrench(f);
-  // THEN thrust and pitch are kept, yaw is reduced
-  EXPECT_NEAR(back.thrust_N, 8.0, 1e-9);
-  EXPECT_NEAR(back.torque_B_Nm.y(), 0.3, 1e-9);
-  EXPECT_LT(back.torque_B_Nm.z(), 0.2);
+  // THEN thrust and pitch are kept, every rotor within its range, yaw reduced but not reversed
+  const Command back = testing::expectSaturationKeepsThrustAndPitchDropsYaw(Mixer(rotors()));
   EXPECT_GE(back.torque_B_Nm.z(), 0.0);
 }
 

@@ -10,6 +10,7 @@
 
 #include "engine/Mixer.hpp"
 #include "engine/VehicleModel.hpp"
+#include "support/MixerChecks.hpp"
 
 namespace slungsim {
 namespace {
@@ -82,19 +83,7 @@ TEST(RotorLayout, ThePlusClosedFormEqualsTheNumericalInverse) {
 }
 
 TEST(RotorLayout, SaturationOnTheXFrameKeepsThrustAndDropsYawFirst) {
-  const Mixer mixer(layout(xLayout()));
-  Command c;
-  c.thrust_N = 8.0;
-  c.torque_B_Nm = {0.0, 0.3, 0.2};
-  const auto f = mixer.rotorForces_N(c);
-  for (double v : f) {
-    EXPECT_GE(v, 0.0);
-    EXPECT_LE(v, 4.0);
-  }
-  const Command back = mixer.wrench(f);
-  EXPECT_NEAR(back.thrust_N, 8.0, 1e-9);
-  EXPECT_NEAR(back.torque_B_Nm.y(), 0.3, 1e-9);
-  EXPECT_LT(back.torque_B_Nm.z(), 0.2);
+  testing::expectSaturationKeepsThrustAndPitchDropsYaw(Mixer(layout(xLayout())));
 }
 
 TEST(RotorLayout, ACounterClockwiseRotorYawsTheBodyClockwise) {
