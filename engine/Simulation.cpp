@@ -89,9 +89,7 @@ Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller>
   vehicle_ = std::make_unique<VehicleModel>(setup.vehicle, setup.payload, setup.sim.gravity_m_s2,
                                             dt_s_, setup.sim.ground);
   vehicle_->setInitialState(setup.initial);
-  line_taut_ =
-      setup.payload.kind != PayloadKind::Cable ||
-      vehicle_->kinematics().links.front().length_m >= setup.payload.cable.length_m * (1.0 - 1e-9);
+  line_taut_ = vehicle_->lineTaut();
   if (setup.aero.enabled()) aero_ = makeAeroFields(setup.aero, RandomStreams(setup.sim.seed));
   controller_->reset();
 }
@@ -139,8 +137,7 @@ void Simulation::fillTrueObservation(Observation& o) const {
   payload.load_p_W = k.p_mass_W;
   payload.load_v_W = k.v_mass_W;
   payload.line_tension_N = vehicle_->lineTension_N();
-  payload.line_taut = setup_.payload.kind != PayloadKind::Cable ||
-                      k.links.front().length_m >= setup_.payload.cable.length_m * (1.0 - 1e-9);
+  payload.line_taut = vehicle_->lineTaut();
 }
 
 void Simulation::controlUpdate() {
@@ -328,9 +325,7 @@ bool Simulation::checkRodLimit() {
 
 void Simulation::trackLine() {
   const double tension = vehicle_->lineTension_N();
-  const double length = setup_.payload.cable.length_m;
-  const bool taut =
-      tension > 0 || vehicle_->kinematics().links.front().length_m >= length * (1.0 - 1e-9);
+  const bool taut = vehicle_->lineTaut();
   if (tension > result_.max_line_tension_N) {
     result_.max_line_tension_N = tension;
     result_.max_line_tension_time_s = time_s();

@@ -266,6 +266,12 @@ double VehicleModel::lineTension_N() const {
   return bullet_->line_tension_N;
 }
 
+bool VehicleModel::lineTaut() const {
+  const Bullet& b = *bullet_;
+  return b.kind != PayloadKind::Cable || b.line_tension_N > 0 ||
+         b.body->getJointPos(1) >= payload_.cable.length_m * (1.0 - 1e-9);
+}
+
 Eigen::Quaterniond VehicleModel::attitude_WB() const {
   const btQuaternion q_BW = bullet_->body->getWorldToBaseRot();
   return Eigen::Quaterniond(q_BW.w(), q_BW.x(), q_BW.y(), q_BW.z()).conjugate().normalized();

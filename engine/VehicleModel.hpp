@@ -86,6 +86,9 @@ class VehicleModel {
   GroundContact groundContact() const;
   /// The cable's pull at the attachment over the last step (>= 0; 0 for the other kinds).
   double lineTension_N() const;
+  /// The cable is taut: it pulled over the last step, or the load is at the line's length (to
+  /// 1e-9 relative). Always true for the other kinds. Read from the coordinates directly.
+  bool lineTaut() const;
   /// Absolute angles and rates of the payload's direction at the attachment (MODEL.md).
   void rodAngles(double& alpha_rad, double& alpha_rate_rad_s, double& beta_rad,
                  double& beta_rate_rad_s) const;
