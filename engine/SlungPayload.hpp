@@ -36,6 +36,9 @@ class SlungPayload {
                                     double bob_radius_m);
   /// Most links a chain may have (the cost grows linearly; README, Performance).
   static constexpr int kMaxChainLinks = 200;
+  /// The cable's load never comes closer to the attachment than this fraction of the length
+  /// (the slider's polar coordinates are singular at the attachment).
+  static constexpr double kCableMinDistanceFraction = 1e-3;
 };
 
 }  // namespace slungsim

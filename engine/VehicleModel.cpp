@@ -64,8 +64,9 @@ void VehicleModel::setInitialState(const InitialState& s) {
       const double L = payload_.cable.length_m;
       const double distance = s.load_distance_m > 0 ? s.load_distance_m : L;
       if (!(distance <= L) || !(distance >= kCableMinDistance * L)) {
-        throw std::invalid_argument("initial.load_distance_m must be in (0, payload.length_m = " +
-                                    std::to_string(L) + "], got " + std::to_string(distance));
+        throw std::invalid_argument(
+            "initial.load_distance_m must be in [" + std::to_string(kCableMinDistance * L) + ", " +
+            std::to_string(L) + "] (payload.length_m), got " + std::to_string(distance));
       }
       b.body->setJointPos(1, distance);
       b.body->setJointVel(1, 0.0);

@@ -44,7 +44,7 @@ constexpr int kGroupGround = 2;
 constexpr double kContactErp = 0.01;         // contact error reduction per step (Bullet's m_erp2)
 constexpr double kSpeculativeGap_m = 1e-4;   // contacts solved from this gap on
 constexpr double kAxialInertiaFloor = 1e-6;  // x m l^2, for links without an axial inertia
-constexpr double kCableMinDistance = 1e-3;   // x length: the load never reaches the attachment
+constexpr double kCableMinDistance = SlungPayload::kCableMinDistanceFraction;  // x length
 
 /// The inextensible cable's limits, kCableMinDistance L <= distance <= L, solved speculatively.
 /// Bullet's joint limit adds a row only once the limit is passed and then pushes the overshoot

@@ -224,10 +224,15 @@ void checkInitialAngles(YamlSection& root, const SimulationSetup& setup) {
     if (p.kind != PayloadKind::Cable) {
       initial.fail("load_distance_m", "is a key of payload.kind cable (the start of a slack line)");
     }
-    if (!(i.load_distance_m <= p.cable.length_m)) {
+    const double closest_m = SlungPayload::kCableMinDistanceFraction * p.cable.length_m;
+    if (!(i.load_distance_m <= p.cable.length_m) || !(i.load_distance_m >= closest_m)) {
       initial.fail("load_distance_m",
-                   "expected at most payload.length_m = " + numberText(p.cable.length_m) +
-                       " m, got " + numberText(i.load_distance_m) + " m");
+                   "expected from " + numberText(closest_m) + " m (" +
+                       numberText(SlungPayload::kCableMinDistanceFraction) +
+                       " x the length: the load never reaches the attachment) to "
+                       "payload.length_m = " +
+                       numberText(p.cable.length_m) + " m, got " + numberText(i.load_distance_m) +
+                       " m");
     }
   }
   if (p.kind == PayloadKind::Rod && !p.beta_enabled) {

@@ -139,6 +139,10 @@ TEST(PayloadSection, BadChainsAndCablesNameTheirKeyAndRule) {
   const std::string far =
       errorOf("payload: {kind: cable, length_m: 1}\ninitial: {load_distance_m: 1.5}\n");
   EXPECT_TRUE(contains(far, "initial.load_distance_m")) << far;
+  const std::string close =
+      errorOf("payload: {kind: cable, length_m: 1}\ninitial: {load_distance_m: 0.0001}\n");
+  EXPECT_TRUE(contains(close, "test.yaml:2")) << close;
+  EXPECT_TRUE(contains(close, "initial.load_distance_m")) << close;
   const std::string not_cable = errorOf("initial: {load_distance_m: 0.1}\n");
   EXPECT_TRUE(contains(not_cable, "kind cable")) << not_cable;
 }
