@@ -19,6 +19,7 @@ struct VideoOptions {
 #endif
 #include "controllers/ControllerRegistry.hpp"
 #include "worlds/InputText.hpp"
+#include "worlds/RunReport.hpp"
 #include "worlds/ScenarioLoader.hpp"
 #include "worlds/ScenarioRunner.hpp"
 
@@ -26,26 +27,7 @@ namespace slungsim::cli {
 namespace {
 
 void printRunSummary(const Scenario& sc, const RunOutput& out, const std::string& out_dir) {
-  const auto& r = sc.setup.sim.rates;
-  const Metrics& m = out.metrics;
-  std::cerr << "scenario " << sc.name << " | controller " << out.controller_name
-            << (sc.controller.preset.empty() ? "" : " (" + sc.controller.preset + ")")
-            << " | physics " << r.physics_rate_hz << " Hz, control " << r.controlRate_hz()
-            << " Hz, log " << r.logRate_hz() << " Hz\n"
-            << (out.controller_note.empty() ? "" : "note: " + out.controller_note + "\n")
-            << "status " << toString(out.result.status)
-            << (out.result.message.empty() ? "" : " (" + out.result.message + ")") << " | "
-            << out.result.t_end_s << " s simulated in " << out.result.wall_time_s << " s ("
-            << out.result.realTimeFactor() << "x real time)\n"
-            << "final position (" << m.final_position_W_m.x() << ", " << m.final_position_W_m.y()
-            << ", " << m.final_position_W_m.z() << ") m | alpha peak " << m.alpha_peak_rad
-            << " rad, rms " << m.alpha_rms_rad << " rad, settles (<0.05 rad) after "
-            << m.alpha_settling_time_s << " s\n";
-  if (out.result.controller_failsafe_count > 0) {
-    std::cerr << "warning: the controller fell back to its fail-safe (hover thrust, no torque) on "
-              << "non-finite input at " << out.result.controller_failsafe_count
-              << " control updates, first at t = " << out.result.first_failsafe_time_s << " s\n";
-  }
+  std::cerr << runReportText(sc, out);
   if (!out_dir.empty()) {
     std::cerr << "wrote " << out_dir << "/telemetry.csv and " << out_dir << "/summary.json\n";
   }

@@ -9,9 +9,21 @@ MetricsAccumulator::MetricsAccumulator(std::vector<double> stop_times_s, double 
                                        const MetricsOptions& options)
     : stop_times_s_(std::move(stop_times_s)),
       max_rotor_thrust_N_(max_rotor_thrust_N),
+      options_(options),
       alpha_(stop_times_s_, options),
       beta_(stop_times_s_, options),
       swing_(stop_times_s_, options) {}
+
+namespace {
+
+/// -1 at zero thrust, +1 at f_max, 0 in between.
+int boundOf(double f_N, double max_N) {
+  if (f_N <= 1e-9) return -1;
+  if (f_N >= max_N * (1 - 1e-9)) return 1;
+  return 0;
+}
+
+}  // namespace
 
 void MetricsAccumulator::integrateEfforts(const SimSample& x, double dt) {
   // Integrals use the held inputs over the interval to the next sample.
@@ -19,12 +31,46 @@ void MetricsAccumulator::integrateEfforts(const SimSample& x, double dt) {
   m_.torque_effort_N2m2s += x.command.torque_B_Nm.squaredNorm() * dt;
   const bool saturated =
       std::any_of(x.rotor_thrust_N.begin(), x.rotor_thrust_N.end(),
-                  [&](double f) { return f <= 1e-9 || f >= max_rotor_thrust_N_ * (1 - 1e-9); });
+                  [&](double f) { return boundOf(f, max_rotor_thrust_N_) != 0; });
   if (saturated) m_.thrust_saturation_time_s += dt;
+  bool any = false;
+  for (std::size_t i = 0; i < x.rotor_command_N.size(); ++i) {
+    if (boundOf(x.rotor_command_N[i], max_rotor_thrust_N_) == 0) continue;
+    any = true;
+    m_.rotor_saturation_time_s[i] += dt;
+  }
+  if (any) m_.command_saturation_time_s += dt;
+}
+
+void MetricsAccumulator::addRotorBounds(const SimSample& x) {
+  for (std::size_t i = 0; i < x.rotor_command_N.size(); ++i) {
+    const bool at_bound = boundOf(x.rotor_command_N[i], max_rotor_thrust_N_) != 0;
+    RotorBound& r = rotor_bounds_[i];
+    if (at_bound && !r.at_bound && r.has_left) {
+      if (x.t_s - r.left_t_s <= options_.chatter_gap_s) {
+        ++m_.rotor_bound_rehits[i];
+        m_.rotor_longest_rehit_run[i] = std::max(m_.rotor_longest_rehit_run[i], ++r.run);
+      } else {
+        r.run = 0;
+      }
+    }
+    if (!at_bound && r.at_bound) {
+      r.has_left = true;
+      r.left_t_s = x.t_s;
+    }
+    r.at_bound = at_bound;
+  }
 }
 
 void MetricsAccumulator::add(const SimSample& x) {
-  if (count_ == 0) first_t_s_ = x.t_s;
+  if (count_ == 0) {
+    first_t_s_ = x.t_s;
+    rotor_bounds_.assign(x.rotor_command_N.size(), RotorBound{});
+    m_.rotor_saturation_time_s.assign(x.rotor_command_N.size(), 0.0);
+    m_.rotor_bound_rehits.assign(x.rotor_command_N.size(), 0);
+    m_.rotor_longest_rehit_run.assign(x.rotor_command_N.size(), 0);
+  }
+  addRotorBounds(x);
   if (have_previous_) integrateEfforts(previous_, x.t_s - previous_.t_s);
   ++count_;
   alpha_.add(x.t_s, std::abs(x.alpha_rad));
@@ -50,7 +96,12 @@ void MetricsAccumulator::add(const SimSample& x) {
 
 Metrics MetricsAccumulator::result() const {
   Metrics m = m_;
-  if (count_ == 0) return Metrics{};
+  m.options = options_;
+  if (count_ == 0) {
+    Metrics empty;
+    empty.options = options_;
+    return empty;
+  }
   const double n = static_cast<double>(count_);
   const double t1 = previous_.t_s;
   m.duration_s = t1 - first_t_s_;
@@ -73,6 +124,13 @@ Metrics MetricsAccumulator::result() const {
   m.tracking_error_rms_m = std::sqrt(sum_e2_ / n);
   m.lateral_error_rms_m = std::sqrt(sum_ey2_ / n);
   m.wind_mean_m_s = sum_w_ / n;
+  m.saturation_warning =
+      m.command_saturation_time_s > options_.saturation_warning_share * m.duration_s;
+  for (std::size_t i = 0; i < m.rotor_longest_rehit_run.size(); ++i) {
+    if (m.rotor_longest_rehit_run[i] >= options_.chatter_warning_rehits) {
+      m.chattering_rotors.push_back(static_cast<int>(i + 1));
+    }
+  }
   for (std::size_t k = 0; k < stop_times_s_.size() && stop_times_s_[k] <= t1; ++k) {
     const SwingResponse sa = alpha_.stop(k), ss = swing_.stop(k);
     StopResponse r;

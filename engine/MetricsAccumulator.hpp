@@ -23,9 +23,19 @@ class MetricsAccumulator {
 
  private:
   void integrateEfforts(const SimSample& held, double dt_s);
+  void addRotorBounds(const SimSample& x);
+
+  /// Whether a rotor's command is at a bound, and when it last left one.
+  struct RotorBound {
+    bool at_bound = false, has_left = false;
+    double left_t_s = 0.0;
+    int run = 0;  ///< re-hits in a row so far
+  };
 
   std::vector<double> stop_times_s_;
   double max_rotor_thrust_N_;
+  MetricsOptions options_;
+  std::vector<RotorBound> rotor_bounds_;
   SwingAccumulator alpha_, beta_, swing_;  ///< |alpha|, |beta|, sqrt(alpha^2 + beta^2)
 
   Metrics m_;

@@ -63,6 +63,7 @@ struct SimSample {
   double hinge_alpha_rad = 0.0;  ///< relative joint angle (rod: the stop acts on it; else 0)
   double line_tension_N = 0.0;   ///< cable: the line's pull at the attachment (>= 0); else 0
   Command command;               ///< held command (after input noise)
+  std::array<double, 4> rotor_command_N{};    ///< rotor forces the mixer asked for (in [0, f_max])
   std::array<double, 4> rotor_thrust_N{};     ///< actual rotor forces (after lag, limits)
   std::array<double, 4> rotor_speed_rad_s{};  ///< sqrt(f/k), signed by spin direction
   Reference reference;

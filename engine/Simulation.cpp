@@ -190,6 +190,7 @@ SimSample Simulation::sample() const {
   s.hinge_alpha_rad = vehicle_->hinges().alpha_q_rad;
   s.line_tension_N = vehicle_->lineTension_N();
   s.command = act_.held_command;
+  s.rotor_command_N = act_.rotor_command_N;
   s.rotor_thrust_N = act_.rotor_force_N;
   const double kf = setup_.vehicle.rotors.thrust_coefficient_N_s2;
   for (int i = 0; i < 4; ++i) {

@@ -60,6 +60,7 @@ void SwingAccumulator::addToStop(StopState& stop, double t_s, double value) cons
 
 void SwingAccumulator::add(double t_s, double value) {
   if (count_ == 0) first_t_s_ = t_s;
+  last_t_s_ = t_s;
   ++count_;
   if (value > peak_rad_) {
     peak_rad_ = value;
@@ -88,8 +89,7 @@ SwingResponse SwingAccumulator::overall() const {
   if (count_ == 0) return r;
   r.peak_rad = peak_rad_;
   r.peak_time_s = peak_time_s_;
-  r.after_peak_rad =
-      after_overall_peak_.to_s < after_overall_peak_.from_s ? 0.0 : after_overall_peak_.peak_rad;
+  r.after_peak_rad = after_overall_peak_.peakIfCovered(last_t_s_);
   r.settling_time_s = settlingTime(overall_settling_, first_t_s_);
   return r;
 }
@@ -100,7 +100,7 @@ double SwingAccumulator::rms() const {
 
 SwingResponse SwingAccumulator::stop(std::size_t k) const {
   const StopState& s = stops_.at(k);
-  return {s.peak_rad, s.peak_time_s, s.after_peak.peak_rad,
+  return {s.peak_rad, s.peak_time_s, s.after_peak.peakIfCovered(last_t_s_),
           settlingTime(s.settling, s.stop_time_s)};
 }
 

@@ -5,6 +5,7 @@
 // sqrt(alpha^2 + beta^2). The definitions are those of Metrics.hpp, for any non-negative signal.
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "engine/Metrics.hpp"
@@ -13,9 +14,11 @@ namespace slungsim {
 
 /// The response of one swing signal over a window (the run, or the window after one stop).
 struct SwingResponse {
-  double peak_rad = 0.0;         ///< max of the signal in the window
-  double peak_time_s = 0.0;      ///< when (the window's start if it never exceeds 0)
-  double after_peak_rad = 0.0;   ///< envelope after_peak_delay_s after the peak
+  double peak_rad = 0.0;     ///< max of the signal in the window
+  double peak_time_s = 0.0;  ///< when (the window's start if it never exceeds 0)
+  /// Envelope after_peak_delay_s after the peak; empty unless the samples reach the end of
+  /// that window (a run that ends first has no such value, and it must not read as 0).
+  std::optional<double> after_peak_rad;
   double settling_time_s = 0.0;  ///< from the window's start; Metrics::kNever if it never settles
 };
 
@@ -42,6 +45,14 @@ class SwingAccumulator {
     void add(double t_s, double value) {
       if (t_s >= from_s && t_s <= to_s && value > peak_rad) peak_rad = value;
     }
+    /// The peak, if samples up to `last_t_s` cover the whole window. Sample times are tick
+    /// counts times a period, the window's end a sum of such times and options: they agree to
+    /// round-off, far below any log period.
+    std::optional<double> peakIfCovered(double last_t_s) const {
+      constexpr double kTimeRoundOff_s = 1e-9;
+      if (to_s < from_s || last_t_s < to_s - kTimeRoundOff_s) return std::nullopt;
+      return peak_rad;
+    }
   };
   /// The last time the signal was at or above the threshold within a window.
   struct Settling {
@@ -66,7 +77,7 @@ class SwingAccumulator {
   std::size_t first_open_stop_ = 0;  ///< stops before this one can no longer change
 
   std::size_t count_ = 0;
-  double first_t_s_ = 0.0;
+  double first_t_s_ = 0.0, last_t_s_ = 0.0;
   double sum_squares_ = 0.0;
   double peak_rad_ = 0.0, peak_time_s_ = 0.0;
   WindowPeak after_overall_peak_;

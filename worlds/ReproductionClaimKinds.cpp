@@ -85,22 +85,26 @@ ClaimOutcome oneSecondClaim(ClaimOutcome claim, const ReproductionResult& r,
   const CaseOutcome* c = r.caseById(case_id);
   const StopResponse* s = firstStop(c);
   if (!s) return notMeasured(claim, missingWhy(r, case_id));
+  if (!s->alpha_after_peak_rad) {
+    return notMeasured(claim, case_id + " ends before the window 1 s after the swing peak");
+  }
+  const double after_peak_rad = *s->alpha_after_peak_rad;
   const double k_alpha = gainOr(c->gains, "k_alpha_m_s_rad", 0.0);
   // docs/MODEL.md §5: once the vehicle tracks x_dd = k_alpha alpha_dot the swing is a damped
   // oscillator with decay rate k_alpha / (2 l); the ideal envelope 1 s after the peak follows.
   const double ideal = s->peak_alpha_rad * std::exp(-k_alpha / (2.0 * c->rod_length_m));
   claim.numbers = {{"stop_peak_alpha_rad", s->peak_alpha_rad},
-                   {"alpha_1s_after_peak_rad", s->alpha_after_peak_rad},
+                   {"alpha_1s_after_peak_rad", after_peak_rad},
                    {"settling_time_after_stop_s", s->settling_time_s},
                    {"ideal_alpha_1s_after_peak_rad", ideal},
                    {"hinge_peak_rad", c->hinge_peak_rad},
                    {"paper_level_to_almost_zero_s", c->paper_level_to_almost_zero_s}};
   const double t04 = c->paper_level_to_almost_zero_s;
   claim.measured = c->controller + ", stop at " + sec(s->stop_time_s) + ": swing peak " +
-                   rad(s->peak_alpha_rad) + "; |α| 1 s after the peak " +
-                   rad(s->alpha_after_peak_rad) + "; |α| < " + rad(kAlmostZero_rad) + " " +
-                   sec(s->settling_time_s) + " after the stop" + "; from the last |α| ≥ " +
-                   rad(kPaperSwing_rad) + " to |α| < " + rad(kAlmostZero_rad) + ": " +
+                   rad(s->peak_alpha_rad) + "; |α| 1 s after the peak " + rad(after_peak_rad) +
+                   "; |α| < " + rad(kAlmostZero_rad) + " " + sec(s->settling_time_s) +
+                   " after the stop" + "; from the last |α| ≥ " + rad(kPaperSwing_rad) +
+                   " to |α| < " + rad(kAlmostZero_rad) + ": " +
                    (std::isnan(t04) ? std::string("swing never reached that level") : sec(t04)) +
                    (hitRodStop(*c) ? "; the rod reached its stop" : "");
   std::string model =
@@ -109,10 +113,10 @@ ClaimOutcome oneSecondClaim(ClaimOutcome claim, const ReproductionResult& r,
   if (lostControl(*c)) {
     claim.verdict = Verdict::Disagrees;
     claim.why = lostText(*c) + "; " + lostWhy(*c);
-  } else if (s->alpha_after_peak_rad <= kAlmostZero_rad || t04 <= 1.0) {
+  } else if (after_peak_rad <= kAlmostZero_rad || t04 <= 1.0) {
     claim.verdict = Verdict::Agrees;
     claim.why = "the swing is almost zero within 1 s" + model;
-  } else if (s->alpha_after_peak_rad <= kPersistsRatio * s->peak_alpha_rad) {
+  } else if (after_peak_rad <= kPersistsRatio * s->peak_alpha_rad) {
     claim.verdict = Verdict::Partly;
     claim.why =
         "strongly damped within 1 s but not to almost zero; the stop here is an ideal "

@@ -80,7 +80,7 @@ ClaimOutcome fig4cNoFeedback(ClaimOutcome c, const ReproductionResult& r) {
     const double ratio = nf->alpha_final_envelope_rad / s->peak_alpha_rad;
     const StopResponse* fb = firstStop(r.caseById("abrupt-stop-sm"));
     c.numbers = {{"stop_peak_alpha_rad", s->peak_alpha_rad},
-                 {"alpha_1s_after_peak_rad", s->alpha_after_peak_rad},
+                 {"alpha_1s_after_peak_rad", valueOrNaN(s->alpha_after_peak_rad)},
                  {"alpha_final_envelope_rad", nf->alpha_final_envelope_rad},
                  {"end_to_peak_ratio", ratio}};
     c.measured = nf->controller +
@@ -166,7 +166,7 @@ ClaimOutcome table2Outdoor(ClaimOutcome c, const ReproductionResult& r) {
   c = oneSecondClaim(c, r, "outdoor-sm");
   const StopResponse* nf = firstStop(r.caseById("outdoor-no-feedback"));
   if (c.verdict != Verdict::NotMeasured && nf) {
-    c.numbers["no_feedback_alpha_1s_after_peak_rad"] = nf->alpha_after_peak_rad;
+    c.numbers["no_feedback_alpha_1s_after_peak_rad"] = valueOrNaN(nf->alpha_after_peak_rad);
     c.measured += "; without α feedback: swing peak " + rad(nf->peak_alpha_rad) +
                   ", |α| 1 s after the peak " + rad(nf->alpha_after_peak_rad);
   }
@@ -180,7 +180,7 @@ ClaimOutcome baselinesAbruptStop(ClaimOutcome c, const ReproductionResult& r) {
     const CaseOutcome* k = r.caseById(id);
     const StopResponse* st = firstStop(k);
     if (!st) continue;
-    c.numbers[std::string(id) + ".alpha_1s_after_peak_rad"] = st->alpha_after_peak_rad;
+    c.numbers[std::string(id) + ".alpha_1s_after_peak_rad"] = valueOrNaN(st->alpha_after_peak_rad);
     list += (list.empty() ? "" : "; ") + k->controller + ": peak " + rad(st->peak_alpha_rad) +
             ", 1 s later " + rad(st->alpha_after_peak_rad) + ", settles " +
             sec(st->settling_time_s) + (lostControl(*k) ? ", " + lostText(*k) : "");

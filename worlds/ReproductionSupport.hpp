@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "worlds/Reproduction.hpp"
@@ -28,6 +29,14 @@ inline std::string num(double v, int decimals = 3) {
 }
 inline std::string rad(double v) {
   return num(v, 3) + " rad";
+}
+/// A value that may not have happened (the run ended before its window): "n/a" then.
+inline std::string rad(const std::optional<double>& v) {
+  return v ? rad(*v) : "n/a (the run ends first)";
+}
+/// For ClaimOutcome::numbers, where an absent value is NaN (null in the JSON).
+inline double valueOrNaN(const std::optional<double>& v) {
+  return v.value_or(std::nan(""));
 }
 inline std::string sec(double v) {
   return std::isinf(v) ? "never" : num(v, 2) + " s";

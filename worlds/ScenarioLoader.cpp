@@ -226,13 +226,15 @@ void checkInitialAngles(YamlSection& root, const SimulationSetup& setup) {
     }
     const double closest_m = SlungPayload::kCableMinDistanceFraction * p.cable.length_m;
     if (!(i.load_distance_m <= p.cable.length_m) || !(i.load_distance_m >= closest_m)) {
+      const double bound_m = i.load_distance_m > p.cable.length_m ? p.cable.length_m : closest_m;
+      const auto [value, bound] = distinctNumberTexts(i.load_distance_m, bound_m);
+      const bool above = bound_m == p.cable.length_m;
       initial.fail("load_distance_m",
-                   "expected from " + numberText(closest_m) + " m (" +
+                   "expected from " + (above ? numberText(closest_m) : bound) + " m (" +
                        numberText(SlungPayload::kCableMinDistanceFraction) +
                        " x the length: the load never reaches the attachment) to "
                        "payload.length_m = " +
-                       numberText(p.cable.length_m) + " m, got " + numberText(i.load_distance_m) +
-                       " m");
+                       (above ? bound : numberText(p.cable.length_m)) + " m, got " + value + " m");
     }
   }
   if (p.kind == PayloadKind::Rod && !p.beta_enabled) {

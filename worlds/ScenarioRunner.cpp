@@ -21,6 +21,11 @@ nlohmann::json number(double v) {
   return nullptr;  // JSON has no Inf/NaN: "never" and "undefined" become null
 }
 
+/// A value that may not have happened (Metrics.hpp): null when absent.
+nlohmann::json number(const std::optional<double>& v) {
+  return v ? number(*v) : nlohmann::json(nullptr);
+}
+
 nlohmann::json vec(const Eigen::Vector3d& v) {
   return {number(v.x()), number(v.y()), number(v.z())};
 }
@@ -155,6 +160,24 @@ void addSwingMetrics(nlohmann::ordered_json& metrics, const Metrics& m) {
   metrics["final_lateral_error_m"] = number(m.final_lateral_error_m);
 }
 
+/// What a study must not read as physics: the controller's fail-safe, rotors held at a bound for
+/// a share of the run, rotors switching between their bounds (a limit cycle of the actuators).
+nlohmann::ordered_json warningsJson(const RunOutput& out) {
+  const Metrics& m = out.metrics;
+  const double share = m.duration_s > 0 ? m.command_saturation_time_s / m.duration_s : 0.0;
+  return {{"controller_failsafe", out.result.controller_failsafe_count},
+          {"first_failsafe_time_s", number(out.result.first_failsafe_time_s)},
+          {"rotor_saturation", m.saturation_warning},
+          {"rotor_saturated_share", number(share)},
+          {"rotor_saturated_share_limit", m.options.saturation_warning_share},
+          {"rotor_chatter_gap_s", m.options.chatter_gap_s},
+          {"rotor_chatter_min_rehits", m.options.chatter_warning_rehits},
+          {"rotor_saturated_time_s", m.rotor_saturation_time_s},
+          {"rotor_bound_rehits", m.rotor_bound_rehits},
+          {"rotor_longest_rehit_run", m.rotor_longest_rehit_run},
+          {"rotor_chatter", m.chattering_rotors}};
+}
+
 }  // namespace
 
 std::string summaryJson(const Scenario& sc, const RunOutput& out,
@@ -224,8 +247,7 @@ std::string summaryJson(const Scenario& sc, const RunOutput& out,
   }
   metrics["abrupt_stops"] = stops;
   j["metrics"] = metrics;
-  j["warnings"] = {{"controller_failsafe", out.result.controller_failsafe_count},
-                   {"first_failsafe_time_s", number(out.result.first_failsafe_time_s)}};
+  j["warnings"] = warningsJson(out);
   j["scene"] = sceneSummary(sc);      // for `render --from` (worlds/SceneSummary.hpp)
   if (sc.setup.sim.ground.enabled) {  // only then: worlds without a ground keep their summary
     j["ground"] = {

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "worlds/InputText.hpp"
@@ -52,9 +53,22 @@ std::optional<T> parseWhole(const std::string& s, bool& out_of_range) {
 }  // namespace
 
 std::string numberText(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  return numberText(v, 6);
+}
+
+std::string numberText(double v, int significant_digits) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.*g", significant_digits, v);
   return buffer;
+}
+
+std::pair<std::string, std::string> distinctNumberTexts(double a, double b) {
+  // 17 significant digits tell any two doubles apart; stop at the first precision that does.
+  for (int digits = 6; digits < 17; ++digits) {
+    std::string ta = numberText(a, digits), tb = numberText(b, digits);
+    if (ta != tb || a == b) return {ta, tb};
+  }
+  return {numberText(a, 17), numberText(b, 17)};
 }
 
 bool NumberRule::accepts(double v) const {

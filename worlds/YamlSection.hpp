@@ -14,6 +14,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "worlds/ScenarioError.hpp"
@@ -42,8 +43,12 @@ struct NumberRule {
   static NumberRule open(double lo, double hi) { return {lo, hi, true, true}; }
 };
 
-/// A number for messages: "0.2", "1e+06", "3.14159".
+/// A number for messages: "0.2", "1e+06", "3.14159" (six significant digits).
 std::string numberText(double v);
+std::string numberText(double v, int significant_digits);
+/// Two numbers for one message (a value beside its bound), with as many digits as it takes to
+/// tell them apart: (1.5000001, 1.5) -> "1.5000001", "1.5", never "1.5" twice.
+std::pair<std::string, std::string> distinctNumberTexts(double a, double b);
 
 struct YamlDocument {
   std::string file;                              ///< for messages

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 
 namespace slungsim {
@@ -33,6 +34,15 @@ double peakIn(const std::vector<SimSample>& s, double from, double to, double* w
     }
   }
   return peak;
+}
+
+/// The envelope after a peak at `when`: the window's peak, or nothing when the samples end before
+/// the window does (a value that never happened).
+std::optional<double> envelopeAfter(const std::vector<SimSample>& s, double when,
+                                    const MetricsOptions& o, Signal signal = absAlpha) {
+  const double from = when + o.after_peak_delay_s, to = from + o.after_peak_window_s;
+  if (s.empty() || s.back().t_s < to - 1e-9) return std::nullopt;
+  return peakIn(s, from, to, nullptr, signal);
 }
 
 double settleIn(const std::vector<SimSample>& s, double from, double to, const MetricsOptions& o,
@@ -98,10 +108,7 @@ TEST(MetricsAccumulator, EqualsTheDefinitionsBitForBitAtEveryPrefix) {
     const double peak = peakIn(prefix, -1e9, 1e9, &peak_t);
     ASSERT_EQ(m.alpha_peak_rad, peak) << i;
     ASSERT_EQ(m.alpha_peak_time_s, peak_t) << i;
-    ASSERT_EQ(m.alpha_after_peak_rad,
-              peakIn(prefix, peak_t + o.after_peak_delay_s,
-                     peak_t + o.after_peak_delay_s + o.after_peak_window_s, nullptr))
-        << i;
+    ASSERT_EQ(m.alpha_after_peak_rad, envelopeAfter(prefix, peak_t, o)) << i;
     ASSERT_EQ(m.alpha_settling_time_s, settleIn(prefix, prefix.front().t_s, prefix.back().t_s, o));
     size_t expected_stops = 0;
     for (size_t k = 0; k < stops.size() && stops[k] <= prefix.back().t_s; ++k) {
@@ -113,9 +120,7 @@ TEST(MetricsAccumulator, EqualsTheDefinitionsBitForBitAtEveryPrefix) {
       ASSERT_LT(k, m.stops.size());
       EXPECT_EQ(m.stops[k].peak_alpha_rad, p) << "stop " << k << " at sample " << i;
       EXPECT_EQ(m.stops[k].peak_time_s, when);
-      EXPECT_EQ(m.stops[k].alpha_after_peak_rad,
-                peakIn(prefix, when + o.after_peak_delay_s,
-                       when + o.after_peak_delay_s + o.after_peak_window_s, nullptr))
+      EXPECT_EQ(m.stops[k].alpha_after_peak_rad, envelopeAfter(prefix, when, o))
           << "stop " << k << " at sample " << i;
       EXPECT_EQ(m.stops[k].settling_time_s, settleIn(prefix, stops[k], end, o));
     }
@@ -137,15 +142,13 @@ TEST(MetricsAccumulator, EqualsTheDefinitionsBitForBitAtEveryPrefix) {
 
 /// The overall and per-stop responses of `signal` in `m`, against the definitions.
 void expectSwingMetrics(const std::vector<SimSample>& prefix, const MetricsOptions& o,
-                        Signal signal, double peak, double peak_time, double after_peak,
-                        double settling, double rms, const char* what) {
+                        Signal signal, double peak, double peak_time,
+                        std::optional<double> after_peak, double settling, double rms,
+                        const char* what) {
   double when = 0.0;
   EXPECT_EQ(peak, peakIn(prefix, -1e9, 1e9, &when, signal)) << what;
   EXPECT_EQ(peak_time, when) << what;
-  EXPECT_EQ(after_peak,
-            peakIn(prefix, when + o.after_peak_delay_s,
-                   when + o.after_peak_delay_s + o.after_peak_window_s, nullptr, signal))
-      << what;
+  EXPECT_EQ(after_peak, envelopeAfter(prefix, when, o, signal)) << what;
   EXPECT_EQ(settling, settleIn(prefix, prefix.front().t_s, prefix.back().t_s, o, signal)) << what;
   double sum = 0.0;
   for (const SimSample& x : prefix) sum += signal(x) * signal(x);
@@ -174,10 +177,7 @@ TEST(MetricsAccumulator, BetaSwingMagnitudeAndLateralErrorEqualTheirDefinitionsA
       EXPECT_EQ(m.stops[k].peak_swing_rad, peakIn(prefix, stops[k], end, &when, swingMagnitude))
           << "stop " << k << " at sample " << i;
       EXPECT_EQ(m.stops[k].swing_peak_time_s, when);
-      EXPECT_EQ(
-          m.stops[k].swing_after_peak_rad,
-          peakIn(prefix, when + o.after_peak_delay_s,
-                 when + o.after_peak_delay_s + o.after_peak_window_s, nullptr, swingMagnitude));
+      EXPECT_EQ(m.stops[k].swing_after_peak_rad, envelopeAfter(prefix, when, o, swingMagnitude));
       EXPECT_EQ(m.stops[k].swing_settling_time_s,
                 settleIn(prefix, stops[k], end, o, swingMagnitude));
     }
@@ -211,6 +211,39 @@ TEST(MetricsAccumulator, InPlanarFlightTheSwingMagnitudeIsAlpha) {
     EXPECT_EQ(s.peak_swing_rad, s.peak_alpha_rad);
     EXPECT_EQ(s.swing_after_peak_rad, s.alpha_after_peak_rad);
     EXPECT_EQ(s.swing_settling_time_s, s.settling_time_s);
+  }
+}
+
+TEST(MetricsAccumulator, AnEnvelopeAfterThePeakThatTheRunEndsBeforeIsAbsentNotZero) {
+  // GIVEN a swing that peaks at 15.47 s after a stop at 15 s (the abrupt stop's shape), logged at
+  // 100 Hz, and runs that end before, inside and after the window 1.0-1.5 s after that peak
+  const std::vector<double> stops = {15.0};
+  auto swing = [](double t_s) {
+    return t_s < 15.0 ? 0.0 : 0.9 * std::exp(-0.2 * (t_s - 15.0)) * std::sin(3.34 * (t_s - 15.0));
+  };
+  for (const double end_s : {16.0, 16.9, 16.97, 17.5}) {
+    std::vector<SimSample> samples;
+    for (int k = 0; 0.01 * k <= end_s + 1e-12; ++k) {
+      SimSample x;
+      x.t_s = 0.01 * k;
+      x.alpha_rad = swing(x.t_s);
+      samples.push_back(x);
+    }
+    const Metrics m = computeMetrics(samples, stops, 4.0);
+    ASSERT_EQ(m.stops.size(), 1u);
+    const double window_end_s = m.alpha_peak_time_s + 1.5;
+    // THEN the envelope exists exactly when the samples reach the window's end, and then it is
+    // the window's largest |alpha| (> 0: the swing decays by e^-0.3 over 1.5 s, it does not end)
+    if (end_s + 1e-9 < window_end_s) {
+      EXPECT_FALSE(m.alpha_after_peak_rad.has_value()) << end_s;
+      EXPECT_FALSE(m.swing_after_peak_rad.has_value()) << end_s;
+      EXPECT_FALSE(m.stops[0].alpha_after_peak_rad.has_value()) << end_s;
+      EXPECT_FALSE(m.stops[0].swing_after_peak_rad.has_value()) << end_s;
+    } else {
+      ASSERT_TRUE(m.alpha_after_peak_rad.has_value()) << end_s;
+      EXPECT_GT(*m.alpha_after_peak_rad, 0.9 * std::exp(-0.2 * 2.0) * 0.5) << end_s;
+      EXPECT_EQ(m.stops[0].alpha_after_peak_rad, m.alpha_after_peak_rad) << end_s;
+    }
   }
 }
 

@@ -42,7 +42,7 @@ TEST(Metrics, SettlingTimeOfAnExponentialDecay) {
   // THEN |alpha| < 0.05 rad after ln(0.4/0.05)/2.5 = 0.832 s (to the 10 ms sample spacing)
   EXPECT_NEAR(m.alpha_settling_time_s, std::log(0.4 / 0.05) / 2.5, 0.011);
   // ... and 1 s after the peak (t = 0) the envelope is 0.4 exp(-2.5) = 0.0328 rad
-  EXPECT_NEAR(m.alpha_after_peak_rad, 0.4 * std::exp(-2.5), 1e-12);
+  EXPECT_NEAR(m.alpha_after_peak_rad.value(), 0.4 * std::exp(-2.5), 1e-12);
 }
 
 TEST(Metrics, ControlEffortIsTheIntegralOfTheSquaredHeldInputs) {
@@ -75,7 +75,7 @@ TEST(Metrics, EachAbruptStopGetsItsOwnSwingPeakAndSettling) {
   EXPECT_NEAR(m.stops[1].peak_alpha_rad, 0.2, 1e-12);
   EXPECT_NEAR(m.stops[0].settling_time_s, std::log(0.5 / 0.05) / 3.0, 0.011);
   EXPECT_NEAR(m.stops[1].settling_time_s, std::log(0.2 / 0.05) / 3.0, 0.011);
-  EXPECT_NEAR(m.stops[0].alpha_after_peak_rad, 0.5 * std::exp(-3.0), 1e-12);
+  EXPECT_NEAR(m.stops[0].alpha_after_peak_rad.value(), 0.5 * std::exp(-3.0), 1e-12);
 }
 
 TEST(Metrics, TrackingErrorAndTilt) {
@@ -126,7 +126,7 @@ TEST(Metrics, AConicalSwingHasAConstantMagnitude) {
   // THEN sqrt(alpha^2 + beta^2) = A at every sample: RMS A (not A / sqrt 2 as each angle's),
   // and the envelope 1 s after the peak is still A
   EXPECT_NEAR(m.swing_rms_rad, A, 1e-12);
-  EXPECT_NEAR(m.swing_after_peak_rad, A, 1e-12);
+  EXPECT_NEAR(m.swing_after_peak_rad.value(), A, 1e-12);
   EXPECT_NEAR(m.alpha_rms_rad, A / std::sqrt(2.0), 2e-3);
   EXPECT_NEAR(m.beta_rms_rad, A / std::sqrt(2.0), 2e-3);
   EXPECT_TRUE(std::isinf(m.swing_settling_time_s));
@@ -145,7 +145,7 @@ TEST(Metrics, PerStopSwingMagnitudeOfADecayingConicalSwing) {
   // one second later, below 0.05 rad after ln(8)/2.5 = 0.832 s (to the 10 ms spacing)
   EXPECT_NEAR(r.peak_swing_rad, 0.4, 1e-12);
   EXPECT_NEAR(r.swing_peak_time_s, 1.0, 1e-9);
-  EXPECT_NEAR(r.swing_after_peak_rad, 0.4 * std::exp(-2.5), 1e-12);
+  EXPECT_NEAR(r.swing_after_peak_rad.value(), 0.4 * std::exp(-2.5), 1e-12);
   EXPECT_NEAR(r.swing_settling_time_s, std::log(0.4 / 0.05) / 2.5, 0.011);
   // ... while |alpha| alone dips below the threshold earlier, at a zero of cos
   EXPECT_LT(r.settling_time_s, r.swing_settling_time_s);

@@ -47,7 +47,7 @@ TEST_P(LqrAbruptStop, GivenSawtoothStopWhenRunThenVehicleRecoversAndSwingSettles
   ASSERT_EQ(out.metrics.stops.size(), 1u);
   const StopResponse& stop = out.metrics.stops.front();
   EXPECT_LT(stop.peak_alpha_rad, 1.3);
-  EXPECT_LT(stop.alpha_after_peak_rad, 0.6);
+  EXPECT_LT(stop.alpha_after_peak_rad.value(), 0.6);
   if (controller == "lqr") {
     EXPECT_LT(stop.settling_time_s, 5.0);
   }

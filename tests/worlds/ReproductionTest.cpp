@@ -99,7 +99,7 @@ TEST(Reproduction, GivenAlphaGainChangedWhenRunThenTheReportedNumberChangesWithT
   // more swing 1 s after the peak
   ASSERT_FALSE(base.cases.empty());
   ASSERT_FALSE(base.cases.front().metrics.stops.empty());
-  EXPECT_EQ(a_base, base.cases.front().metrics.stops.front().alpha_after_peak_rad);
+  EXPECT_EQ(a_base, base.cases.front().metrics.stops.front().alpha_after_peak_rad.value());
   EXPECT_GT(a_weak, a_base + 0.01);
   const std::string base_text = "1 s after the peak " + threeDecimals(a_base) + " rad";
   const std::string weak_text = "1 s after the peak " + threeDecimals(a_weak) + " rad";

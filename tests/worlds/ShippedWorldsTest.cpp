@@ -22,6 +22,14 @@ TEST_P(ShippedWorld, LoadsAndRunsToCompletion) {
   EXPECT_EQ(out.result.status, RunStatus::Completed) << out.result.message;
   EXPECT_NEAR(out.result.t_end_s, sc.setup.sim.duration_s, 1e-9);
   EXPECT_FALSE(out.telemetry.samples().empty());
+  // No shipped world is an actuator limit cycle (RunReportTest shows the warning firing), but
+  // the published law in the outdoor sawtooth: without integral action it loses the position
+  // into the headwind (the reproduction's Table 2 claim) and from 35 s rotors 3 and 4 hit zero
+  // thrust at every swing.
+  const bool outdoor = sc.name == "outdoor-sawtooth";
+  EXPECT_EQ(out.metrics.chattering_rotors.empty(), !outdoor)
+      << "rehits in a row: " << out.metrics.rotor_longest_rehit_run[2] << ", "
+      << out.metrics.rotor_longest_rehit_run[3];
 }
 
 std::string worldName(const ::testing::TestParamInfo<std::string>& info) {
