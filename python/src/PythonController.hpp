@@ -21,7 +21,10 @@ namespace slungsim::python {
 
 class PythonController final : public Controller {
  public:
-  /// Throws std::invalid_argument if `law` is neither callable nor has a callable `update`.
+  /// Throws std::invalid_argument if `law` is neither callable nor has a callable `update`, and
+  /// py::type_error (TypeError) naming the expected and the actual signature if the law cannot be
+  /// called with (observation, reference) or its reset() not without arguments
+  /// (inspect.signature; a callable without a signature is taken on trust).
   explicit PythonController(pybind11::object law);
   ~PythonController() override;
 

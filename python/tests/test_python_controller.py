@@ -148,3 +148,54 @@ def test_ctrl_c_inside_a_python_law_interrupts_too():
         sim.run()
     assert sim.result().status == "interrupted"
     assert sim.time_s == pytest.approx(0.2, abs=0.0041)
+
+
+class NoReference:
+    def update(self, observation):
+        return 0.7 * 9.81, (0, 0, 0)
+
+
+class ResetWithArgument:
+    def update(self, observation, reference):
+        return 0.7 * 9.81, (0, 0, 0)
+
+    def reset(self, seed):
+        pass
+
+
+@pytest.mark.parametrize("law, shown", [
+    (lambda o: (5.0, (0, 0, 0)), "(o)"),
+    (lambda o, r, extra: (5.0, (0, 0, 0)), "(o, r, extra)"),
+    (lambda: (5.0, (0, 0, 0)), "()"),
+    (NoReference(), "update(observation)"),
+], ids=["one-argument", "three-arguments", "none", "update-without-reference"])
+def test_a_law_of_the_wrong_arity_is_a_type_error_naming_the_signature(law, shown):
+    with pytest.raises(TypeError) as error:
+        slungsim.Simulation(slungsim.load_scenario("hover"), controller=law)
+    message = str(error.value)
+    assert "controller(observation, reference) -> (thrust_N, torque_B_Nm)" in message, message
+    assert shown in message, message
+    assert "PYBIND11" not in message
+
+
+def test_a_law_with_defaults_or_varargs_is_accepted_and_a_reset_with_arguments_is_not():
+    sc = slungsim.load_scenario("hover", {"duration_s": 0.1})
+    for law in (lambda o, r, gain=1.0: (6.867 * gain, (0, 0, 0)), lambda *args: (6.867, (0, 0, 0)),
+                lambda o, *rest, **options: (6.867, (0, 0, 0))):
+        assert slungsim.Simulation(sc, law).run().status == "completed"
+    with pytest.raises(TypeError, match=r"reset\(\) must take no arguments.*reset\(seed\)"):
+        slungsim.Simulation(sc, ResetWithArgument())
+
+
+def test_an_error_raised_by_the_call_itself_is_reported_not_lost():
+    # math.hypot has no inspectable signature (so it passes registration) and raises TypeError
+    # from C, outside any Python frame: the exception has no traceback, which once hid it behind
+    # pybind11's "Unable to convert call argument".
+    import math
+
+    result = slungsim.Simulation(slungsim.load_scenario("hover", {"duration_s": 1}),
+                                 math.hypot).run()
+    assert result.status == "controller_error"
+    assert "TypeError: must be real number, not slungsim._core.Observation" in result.message, \
+        result.message
+    assert "PYBIND11" not in result.message
