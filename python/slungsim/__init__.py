@@ -75,14 +75,29 @@ def _override_text(value: Any) -> str:
     raise TypeError(f"override value {value!r} must be a number, bool, string or a list of them")
 
 
+def _override_mapping(overrides: Optional[Mapping[str, Any]]) -> Dict[str, Any]:
+    """`overrides` as a dict, or TypeError naming the mapping expected (a list of "key=value"
+    texts, the CLI's form, is the usual mistake)."""
+    if overrides is None:
+        return {}
+    if not isinstance(overrides, Mapping):
+        raise TypeError("overrides must be a mapping {key: value}, e.g. {'payload.mass_kg': 0.2}, "
+                        f"got a {type(overrides).__name__}: {overrides!r:.80}")
+    for key in overrides:
+        if not isinstance(key, str):
+            raise TypeError(f"override key {key!r} must be a string like 'payload.mass_kg'")
+    return dict(overrides)
+
+
 def load_scenario(
     name_or_path: Union[str, os.PathLike], overrides: Optional[Mapping[str, Any]] = None
 ) -> Scenario:
     """Loads a shipped world by name ("abrupt-stop") or a YAML file, with `overrides`
     {"payload.mass_kg": 0.2, ...} applied as the CLI's --set key=value (same loader, same checks).
 
-    Raises ScenarioError (a ValueError) whose message carries file:line:col and the key."""
-    texts = [f"{key}={_override_text(value)}" for key, value in (overrides or {}).items()]
+    Raises ScenarioError (a ValueError) whose message carries file:line:col and the key, and
+    TypeError when `overrides` is not a mapping of string keys."""
+    texts = [f"{key}={_override_text(value)}" for key, value in _override_mapping(overrides).items()]
     return _load_scenario(os.fspath(name_or_path), texts)
 
 

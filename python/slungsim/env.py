@@ -30,7 +30,7 @@ from typing import Any, Dict, Mapping, Optional, Tuple
 
 import numpy as np
 
-from . import Simulation, load_scenario
+from . import Simulation, _override_mapping, load_scenario
 
 try:  # pragma: no cover - depends on the machine
     import gymnasium as _gym
@@ -105,7 +105,7 @@ class SlungLoadEnv(_EnvBase):
     def __init__(self, scenario: str = "abrupt-stop", overrides: Optional[Mapping[str, Any]] = None,
                  swing_weight: float = 1.0):
         self._scenario_name = scenario
-        self._overrides = dict(overrides or {})
+        self._overrides = _override_mapping(overrides)
         self.swing_weight = float(swing_weight)
         base = load_scenario(scenario, self._overrides)  # validate now, not at the first reset
         self._default_seed = base.seed
@@ -157,7 +157,7 @@ class SlungLoadEnv(_EnvBase):
             scenario_seed = int(self.np_random.integers(0, 2**63 - 1))
         self._episode += 1
         overrides = dict(self._overrides)
-        overrides.update((options or {}).get("overrides", {}))
+        overrides.update(_override_mapping((options or {}).get("overrides")))
         overrides["seed"] = scenario_seed
         self._law = _HeldAction()
         self._sim = Simulation(load_scenario(self._scenario_name, overrides), self._law)

@@ -58,3 +58,26 @@ def test_an_unknown_key_and_an_unknown_world_get_did_you_mean():
 def test_an_override_of_an_unsupported_type_is_a_type_error():
     with pytest.raises(TypeError, match="must be a number"):
         slungsim.load_scenario("hover", overrides={"payload.mass_kg": object()})
+
+
+@pytest.mark.parametrize("overrides", [["payload.mass_kg=0.2"], "payload.mass_kg=0.2",
+                                       [("payload.mass_kg", 0.2)]],
+                         ids=["list-of-texts", "text", "list-of-pairs"])
+def test_overrides_that_are_not_a_mapping_are_a_type_error_naming_the_mapping(overrides):
+    with pytest.raises(TypeError, match=r"overrides must be a mapping \{key: value\}.*"
+                                        r"\{'payload.mass_kg': 0.2\}.*got a (list|str)"):
+        slungsim.load_scenario("hover", overrides=overrides)
+
+
+def test_an_override_key_that_is_not_a_string_is_a_type_error():
+    with pytest.raises(TypeError, match="override key 3 must be a string"):
+        slungsim.load_scenario("hover", overrides={3: 0.2})
+
+
+def test_the_environment_checks_its_overrides_the_same_way():
+    from slungsim.env import SlungLoadEnv
+    with pytest.raises(TypeError, match="overrides must be a mapping"):
+        SlungLoadEnv("hover", overrides=["payload.mass_kg=0.2"])
+    env = SlungLoadEnv("hover")
+    with pytest.raises(TypeError, match="overrides must be a mapping"):
+        env.reset(options={"overrides": ["payload.mass_kg=0.2"]})
