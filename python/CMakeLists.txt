@@ -14,7 +14,8 @@ find_package(pybind11 2.6 REQUIRED CONFIG)
 
 set(SLUNGSIM_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/slungsim)
 pybind11_add_module(slungsim_python_core MODULE NO_EXTRAS
-  src/Module.cpp src/PythonController.cpp src/PySimulation.cpp src/Conversions.cpp)
+  src/Module.cpp src/PythonController.cpp src/PySimulation.cpp src/Conversions.cpp
+  src/ScenarioFingerprint.cpp)
 set_target_properties(slungsim_python_core PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${SLUNGSIM_PYTHON_PACKAGE_DIR})

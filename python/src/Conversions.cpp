@@ -7,8 +7,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "engine/SimState.hpp"
-
 namespace py = pybind11;
 
 namespace slungsim::python {
@@ -247,21 +245,6 @@ void bindPlainTypes(py::module_& m) {
       .def_readonly("max_rotor_thrust_N", &PlantModel::max_rotor_thrust_N)
       .def_readonly("control_period_s", &PlantModel::control_period_s)
       .def_property_readonly("total_mass_kg", &PlantModel::totalMass_kg);
-
-  py::class_<SimState>(m, "State",
-                       "An exact snapshot of a Simulation (bodies, commands, motors, every random "
-                       "stream, sensor pipeline, turbulence, controller state, tick). Copyable; "
-                       "Simulation.set_state(s) continues bit-for-bit.")
-      .def_readonly("tick", &SimState::tick, "physics ticks completed")
-      .def_readonly("finished", &SimState::finished)
-      .def_property_readonly(
-          "has_controller_state", [](const SimState& s) { return s.controller != nullptr; },
-          "False for Python controllers: they keep their own state")
-      .def("__copy__", [](const SimState& s) { return SimState(s); })
-      .def("__deepcopy__", [](const SimState& s, py::dict) { return SimState(s); })
-      .def("__repr__", [](const SimState& s) {
-        return "State(tick=" + std::to_string(s.tick) + (s.finished ? ", finished" : "") + ")";
-      });
 }
 
 }  // namespace slungsim::python

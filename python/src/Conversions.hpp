@@ -2,7 +2,7 @@
 // Between Python and the engine's plain types: the controller's return value (a
 // slungsim.Command, or (thrust_N, torque_B_Nm)) checked with an error that names what came back,
 // the --set text of a Python value, and the pybind11 classes of Observation, Reference, Command,
-// PlantModel and SimState (units in the attribute names, NumPy vectors).
+// PlantModel (units in the attribute names, NumPy vectors).
 
 #include <pybind11/pybind11.h>
 
@@ -16,7 +16,7 @@ namespace slungsim::python {
 /// names the controller, what it returned (repr) and what was expected.
 Command commandFromPython(pybind11::handle returned, const std::string& controller_name);
 
-/// Binds Observation, Reference, Command, PlantModel and the opaque SimState.
+/// Binds Observation, Reference, Command and PlantModel.
 void bindPlainTypes(pybind11::module_& module);
 
 }  // namespace slungsim::python

@@ -98,6 +98,29 @@ void bindScenario(py::module_& m) {
       "all of a scenario's (a chain adds link<i>_x/_y/_z, a cable tension and cable_distance).");
 }
 
+void bindState(py::module_& m) {
+  py::class_<PyState>(m, "State",
+                      "An exact snapshot of a Simulation (bodies, commands, motors, every random "
+                      "stream, sensor pipeline, turbulence, controller state, tick) and the "
+                      "fingerprint of its scenario. Copyable; Simulation.set_state(s) continues "
+                      "bit-for-bit in any Simulation with the same fingerprint.")
+      .def_property_readonly(
+          "tick", [](const PyState& s) { return s.state.tick; }, "physics ticks completed")
+      .def_property_readonly("finished", [](const PyState& s) { return s.state.finished; })
+      .def_property_readonly(
+          "has_controller_state", [](const PyState& s) { return s.state.controller != nullptr; },
+          "False for Python controllers: they keep their own state")
+      .def_property_readonly(
+          "fingerprint", [](const PyState& s) { return s.origin->hash; },
+          "hash of the scenario it was taken from (Simulation.fingerprint)")
+      .def("__copy__", [](const PyState& s) { return PyState(s); })
+      .def("__deepcopy__", [](const PyState& s, py::dict) { return PyState(s); })
+      .def("__repr__", [](const PyState& s) {
+        return "State(tick=" + std::to_string(s.state.tick) +
+               (s.state.finished ? ", finished" : "") + ", fingerprint=" + s.origin->hash + ")";
+      });
+}
+
 void bindSimulation(py::module_& m) {
   py::class_<PySimulation>(m, "Simulation", py::dynamic_attr(),
                            "One run of a scenario with a registered or a Python controller.")
@@ -124,7 +147,16 @@ void bindSimulation(py::module_& m) {
       .def("reference", &PySimulation::reference, "The reference trajectory now.")
       .def("state", &PySimulation::state, "An exact, copyable snapshot.")
       .def("set_state", &PySimulation::setState, py::arg("state"),
-           "Restores a snapshot of a Simulation of the same scenario.")
+           "Restores a snapshot of a Simulation of the same scenario (the same fingerprint; "
+           "ValueError naming the keys that differ otherwise).")
+      .def_property_readonly(
+          "fingerprint", [](const PySimulation& sim) { return sim.fingerprint().hash; },
+          "hash of every resolved parameter a state's meaning depends on (all but the seed and "
+          "the names); states pass between Simulations with equal fingerprints")
+      .def(
+          "_fingerprint_parameters",
+          [](const PySimulation& sim) { return sim.fingerprint().parameters; },
+          "the (key, value) texts the fingerprint hashes")
       .def("telemetry", &PySimulation::telemetry,
            "dict column -> NumPy array, exactly telemetry.csv's columns.")
       .def("_result", &runResultDict)
@@ -152,5 +184,6 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__version__") = slungsim::slungsimVersion();
   slungsim::python::bindPlainTypes(m);
   slungsim::python::bindScenario(m);
+  slungsim::python::bindState(m);
   slungsim::python::bindSimulation(m);
 }

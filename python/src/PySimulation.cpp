@@ -35,13 +35,29 @@ PySimulation::PySimulation(const Scenario& scenario, py::object controller) : sc
     controller_name_ = law->name();
     sim_ = makeSimulation(scenario_.setup, std::move(law), makeReference(scenario_.reference));
   }
+  fingerprint_ = std::make_shared<const ScenarioFingerprint>(
+      scenarioFingerprint(scenario_, python_law_ != nullptr));
   sim_->addObserver(scenario_.setup.sim.rates.log_period_ticks,
                     [this](const SimSample& s) { samples_.push_back(s); });
 }
 
 PySimulation::~PySimulation() = default;
 
+void PySimulation::requireTickBoundary(const char* call) const {
+  if (!stepping_) return;
+  throw std::runtime_error(
+      std::string("Simulation.") + call +
+      "() cannot be called from inside its controller (nor from another thread while it "
+      "steps): the controller runs in the middle of a tick, where no state can be taken, "
+      "restored or stepped; call it between step() / run() calls");
+}
+
 void PySimulation::advance(std::int64_t ticks) {
+  stepping_ = true;
+  struct EndStepping {
+    bool& flag;
+    ~EndStepping() { flag = false; }
+  } end_stepping{stepping_};
   const std::int64_t period = scenario_.setup.sim.rates.control_period_ticks;
   const auto start = std::chrono::steady_clock::now();
   std::int64_t done = 0;
@@ -68,12 +84,14 @@ void PySimulation::advance(std::int64_t ticks) {
 }
 
 bool PySimulation::step(std::int64_t ticks) {
+  requireTickBoundary("step");
   if (ticks < 0) throw std::invalid_argument("ticks must be >= 0, got " + std::to_string(ticks));
   advance(ticks);
   return !sim_->finished();
 }
 
 void PySimulation::runUntil(std::optional<double> until_s) {
+  requireTickBoundary("run");
   std::int64_t until_tick = sim_->totalTicks();
   if (until_s) {
     if (!std::isfinite(*until_s) || *until_s < 0) {
@@ -94,7 +112,19 @@ RunResult PySimulation::result() const {
   return r;
 }
 
-void PySimulation::setState(const SimState& state) {
+PyState PySimulation::state() const {
+  requireTickBoundary("state");
+  return {sim_->state(), fingerprint_};
+}
+
+void PySimulation::setState(const PyState& from) {
+  requireTickBoundary("set_state");
+  if (from.origin != fingerprint_ && from.origin->parameters != fingerprint_->parameters) {
+    throw std::invalid_argument("the state comes from another scenario (its fingerprint " +
+                                from.origin->hash + ", this Simulation's " + fingerprint_->hash +
+                                "): " + fingerprintDifference(*fingerprint_, *from.origin));
+  }
+  const SimState& state = from.state;
   sim_->setState(state);
   // The rows of this trajectory up to the state: a finished state already logged its final row.
   const std::int64_t first_dropped = state.finished ? state.tick + 1 : state.tick;

@@ -6,6 +6,14 @@
 // Stepping releases the GIL; it is taken back at every control tick (to call a Python law, and to
 // check for Ctrl-C: KeyboardInterrupt ends the run as "interrupted" and is raised again, with the
 // telemetry up to then kept).
+//
+// step(), runUntil(), state() and setState() act at tick boundaries: called while the simulation
+// steps (from inside its own Python controller, which runs in the middle of a tick, or from
+// another thread) they throw std::runtime_error, which inside a controller ends the run as
+// controller_error like any exception there.
+//
+// A state carries the fingerprint of the scenario it came from (ScenarioFingerprint.hpp);
+// setState() refuses another's, naming the keys that differ.
 
 #include <pybind11/pybind11.h>
 
@@ -17,11 +25,18 @@
 
 #include "engine/SimState.hpp"
 #include "engine/Simulation.hpp"
+#include "python/src/ScenarioFingerprint.hpp"
 #include "worlds/Scenario.hpp"
 
 namespace slungsim::python {
 
 class PythonController;
+
+/// slungsim.State: the engine's snapshot and the fingerprint of the scenario it was taken from.
+struct PyState {
+  SimState state;
+  std::shared_ptr<const ScenarioFingerprint> origin;  ///< shared: a fingerprint never changes
+};
 
 class PySimulation {
  public:
@@ -45,9 +60,11 @@ class PySimulation {
   const Scenario& scenario() const { return scenario_; }
   const std::string& controllerName() const { return controller_name_; }
 
-  SimState state() const { return sim_->state(); }
-  /// Restores `state`; the telemetry keeps the rows logged before the state's tick.
-  void setState(const SimState& state);
+  PyState state() const;
+  /// Restores `state`; the telemetry keeps the rows logged before the state's tick. Throws
+  /// std::invalid_argument if the state comes from another scenario (fingerprints differ).
+  void setState(const PyState& state);
+  const ScenarioFingerprint& fingerprint() const { return *fingerprint_; }
 
   /// One NumPy array per telemetry column (telemetryColumns() order), built in one pass each.
   pybind11::dict telemetry() const;
@@ -56,8 +73,12 @@ class PySimulation {
 
  private:
   void advance(std::int64_t ticks);
+  /// Throws std::runtime_error naming `call` while the simulation steps.
+  void requireTickBoundary(const char* call) const;
 
   Scenario scenario_;
+  std::shared_ptr<const ScenarioFingerprint> fingerprint_;
+  bool stepping_ = false;  ///< inside advance(): the controller may be running
   std::unique_ptr<Simulation> sim_;
   PythonController* python_law_ = nullptr;  ///< owned by sim_, when the law is Python
   std::string controller_name_;
