@@ -1,10 +1,11 @@
 """Simulation with the scenario's C++ law: telemetry and summary equal the CLI's files for the
 same run, stepping and run(until_s) agree, the GIL is released while C++ steps."""
 
+import _thread
 import json
 import subprocess
+import sys
 import threading
-import time
 
 import numpy as np
 import pytest
@@ -79,23 +80,70 @@ def test_observation_and_reference_are_the_true_state_now():
     assert sim.plant.total_mass_kg == pytest.approx(0.7)
 
 
+def watcher_during(work, interrupt):
+    """Runs `work()` while a second thread waits to run Python; returns what the watcher saw of
+    `inside` (None if it never ran) and whether `work` ended by KeyboardInterrupt.
+
+    With a switch interval far longer than the test, CPython never takes the GIL from a running
+    thread: the watcher, woken before `work` starts, runs only once this thread gives the GIL up
+    by itself (C++ code releasing it, or the join after `work`). So what the watcher sees depends
+    on `work`, not on the scheduler. With `interrupt`, a watcher that ran inside `work` then
+    raises KeyboardInterrupt in this thread (Ctrl-C): a `work` that releases the GIL is
+    interrupted by it, so the test waits for that event instead of for a time."""
+    inside = [False]
+    seen = []
+    go = threading.Event()
+
+    def watch():
+        go.wait()
+        seen.append(inside[0])
+        if interrupt and seen[0]:
+            _thread.interrupt_main()
+
+    watcher = threading.Thread(target=watch)
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1000.0)
+    interrupted = False
+    try:
+        watcher.start()
+        inside[0] = True
+        go.set()
+        try:
+            work()
+        except KeyboardInterrupt:
+            interrupted = True
+        inside[0] = False
+        watcher.join()
+    finally:
+        sys.setswitchinterval(interval)
+    return (seen[0] if seen else None), interrupted
+
+
+# Hover thrust, level start: the vehicle stays put however long the run (no divergence). One
+# control tick per 1000 physics ticks: C++ steps 1000 ticks between two takes of the GIL. If
+# the GIL were held, the watcher could not interrupt and the 3000 s run would complete.
+STILL = {"duration_s": 3000, "rates.control_hz": 1, "initial.pitch_rad": 0, "initial.alpha_rad": 0}
+
+
 def test_the_gil_is_released_while_cpp_steps():
-    sim = slungsim.Simulation(slungsim.load_scenario("hover", {"duration_s": 2000}))
-    ticks_seen = []
-    done = threading.Event()
+    sim = slungsim.Simulation(slungsim.load_scenario("hover", STILL), "constant")
+    seen, interrupted = watcher_during(lambda: sim.run(), interrupt=True)
+    assert seen is True and interrupted
+    assert sim.result().status == "interrupted" and 0 < sim.tick < sim.total_ticks
+    # and the check can fail: C code that keeps the GIL (a sum over a range) is not seen
+    assert watcher_during(lambda: sum(range(2_000_000)), interrupt=False) == (False, False)
 
-    def watcher():
-        while not done.is_set():
-            ticks_seen.append(1)
-            time.sleep(0.001)
 
-    thread = threading.Thread(target=watcher)
-    thread.start()
-    start = time.perf_counter()
-    sim.run(until_s=400)
-    elapsed = time.perf_counter() - start
-    done.set()
-    thread.join()
-    # the other Python thread ran throughout (a held GIL would starve it to ~1 switch / 5 ms)
-    assert elapsed > 0.2
-    assert len(ticks_seen) > 0.3 * elapsed / 0.001
+def test_the_gil_is_released_between_the_calls_of_a_python_law():
+    calls = []
+
+    def law(o, r):
+        calls.append(o.t_s)
+        return 0.7 * 9.81, (0.0, 0.0, 0.0)
+
+    sim = slungsim.Simulation(slungsim.load_scenario("hover", STILL), law)
+    seen, interrupted = watcher_during(lambda: sim.run(), interrupt=True)
+    assert seen is True and interrupted and sim.result().status == "interrupted"
+    # every control tick before the interruption called the law: ticks 0, 1000, ... < tick
+    assert len(calls) == -(-sim.tick // 1000)
+    assert calls == [k * 1.0 for k in range(len(calls))]
