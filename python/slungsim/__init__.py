@@ -127,7 +127,9 @@ class Simulation(_CoreSimulation):
 
     `controller`: None (the scenario's), a registered name ("sliding-mode", see controllers()),
     a callable `(observation, reference) -> (thrust_N, torque_B_Nm)` or slungsim.Command, or an
-    object with `update(observation, reference)` and optionally `reset()`."""
+    object with `update(observation, reference)` and optionally `reset()` (signatures checked
+    here: TypeError). `state()` / `set_state()` / `step()` / `run()` are for between steps, not
+    for the controller; `set_state` takes states of the same `fingerprint` only (ValueError)."""
 
     def __init__(self, scenario: Scenario, controller: ControllerLike = None) -> None:
         super().__init__(scenario, controller)
