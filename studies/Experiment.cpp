@@ -127,6 +127,58 @@ std::vector<std::string> valueList(const YAML::Node& n, const Where& where,
   return values;
 }
 
+/// What a value stands for, to find one listed twice: a number by the double the scenario loader
+/// reads from it (0.1, 0.10 and 1e-1 are one value), lists and mappings entry by entry, any
+/// other text as written.
+std::string canonicalValue(const YAML::Node& n) {
+  if (n.IsScalar()) {
+    std::istringstream in(n.Scalar());
+    double v = 0.0;
+    in >> v;
+    if (!in.fail() && in.eof() && std::isfinite(v)) return "n:" + formatNumber(v);
+    return "t:" + n.Scalar();
+  }
+  std::string out = n.IsMap() ? "{" : "[";
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    out += n.IsMap() ? canonicalValue(it->first) + ":" + canonicalValue(it->second)
+                     : canonicalValue(*it);
+    out += ",";
+  }
+  return out + (n.IsMap() ? "}" : "]");
+}
+
+/// A grid list that names one value twice would make identical runs: the error names both.
+void rejectRepeatedValues(const YAML::Node& list, const Where& where, const std::string& key) {
+  std::map<std::string, YAML::Node> first;
+  for (const auto& v : list) {
+    const auto [it, fresh] = first.emplace(canonicalValue(v), v);
+    if (!fresh) {
+      where.fail(v, key,
+                 "value " + valueText(v) + " is listed twice (as " + valueText(it->second) +
+                     " at " + where.at(it->second) + "): the runs would be identical");
+    }
+  }
+}
+
+/// Zipped lists advance together: two positions with the same values in every list of the
+/// group would make identical runs.
+void rejectRepeatedZipEntries(const std::vector<YAML::Node>& lists, const Where& where,
+                              const std::string& key) {
+  std::map<std::string, std::size_t> first;
+  for (std::size_t i = 0; i < lists.front().size(); ++i) {
+    std::string entry;
+    for (const YAML::Node& list : lists) entry += canonicalValue(list[i]) + ";";
+    const auto [it, fresh] = first.emplace(entry, i);
+    if (!fresh) {
+      where.fail(lists.front()[i], key,
+                 "entry " + std::to_string(i + 1) + " of the group repeats entry " +
+                     std::to_string(it->second + 1) + " (at " +
+                     where.at(lists.front()[it->second]) +
+                     ") in every list: the runs would be identical");
+    }
+  }
+}
+
 class Reader {
  public:
   Reader(Experiment& e, const Where& where) : e_(e), where_(where) {}
@@ -156,6 +208,7 @@ class Reader {
     for (const auto& [k, v] : entries(n, where_, "grid")) {
       noteKey(k, "grid");
       e_.grid.push_back({k.Scalar(), valueList(v, where_, "grid." + k.Scalar())});
+      rejectRepeatedValues(v, where_, "grid." + k.Scalar());
     }
     if (e_.grid.empty()) where_.fail(n, "grid", "an empty grid sweeps nothing");
   }
@@ -166,6 +219,7 @@ class Reader {
     }
     for (const auto& group_node : n) {
       std::vector<SweptKey> group;
+      std::vector<YAML::Node> lists;
       for (const auto& [k, v] : entries(group_node, where_, "zip")) {
         noteKey(k, "zip");
         group.push_back({k.Scalar(), valueList(v, where_, "zip." + k.Scalar())});
@@ -175,8 +229,10 @@ class Reader {
                           group.front().key + "' in the same group has " +
                           std::to_string(group.front().values.size()));
         }
+        lists.push_back(v);
       }
       if (group.empty()) where_.fail(group_node, "zip", "an empty group sweeps nothing");
+      rejectRepeatedZipEntries(lists, where_, "zip." + group.front().key);
       e_.zip.push_back(std::move(group));
     }
   }
@@ -281,6 +337,28 @@ class Reader {
   const Where& where_;
 };
 
+/// The scenario file `base` names: a path (it has a '/' or ends in .yaml) relative to the
+/// experiment file (else, as before, to the working folder), or a shipped world's name. A base
+/// that names nothing is an error at its position in the experiment file.
+std::string resolveBase(const std::string& base, const YAML::Node& node, const Where& where) {
+  namespace fs = std::filesystem;
+  const bool is_path = base.find('/') != std::string::npos || fs::path(base).extension() == ".yaml";
+  if (is_path) {
+    const fs::path beside = fs::path(where.file()).parent_path() / base;
+    std::error_code ec;
+    if (fs::is_regular_file(beside, ec)) return beside.string();
+    if (fs::is_regular_file(base, ec)) return base;
+    where.fail(node, "base",
+               "no scenario file " + printable(beside.string()) +
+                   " (a relative path is relative to the experiment file)");
+  }
+  try {
+    return ScenarioLoader::resolve(base);
+  } catch (const ScenarioError& error) {
+    where.fail(node, "base", error.what());
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> Experiment::sweptKeys() const {
@@ -300,13 +378,7 @@ Experiment ExperimentLoader::loadFile(const std::string& path) {
   }
   std::ostringstream text;
   text << in.rdbuf();
-  Experiment e = loadString(text.str(), path);
-  // A relative scenario path is relative to the experiment file; a bare name is a shipped world.
-  const std::filesystem::path beside = std::filesystem::path(path).parent_path() / e.base;
-  if (e.base.find('/') != std::string::npos && std::filesystem::exists(beside)) {
-    e.base_path = beside.string();
-  }
-  return e;
+  return loadString(text.str(), path);
 }
 
 Experiment ExperimentLoader::loadString(const std::string& yaml, const std::string& file) {
@@ -339,11 +411,11 @@ Experiment ExperimentLoader::loadString(const std::string& yaml, const std::stri
         file + ":" + std::to_string(ex.mark.line + 1) + ":" + std::to_string(ex.mark.column + 1),
         "", "YAML syntax error: " + ex.msg);
   }
-  if (docs.size() != 1) {
-    throw ScenarioError(file, "",
-                        docs.empty()
-                            ? "the file is empty"
-                            : "expected one YAML document, found " + std::to_string(docs.size()));
+  if (docs.empty()) throw ScenarioError(file, "", "the file is empty");
+  if (docs.size() > 1) {
+    where.fail(docs[1], "",
+               "expected one YAML document, found " + std::to_string(docs.size()) +
+                   " (the second starts here)");
   }
   const YAML::Node root = docs.front();
   if (!root.IsMap())
@@ -352,11 +424,13 @@ Experiment ExperimentLoader::loadString(const std::string& yaml, const std::stri
   e.source_path = file;
   e.name = std::filesystem::path(file).stem().string();
   Reader read(e, where);
+  YAML::Node base_node;
   for (const auto& [k, v] : entries(root, where, "")) {
     const std::string key = k.Scalar();
     if (key == "name" || key == "description" || key == "base") {
       if (!v.IsScalar() || v.Scalar().empty()) where.fail(v, key, "expected a non-empty text");
       (key == "name" ? e.name : key == "description" ? e.description : e.base) = v.Scalar();
+      if (key == "base") base_node = v;
     } else if (key == "set") {
       read.set(v);
     } else if (key == "grid") {
@@ -375,7 +449,7 @@ Experiment ExperimentLoader::loadString(const std::string& yaml, const std::stri
     }
   }
   if (e.base.empty()) where.fail(root, "base", "needs 'base': a shipped world or scenario path");
-  e.base_path = ScenarioLoader::resolve(e.base);
+  e.base_path = resolveBase(e.base, base_node, where);
   std::size_t runs = std::max<std::size_t>(1, e.seeds.size());
   auto multiply = [&](std::size_t n, const std::string& what) {
     if (runs > kMaxRuns / std::max<std::size_t>(n, 1)) {

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <set>
 
+#include "cli/CliTestSupport.hpp"
+#include "studies/SmallExperiment.hpp"
 #include "worlds/ScenarioError.hpp"
 
 namespace slungsim {
@@ -119,7 +122,6 @@ TEST(Experiment, BadInputIsRejectedWithItsPosition) {
       {"base: hover\nrandom: {keys: {u: {uniform: [1, 3]}}}\n", "key 'random': needs 'count'"},
       {"base: hover\noutputs: [summary, video]\n", "key 'outputs': expected summary or telemetry"},
       {"grid: {a: [1]}\n", "key 'base': needs 'base'"},
-      {"base: hover\n---\nbase: hover\n", "expected one YAML document, found 2"},
       {"- base\n", "expected a mapping at the top level"},
       {"base: hover\n# \x01\n", "exp.yaml:2: control character"},
       {"base: hover\ngrid: {a: [1, 2]}\nseeds: 1000000\nrandom: {count: 100, keys: {u: {uniform: "
@@ -134,19 +136,75 @@ TEST(Experiment, BadInputIsRejectedWithItsPosition) {
   }
 }
 
-TEST(Experiment, StableHashIsFixedAcrossBuilds) {
-  // FNV-1a 64 of "" is cbf29ce484222325; with the MurmurHash3 finaliser applied by hand:
-  // h ^= h>>33; h *= 0xff51afd7ed558ccd; h ^= h>>33; h *= 0xc4ceb9fe1a85ec53; h ^= h>>33.
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  h ^= h >> 33;
-  h *= 0xff51afd7ed558ccdULL;
-  h ^= h >> 33;
-  h *= 0xc4ceb9fe1a85ec53ULL;
-  h ^= h >> 33;
-  char expected[17];
-  std::snprintf(expected, sizeof(expected), "%016llx", static_cast<unsigned long long>(h));
-  EXPECT_EQ(stableHash(""), expected);
-  EXPECT_NE(stableHash("a"), stableHash("b"));
+TEST(Experiment, ValuesListedTwiceAreCaughtNumericallyWithBothPositions) {
+  // 0.1, 0.10 and 1e-1 are one double: three identical runs, not three points
+  EXPECT_EQ(errorOf("base: hover\ngrid:\n  a.x: [0.1, 0.10, 1e-1]\n"),
+            "exp.yaml:3:14: key 'grid.a.x': value 0.10 is listed twice (as 0.1 at exp.yaml:3:9): "
+            "the runs would be identical");
+  EXPECT_NE(errorOf("base: hover\ngrid:\n  p: [[0, 0, 1], [0, 0.0, 1e0]]\n")
+                .find("exp.yaml:3:18: key 'grid.p': value [0, 0.0, 1e0] is listed twice"),
+            std::string::npos);
+  EXPECT_NE(errorOf("base: hover\ngrid:\n  c: [pid, lqr, pid]\n")
+                .find("exp.yaml:3:17: key 'grid.c': value pid is listed twice (as pid at "
+                      "exp.yaml:3:7)"),
+            std::string::npos);
+  // zipped lists repeat only when every list of the group repeats at the same two positions
+  EXPECT_EQ(errorOf("base: hover\nzip:\n  - {a: [1, 2, 1.0], b: [5, 6, 5]}\n"),
+            "exp.yaml:3:16: key 'zip.a': entry 3 of the group repeats entry 1 (at exp.yaml:3:10) "
+            "in every list: the runs would be identical");
+  EXPECT_EQ(expandRuns(load("base: hover\nzip:\n  - {a: [1, 1], b: [5, 6]}\n")).size(), 2u);
+  EXPECT_EQ(expandRuns(load("base: hover\ngrid:\n  a: [0.1, 0.11, -0.1]\n")).size(), 3u);
+}
+
+TEST(Experiment, DocumentAndBaseErrorsHaveTheirPosition) {
+  EXPECT_EQ(errorOf("base: hover\n---\nbase: hover\n"),
+            "exp.yaml:3:1: expected one YAML document, found 2 (the second starts here)");
+  const std::string misspelt = errorOf("name: x\nbase: hoverr\n");
+  EXPECT_EQ(misspelt.rfind("exp.yaml:2:7: key 'base': hoverr: no such file, and no shipped world "
+                           "of that name",
+                           0),
+            0u)
+      << misspelt;
+  EXPECT_NE(misspelt.find("'hover'"), std::string::npos) << misspelt;  // did you mean
+  // a scenario path is relative to the experiment file
+  const testing::TempDir dir("experiment-base");
+  std::ofstream(dir.path / "world.yaml") << "name: w\n";
+  std::ofstream(dir.path / "ok.yaml") << "base: world.yaml\n";
+  std::ofstream(dir.path / "missing.yaml") << "grid: {a: [1]}\nbase: sub/none.yaml\n";
+  EXPECT_EQ(ExperimentLoader::loadFile((dir.path / "ok.yaml").string()).base_path,
+            (dir.path / "world.yaml").string());
+  try {
+    ExperimentLoader::loadFile((dir.path / "missing.yaml").string());
+    ADD_FAILURE() << "a missing base file loads";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir.path / "missing.yaml").string() +
+                                         ":2:7: key 'base': no scenario file " +
+                                         (dir.path / "sub/none.yaml").string() +
+                                         " (a relative path is relative to the experiment file)");
+  }
+}
+
+TEST(Experiment, RunIdsAreTheDocumentedHashPinnedByAnIndependentImplementation) {
+  // The ids are a folder's names and a resumed or merged sweep's identity, so they must never
+  // change between builds. The expected values come from this Python transcription of the
+  // hash documented in Experiment.hpp (not from this code):
+  //   def h(text):
+  //     x = 0xcbf29ce484222325                        # 64-bit FNV-1a
+  //     for b in text.encode(): x ^= b; x = (x * 0x100000001b3) % 2**64
+  //     x ^= x >> 33; x = (x * 0xff51afd7ed558ccd) % 2**64   # MurmurHash3 fmix64
+  //     x ^= x >> 33; x = (x * 0xc4ceb9fe1a85ec53) % 2**64; x ^= x >> 33
+  //     return '%016x' % x
+  // applied to "BASE\noverride\noverride..." of each run of the shared small experiment, and to
+  // "BASE\nsummary\nid0\nid1..." for the experiment hash.
+  EXPECT_EQ(stableHash(""), "efd01f60ba992926");
+  EXPECT_EQ(stableHash("a"), "82a2a958a9bece5b");
+  const Experiment e = load(testing::kSmallExperiment);
+  const auto runs = expandRuns(e);
+  ASSERT_EQ(runs.size(), 12u);
+  EXPECT_EQ(runs[0].id, "58a848f3e345d8bb");   // rod 0.2, k_alpha 0, seed 1
+  EXPECT_EQ(runs[7].id, "a5d5556bb6df44ce");   // rod 0.4, k_alpha 0, seed 2
+  EXPECT_EQ(runs[11].id, "b6793d1399a05bc1");  // rod 0.4, k_alpha 1, seed 3
+  EXPECT_EQ(experimentHash(e, runs), "a4d4fa4d03019623");
 }
 
 }  // namespace
