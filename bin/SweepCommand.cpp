@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -57,6 +58,65 @@ std::function<void(std::size_t, std::size_t)> progressLine() {
   };
 }
 
+/// `text` as one word of a shell command line (quoted only when it needs to be).
+std::string shellWord(const std::string& text) {
+  const bool plain = !text.empty() && text.find_first_not_of(
+                                          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                          "0123456789_./+-=:,@%") == std::string::npos;
+  if (plain) return text;
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+/// The folder of shard i when shard k's is `dir`: the one number k in dir's last name replaced
+/// by i (out/s1 -> out/s0, out/s2). Empty when that name does not hold k exactly once.
+std::string siblingShardFolder(const std::string& dir, int k, int i) {
+  const fs::path p = fs::path(dir).lexically_normal();
+  const std::string name = (p.has_filename() ? p : p.parent_path()).filename().string();
+  const std::string wanted = std::to_string(k);
+  std::size_t at = std::string::npos, count = 0;
+  for (std::size_t b = 0; b < name.size();) {
+    if (!std::isdigit(static_cast<unsigned char>(name[b]))) {
+      ++b;
+      continue;
+    }
+    std::size_t e = b;
+    while (e < name.size() && std::isdigit(static_cast<unsigned char>(name[e]))) ++e;
+    if (name.compare(b, e - b, wanted) == 0 && e - b == wanted.size()) {
+      at = b;
+      ++count;
+    }
+    b = e;
+  }
+  if (count != 1) return "";
+  const std::string sibling =
+      name.substr(0, at) + std::to_string(i) + name.substr(at + wanted.size());
+  return ((p.has_filename() ? p : p.parent_path()).parent_path() / sibling).string();
+}
+
+/// What to do once shard k of n is done and the folder does not hold the whole experiment.
+void printMergeHint(const std::string& dir, int k, int n, const SweepReport& r, std::size_t total) {
+  std::cerr << "shard " << k << "/" << n << " done; " << r.complete_in_folder << " of the " << total
+            << " runs are in " << dir << ".\n";
+  if (r.complete_in_folder > r.in_shard) {
+    std::cerr << "Other shards write into this folder too: the last one to finish writes its "
+                 "results.csv (or, once all are done: slungsim sweep merge "
+              << shellWord(dir) << ")\n";
+    return;
+  }
+  std::cerr << "When every shard is done, merge their folders (each shard its own --out):\n  "
+               "slungsim sweep merge";
+  for (int i = 0; i < n; ++i) {
+    const std::string folder = i == k ? dir : siblingShardFolder(dir, k, i);
+    std::cerr << " "
+              << (folder.empty() ? "<folder of shard " + std::to_string(i) + ">"
+                                 : shellWord(folder));
+  }
+  std::cerr << "\n(if every shard writes into " << dir
+            << ", the last one to finish writes its results.csv)\n";
+}
+
 int commandSweep(const SweepArgs& a) {
   const auto [k, n] = parseShard(a.shard, [](const char* name) { return std::getenv(name); });
   if (a.jobs < 1 || a.jobs > 1024) throw std::invalid_argument("--jobs must be in [1, 1024]");
@@ -81,6 +141,7 @@ int commandSweep(const SweepArgs& a) {
   if (n > 1) std::cerr << ", shard " << k << "/" << n;
   std::cerr << ", " << a.jobs << " jobs -> " << a.out_dir << "\n";
   const SweepReport r = runSweep(e, runs, options);
+  for (const std::string& c : r.corrupt) std::cerr << "corrupt: " << c << " (run again)\n";
   std::cerr << "ran " << r.ran << ", skipped " << r.skipped << " complete, " << r.remaining
             << " remaining of " << r.in_shard << " in " << r.wall_time_s << " s";
   for (const auto& [status, count] : r.statuses) std::cerr << " | " << status << " " << count;
@@ -88,8 +149,7 @@ int commandSweep(const SweepArgs& a) {
   if (r.wrote_results) {
     std::cerr << "wrote " << a.out_dir << "/results.csv\n";
   } else if (!r.interrupted) {
-    std::cerr << "shard complete; merge the shards with: slungsim sweep merge " << a.out_dir
-              << "\n";
+    printMergeHint(a.out_dir, k, n, r, runs.size());
   }
   if (r.interrupted) {
     std::cerr << "interrupted: every completed run is kept; finish with --resume\n";
@@ -101,13 +161,19 @@ int commandSweep(const SweepArgs& a) {
 int commandMerge(const std::vector<std::string>& dirs, std::string out_dir) {
   if (out_dir.empty()) out_dir = dirs.front();
   const MergeReport r = mergeSweeps(dirs, out_dir);
+  for (const std::string& c : r.corrupt) std::cerr << "corrupt: " << c << "\n";
   for (const std::string& id : r.duplicated) {
     std::cerr << "duplicated: run " << id << " is complete in more than one folder (first kept)\n";
   }
-  if (!r.missing.empty()) {
-    std::cerr << "error: " << r.missing.size() << " runs are missing (no results.csv written):";
-    for (const std::string& id : r.missing) std::cerr << " " << id;
+  auto list = [](const char* what, const std::vector<std::string>& ids) {
+    std::cerr << "error: " << ids.size() << " runs " << what << " (no results.csv written):";
+    for (const std::string& id : ids) std::cerr << " " << id;
     std::cerr << "\n";
+  };
+  if (!r.missing.empty()) list("are missing", r.missing);
+  if (!r.unusable.empty()) list("have only corrupt summaries", r.unusable);
+  if (!r.missing.empty() || !r.unusable.empty()) {
+    std::cerr << "run their shards again with --resume, then merge\n";
     return exit_code::kInternalError;
   }
   std::cerr << "wrote " << r.results_path << "\n";

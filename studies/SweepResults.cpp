@@ -1,5 +1,8 @@
 #include "studies/SweepResults.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -31,29 +34,99 @@ void addField(std::string& out, const std::string& field) {
   out += field;
 }
 
-std::string cell(const Json& v) {
+/// The table cell of one number of a summary (a metric, a warning, the seed, the simulated
+/// time): empty for null (a metric of something that never happened), else the shortest text
+/// that reads back to the same double. Anything else (text, true/false, a list, a number too
+/// large for a double) is no value a run writes: an error naming the file, the key and the value.
+std::string numberCell(const Json& v, const std::string& file, const std::string& key) {
   if (v.is_null()) return "";
-  if (v.is_number()) return formatNumber(v.get<double>());
-  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
-  if (v.is_string()) return csvField(v.get<std::string>());
-  return csvField(v.dump());
+  if (v.is_number() && std::isfinite(v.get<double>())) return formatNumber(v.get<double>());
+  throw ScenarioError(file, key,
+                      "expected a number or null, got " + v.dump() +
+                          " (not what a run writes: remove the run's folder and run the sweep "
+                          "again with --resume)");
 }
 
-/// The metrics object flattened to (column, value): 3-vectors as _x/_y/_z, nested objects with
-/// their key as prefix; the per-stop list is handled by the caller.
-void flatten(const Json& object, const std::string& prefix,
-             std::vector<std::pair<std::string, Json>>& out) {
+/// One number of a summary headed for the table: its column, its key in the file, its value.
+struct Field {
+  std::string column, key;
+  Json value;
+};
+
+/// An object of numbers flattened to fields: 3-vectors as _x/_y/_z, nested objects with their
+/// key as prefix; the per-stop list is handled by the caller.
+void flatten(const Json& object, const std::string& column_prefix, const std::string& key_prefix,
+             const std::string& file, std::vector<Field>& out) {
+  if (!object.is_object()) {
+    throw ScenarioError(file, key_prefix.substr(0, key_prefix.size() - 1),
+                        "expected an object, got " + object.dump());
+  }
   for (const auto& [key, value] : object.items()) {
     if (key == "abrupt_stops") continue;
-    const std::string name = prefix + key;
+    const std::string column = column_prefix + key, path = key_prefix + key;
     if (value.is_object()) {
-      flatten(value, name + "_", out);
+      flatten(value, column + "_", path + ".", file, out);
     } else if (value.is_array() && value.size() == 3) {
       const char* axes[] = {"_x", "_y", "_z"};
-      for (int i = 0; i < 3; ++i) out.emplace_back(name + axes[i], value[i]);
+      for (int i = 0; i < 3; ++i) {
+        out.push_back({column + axes[i], path + "[" + std::to_string(i) + "]", value[i]});
+      }
     } else {
-      out.emplace_back(name, value);
+      out.push_back({column, path, value});
     }
+  }
+}
+
+/// Every number of one summary that goes into its row: metrics, warnings, then each abrupt
+/// stop's fields as stop<k>_<field>. Throws ScenarioError (file, key) for a malformed block.
+std::vector<Field> summaryFields(const Json& summary, const std::string& file) {
+  std::vector<Field> fields;
+  const Json& metrics = summary.contains("metrics") ? summary.at("metrics") : Json();
+  flatten(metrics, "", "metrics.", file, fields);
+  if (summary.contains("warnings")) {
+    flatten(summary.at("warnings"), "warnings_", "warnings.", file, fields);
+  }
+  if (!metrics.contains("abrupt_stops")) return fields;
+  const Json& stops = metrics.at("abrupt_stops");
+  if (!stops.is_array()) {
+    throw ScenarioError(file, "metrics.abrupt_stops", "expected a list, got " + stops.dump());
+  }
+  for (std::size_t k = 0; k < stops.size(); ++k) {
+    const std::string stop = "metrics.abrupt_stops[" + std::to_string(k) + "]";
+    if (!stops[k].is_object()) {
+      throw ScenarioError(file, stop, "expected an object, got " + stops[k].dump());
+    }
+    for (const auto& [field, value] : stops[k].items()) {
+      fields.push_back({"stop" + std::to_string(k + 1) + "_" + field, stop + "." + field, value});
+    }
+  }
+  return fields;
+}
+
+/// OUT/runs/ID gets the files of the copy used from a shard's folder (unless it is that
+/// folder): hard links, copies across file systems, each put in place by rename, summary.json
+/// last so that the run is complete only once its telemetry is there.
+void linkRun(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  if (fs::equivalent(from, to, ec)) return;
+  fs::create_directories(to);
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(from)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && name.find(".tmp") == std::string::npos) {
+      files.push_back(entry.path());
+    }
+  }
+  std::stable_partition(files.begin(), files.end(),
+                        [](const fs::path& f) { return f.filename() != "summary.json"; });
+  for (const fs::path& file : files) {
+    const fs::path target = to / file.filename();
+    if (fs::equivalent(file, target, ec)) continue;  // linked by an earlier merge
+    const std::string tmp = temporaryPathFor(target.string());
+    fs::remove(tmp, ec);
+    fs::create_hard_link(file, tmp, ec);
+    if (ec) fs::copy_file(file, tmp);
+    fs::rename(tmp, target);
   }
 }
 
@@ -146,57 +219,99 @@ std::string manifestCsv(const SweepManifest& m) {
   return out;
 }
 
-std::string resultsCsv(const SweepManifest& m, const std::vector<std::string>& summaries) {
-  std::vector<Json> parsed;
-  parsed.reserve(summaries.size());
-  std::size_t max_stops = 0;
-  for (const std::string& s : summaries) {
-    parsed.push_back(Json::parse(s));
-    max_stops = std::max(max_stops, parsed.back()["metrics"]["abrupt_stops"].size());
+RunSummary readRunSummary(const std::string& out_dir, const SweepRun& run,
+                          const std::string& hash) {
+  RunSummary r;
+  r.path = (fs::path(out_dir) / "runs" / run.id / "summary.json").string();
+  std::error_code ec;
+  if (!fs::exists(r.path, ec)) return r;
+  r.state = RunSummary::State::Corrupt;
+  if (!fs::is_regular_file(r.path, ec)) {
+    r.reason = "not a regular file";
+    return r;
   }
-  // Columns: the union of every summary's metric names, in first-seen order.
-  std::vector<std::string> metric_columns;
+  r.text = readText(r.path);
+  Json j;
+  try {
+    j = Json::parse(r.text);
+  } catch (const Json::exception& error) {
+    r.reason = error.what();
+    return r;
+  }
+  auto label = [&](const char* key) -> std::string {
+    const Json* labels = j.is_object() && j.contains("labels") ? &j.at("labels") : nullptr;
+    if (!labels || !labels->is_object() || !labels->contains(key)) return "none";
+    return labels->at(key).is_string() ? labels->at(key).get<std::string>()
+                                       : labels->at(key).dump();
+  };
+  if (label("run_id") != run.id || label("experiment_hash") != hash) {
+    r.reason = "not this run's summary (labels.run_id " + label("run_id") +
+               ", labels.experiment_hash " + label("experiment_hash") + "; expected " + run.id +
+               ", " + hash + ")";
+  } else if (!j.contains("status") || !j.at("status").is_string()) {
+    r.reason = "no status";
+  } else {
+    r.state = RunSummary::State::Complete;
+  }
+  if (r.state != RunSummary::State::Complete) r.text.clear();
+  return r;
+}
+
+void checkSummaryValues(const RunSummary& summary) {
+  const Json j = Json::parse(summary.text);
+  for (const char* key : {"seed", "simulated_time_s"}) {
+    (void)numberCell(j.contains(key) ? j.at(key) : Json(), summary.path, key);
+  }
+  for (const Field& f : summaryFields(j, summary.path))
+    (void)numberCell(f.value, summary.path, f.key);
+}
+
+std::string resultsCsv(const SweepManifest& m, const std::vector<RunSummary>& summaries) {
+  // Columns: the union of every summary's metric names in first-seen order, then the stops'.
+  std::vector<std::string> metric_columns, stop_fields;
   std::set<std::string> seen;
-  std::vector<std::map<std::string, Json>> rows(parsed.size());
-  std::vector<std::string> stop_fields;
-  for (std::size_t i = 0; i < parsed.size(); ++i) {
-    std::vector<std::pair<std::string, Json>> flat;
-    flatten(parsed[i]["metrics"], "", flat);
-    if (parsed[i].contains("warnings")) flatten(parsed[i]["warnings"], "warnings_", flat);
-    for (auto& [name, value] : flat) {
-      if (seen.insert(name).second) metric_columns.push_back(name);
-      rows[i][name] = value;
-    }
-    const Json& stops = parsed[i]["metrics"]["abrupt_stops"];
-    for (std::size_t k = 0; k < stops.size(); ++k) {
-      for (const auto& [field, value] : stops[k].items()) {
-        if (k == 0 &&
-            std::find(stop_fields.begin(), stop_fields.end(), field) == stop_fields.end()) {
+  std::vector<std::map<std::string, std::string>> rows(summaries.size());
+  std::vector<std::array<std::string, 3>> fixed(summaries.size());  // seed, status, time
+  std::size_t max_stops = 0;
+  for (std::size_t i = 0; i < summaries.size(); ++i) {
+    const std::string& file = summaries[i].path;
+    const Json j = Json::parse(summaries[i].text);
+    auto number = [&](const char* key) {
+      return numberCell(j.contains(key) ? j.at(key) : Json(), file, key);
+    };
+    fixed[i] = {number("seed"), csvField(j.at("status").get<std::string>()),
+                number("simulated_time_s")};
+    for (const Field& f : summaryFields(j, file)) {
+      rows[i][f.column] = numberCell(f.value, file, f.key);
+      const bool is_stop = f.key.rfind("metrics.abrupt_stops[", 0) == 0;
+      if (!is_stop && seen.insert(f.column).second) metric_columns.push_back(f.column);
+      if (is_stop && f.key.rfind("metrics.abrupt_stops[0].", 0) == 0) {
+        const std::string field = f.key.substr(f.key.rfind('.') + 1);
+        if (std::find(stop_fields.begin(), stop_fields.end(), field) == stop_fields.end()) {
           stop_fields.push_back(field);
         }
-        rows[i]["stop" + std::to_string(k + 1) + "_" + field] = value;
       }
     }
+    max_stops = std::max(max_stops, j.at("metrics").value("abrupt_stops", Json::array()).size());
   }
   for (std::size_t k = 1; k <= max_stops; ++k) {
-    for (const std::string& f : stop_fields)
+    for (const std::string& f : stop_fields) {
       metric_columns.push_back("stop" + std::to_string(k) + "_" + f);
+    }
   }
   std::string out = "id,index";
   for (const std::string& k : m.swept_keys) addField(out, csvField(k));
   out += ",seed,status,simulated_time_s";
   for (const std::string& c : metric_columns) addField(out, c);
   out += "\n";
-  for (std::size_t i = 0; i < parsed.size(); ++i) {
+  for (std::size_t i = 0; i < summaries.size(); ++i) {
     const SweepRun& r = m.runs[i];
     out += r.id + "," + std::to_string(r.index);
     for (const auto& [key, value] : r.values) addField(out, csvField(value));
-    addField(out, cell(parsed[i]["seed"]));
-    addField(out, cell(parsed[i]["status"]));
-    addField(out, cell(parsed[i]["simulated_time_s"]));
+    for (const std::string& f : fixed[i]) addField(out, f);
     for (const std::string& c : metric_columns) {
       auto it = rows[i].find(c);
-      addField(out, (it == rows[i].end() ? std::string() : cell(it->second)));
+      addField(out, it == rows[i].end() ? std::string() : it->second);
     }
     out += "\n";
   }
@@ -218,30 +333,51 @@ MergeReport mergeSweeps(const std::vector<std::string>& dirs, const std::string&
   }
   const SweepManifest& m = manifests.front();
   MergeReport report;
-  std::vector<std::string> summaries;
+  std::vector<RunSummary> summaries;
+  std::vector<std::string> sources;  ///< the folder each summary is taken from
   for (const SweepRun& run : m.runs) {
-    std::vector<std::string> found;
+    std::vector<std::pair<std::string, RunSummary>> found;
+    bool corrupt = false;
     for (const std::string& d : dirs) {
-      if (runIsComplete(d, run, m.hash)) found.push_back(d);
+      RunSummary s = readRunSummary(d, run, m.hash);
+      if (s.state == RunSummary::State::Corrupt) {
+        report.corrupt.push_back(s.path + ": " + s.reason);
+        corrupt = true;
+      } else if (s.state == RunSummary::State::Complete) {
+        found.emplace_back(d, std::move(s));
+      }
     }
-    // The same folder named twice is one copy, not a duplicate.
-    std::set<std::string> distinct;
-    for (const std::string& d : found) distinct.insert(fs::weakly_canonical(d).string());
+    // The same folder named twice, or a merged folder's link to a shard's file, is one copy.
+    std::size_t distinct = 0;
+    for (std::size_t i = 0; i < found.size(); ++i) {
+      std::error_code ec;
+      bool seen = false;
+      for (std::size_t j = 0; j < i && !seen; ++j) {
+        seen = fs::equivalent(found[i].second.path, found[j].second.path, ec);
+      }
+      distinct += seen ? 0 : 1;
+    }
     if (found.empty()) {
-      report.missing.push_back(run.id);
+      (corrupt ? report.unusable : report.missing).push_back(run.id);
       continue;
     }
-    if (distinct.size() > 1) report.duplicated.push_back(run.id);
-    summaries.push_back(readText(fs::path(found.front()) / "runs" / run.id / "summary.json"));
+    if (distinct > 1) report.duplicated.push_back(run.id);
+    sources.push_back(found.front().first);
+    summaries.push_back(std::move(found.front().second));
   }
-  if (!report.missing.empty()) return report;
-  fs::create_directories(out_dir);
+  if (!report.missing.empty() || !report.unusable.empty()) return report;
+  const std::string table = resultsCsv(m, summaries);  // throws on a bad value: nothing written
+  fs::create_directories(fs::path(out_dir) / "runs");
+  for (std::size_t i = 0; i < m.runs.size(); ++i) {
+    linkRun(fs::path(sources[i]) / "runs" / m.runs[i].id,
+            fs::path(out_dir) / "runs" / m.runs[i].id);
+  }
   const std::string out = (fs::path(out_dir) / "results.csv").string();
-  writeFileAtomically(out, resultsCsv(m, summaries));
   if (!fs::exists(fs::path(out_dir) / "experiment.json")) {
     writeFileAtomically((fs::path(out_dir) / "experiment.json").string(), manifestJson(m));
     writeFileAtomically((fs::path(out_dir) / "manifest.csv").string(), manifestCsv(m));
   }
+  writeFileAtomically(out, table);
   report.results_path = out;
   return report;
 }

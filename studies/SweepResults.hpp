@@ -32,17 +32,42 @@ SweepManifest readManifest(const std::string& experiment_json_path);
 /// manifest.csv text: id, index, every swept key, seed.
 std::string manifestCsv(const SweepManifest& manifest);
 
-/// results.csv text from the runs' summary.json texts (same order as manifest.runs).
-std::string resultsCsv(const SweepManifest& manifest, const std::vector<std::string>& summary_json);
-
-struct MergeReport {
-  std::vector<std::string> missing;     ///< run ids with no complete summary in any folder
-  std::vector<std::string> duplicated;  ///< run ids complete in more than one folder
-  std::string results_path;             ///< written when nothing is missing
+/// What a sweep folder holds of one run: DIR/runs/ID/summary.json.
+struct RunSummary {
+  enum class State {
+    Missing,   ///< no summary.json (the run has not finished there)
+    Complete,  ///< this run's summary, of this experiment
+    Corrupt,   ///< a file that is not valid JSON, or not this run's summary
+  };
+  State state = State::Missing;
+  std::string path;    ///< DIR/runs/ID/summary.json
+  std::string text;    ///< the file's text (Complete)
+  std::string reason;  ///< Corrupt: the JSON error, or what is not this run's
 };
 
-/// Merges shard folders of one experiment into OUT/results.csv. Throws ScenarioError when the
-/// folders hold different experiments (their hashes differ) or are not sweep folders.
+RunSummary readRunSummary(const std::string& out_dir, const SweepRun& run,
+                          const std::string& experiment_hash);
+
+/// Throws ScenarioError (the file, the key, the value) if a number of the table (seed,
+/// simulated_time_s, a metric or warning) is neither a finite number nor null.
+void checkSummaryValues(const RunSummary& complete_summary);
+
+/// results.csv text from the runs' complete summaries (same order as manifest.runs); a null
+/// metric is an empty cell. Throws as checkSummaryValues does.
+std::string resultsCsv(const SweepManifest& manifest, const std::vector<RunSummary>& summaries);
+
+struct MergeReport {
+  std::vector<std::string> missing;     ///< run ids with no summary in any folder
+  std::vector<std::string> corrupt;     ///< "FILE: reason" for every corrupt summary found
+  std::vector<std::string> unusable;    ///< run ids whose only summaries are corrupt
+  std::vector<std::string> duplicated;  ///< run ids complete in more than one folder
+  std::string results_path;             ///< written when every run has a complete summary
+};
+
+/// Merges shard folders of one experiment into OUT: OUT/results.csv, and OUT/runs/ID for every
+/// run (hard links to the copy used, or copies across file systems), so that OUT is a whole
+/// sweep folder (`render --from OUT/runs/ID`, `--resume`). Throws ScenarioError when the folders
+/// hold different experiments (their hashes differ) or are not sweep folders, or as resultsCsv.
 MergeReport mergeSweeps(const std::vector<std::string>& dirs, const std::string& out_dir);
 
 }  // namespace slungsim

@@ -5,9 +5,7 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <mutex>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -22,13 +20,6 @@ namespace slungsim {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 fs::path runDir(const std::string& out_dir, const SweepRun& run) {
   return fs::path(out_dir) / "runs" / run.id;
@@ -80,11 +71,15 @@ void validateRuns(const Experiment& e, const std::vector<SweepRun>& runs) {
   std::map<std::string, std::size_t> ids;
   for (const SweepRun& run : runs) {
     if (auto [it, fresh] = ids.emplace(run.id, run.index); !fresh) {
+      // The loader rejects values listed twice in grid and zip lists, with both positions; what
+      // is left are random draws that repeat (a choice among few values).
       std::ostringstream why;
       describeRun(why, run);
-      throw ScenarioError(e.source_path, "",
+      const auto drawn =
+          e.random.empty() ? e.key_locations.end() : e.key_locations.find(e.random.front().key);
+      throw ScenarioError(drawn == e.key_locations.end() ? e.source_path : drawn->second, "",
                           why.str() + " is identical to run " + std::to_string(it->second) +
-                              ": a value is listed twice");
+                              ": the random draws repeat a combination");
     }
     try {
       const Scenario sc = ScenarioLoader::loadFile(e.base_path, run.overrides);
@@ -103,17 +98,7 @@ void validateRuns(const Experiment& e, const std::vector<SweepRun>& runs) {
 }
 
 bool runIsComplete(const std::string& out_dir, const SweepRun& run, const std::string& hash) {
-  const fs::path summary = runDir(out_dir, run) / "summary.json";
-  std::error_code ec;
-  if (!fs::is_regular_file(summary, ec)) return false;
-  try {
-    const auto j = nlohmann::json::parse(readText(summary));
-    const auto& labels = j.at("labels");
-    return labels.at("run_id") == run.id && labels.at("experiment_hash") == hash &&
-           j.at("status").is_string();
-  } catch (const std::exception&) {
-    return false;  // unreadable or from something else: run it again
-  }
+  return readRunSummary(out_dir, run, hash).state == RunSummary::State::Complete;
 }
 
 std::pair<int, int> parseShard(const std::string& text,
@@ -163,19 +148,27 @@ SweepReport runSweep(const Experiment& e, const std::vector<SweepRun>& runs,
   if (options.jobs < 1) throw std::invalid_argument("--jobs must be >= 1");
   const auto start = std::chrono::steady_clock::now();
   const SweepManifest manifest = makeManifest(e, runs);
-  prepareFolder(options.out_dir, manifest);
+  refuseOtherExperiment(options.out_dir, manifest.name, manifest.hash);
 
+  // What a resume keeps is checked before anything runs or is written: a corrupt summary's run
+  // is made again, a kept summary with a value that is not a number stops the sweep.
   std::vector<const SweepRun*> todo;
   SweepReport report;
   for (const SweepRun& run : runs) {
     if (static_cast<int>(run.index % options.shard_count) != options.shard_index) continue;
     ++report.in_shard;
-    if (options.resume && runIsComplete(options.out_dir, run, manifest.hash)) {
+    const RunSummary kept =
+        options.resume ? readRunSummary(options.out_dir, run, manifest.hash) : RunSummary{};
+    if (kept.state == RunSummary::State::Complete) {
+      checkSummaryValues(kept);
       ++report.skipped;
-    } else {
-      todo.push_back(&run);
+      continue;
     }
+    if (kept.state == RunSummary::State::Corrupt)
+      report.corrupt.push_back(kept.path + ": " + kept.reason);
+    todo.push_back(&run);
   }
+  prepareFolder(options.out_dir, manifest);
   std::mutex mutex;
   std::size_t done = report.skipped;
   auto runOne = [&](const SweepRun& run) {
@@ -210,16 +203,13 @@ SweepReport runSweep(const Experiment& e, const std::vector<SweepRun>& runs,
   report.interrupted = report.remaining > 0;
 
   // The table, once this folder holds every run of the experiment.
-  std::vector<std::string> summaries;
-  bool complete = true;
+  std::vector<RunSummary> summaries;
   for (const SweepRun& run : runs) {
-    if (!runIsComplete(options.out_dir, run, manifest.hash)) {
-      complete = false;
-      break;
-    }
-    summaries.push_back(readText(runDir(options.out_dir, run) / "summary.json"));
+    RunSummary s = readRunSummary(options.out_dir, run, manifest.hash);
+    if (s.state == RunSummary::State::Complete) summaries.push_back(std::move(s));
   }
-  if (complete) {
+  report.complete_in_folder = summaries.size();
+  if (summaries.size() == runs.size()) {
     writeFileAtomically((fs::path(options.out_dir) / "results.csv").string(),
                         resultsCsv(manifest, summaries));
     report.wrote_results = true;

@@ -6,7 +6,9 @@
 //   DIR/results.csv       one row per run (SweepResults.hpp), once every run is complete
 // Runs go to a fixed number of worker threads (oneTBB). A diverged or rod-limit run is a row
 // with its status. A stop request (Ctrl-C) lets the runs in flight finish and starts no more;
-// every completed run stays valid and `resume` completes the rest.
+// every completed run stays valid and `resume` completes the rest. A resume runs a corrupt
+// summary's run again and refuses (ScenarioError, before running anything) a complete one whose
+// numbers are not numbers (checkSummaryValues).
 
 #include <atomic>
 #include <cstddef>
@@ -35,7 +37,9 @@ struct SweepReport {
   std::size_t ran = 0, skipped = 0, remaining = 0;
   std::map<std::string, std::size_t> statuses;  ///< status -> count, over the runs made now
   bool interrupted = false;
-  bool wrote_results = false;  ///< results.csv (whole experiment complete in this folder)
+  bool wrote_results = false;          ///< results.csv (whole experiment complete in this folder)
+  std::size_t complete_in_folder = 0;  ///< runs of the whole experiment complete in the folder
+  std::vector<std::string> corrupt;    ///< "FILE: reason" of corrupt summaries run again
   double wall_time_s = 0.0;
 };
 
@@ -51,7 +55,8 @@ SweepReport runSweep(const Experiment& experiment, const std::vector<SweepRun>& 
 void refuseOtherExperiment(const std::string& out_dir, const std::string& name,
                            const std::string& hash);
 
-/// True if DIR/runs/ID/summary.json is complete and belongs to this experiment and run.
+/// True if DIR/runs/ID/summary.json is complete and belongs to this experiment and run
+/// (readRunSummary, SweepResults.hpp).
 bool runIsComplete(const std::string& out_dir, const SweepRun& run, const std::string& hash);
 
 /// Parses "K/N" (0 <= K < N) or "slurm" (SLURM_ARRAY_TASK_ID, _COUNT, _MIN, _MAX from `env`).

@@ -2,15 +2,18 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/file.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "cli/CliTestSupport.hpp"
+#include "studies/Experiment.hpp"
 #include "studies/SmallExperiment.hpp"
 
 namespace slungsim {
@@ -19,6 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::readFile;
 using testing::runCli;
+using testing::runShell;
 using testing::TempDir;
 
 const char* const kExperiment = testing::kSmallExperiment;
@@ -57,48 +61,52 @@ TEST_F(SweepCli, JobsAndShardsGiveByteIdenticalResults) {
 }
 
 TEST_F(SweepCli, InterruptedSweepResumesToTheSameTable) {
+  // With telemetry kept, a run's files are renamed into its folder under an exclusive flock of
+  // that folder (engine/OutputFiles.hpp): holding the lock holds the sweep inside that run.
+  std::ofstream(file) << kExperiment << "outputs: [summary, telemetry]\n";
   ASSERT_EQ(runCli("sweep " + file + " --out " + out("ref") + " --jobs 2").exit_code, 0);
-  // GIVEN a sweep stopped by SIGINT after its first completed run
-  const fs::path d = out("stopped");
-  fs::create_directories(d / "runs");
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    int devnull = ::open("/dev/null", O_WRONLY);
-    ::dup2(devnull, 2);
-    execl(SLUNGSIM_CLI_PATH, SLUNGSIM_CLI_PATH, "sweep", file.c_str(), "--out", d.c_str(), "--jobs",
-          "1", nullptr);
-    _exit(127);
+  const std::vector<SweepRun> runs = expandRuns(ExperimentLoader::loadFile(file));
+  const fs::path d = out("stopped"), held = d / "runs" / runs[3].id;
+  fs::create_directories(held);
+  const int lock = ::open(held.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  ASSERT_EQ(::flock(lock, LOCK_EX), 0);
+  const pid_t pid =
+      testing::spawnCli({"sweep", file, "--out", d.string(), "--jobs", "1"}, out("stopped.err"));
+  ASSERT_GT(pid, 0);
+  // GIVEN the sweep inside run 3: its telemetry temporary is there, its commit waits for the lock
+  const fs::path telemetry_tmp = held / ("telemetry.csv.tmp" + std::to_string(pid));
+  const bool inside = testing::waitFor(
+      held, [&] { return fs::exists(telemetry_tmp); }, std::chrono::minutes(2), pid);
+  // WHEN SIGINT is sent, and only then the lock released. The sweep has one thread with --jobs 1
+  // (checked), so that thread runs the handler before it returns from flock(): the stop is
+  // requested before run 3 ends, whatever the timing.
+  std::size_t threads = 0;
+  for (const auto& t : fs::directory_iterator("/proc/" + std::to_string(pid) + "/task")) {
+    threads += t.is_directory() ? 1 : 0;
   }
-  auto completedRuns = [&] {
-    int n = 0;
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(d / "runs", ec)) {
-      n += fs::exists(e.path() / "summary.json") ? 1 : 0;
+  ::kill(pid, SIGINT);
+  ::close(lock);
+  const int code = testing::waitExitCode(pid);
+  ASSERT_TRUE(inside) << readFile(out("stopped.err"));
+  EXPECT_EQ(threads, 1u);
+  // THEN the run in flight finished, no other started, none is half-written, no table is claimed
+  EXPECT_EQ(code, 130) << readFile(out("stopped.err"));
+  std::size_t after_stop = 0;
+  for (const auto& run_dir : fs::directory_iterator(d / "runs")) {
+    const bool summary = fs::exists(run_dir.path() / "summary.json");
+    EXPECT_EQ(fs::exists(run_dir.path() / "telemetry.csv"), summary) << run_dir.path();
+    for (const auto& f : fs::directory_iterator(run_dir.path())) {
+      EXPECT_EQ(f.path().filename().string().find(".tmp"), std::string::npos) << f.path();
     }
-    return n;
-  };
-  const bool started = testing::waitFor(
-      d / "runs", [&] { return completedRuns() >= 1; }, std::chrono::minutes(5), pid);
-  kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(started);
-  ASSERT_TRUE(WIFEXITED(status));
-  const int after_stop = completedRuns();
-  if (WEXITSTATUS(status) == 130) {
-    // THEN the runs in flight finished, none is half-written, and no table was claimed
-    EXPECT_LT(after_stop, 12);
-    EXPECT_FALSE(fs::exists(d / "results.csv"));
-  } else {
-    EXPECT_EQ(WEXITSTATUS(status), 0);  // it finished before the signal landed
+    after_stop += summary ? 1 : 0;
   }
+  EXPECT_TRUE(fs::exists(held / "summary.json"));
+  EXPECT_EQ(after_stop, 4u);  // one job takes the runs in order: 0, 1, 2, then 3 (held)
+  EXPECT_FALSE(fs::exists(d / "results.csv"));
   // WHEN resumed THEN the table equals the uninterrupted one, and finished runs were not redone
   const auto resumed = runCli("sweep " + file + " --out " + d.string() + " --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
-  EXPECT_NE(resumed.output.find("skipped " + std::to_string(after_stop) + " complete"),
-            std::string::npos)
-      << resumed.output;
+  EXPECT_NE(resumed.output.find("ran 8, skipped 4 complete"), std::string::npos) << resumed.output;
   EXPECT_EQ(readFile(d / "results.csv"), readFile(out("ref") + "/results.csv"));
 }
 
@@ -144,6 +152,190 @@ TEST_F(SweepCli, BadValuesShardsAndMergesAreErrors) {
   const auto into = runCli("sweep " + (dir.path / "other.yaml").string() + " --out " + out("a"));
   EXPECT_EQ(into.exit_code, 2);
   EXPECT_NE(into.output.find("already holds another experiment"), std::string::npos);
+}
+
+/// Rewrites a summary.json with `edit` applied (key order kept, as a run writes it).
+void editSummary(const fs::path& summary,
+                 const std::function<void(nlohmann::ordered_json&)>& edit) {
+  auto j = nlohmann::ordered_json::parse(readFile(summary));
+  edit(j);
+  std::ofstream(summary, std::ios::trunc) << j.dump(2);
+}
+
+/// The cells of one CSV line (no quoted fields in these tables).
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  for (std::string c; std::getline(in, c, ',');) out.push_back(c);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+struct SweepTable : SweepCli {
+  std::vector<SweepRun> runs;
+  void SetUp() override {
+    SweepCli::SetUp();
+    runs = expandRuns(ExperimentLoader::loadFile(file));
+    ASSERT_EQ(runCli("sweep " + file + " --out " + out("full") + " --jobs 2").exit_code, 0);
+  }
+  fs::path summary(int run) const {
+    return out("full") + "/runs/" + runs[run].id + "/summary.json";
+  }
+};
+
+TEST_F(SweepTable, AValueThatIsNotANumberIsAnErrorNamingFileKeyAndValueForMergeAndResume) {
+  // GIVEN a summary whose metric is text, and another's stop field true
+  editSummary(summary(5), [](auto& j) { j["metrics"]["alpha_peak_rad"] = "abc"; });
+  const std::string expected = summary(5).string() +
+                               ": key 'metrics.alpha_peak_rad': expected a number or null, got "
+                               "\"abc\"";
+  // WHEN merged THEN exit 2 naming file, key and value, and no table
+  const auto merged = runCli("sweep merge " + out("full") + " --out " + out("m"));
+  EXPECT_EQ(merged.exit_code, 2) << merged.output;
+  EXPECT_NE(merged.output.find(expected), std::string::npos) << merged.output;
+  EXPECT_FALSE(fs::exists(out("m") + "/results.csv"));
+  // WHEN resumed THEN the same, before anything runs
+  const std::string before = readFile(out("full") + "/results.csv");
+  const auto resumed = runCli("sweep " + file + " --out " + out("full") + " --resume");
+  EXPECT_EQ(resumed.exit_code, 2) << resumed.output;
+  EXPECT_NE(resumed.output.find(expected), std::string::npos) << resumed.output;
+  EXPECT_EQ(resumed.output.find("ran "), std::string::npos) << resumed.output;
+  EXPECT_EQ(readFile(out("full") + "/results.csv"), before);
+  // AND a nested field holding true is refused alike
+  editSummary(summary(5), [](auto& j) { j["metrics"]["alpha_peak_rad"] = 0.25; });
+  editSummary(summary(2),
+              [](auto& j) { j["metrics"]["abrupt_stops"][0]["settling_time_s"] = true; });
+  const auto stop = runCli("sweep merge " + out("full") + " --out " + out("m"));
+  EXPECT_EQ(stop.exit_code, 2) << stop.output;
+  EXPECT_NE(stop.output.find(summary(2).string() +
+                             ": key 'metrics.abrupt_stops[0].settling_time_s': expected a number "
+                             "or null, got true"),
+            std::string::npos)
+      << stop.output;
+  editSummary(summary(2), [](auto& j) { j["metrics"]["abrupt_stops"][0]["settling_time_s"] = 1; });
+  // AND a number beyond a double does not even parse: the file is corrupt, never an "inf" cell
+  std::string text = readFile(summary(2));
+  const auto at = text.find("\"alpha_rms_rad\": ") + 17;
+  text.replace(at, text.find(',', at) - at, "1e999");
+  std::ofstream(summary(2), std::ios::trunc) << text;
+  const auto huge = runCli("sweep merge " + out("full") + " --out " + out("m"));
+  EXPECT_EQ(huge.exit_code, 1) << huge.output;
+  EXPECT_NE(huge.output.find("corrupt: " + summary(2).string() + ": " +
+                             "[json.exception.out_of_range.406] number overflow parsing '1e999'"),
+            std::string::npos)
+      << huge.output;
+  EXPECT_FALSE(fs::exists(out("m") + "/results.csv"));
+}
+
+TEST_F(SweepTable, AMetricThatNeverHappenedIsNullInTheSummaryAndAnEmptyCell) {
+  editSummary(summary(0), [](auto& j) { j["metrics"]["alpha_peak_rad"] = nullptr; });
+  const auto merged = runCli("sweep merge " + out("full") + " --out " + out("m"));
+  ASSERT_EQ(merged.exit_code, 0) << merged.output;
+  std::istringstream table(readFile(out("m") + "/results.csv"));
+  std::string header, row0, row1;
+  std::getline(table, header);
+  std::getline(table, row0);
+  std::getline(table, row1);
+  const auto names = cells(header);
+  const auto column = std::find(names.begin(), names.end(), "alpha_peak_rad") - names.begin();
+  ASSERT_LT(column, static_cast<long>(names.size()));
+  ASSERT_EQ(cells(row0).size(), names.size());
+  EXPECT_EQ(cells(row0)[column], "");
+  EXPECT_NE(cells(row1)[column], "") << row1;  // only run 0 has none
+}
+
+TEST_F(SweepTable, ACorruptSummaryIsReportedAsCorruptNotMissingAndResumeRunsItAgain) {
+  const std::string reference = readFile(out("full") + "/results.csv");
+  const std::string whole = readFile(summary(4));
+  std::ofstream(summary(4), std::ios::trunc) << whole.substr(0, whole.size() / 2);
+  // WHEN merged THEN the file is named as corrupt with the JSON error, not counted as missing
+  const auto merged = runCli("sweep merge " + out("full") + " --out " + out("m"));
+  EXPECT_EQ(merged.exit_code, 1) << merged.output;
+  EXPECT_NE(merged.output.find("corrupt: " + summary(4).string() + ": [json.exception.parse_error"),
+            std::string::npos)
+      << merged.output;
+  EXPECT_NE(merged.output.find("1 runs have only corrupt summaries"), std::string::npos)
+      << merged.output;
+  EXPECT_EQ(merged.output.find("runs are missing"), std::string::npos) << merged.output;
+  EXPECT_FALSE(fs::exists(out("m") + "/results.csv"));
+  // WHEN resumed THEN that run is made again (and said so), and the table is the reference
+  const auto resumed = runCli("sweep " + file + " --out " + out("full") + " --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(
+      resumed.output.find("corrupt: " + summary(4).string() + ": [json.exception.parse_error"),
+      std::string::npos)
+      << resumed.output;
+  EXPECT_NE(resumed.output.find("ran 1, skipped 11 complete"), std::string::npos) << resumed.output;
+  EXPECT_EQ(readFile(out("full") + "/results.csv"), reference);
+}
+
+TEST_F(SweepTable, MergeListsTheRunsCompleteInMoreThanOneFolder) {
+  // GIVEN shard 0 of 2 in its own folder, next to the whole sweep
+  ASSERT_EQ(runCli("sweep " + file + " --out " + out("half") + " --shard 0/2").exit_code, 0);
+  // WHEN both are merged THEN each of shard 0's runs (even indices) is listed once as duplicated
+  const auto merged =
+      runCli("sweep merge " + out("half") + " " + out("full") + " --out " + out("m"));
+  ASSERT_EQ(merged.exit_code, 0) << merged.output;
+  for (const SweepRun& r : runs) {
+    const std::string line = "duplicated: run " + r.id + " is complete in more than one folder";
+    const auto first = merged.output.find(line);
+    EXPECT_EQ(first != std::string::npos, r.index % 2 == 0) << r.index << "\n" << merged.output;
+    if (first != std::string::npos) {
+      EXPECT_EQ(merged.output.find(line, first + 1), std::string::npos) << merged.output;
+    }
+  }
+  EXPECT_EQ(readFile(out("m") + "/results.csv"), readFile(out("full") + "/results.csv"));
+  // AND one folder named twice is one copy, not a duplicate
+  const auto twice =
+      runCli("sweep merge " + out("full") + " " + out("full") + "/ --out " + out("n"));
+  ASSERT_EQ(twice.exit_code, 0) << twice.output;
+  EXPECT_EQ(twice.output.find("duplicated"), std::string::npos) << twice.output;
+}
+
+TEST_F(SweepCli, AShardPrintsTheMergeCommandAndTheMergedFolderHoldsEveryRun) {
+  std::ofstream(file) << kExperiment << "outputs: [summary, telemetry]\n";
+  ASSERT_EQ(runCli("sweep " + file + " --out " + out("ref") + " --jobs 2").exit_code, 0);
+  // GIVEN three shards, each in its own folder s0, s1, s2
+  std::string hint;
+  for (const char* k : {"0", "1", "2"}) {
+    const auto r =
+        runCli("sweep " + file + " --out " + out(std::string("s") + k) + " --shard " + k + "/3");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    if (std::string(k) == "1") hint = r.output;
+  }
+  // THEN shard 1 printed the command that merges all three folders
+  const std::string command =
+      "slungsim sweep merge " + out("s0") + " " + out("s1") + " " + out("s2") + "\n";
+  const auto at = hint.find(command);
+  ASSERT_NE(at, std::string::npos) << hint;
+  EXPECT_NE(hint.find("4 of the 12 runs are in " + out("s1")), std::string::npos) << hint;
+  // WHEN that command is run THEN its folder holds the table and every run, whole
+  const auto merged = runShell(std::string(SLUNGSIM_CLI_PATH) +
+                               command.substr(std::string("slungsim").size()) + " 2>&1");
+  ASSERT_EQ(merged.exit_code, 0) << merged.output;
+  EXPECT_EQ(readFile(out("s0") + "/results.csv"), readFile(out("ref") + "/results.csv"));
+  const std::vector<SweepRun> runs = expandRuns(ExperimentLoader::loadFile(file));
+  for (const SweepRun& r : runs) {  // the shard's own files (a summary holds its wall time)
+    const std::string own = out("s" + std::to_string(r.index % 3)) + "/runs/" + r.id + "/";
+    for (const char* f : {"summary.json", "telemetry.csv"}) {
+      EXPECT_EQ(readFile(out("s0") + "/runs/" + r.id + "/" + f), readFile(own + f))
+          << r.index << " " << f;
+    }
+    EXPECT_EQ(readFile(own + "telemetry.csv"),
+              readFile(out("ref") + "/runs/" + r.id + "/telemetry.csv"));
+  }
+  // AND a run of another shard renders from the merged folder
+  const std::string run_dir = out("s0") + "/runs/" + runs[1].id;
+  const auto render = runCli("render --from " + run_dir + " --out " + out("frames") +
+                             " --frames --no-video --width 64 --height 36 --no-hud --fps 5");
+  ASSERT_EQ(render.exit_code, 0) << render.output;
+  EXPECT_TRUE(fs::exists(out("frames") + "/frames/" + testing::frameName(0)));
+  // AND a merge again (links already there) changes nothing
+  const auto again = runShell(std::string(SLUNGSIM_CLI_PATH) +
+                              command.substr(std::string("slungsim").size()) + " 2>&1");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(again.output.find("duplicated"), std::string::npos) << again.output;  // same files
+  EXPECT_EQ(readFile(out("s0") + "/results.csv"), readFile(out("ref") + "/results.csv"));
 }
 
 TEST_F(SweepCli, ARowsRecordedOverridesReproduceItsSummary) {
