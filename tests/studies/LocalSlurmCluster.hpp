@@ -1,6 +1,7 @@
 #pragma once
 // A throwaway one-node Slurm cluster for tests: munged with its own key, slurmctld and slurmd,
-// every file in one folder, ports free on loopback, SLURM_CONF set for every slurm command the
+// every file in one folder, ports free on loopback (a daemon that finds its port taken after it
+// was found free is started again on new ports), SLURM_CONF set for every slurm command the
 // test runs. The daemons are processes of the test, stopped by pid (and by PDEATHSIG if the
 // test dies); a cluster that does not start says why, with the daemons' logs.
 #include <fcntl.h>
@@ -149,7 +150,6 @@ class Cluster {
                   std::filesystem::perms::group_exec | std::filesystem::perms::others_read |
                   std::filesystem::perms::others_exec);
     writeKey();
-    writeConfig();
     ::setenv("SLURM_CONF", (dir_ / "slurm.conf").c_str(), 1);  // for every slurm command
     const std::filesystem::path sock = dir_ / "munge.sock";
     spawn({findTool("munged"), "-F", "--key-file=" + (dir_ / "munge.key").string(),
@@ -159,24 +159,30 @@ class Cluster {
           "munged.out");
     if (!waitUntil([&] { return std::filesystem::exists(sock); }, std::chrono::seconds(30)))
       return failure("munged: no socket");
-    spawn({findTool("slurmctld"), "-D"}, "slurmctld.out");
-    if (!waitUntil(
-            [] {
-              return runShell("scontrol ping 2>/dev/null").output.find("UP") != std::string::npos;
-            },
-            std::chrono::seconds(60))) {
-      return failure("slurmctld does not answer scontrol ping");
+    // A port found free is only free when asked: another process (another test's cluster) may
+    // bind it before slurmctld or slurmd does. That daemon then stops saying so, and both are
+    // started again on new ports.
+    constexpr int kAttempts = 5;
+    for (int attempt = 1;; ++attempt) {
+      ctld_port_ = port_source_();
+      slurmd_port_ = port_source_();
+      writeConfig();
+      const std::string why = startSlurm();
+      if (why.empty()) return "";
+      if (attempt == kAttempts || !portTaken()) return why;
+      ++bind_retries_;
+      while (daemons_.size() > 1) {  // munged stays
+        daemons_.back()->stop();
+        daemons_.pop_back();
+      }
+      for (const char* log : {"slurmctld.log", "slurmd.log"}) std::filesystem::remove(dir_ / log);
     }
-    spawn({findTool("slurmd"), "-D", "-N", host_}, "slurmd.out");
-    if (!waitUntil(
-            [&] {
-              return runShell("sinfo -h -o %T -n " + host_ + " 2>/dev/null").output == "idle\n";
-            },
-            std::chrono::seconds(60))) {
-      return failure("node " + host_ + " does not become idle");
-    }
-    return "";
   }
+
+  /// Where the daemons' ports come from (freeLoopbackPort; a test may hand out a busy one).
+  void setPortSource(std::function<int()> source) { port_source_ = std::move(source); }
+  /// How often the daemons were started again because a port was taken.
+  int bindRetries() const { return bind_retries_; }
 
   /// Until `ready`, the timeout, or a daemon's death. A daemon's exit is an event (its pidfd
   /// becomes readable, and the wait ends at once); Slurm's state is not, so `ready` is asked
@@ -211,6 +217,34 @@ class Cluster {
   }
 
  private:
+  /// slurmctld, then slurmd, each until it answers; empty on success, else why.
+  std::string startSlurm() {
+    spawn({findTool("slurmctld"), "-D"}, "slurmctld.out");
+    if (!waitUntil(
+            [] {
+              return runShell("scontrol ping 2>/dev/null").output.find("UP") != std::string::npos;
+            },
+            std::chrono::seconds(60))) {
+      return failure("slurmctld does not answer scontrol ping");
+    }
+    spawn({findTool("slurmd"), "-D", "-N", host_}, "slurmd.out");
+    if (!waitUntil(
+            [&] {
+              return runShell("sinfo -h -o %T -n " + host_ + " 2>/dev/null").output == "idle\n";
+            },
+            std::chrono::seconds(60))) {
+      return failure("node " + host_ + " does not become idle");
+    }
+    return "";
+  }
+
+  /// A daemon stopped because its port was taken (Slurm logs the bind's EADDRINUSE).
+  bool portTaken() const {
+    for (const char* f : {"slurmctld.out", "slurmctld.log", "slurmd.out", "slurmd.log"}) {
+      if (readFile(dir_ / f).find("Address already in use") != std::string::npos) return true;
+    }
+    return false;
+  }
   void spawn(const std::vector<std::string>& argv, const std::string& log) {
     daemons_.push_back(std::make_unique<Daemon>(argv, dir_ / log));
   }
@@ -232,7 +266,7 @@ class Cluster {
     std::ofstream(dir_ / "slurm.conf")
         << "ClusterName=slungsimtest\nSlurmctldHost=" << host_ << "(127.0.0.1)\n"
         << "SlurmUser=root\nSlurmdUser=root\n"
-        << "SlurmctldPort=" << freeLoopbackPort() << "\nSlurmdPort=" << freeLoopbackPort() << "\n"
+        << "SlurmctldPort=" << ctld_port_ << "\nSlurmdPort=" << slurmd_port_ << "\n"
         << "AuthType=auth/munge\nCredType=cred/munge\nAuthInfo=socket=" << d << "/munge.sock\n"
         << "StateSaveLocation=" << d << "/state\nSlurmdSpoolDir=" << d << "/spool\n"
         << "SlurmctldPidFile=" << d << "/slurmctld.pid\nSlurmdPidFile=" << d << "/slurmd.pid\n"
@@ -249,6 +283,8 @@ class Cluster {
   std::filesystem::path dir_;
   std::string host_;
   std::vector<std::unique_ptr<Daemon>> daemons_;
+  std::function<int()> port_source_ = freeLoopbackPort;
+  int ctld_port_ = 0, slurmd_port_ = 0, bind_retries_ = 0;
 };
 
 /// Every JobState of a job (one per array task), from slurmctld's memory (no accounting here).

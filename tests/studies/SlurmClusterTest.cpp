@@ -4,6 +4,8 @@
 // not root or when Slurm/munge are not installed (scripts/setup.sh installs them); a cluster
 // that does not come up is a failure with the daemons' logs.
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -218,6 +220,40 @@ TEST(SlurmScript, AFolderOfAnotherExperimentIsRefusedBeforeAnythingIsSubmitted) 
       runCli("sweep slurm " + (dir.path / "other.yaml").string() + " --out " + d + " --tasks 2")
           .exit_code,
       0);
+}
+
+TEST(SlurmClusterStart, ADaemonPortTakenAfterItWasFoundFreeIsReplaced) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root (SlurmUser=root, munged with its own key)";
+  for (const char* tool : {"munged", "slurmctld", "slurmd", "scontrol", "sinfo"}) {
+    if (findTool(tool).empty()) GTEST_SKIP() << tool << " is not installed";
+  }
+  // GIVEN a port that another process listens on, handed out as the first "free" one (what
+  // happens when it is bound between freeLoopbackPort() and the daemon's own bind)
+  const int busy = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof a;
+  ASSERT_EQ(::bind(busy, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+  ASSERT_EQ(::listen(busy, 1), 0);
+  ASSERT_EQ(::getsockname(busy, reinterpret_cast<sockaddr*>(&a), &len), 0);
+  const int busy_port = ntohs(a.sin_port);
+  TempDir dir("slurm-port");
+  fs::create_directories(dir.path / "cluster");
+  fs::permissions(dir.path, fs::perms::others_exec, fs::perm_options::add);  // munged's socket
+  int handed_out = 0;
+  auto cluster = std::make_unique<Cluster>(dir.path / "cluster");
+  cluster->setPortSource(
+      [&] { return handed_out++ == 0 ? busy_port : testing::freeLoopbackPort(); });
+  // WHEN the cluster starts THEN slurmctld, unable to bind, is started again on other ports
+  const std::string why = cluster->start();
+  EXPECT_EQ(why, "") << why;
+  EXPECT_EQ(cluster->bindRetries(), 1);
+  const std::string conf = readFile(dir.path / "cluster" / "slurm.conf");
+  EXPECT_EQ(conf.find("SlurmctldPort=" + std::to_string(busy_port) + "\n"), std::string::npos)
+      << conf;
+  cluster.reset();  // daemons stopped before the folder goes
+  ::close(busy);
 }
 
 }  // namespace
