@@ -3,7 +3,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -292,6 +295,18 @@ void writeOutputs(const DragStudyOptions& options, const DragStudyResult& out, d
   }
 }
 
+/// A new empty folder of this call's own under the temporary folder (mkdtemp: two studies at
+/// once, or a folder left by a process whose pid came back, never share it).
+std::filesystem::path scratchFolder() {
+  std::string name =
+      (std::filesystem::temp_directory_path() / "slungsim-drag-study-XXXXXX").string();
+  if (::mkdtemp(name.data()) == nullptr) {
+    throw std::runtime_error("cannot create a temporary folder " + name + ": " +
+                             std::strerror(errno));
+  }
+  return name;
+}
+
 /// Each grid point's cases, fitted from its run's telemetry in the sweep folder; a run that did
 /// not complete (interrupted) gives none.
 std::vector<PointResult> analyseSweep(const Experiment& e, const std::vector<SweepRun>& runs,
@@ -380,9 +395,7 @@ DragStudyResult DragStudy::run(const DragStudyOptions& options) {
   validateRuns(e, runs);
   const bool scratch = options.out_dir.empty();
   const std::filesystem::path sweep_dir =
-      scratch ? std::filesystem::temp_directory_path() /
-                    ("slungsim-drag-study-" + std::to_string(::getpid()))
-              : std::filesystem::path(options.out_dir) / "sweep";
+      scratch ? scratchFolder() : std::filesystem::path(options.out_dir) / "sweep";
   struct RemoveScratch {
     std::filesystem::path dir;
     ~RemoveScratch() {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cli/CliTestSupport.hpp"
 #include "engine/Telemetry.hpp"
 #include "worlds/ScenarioLoader.hpp"
 #include "worlds/ScenarioRunner.hpp"
@@ -49,8 +50,8 @@ DragStudyOptions tinyGrid() {
 
 TEST(DragStudy, TinyGridWritesOneCsvRowPerCaseWithTheDocumentedColumns) {
   // GIVEN a 2 (C_d*A) x 1 (wind) x 1 (gain) grid and an output folder
-  const auto dir = std::filesystem::temp_directory_path() / "slungsim-drag-study-test";
-  std::filesystem::remove_all(dir);
+  const testing::TempDir out("drag-study-table");
+  const std::filesystem::path& dir = out.path;
   DragStudyOptions o = tinyGrid();
   o.out_dir = dir.string();
   // WHEN the study runs
@@ -79,13 +80,12 @@ TEST(DragStudy, TinyGridWritesOneCsvRowPerCaseWithTheDocumentedColumns) {
   EXPECT_NEAR(r.cases[0].fit.peak_abs_rad, 0.3, 0.05);
   // AND a Markdown summary is written next to it
   EXPECT_NE(readFile(dir / "drag_study.md").find("# Drag-effect study"), std::string::npos);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(DragStudy, DrawsTheDecayRateFigureFromADataFileWithEveryLineAndTheLinearEstimate) {
   // GIVEN two C_d*A values, two wind speeds and one gain, with an output folder
-  const auto dir = std::filesystem::temp_directory_path() / "slungsim-drag-study-figure";
-  std::filesystem::remove_all(dir);
+  const testing::TempDir out("drag-study-figure");
+  const std::filesystem::path& dir = out.path;
   DragStudyOptions o = tinyGrid();
   o.wind_speeds_m_s = {0.0, 5.0};
   o.out_dir = dir.string();
@@ -124,7 +124,6 @@ TEST(DragStudy, DrawsTheDecayRateFigureFromADataFileWithEveryLineAndTheLinearEst
     ASSERT_NE(c, r.cases.end());
     EXPECT_EQ(row[1], c->fit.decay_rate_1_s);
   }
-  std::filesystem::remove_all(dir);
 }
 
 TEST(DragStudy, ResultsDoNotDependOnTheNumberOfThreads) {
@@ -134,6 +133,23 @@ TEST(DragStudy, ResultsDoNotDependOnTheNumberOfThreads) {
   DragStudyOptions two = tinyGrid();
   two.threads = 2;
   EXPECT_EQ(DragStudy::run(one).csv, DragStudy::run(two).csv);
+}
+
+TEST(DragStudy, ItsScratchFolderIsItsOwnEvenWhenAFolderOfItsPidIsLeftOver) {
+  // GIVEN the folder a study without --out used to take (named after the pid), left holding
+  // another experiment, as a process whose pid came back would find it
+  const auto stale = std::filesystem::temp_directory_path() /
+                     ("slungsim-drag-study-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(stale);
+  std::ofstream(stale / "experiment.json")
+      << R"({"format": "slungsim-sweep-1", "name": "other", "source": "x.yaml", "base": "hover",)"
+      << R"( "hash": "0123456789abcdef", "swept_keys": [], "has_seeds": false, "runs": []})";
+  // WHEN a study runs without an output folder THEN it runs, and leaves that folder alone
+  DragStudyOptions o = tinyGrid();
+  o.cd_area_m2 = {0.0};
+  EXPECT_EQ(DragStudy::run(o).cases.size(), 2u);
+  EXPECT_TRUE(std::filesystem::exists(stale / "experiment.json"));
+  std::filesystem::remove_all(stale);
 }
 
 TEST(DragStudy, RejectsNegativeGridValues) {
