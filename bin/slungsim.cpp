@@ -4,7 +4,9 @@
 #include <CLI/CLI.hpp>
 
 #include <atomic>
+#include <cstdlib>
 #include <iostream>
+#include <string>
 
 #include "Command.hpp"
 #include "ExitCodes.hpp"
@@ -37,10 +39,20 @@ void installStopHandlers() {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 }
+
+/// Test hook, inert unless the environment asks: with SLUNGSIM_TEST_SIGTERM_AT_START=1 the
+/// process sends itself SIGTERM right after installStopHandlers(), the earliest moment a signal
+/// can be handled, so a test can provoke "a signal right after start" every time instead of
+/// racing for it (tests/cli/CliTest.cpp, Cli.SignalRightAfterStartIsHandledNotFatal).
+void sigtermAtStartIfTestAsks() {
+  const char* value = std::getenv("SLUNGSIM_TEST_SIGTERM_AT_START");
+  if (value != nullptr && std::string(value) == "1") ::raise(SIGTERM);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   installStopHandlers();
+  sigtermAtStartIfTestAsks();
 #if !SLUNGSIM_WITH_RENDER
   if (slungsim::cli::needsRenderer(argc, argv)) {
     slungsim::cli::execRenderer(argv);

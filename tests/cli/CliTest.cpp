@@ -6,6 +6,7 @@
 
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "CliTestSupport.hpp"
@@ -156,32 +157,111 @@ TEST(Cli, InterruptStopsCleanlyAndKeepsTelemetry) {
   EXPECT_FALSE(std::filesystem::exists(streaming));
 }
 
-TEST(Cli, SignalRightAfterStartIsHandledNotFatal) {
-  // GIVEN a run that gets SIGTERM as soon as it exists (before or while main starts), THEN it
-  // either never ran (killed before main: no output) or stops cleanly with exit 130: never a
-  // half-written output. Run a few times: the signal lands at different points of start-up.
-  for (int trial = 0; trial < 5; ++trial) {
-    TempDir dir("sigearly");
-    const pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      execl(SLUNGSIM_CLI_PATH, SLUNGSIM_CLI_PATH, "run", "hover", "--set", "duration_s=100000",
-            "--out", dir.path.c_str(), nullptr);
-      _exit(127);
-    }
-    kill(pid, SIGTERM);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (WIFSIGNALED(status)) {
-      EXPECT_FALSE(std::filesystem::exists(dir.path / "summary.json"));
-      EXPECT_FALSE(std::filesystem::exists(dir.path / "telemetry.csv"));
-      continue;
-    }
-    ASSERT_TRUE(WIFEXITED(status));
-    EXPECT_EQ(WEXITSTATUS(status), 130);
-    const auto summary = nlohmann::json::parse(readFile(dir.path / "summary.json"));
-    EXPECT_EQ(summary["status"], "interrupted");
+/// The data rows of a telemetry CSV (the header removed), each with its newline.
+std::vector<std::string> dataRows(const std::string& csv) {
+  std::vector<std::string> rows;
+  size_t at = csv.find('\n');
+  while (at != std::string::npos && at + 1 < csv.size()) {
+    const size_t next = csv.find('\n', at + 1);
+    if (next == std::string::npos) break;
+    rows.push_back(csv.substr(at + 1, next - at));
+    at = next;
   }
+  return rows;
+}
+
+/// `dir` holds the telemetry and the summary of one run that stopped at its summary's tick: the
+/// summary's status is `status`, the telemetry has a row every `log_period_ticks` ticks before
+/// the last tick plus the final state (ceil(ticks / P) + 1 rows, the tick contract), whole rows
+/// only, the last at the summary's time, and no temporary is left.
+void expectOneRunStoppedAt(const std::filesystem::path& dir, const std::string& status,
+                           int log_period_ticks) {
+  const auto summary = nlohmann::json::parse(readFile(dir / "summary.json"));
+  EXPECT_EQ(summary["status"], status);
+  const std::string csv = readFile(dir / "telemetry.csv");
+  ASSERT_FALSE(csv.empty());
+  EXPECT_EQ(csv.back(), '\n');
+  const std::vector<std::string> rows = dataRows(csv);
+  const long ticks = summary["ticks"].get<long>();
+  EXPECT_EQ(static_cast<long>(rows.size()), (ticks + log_period_ticks - 1) / log_period_ticks + 1)
+      << ticks << " ticks";
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(std::stod(rows.back()), summary["simulated_time_s"].get<double>());
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  }
+}
+
+TEST(Cli, SigtermDuringARunStopsCleanlyAndKeepsTelemetry) {
+  // GIVEN a long run, WHEN it receives SIGTERM while it is simulating, THEN it exits 130 with
+  // the telemetry and the summary of the same interrupted run.
+  TempDir dir("sigterm");
+  const pid_t pid =
+      testing::spawnCli({"run", "hover", "--set", "duration_s=100000", "--out", dir.path.string()},
+                        dir.path / "stderr.txt");
+  ASSERT_GT(pid, 0);
+  // The event: bytes in the run's temporary file (the writer flushes in 64 KiB blocks, so the
+  // first bytes mean rows), so the loop is running and the handlers, installed first thing in
+  // main, are in place.
+  const auto streaming = dir.path / ("telemetry.csv.tmp" + std::to_string(pid));
+  const bool running = waitFor(
+      dir.path, [&] { return fileSize(streaming) > 0; }, std::chrono::minutes(5), pid);
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(running) << "the run never started streaming telemetry";
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 130) << readFile(dir.path / "stderr.txt");
+  expectOneRunStoppedAt(dir.path, "interrupted", 10);  // hover logs at 100 Hz of 1 kHz
+  const auto summary = nlohmann::json::parse(readFile(dir.path / "summary.json"));
+  EXPECT_GT(summary["ticks"].get<long>(), 10);
+  EXPECT_LT(summary["simulated_time_s"].get<double>(), 100000.0);
+}
+
+TEST(Cli, SignalRightAfterStartIsHandledNotFatal) {
+  // GIVEN a run that gets SIGTERM the moment its handlers are in place, before it has loaded
+  // its scenario (the earliest a signal can be handled; before that the default action ends a
+  // process that has written nothing). The test hook SLUNGSIM_TEST_SIGTERM_AT_START makes the
+  // process send it to itself at exactly that point (bin/slungsim.cpp), so the case is provoked
+  // every time, not when a race happens to land there.
+  TempDir dir("sigearly");
+  const auto r =
+      testing::runShell("SLUNGSIM_TEST_SIGTERM_AT_START=1 " + std::string(SLUNGSIM_CLI_PATH) +
+                        " run hover --set duration_s=100000 --out " + dir.path.string() + " 2>&1");
+  // THEN the stop is honoured at the end of the first tick (the loop checks the request after
+  // each one): exit 130, a summary of 1 tick and its telemetry, the rows of ticks 0 and 1.
+  // Without the handlers the process dies of the signal (the shell then reports 143).
+  ASSERT_EQ(r.exit_code, 130) << r.output;
+  EXPECT_NE(r.output.find("status interrupted"), std::string::npos) << r.output;
+  expectOneRunStoppedAt(dir.path, "interrupted", 10);
+  const auto summary = nlohmann::json::parse(readFile(dir.path / "summary.json"));
+  EXPECT_EQ(summary["ticks"], 1);
+  EXPECT_DOUBLE_EQ(summary["simulated_time_s"].get<double>(), 0.001);
+}
+
+TEST(Cli, ARodThatHitsAFatalStopExitsFourAndKeepsTelemetry) {
+  // GIVEN the open-loop free swing from alpha = 0.5 rad at 6 rad/s (JointLimitTest's swing: it
+  // passes pi/4), WHEN the stop is fatal, THEN the run ends at the stop with exit 4
+  TempDir dir("rodlimit");
+  const std::string swing =
+      "run free-swing --set initial.alpha_rad=0.5 "
+      "--set initial.alpha_rate_rad_s=6 --set duration_s=2 ";
+  const auto r = runCli(swing + "--set payload.alpha_limit.fatal=true --out " + dir.path.string());
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_NE(r.output.find("rod reached its mechanical stop (0.785398 rad) at t = "),
+            std::string::npos)
+      << r.output;
+  expectOneRunStoppedAt(dir.path, "rod_limit_hit", 1);  // free-swing logs every tick
+  const auto summary = nlohmann::json::parse(readFile(dir.path / "summary.json"));
+  // The hinge has 0.285 rad to go at no more than 6 rad/s (gravity slows it): >= 47.5 ms; well
+  // before 2 s.
+  const double t_end = summary["simulated_time_s"].get<double>();
+  EXPECT_GE(t_end, (M_PI / 4 - 0.5) / 6.0);
+  EXPECT_LT(t_end, 0.5);
+  // AND the same swing with a non-fatal stop completes (the stop ends the run, not the swing).
+  TempDir free_dir("rodlimit-free");
+  const auto free_run = runCli(swing + "--out " + free_dir.path.string());
+  EXPECT_EQ(free_run.exit_code, 0) << free_run.output;
 }
 
 TEST(Cli, ListShowsControllersAndWorlds) {
@@ -249,41 +329,42 @@ std::array<double, 3> lastPosition(const std::string& csv) {
   return p;
 }
 
-TEST(Cli, ConcurrentRunsIntoOneFolderLeaveOneConsistentSet) {
-  // GIVEN two runs with different seeds (noisy inputs, so the seeds give different flights)
-  // started together into one --out, many times, THEN the folder always holds the telemetry and
-  // the summary of the same run: the summary's final position is the telemetry's last row.
+TEST(Cli, ConcurrentRunsIntoOneFolderWaitForItsLockAndLeaveOneConsistentSet) {
+  // GIVEN the output folder's lock held by the test, and two runs into that folder with
+  // different seeds (noisy inputs, so the seeds give different flights)
   TempDir dir("concurrent");
-  for (int trial = 0; trial < 12; ++trial) {
-    std::vector<pid_t> pids;
-    for (int seed : {1, 2}) {
-      const pid_t pid = fork();
-      ASSERT_GE(pid, 0);
-      if (pid == 0) {
-        const std::string seed_set = "seed=" + std::to_string(seed + 10 * trial);
-        int devnull = ::open("/dev/null", O_WRONLY);
-        ::dup2(devnull, 2);
-        execl(SLUNGSIM_CLI_PATH, SLUNGSIM_CLI_PATH, "run", "hover", "--set", "duration_s=0.5",
-              "--set", "input_noise.thrust_variance_N2=0.5", "--set", seed_set.c_str(), "--out",
-              dir.path.c_str(), nullptr);
-        _exit(127);
-      }
-      pids.push_back(pid);
-    }
-    for (pid_t pid : pids) {
-      int status = 0;
-      waitpid(pid, &status, 0);
-      ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
-    }
-    const auto summary = nlohmann::json::parse(readFile(dir.path / "summary.json"));
-    const auto p = lastPosition(readFile(dir.path / "telemetry.csv"));
-    for (int i = 0; i < 3; ++i) {
-      EXPECT_EQ(summary["metrics"]["final_position_m"][i].get<double>(), p[i]) << trial;
-    }
-    for (const auto& entry : std::filesystem::directory_iterator(dir.path)) {
-      EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+  testing::HeldFolderLock lock(dir.path);
+  ASSERT_TRUE(lock.held());
+  std::vector<pid_t> pids;
+  for (int seed : {1, 2}) {
+    pids.push_back(testing::spawnCli(
+        {"run", "hover", "--set", "duration_s=0.5", "--set", "input_noise.thrust_variance_N2=0.5",
+         "--set", "seed=" + std::to_string(seed), "--out", dir.path.string()},
+        dir.path / ("stderr" + std::to_string(seed) + ".txt")));
+    ASSERT_GT(pids.back(), 0);
+  }
+  // WHEN both have simulated, THEN both wait for the lock to rename their files (the kernel
+  // lists them as blocked on it), with their temporaries written and nothing under a final
+  // name yet: the two runs overlap in their commit every time, not when the scheduler lets them.
+  const bool both_wait = testing::waitUntilBlockedOnFlock(dir.path, pids, std::chrono::minutes(5));
+  const bool nothing_final = !std::filesystem::exists(dir.path / "telemetry.csv") &&
+                             !std::filesystem::exists(dir.path / "summary.json");
+  for (pid_t pid : pids) {
+    for (const char* file : {"telemetry.csv.tmp", "summary.json.tmp"}) {
+      EXPECT_TRUE(std::filesystem::exists(dir.path / (file + std::to_string(pid)))) << file << pid;
     }
   }
+  lock.release();
+  for (pid_t pid : pids) EXPECT_EQ(testing::waitExitCode(pid), 0);
+  ASSERT_TRUE(both_wait) << "a run renamed its files without waiting for the folder's lock";
+  EXPECT_TRUE(nothing_final) << "a file was renamed while the test held the folder's lock";
+  // AND the folder holds the telemetry and the summary of the same run: the summary's final
+  // position is the telemetry's last row, its tick count gives the row count.
+  expectOneRunStoppedAt(dir.path, "completed", 10);
+  const auto summary = nlohmann::json::parse(readFile(dir.path / "summary.json"));
+  const auto p = lastPosition(readFile(dir.path / "telemetry.csv"));
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(summary["metrics"]["final_position_m"][i].get<double>(), p[i]);
 }
 
 TEST(Cli, ARunRemovesStaleTemporariesOfDeadProcesses) {

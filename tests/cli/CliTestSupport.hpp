@@ -4,7 +4,9 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <spawn.h>
+#include <sys/file.h>
 #include <sys/inotify.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -132,6 +135,77 @@ inline int waitExitCode(pid_t pid) {
   int status = 0;
   if (waitpid(pid, &status, 0) != pid) return -1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// Has the process `pid` (a child of this one) exited? Leaves it to the caller to reap (WNOWAIT).
+inline bool hasExited(pid_t pid) {
+  siginfo_t info{};
+  return ::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+         info.si_pid == pid;
+}
+
+/// The exclusive flock a run takes on its output folder to rename its files (OutputFiles.hpp),
+/// taken by the test: while it is held, a run that has finished simulating must wait.
+class HeldFolderLock {
+ public:
+  explicit HeldFolderLock(const std::filesystem::path& dir)
+      : fd_(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
+    held_ = fd_ >= 0 && ::flock(fd_, LOCK_EX) == 0;
+  }
+  ~HeldFolderLock() { release(); }
+  HeldFolderLock(const HeldFolderLock&) = delete;
+  HeldFolderLock& operator=(const HeldFolderLock&) = delete;
+  bool held() const { return held_; }
+  void release() {
+    if (fd_ >= 0) ::close(fd_);  // closing the descriptor drops the lock
+    fd_ = -1;
+    held_ = false;
+  }
+
+ private:
+  int fd_ = -1;
+  bool held_ = false;
+};
+
+/// The pids that /proc/locks shows blocked ("->") waiting for a flock on `dir`'s inode.
+inline std::set<pid_t> pidsWaitingForFlockOn(const std::filesystem::path& dir) {
+  struct stat st {};
+  std::set<pid_t> waiting;
+  if (::stat(dir.c_str(), &st) != 0) return waiting;
+  // A line: "3: -> FLOCK  ADVISORY  WRITE <pid> <major>:<minor>:<inode> 0 EOF".
+  std::ifstream locks("/proc/locks");
+  const std::string inode = ":" + std::to_string(st.st_ino);
+  for (std::string line; std::getline(locks, line);) {
+    std::istringstream words(line);
+    std::string ordinal, arrow, kind, mode, access, device;
+    long pid = 0;
+    if (!(words >> ordinal >> arrow >> kind >> mode >> access >> pid >> device)) continue;
+    const bool same_inode = device.size() > inode.size() &&
+                            device.compare(device.size() - inode.size(), inode.size(), inode) == 0;
+    if (arrow == "->" && kind == "FLOCK" && same_inode) waiting.insert(static_cast<pid_t>(pid));
+  }
+  return waiting;
+}
+
+/// Waits until every process in `pids` is blocked waiting for a flock on `dir`. /proc/locks
+/// sends no notification, so it is re-read every 10 ms (the event is the kernel's record of the
+/// waiter, not a guess at how long the run takes). False if a process exits first or after
+/// `timeout`.
+inline bool waitUntilBlockedOnFlock(const std::filesystem::path& dir,
+                                    const std::vector<pid_t>& pids,
+                                    std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    const std::set<pid_t> waiting = pidsWaitingForFlockOn(dir);
+    bool all = true;
+    for (pid_t pid : pids) {
+      if (hasExited(pid)) return false;
+      all = all && waiting.count(pid) > 0;
+    }
+    if (all) return true;
+    ::poll(nullptr, 0, 10);
+  }
+  return false;
 }
 
 /// `p` in single quotes for a shell command line.

@@ -2,8 +2,10 @@
 // small tmpfs filled to leave 0, 1/3, 2/3 of what its outputs need, or one page less than that.
 // Each time it must exit 1 with a message naming a file it was writing, leave no temporary
 // (*.tmp<pid>) and nothing incomplete under a final name: a file there either equals the one a
-// reference run on the normal disk wrote, or is a whole-row prefix of its telemetry.csv (the run
-// keeps the rows up to a failure), a valid summary.json, an MP4 with all its frames or a whole PNG.
+// reference run on the normal disk wrote, or is an MP4 with all its frames or a whole PNG; a
+// telemetry.csv is the reference run's rows up to a failure (its header, whole rows, no row that
+// differs); a summary.json is the reference run's (apart from the wall clock) and has the whole
+// telemetry of that run beside it, whose row count and last time agree with the summary.
 //
 // Mounting needs root (it works in this project's CI container); elsewhere the tests are skipped.
 
@@ -14,6 +16,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -43,20 +46,89 @@ bool hasSuffix(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-/// Empty if `file` is complete (see the header comment), else why not.
+/// The data rows of a telemetry CSV, each with its newline (the header is the first line).
+std::vector<std::string> csvLines(const std::string& csv) {
+  std::vector<std::string> lines;
+  for (size_t at = 0; at < csv.size();) {
+    const size_t end = csv.find('\n', at);
+    if (end == std::string::npos) break;
+    lines.push_back(csv.substr(at, end + 1 - at));
+    at = end + 1;
+  }
+  return lines;
+}
+
+/// A summary.json without what differs between two runs of the same thing: the wall clock.
+nlohmann::json withoutWallClock(nlohmann::json summary) {
+  summary.erase("wall_time_s");
+  summary.erase("real_time_factor");
+  return summary;
+}
+
+/// Empty if the telemetry bytes `csv` are the reference's `ref` or a run's rows kept up to a
+/// failure: the reference's header and its first rows, whole rows only, at least one.
+std::string whyNotTelemetryOfTheRun(const std::string& csv, const std::string& ref) {
+  if (csv == ref) return "";
+  const std::vector<std::string> lines = csvLines(csv), ref_lines = csvLines(ref);
+  if (!hasSuffix(csv, "\n")) return "the last row is cut short";
+  if (lines.size() < 2) return "no rows";
+  if (lines.size() > ref_lines.size()) return "more rows than the reference run";
+  for (size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i] != ref_lines[i]) {
+      return i == 0 ? "not the reference's header" : "row " + std::to_string(i) + " differs";
+    }
+  }
+  return "";
+}
+
+/// Empty if `dir` holds one run's outputs: a telemetry.csv alone is rows of the reference run
+/// kept up to a failure (whyNotTelemetryOfTheRun); a summary.json is the reference's (apart from
+/// the wall clock), and then the telemetry beside it is whole and agrees with it: its row count
+/// is ceil(ticks / P) + 1 (a row every P log ticks and the final state), its last row is at the
+/// summary's simulated time. A summary and a telemetry file are renamed together under the
+/// folder's lock, so one without the other of the same run is a broken set.
+std::string whyNotOneRun(const fs::path& dir, const fs::path& ref_dir) {
+  const fs::path csv_path = dir / "telemetry.csv", summary_path = dir / "summary.json";
+  const bool has_csv = fs::exists(csv_path), has_summary = fs::exists(summary_path);
+  const bool ref_has_csv = fs::exists(ref_dir / "telemetry.csv");
+  if (has_csv && !ref_has_csv) return "telemetry.csv where the reference run has none";
+  const std::string csv = has_csv ? readFile(csv_path) : "";
+  if (has_csv) {
+    const std::string why = whyNotTelemetryOfTheRun(csv, readFile(ref_dir / "telemetry.csv"));
+    if (!why.empty()) return "telemetry.csv: " + why;
+  }
+  if (!has_summary) return "";
+  const auto summary = nlohmann::json::parse(readFile(summary_path), nullptr, false);
+  if (summary.is_discarded()) return "summary.json is not whole JSON";
+  const auto ref = nlohmann::json::parse(readFile(ref_dir / "summary.json"), nullptr, false);
+  if (withoutWallClock(summary) != withoutWallClock(ref)) {
+    return "summary.json is not the reference run's: " + withoutWallClock(summary).dump();
+  }
+  if (!ref_has_csv) return "";
+  if (!has_csv) return "summary.json without its telemetry.csv";
+  const std::vector<std::string> lines = csvLines(csv);
+  const long ticks = summary["ticks"].get<long>();
+  const long period = std::lround(summary["rates"]["physics_hz"].get<double>() /
+                                  summary["rates"]["log_hz"].get<double>());
+  const long rows = static_cast<long>(lines.size()) - 1;
+  if (rows != (ticks + period - 1) / period + 1) {
+    return std::to_string(rows) + " telemetry rows for a summary of " + std::to_string(ticks) +
+           " ticks";
+  }
+  if (std::stod(lines.back()) != summary["simulated_time_s"].get<double>()) {
+    return "the last telemetry row is not at the summary's simulated time";
+  }
+  return "";
+}
+
+/// Empty if `file` is complete (see the header comment), else why not. The telemetry and the
+/// summary are checked as a set by whyNotOneRun.
 std::string whyIncomplete(const fs::path& file, const fs::path& reference) {
   if (!fs::exists(reference)) return "the reference run has no such file";
   const std::string bytes = readFile(file), ref = readFile(reference);
   if (bytes == ref) return "";
   const std::string ext = file.extension().string();
-  if (file.filename() == "telemetry.csv") {
-    const bool whole_rows = hasSuffix(bytes, "\n") && ref.compare(0, bytes.size(), bytes) == 0;
-    return whole_rows ? "" : "not whole rows of the reference telemetry";
-  }
-  if (ext == ".json") {
-    const auto json = nlohmann::json::parse(bytes, nullptr, /*allow_exceptions=*/false);
-    return !json.is_discarded() && json.contains("status") ? "" : "not a whole summary.json";
-  }
+  if (file.filename() == "telemetry.csv" || file.filename() == "summary.json") return "";
   if (ext == ".mp4") {
     try {
       const int frames = VideoProbe::probe(file.string()).frames_decoded;
@@ -167,8 +239,13 @@ class FaultInjectionTest : public ::testing::Test {
     for (const auto& e : fs::recursive_directory_iterator(mnt())) {
       const std::string name = e.path().filename().string();
       EXPECT_EQ(name.find(".tmp"), std::string::npos) << "temporary left: " << e.path();
-      if (!e.is_regular_file() || e.path() == mnt() / "filler") continue;
+      if (e.path() == mnt() / "filler") continue;
       const fs::path rel = fs::relative(e.path(), out);
+      if (e.is_directory()) {
+        const std::string why = whyNotOneRun(e.path(), ref_out / rel);
+        EXPECT_TRUE(why.empty()) << rel << ": " << why;
+        continue;
+      }
       const std::string why = whyIncomplete(e.path(), ref_out / rel);
       EXPECT_TRUE(why.empty()) << rel << " under its final name: " << why;
     }

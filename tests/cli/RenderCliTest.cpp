@@ -173,28 +173,46 @@ TEST_F(RenderCliTest, InterruptFinishesAValidVideoWithTheFramesSoFar) {
 }
 
 // Two renders into one --out used to share flight.mp4.tmp (10/10 broken videos): each process
-// now has its own temporary, so both finish and the last rename leaves a whole video.
+// now has its own temporary, so both finish and the last rename leaves a whole video. The test
+// holds the folder's lock (which a render takes to rename its telemetry and summary, before it
+// finishes its video), so both renders have encoded their frames into their temporaries and
+// wait at the same time: they overlap every time, not when the scheduler lets them.
 TEST_F(RenderCliTest, TwoConcurrentRendersIntoOneFolderBothLeaveAValidVideo) {
-  const std::vector<std::string> args = {"render",   "hover",       "--set",   "duration_s=1",
-                                         "--out",    dir_.string(), "--width", "320",
-                                         "--height", "180",         "--fps",   "25"};
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out);
+  slungsim::testing::HeldFolderLock lock(out);
+  ASSERT_TRUE(lock.held());
+  const std::vector<std::string> args = {"render",   "hover",      "--set",   "duration_s=1",
+                                         "--out",    out.string(), "--width", "320",
+                                         "--height", "180",        "--fps",   "25"};
   const pid_t a = spawnCli(args, dir_ / "stderr_a.txt");
   const pid_t b = spawnCli(args, dir_ / "stderr_b.txt");
   ASSERT_GT(a, 0);
   ASSERT_GT(b, 0);
+  const bool both_wait =
+      slungsim::testing::waitUntilBlockedOnFlock(out, {a, b}, std::chrono::minutes(5));
+  std::vector<fs::path> videos_in_progress;
+  for (const auto& e : fs::directory_iterator(out)) {
+    if (e.path().filename().string().rfind("flight.mp4.tmp", 0) == 0) {
+      videos_in_progress.push_back(e.path());
+    }
+  }
+  lock.release();
   const int exit_a = waitExitCode(a);
   const int exit_b = waitExitCode(b);
   std::ifstream err_a(dir_ / "stderr_a.txt"), err_b(dir_ / "stderr_b.txt");
   std::stringstream text;
   text << err_a.rdbuf() << err_b.rdbuf();
+  ASSERT_TRUE(both_wait) << "the renders did not both wait for the folder's lock\n" << text.str();
+  EXPECT_EQ(videos_in_progress.size(), 2u) << "two renders, two video temporaries at once";
   EXPECT_EQ(exit_a, 0) << text.str();
   EXPECT_EQ(exit_b, 0) << text.str();
-  const VideoProbe p = VideoProbe::probe((dir_ / "flight.mp4").string());
+  const VideoProbe p = VideoProbe::probe((out / "flight.mp4").string());
   EXPECT_EQ(p.frames_decoded, 26);
   EXPECT_EQ(p.codec_name, "h264");
-  EXPECT_TRUE(fs::exists(dir_ / "telemetry.csv"));
-  EXPECT_TRUE(fs::exists(dir_ / "summary.json"));
-  EXPECT_FALSE(anyTmpLeft(dir_));
+  EXPECT_TRUE(fs::exists(out / "telemetry.csv"));
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  EXPECT_FALSE(anyTmpLeft(out));
 }
 
 // Every bad video option is a usage error (exit 2) found before the output folder is created

@@ -16,6 +16,7 @@
 
 #include "cli/CliTestSupport.hpp"
 #include "render/PngReader.hpp"
+#include "render/RenderTestUtil.hpp"
 #include "render/VideoProbe.hpp"
 
 namespace {
@@ -194,14 +195,22 @@ TEST(ReplayCliTest, GlBackEndComesFromTheFlagThenTheEnvironment) {
   auto withEnv = [&](const std::string& env, const std::string& args) {
     return runShell("env " + env + " " + cli + args + " 2>&1");
   };
-  EXPECT_NE(withEnv("-u SLUNGSIM_GL", replay).output.find("GL egl"), std::string::npos)
-      << "auto picks EGL here";
+  // auto is EGL where surfaceless EGL works (this project's machine), else OSMesa.
+  const std::string& no_egl = slungsim::test::eglUnavailableReason();
+  EXPECT_NE(withEnv("-u SLUNGSIM_GL", replay).output.find(no_egl.empty() ? "GL egl" : "GL osmesa"),
+            std::string::npos)
+      << no_egl;
   EXPECT_NE(withEnv("-u SLUNGSIM_GL", replay + "--gl osmesa").output.find("GL osmesa"),
             std::string::npos);
   EXPECT_NE(withEnv("SLUNGSIM_GL=osmesa", replay).output.find("GL osmesa"), std::string::npos);
-  EXPECT_NE(withEnv("SLUNGSIM_GL=osmesa", replay + "--gl egl").output.find("GL egl"),
+  EXPECT_NE(withEnv("SLUNGSIM_GL=egl", replay + "--gl osmesa").output.find("GL osmesa"),
             std::string::npos)
       << "the flag wins";
+  if (no_egl.empty()) {
+    EXPECT_NE(withEnv("SLUNGSIM_GL=osmesa", replay + "--gl egl").output.find("GL egl"),
+              std::string::npos)
+        << "the flag wins";
+  }
   // The live render reports its back end the same way.
   const CliResult live = withEnv("SLUNGSIM_GL=osmesa", " render hover --set duration_s=0.1 --out " +
                                                            shellQuoted(tmp.path / "live") + kSmall);

@@ -1,16 +1,20 @@
 // render --from for the payload kinds and the ground, end to end through the binary: a chain
 // and a slack cable over a ground replay to the frames the live render gave (within the grey
-// levels the rebuilt attitude costs, as for the rod in ReplayCliTest), and a chain run whose
+// levels the rebuilt attitude costs, as for the rod in ReplayCliTest; the cable is checked to be
+// slack, its load on the ground and the contact ring drawn), and a chain run whose
 // telemetry has lost a link column is bad input naming the file and the column, with nothing
 // written.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli/CliTestSupport.hpp"
 #include "render/PngReader.hpp"
@@ -69,9 +73,41 @@ TEST(ReplayPayloadCliTest, AChainReplaysToTheLiveFrames) {
   EXPECT_DOUBLE_EQ(summary["scene"]["payload_length_m"].get<double>(), 1.2);
 }
 
+/// Pixels of the contact ring's white (every channel >= 235: kContact is 250 grey) in the middle
+/// of a 320x180 chase frame, between the HUD's boxes, where the load is.
+int ringPixels(const fs::path& png) {
+  const slungsim::Image img = slungsim::readPng(png.string());
+  int n = 0;
+  for (int y = 40; y <= 120; ++y) {
+    for (int x = 110; x <= 210; ++x) {
+      const std::uint8_t* p = img.pixel(x, y);
+      n += std::min({p[0], p[1], p[2]}) >= 235 ? 1 : 0;
+    }
+  }
+  return n;
+}
+
+/// The column `name` of a telemetry CSV, every row.
+std::vector<double> column(const std::string& csv, const std::string& name) {
+  std::istringstream in(csv);
+  std::string line, cell;
+  std::getline(in, line);
+  std::istringstream header(line);
+  int index = -1;
+  for (int i = 0; std::getline(header, cell, ','); ++i) index = cell == name ? i : index;
+  std::vector<double> values;
+  if (index < 0) return values;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    for (int i = 0; i <= index; ++i) std::getline(row, cell, ',');
+    values.push_back(std::stod(cell));
+  }
+  return values;
+}
+
 TEST(ReplayPayloadCliTest, ASlackCableOverTheGroundReplaysToTheLiveFrames) {
   TempDir tmp("replay-cable");
-  // The load starts 0.5 m short of the cable's length, resting on a ground 1.1 m down.
+  // The load starts 0.5 m short of the cable's length, 0.1 m above a ground 1.1 m down.
   const fs::path world = writeWorld(tmp.path, "{kind: cable, length_m: 1.5, mass_kg: 0.1}",
                                     "ground: {enabled: true, height_m: 0.9}\n");
   std::string yaml = readFile(world);
@@ -81,6 +117,34 @@ TEST(ReplayPayloadCliTest, ASlackCableOverTheGroundReplaysToTheLiveFrames) {
   const auto summary = nlohmann::json::parse(readFile(tmp.path / "live" / "summary.json"));
   EXPECT_DOUBLE_EQ(summary["scene"]["cable_length_m"].get<double>(), 1.5);
   EXPECT_DOUBLE_EQ(summary["scene"]["ground_height_m"].get<double>(), 0.9);
+  // The case is the one named: the cable is slack all along (no pull, attachment to load short
+  // of 1.5 m), and the load lands and stays on the ground: it falls the 0.09 m to its contact
+  // radius (0.01 m for a point load) in sqrt(2 0.09 / 9.81) = 0.135 s, so from t = 0.3 s it
+  // rests at 0.91 m (within 5 mm: the contact's slop and the vehicle's pull are far smaller).
+  const std::string csv = readFile(tmp.path / "live" / "telemetry.csv");
+  const std::vector<double> t = column(csv, "t"), tension = column(csv, "tension"),
+                            distance = column(csv, "cable_distance"),
+                            load_z = column(csv, "mass_z");
+  ASSERT_EQ(t.size(), 61u);
+  ASSERT_EQ(tension.size(), t.size());
+  ASSERT_EQ(distance.size(), t.size());
+  ASSERT_EQ(load_z.size(), t.size());
+  for (size_t i = 0; i < t.size(); ++i) {
+    EXPECT_EQ(tension[i], 0.0) << "t = " << t[i];
+    EXPECT_LT(distance[i], 1.5 - 0.1) << "t = " << t[i];
+    if (t[i] >= 0.3) {
+      EXPECT_NEAR(load_z[i], 0.91, 0.005) << "t = " << t[i];
+    }
+  }
+  // AND both renders draw the contact ring once the load is down and not before: no ring white
+  // at t = 0 (the load 0.1 m up), ring white at 0.3 s and 0.6 s, live and replayed.
+  for (const char* run : {"live", "replay"}) {
+    const fs::path frames = tmp.path / run / "frames";
+    EXPECT_EQ(ringPixels(frames / frameName(0)), 0) << run << ": a ring before the load is down";
+    for (int k : {30, 60}) {
+      EXPECT_GE(ringPixels(frames / frameName(k)), 5) << run << ": no ring in " << frameName(k);
+    }
+  }
 }
 
 TEST(ReplayPayloadCliTest, AChainRunWithoutItsLinkColumnsIsBadInputAndNothingIsWritten) {

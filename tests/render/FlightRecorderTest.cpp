@@ -7,6 +7,7 @@
 #include <iterator>
 
 #include "RenderTestUtil.hpp"
+#include "render/PngReader.hpp"
 #include "render/VideoProbe.hpp"
 
 namespace slungsim {
@@ -101,15 +102,19 @@ TEST(FlightRecorderTest, RejectsBadConfig) {
 }
 
 TEST(FlightRecorderTest, UsesTheRequestedGlBackEnd) {
-  for (const char* gl : {"egl", "osmesa", "auto"}) {
+  const std::string& no_egl = test::eglUnavailableReason();
+  for (const std::string gl : {"osmesa", "auto", "egl"}) {
+    if (gl == "egl" && !no_egl.empty()) continue;  // skipped below, after the rest is checked
     RenderConfig cfg = smallConfig();
     cfg.gl = gl;
     FlightRecorder rec(cfg, test::makeScene());
     rec.addSample(test::flightSample(0, cfg.fps));
     rec.finish();
-    // auto is EGL on this machine (surfaceless Mesa); it says why if it fell back.
-    EXPECT_STREQ(rec.backendName(), std::string(gl) == "osmesa" ? "osmesa" : "egl")
+    // auto is EGL where surfaceless Mesa works (this machine), else OSMesa saying why.
+    const bool expect_egl = gl == "egl" || (gl == "auto" && no_egl.empty());
+    EXPECT_STREQ(rec.backendName(), expect_egl ? "egl" : "osmesa")
         << gl << ": " << rec.fallbackReason();
+    if (gl == "auto") EXPECT_EQ(rec.fallbackReason(), no_egl);
     EXPECT_NE(rec.contextDescription().find("Core Profile"), std::string::npos);
   }
   RenderConfig cfg = smallConfig();
@@ -120,18 +125,52 @@ TEST(FlightRecorderTest, UsesTheRequestedGlBackEnd) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("'vulkan'"), std::string::npos) << e.what();
   }
+  if (!no_egl.empty()) GTEST_SKIP() << "osmesa and auto checked; no surfaceless EGL: " << no_egl;
+}
+
+/// The last of three frames of the test flight, rendered with `camera` and `msaa_samples` (0 =
+/// no antialiasing at all), read back from its PNG.
+Image lastFrame(const std::filesystem::path& dir, const std::string& camera, int msaa_samples) {
+  RenderConfig cfg = smallConfig();
+  cfg.camera = camera;
+  cfg.antialias = msaa_samples > 0;
+  cfg.msaa_samples = msaa_samples;
+  cfg.frames_dir = (dir / (camera + "-" + std::to_string(msaa_samples))).string();
+  FlightRecorder rec(cfg, test::makeScene());
+  for (int k = 0; k < 3; ++k) rec.addSample(test::flightSample(k, cfg.fps));
+  rec.finish();
+  EXPECT_EQ(rec.framesRendered(), 3) << camera;
+  EXPECT_EQ(rec.lastCamera().isOrthographic(), camera == "side-ortho") << camera;
+  return readPng((std::filesystem::path(cfg.frames_dir) / "frame_000002.png").string());
 }
 
 TEST(FlightRecorderTest, EveryCameraAndMsaaRender) {
-  for (const char* camera : {"chase", "side", "side-ortho", "fixed"}) {
-    RenderConfig cfg = smallConfig();
-    cfg.camera = camera;
-    cfg.msaa_samples = 4;
-    FlightRecorder rec(cfg, test::makeScene());
-    for (int k = 0; k < 3; ++k) rec.addSample(test::flightSample(k, cfg.fps));
-    rec.finish();
-    EXPECT_EQ(rec.framesRendered(), 3) << camera;
-    EXPECT_EQ(rec.lastCamera().isOrthographic(), std::string(camera) == "side-ortho");
+  test::TempDir dir("cameras");
+  const int pixels = 320 * 180;
+  std::vector<std::pair<std::string, Image>> msaa_frames;
+  for (const std::string camera : {"chase", "side", "side-ortho", "fixed"}) {
+    const Image msaa = lastFrame(dir.path, camera, 4);
+    const Image aliased = lastFrame(dir.path, camera, 0);
+    // A frame with content: most pixels are not black (sky, ground, backdrop).
+    const Image black{msaa.width_px, msaa.height_px, std::vector<std::uint8_t>(msaa.rgba.size())};
+    EXPECT_GT(compareImages(msaa, black, 0).pixels_over_tolerance, pixels / 2) << camera;
+    // MSAA is applied: it changes the frame, and only where it should, along the meshes' edges
+    // (the ground, sky and ribbons are antialiased in their shaders either way, and the HUD is
+    // drawn after the resolve): fewer than 2 % of the pixels (1152; the meshes' outlines at
+    // 320x180 are a few hundred pixels), more than 3 grey levels apart.
+    const ImageDifference d = compareImages(msaa, aliased, 3);
+    EXPECT_GT(d.pixels_over_tolerance, 0) << camera << ": MSAA changed no pixel";
+    EXPECT_LT(d.pixels_over_tolerance, pixels / 50) << camera << ": not the same view";
+    msaa_frames.emplace_back(camera, msaa);
+  }
+  // Each camera is its own view: any two frames differ in more than a tenth of their pixels.
+  for (size_t i = 0; i < msaa_frames.size(); ++i) {
+    for (size_t j = i + 1; j < msaa_frames.size(); ++j) {
+      EXPECT_GT(
+          compareImages(msaa_frames[i].second, msaa_frames[j].second, 3).pixels_over_tolerance,
+          pixels / 10)
+          << msaa_frames[i].first << " and " << msaa_frames[j].first;
+    }
   }
 }
 

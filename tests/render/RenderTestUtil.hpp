@@ -12,9 +12,25 @@
 #include <vector>
 
 #include "engine/SimSample.hpp"
+#include "render/EglContext.hpp"
 #include "render/SceneInfo.hpp"
 
 namespace slungsim::test {
+
+/// Empty when a surfaceless EGL context can be made on this machine, else why not (EglContext's
+/// message). Surfaceless EGL is not everywhere (no GLVND vendor, no Mesa EGL); tests of the EGL
+/// back end skip with this reason there, and `auto` is then OSMesa (RenderContext.hpp).
+inline const std::string& eglUnavailableReason() {
+  static const std::string reason = [] {
+    try {
+      const EglContext probe(8, 8);
+      return std::string();
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+  }();
+  return reason;
+}
 
 inline SimSample makeSample(double t_s, const Eigen::Vector3d& p_W, double alpha_rad,
                             double rod_length_m = 0.2) {

@@ -1,0 +1,107 @@
+// Every shipped world's summary metrics are pinned: the SHA-256 of the "metrics" block of its
+// summary.json as written by the binary built at commit 2daaa67 (main before this test existed).
+// PinnedTelemetryTest pins the samples; this pins what the metrics make of them (peaks and their
+// times, settling times, the values 1 s after a peak, efforts, the abrupt stops), which
+// telemetry bytes alone do not: a refactor of the metrics or of summaryJson that changes a
+// number fails here. A deliberate change updates the pin and says why in its commit; a new
+// world needs its pin (the test names it). The block holds no wall-clock or provenance field
+// (those are beside it: wall_time_s, real_time_factor, build, source; checked below). It is
+// dumped by nlohmann::json (keys sorted, doubles in round-trip form) and hashed by sha256sum.
+// Like the telemetry pin, the hashes are of the Release (GCC) build; a sanitizer build (clang)
+// may round differently, so it skips. Two worlds end less than 1.5 s after a peak, so their
+// "1 s after the peak" values are the 0.0 of a metric that never happened (a change that makes
+// those null changes these two pins and no other): free-swing (beta peak at 9.742 s of 10 s) and
+// hover-paper-literal (alpha, beta and swing peaks at 29.99 s, 29.17 s, 29.99 s of 30 s).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "CliTestSupport.hpp"
+
+namespace slungsim::testing {
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitizerBuild = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
+constexpr bool kSanitizerBuild = true;
+#else
+constexpr bool kSanitizerBuild = false;
+#endif
+#else
+constexpr bool kSanitizerBuild = false;
+#endif
+
+/// World name -> SHA-256 of its summary's metrics block (see the file comment).
+const std::map<std::string, std::string>& pinnedMetrics() {
+  static const std::map<std::string, std::string> pins = {
+      {"abrupt-stop", "f18e88e31dd12e689cde9d65b8c6d1f0255b45c74e7457fa38fbe7b3799f9cd8"},
+      {"abrupt-stop-no-feedback",
+       "36c3c17080576c0766c06415dd9560fe0cb7fd5b9b5aa4b2093b61d7e1f2d227"},
+      {"crosswind-hover", "fbdb98fdc7cd467c8f432669fa156828be36fa5c42767e0668f1c65a5ff9f126"},
+      {"drag-study", "14df25c1dc5a4f2f6bb34c63ad2514c13ac4e531ce419c39767a92c140575ca9"},
+      {"forward", "3bf64cdc160179ba96c7489a30f25219d30c6cab48080971ffe764043f6c9a23"},
+      {"free-swing", "4540fd08d254539158f51e00a0558d95517adf1646d6575e6b90c5c12966125a"},
+      {"hover", "dab0d2a46e29a2e324d14cd0b96b20c00e32af2669174669d698f13c37d85dae"},
+      {"hover-paper-literal", "813f9df6c379c2b314a79b9a8a3375d937e35d3571d9bd52c7392d47c9c44b44"},
+      {"long-cable-abrupt-stop",
+       "b4cd845f7ec6f3d4e737cb6f8f35dacbe40e83591846875498cb5a553a6a5f6d"},
+      {"long-cable-abrupt-stop-no-feedback",
+       "34faed38338c92bf35ff4f40aab617058f99c703b28ae5939d6ab760c061e022"},
+      {"outdoor-sawtooth", "93ed2d0f475b8ff55ccff791c32e754801725efbaf0afd0ac882c5c326d1373c"},
+      {"outdoor-sawtooth-no-feedback",
+       "f9788d5832d77dd6ba4f987b683327e81937e541dd0d0c09ff1ec5d6c0f54014"},
+      {"slack-cable-liftoff", "75ccee44cbcf7be77a1722e38626d27272f588a66dde8e4931f8e06101a993d8"},
+      {"x-frame-hover", "f2d4b69b96c2598edd27166a7f00d71f9ad10f1d399aff9ff9b55241488b7f9e"},
+  };
+  return pins;
+}
+
+/// The shipped worlds, by name (worlds/*.yaml).
+std::set<std::string> shippedWorldNames() {
+  std::set<std::string> names;
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(SLUNGSIM_SOURCE_DIR) + "/worlds")) {
+    if (e.path().extension() == ".yaml") names.insert(e.path().stem().string());
+  }
+  return names;
+}
+
+TEST(PinnedSummary, EveryShippedWorldWritesTheMetricsItWroteBefore) {
+  if (kSanitizerBuild) GTEST_SKIP() << "pinned for the Release build (see the file comment)";
+  TempDir root("pinned-summary");
+  const std::set<std::string> worlds = shippedWorldNames();
+  for (const auto& [name, unused] : pinnedMetrics()) {
+    EXPECT_EQ(worlds.count(name), 1u) << "a pin for " << name << ", which is no shipped world";
+  }
+  for (const std::string& name : worlds) {
+    const std::filesystem::path out = root.path / name;
+    const CliResult r = runCli("run " + world(name) + " --out " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << name << ": " << r.output;
+    const auto summary = nlohmann::json::parse(readFile(out / "summary.json"));
+    const nlohmann::json& metrics = summary.at("metrics");
+    for (const char* outside : {"wall_time_s", "real_time_factor", "build", "source"}) {
+      EXPECT_FALSE(metrics.contains(outside)) << name << ": " << outside << " in the metrics";
+    }
+    const std::filesystem::path dumped = out / "metrics.json";
+    std::ofstream(dumped) << metrics.dump();
+    const CliResult hash = runShell("sha256sum '" + dumped.string() + "'");
+    ASSERT_EQ(hash.exit_code, 0) << hash.output;
+    const auto pin = pinnedMetrics().find(name);
+    if (pin == pinnedMetrics().end()) {
+      ADD_FAILURE() << name << " has no pin; its metrics hash is " << hash.output.substr(0, 64);
+      continue;
+    }
+    EXPECT_EQ(hash.output.substr(0, 64), pin->second) << name << " changed its summary metrics:\n"
+                                                      << metrics.dump(1);
+  }
+}
+
+}  // namespace
+}  // namespace slungsim::testing
