@@ -174,7 +174,8 @@ inline std::set<pid_t> pidsWaitingForFlockOn(const std::filesystem::path& dir) {
   if (::stat(dir.c_str(), &st) != 0) return waiting;
   // A line: "3: -> FLOCK  ADVISORY  WRITE <pid> <major>:<minor>:<inode> 0 EOF".
   std::ifstream locks("/proc/locks");
-  const std::string inode = ":" + std::to_string(st.st_ino);
+  std::string inode = ":";  // appended: GCC 12 warns (-Wrestrict) on ":" + s
+  inode += std::to_string(st.st_ino);
   for (std::string line; std::getline(locks, line);) {
     std::istringstream words(line);
     std::string ordinal, arrow, kind, mode, access, device;

@@ -114,7 +114,9 @@ TEST(FlightRecorderTest, UsesTheRequestedGlBackEnd) {
     const bool expect_egl = gl == "egl" || (gl == "auto" && no_egl.empty());
     EXPECT_STREQ(rec.backendName(), expect_egl ? "egl" : "osmesa")
         << gl << ": " << rec.fallbackReason();
-    if (gl == "auto") EXPECT_EQ(rec.fallbackReason(), no_egl);
+    if (gl == "auto") {
+      EXPECT_EQ(rec.fallbackReason(), no_egl);
+    }
     EXPECT_NE(rec.contextDescription().find("Core Profile"), std::string::npos);
   }
   RenderConfig cfg = smallConfig();
@@ -128,14 +130,17 @@ TEST(FlightRecorderTest, UsesTheRequestedGlBackEnd) {
   if (!no_egl.empty()) GTEST_SKIP() << "osmesa and auto checked; no surfaceless EGL: " << no_egl;
 }
 
-/// The last of three frames of the test flight, rendered with `camera` and `msaa_samples` (0 =
-/// no antialiasing at all), read back from its PNG.
-Image lastFrame(const std::filesystem::path& dir, const std::string& camera, int msaa_samples) {
+/// The last of three frames of the test flight, rendered with `camera`, `antialias` and
+/// `msaa_samples` (0 with antialias = FXAA), read back from its PNG.
+Image lastFrame(const std::filesystem::path& dir, const std::string& camera, bool antialias,
+                int msaa_samples) {
   RenderConfig cfg = smallConfig();
   cfg.camera = camera;
-  cfg.antialias = msaa_samples > 0;
+  cfg.antialias = antialias;
   cfg.msaa_samples = msaa_samples;
-  cfg.frames_dir = (dir / (camera + "-" + std::to_string(msaa_samples))).string();
+  cfg.frames_dir =
+      (dir / (camera + "-" + std::to_string(antialias) + "-" + std::to_string(msaa_samples)))
+          .string();
   FlightRecorder rec(cfg, test::makeScene());
   for (int k = 0; k < 3; ++k) rec.addSample(test::flightSample(k, cfg.fps));
   rec.finish();
@@ -149,21 +154,24 @@ TEST(FlightRecorderTest, EveryCameraAndMsaaRender) {
   const int pixels = 320 * 180;
   std::vector<std::pair<std::string, Image>> msaa_frames;
   for (const std::string camera : {"chase", "side", "side-ortho", "fixed"}) {
-    const Image msaa = lastFrame(dir.path, camera, 4);
-    const Image aliased = lastFrame(dir.path, camera, 0);
+    const Image msaa = lastFrame(dir.path, camera, true, 4);
+    const Image aliased = lastFrame(dir.path, camera, false, 0);
+    const Image fxaa = lastFrame(dir.path, camera, true, 0);
     // A frame with content: most pixels are not black (sky, ground, backdrop).
     const Image black{msaa.width_px, msaa.height_px, std::vector<std::uint8_t>(msaa.rgba.size())};
     EXPECT_GT(compareImages(msaa, black, 0).pixels_over_tolerance, pixels / 2) << camera;
     // MSAA is applied: it changes the frame, and only where it should, along the meshes' edges
     // (the ground, sky and ribbons are antialiased in their shaders either way, and the HUD is
-    // drawn after the resolve): fewer than 2 % of the pixels (1152; the meshes' outlines at
-    // 320x180 are a few hundred pixels), more than 3 grey levels apart.
+    // drawn after the resolve): fewer than 2 % of the pixels (1152) more than 3 grey levels
+    // apart (measured: 136 to 457, by camera). And it is not the FXAA pass (214 to 1494 apart).
     const ImageDifference d = compareImages(msaa, aliased, 3);
     EXPECT_GT(d.pixels_over_tolerance, 0) << camera << ": MSAA changed no pixel";
     EXPECT_LT(d.pixels_over_tolerance, pixels / 50) << camera << ": not the same view";
+    EXPECT_GT(compareImages(msaa, fxaa, 3).pixels_over_tolerance, 0) << camera << ": FXAA's frame";
     msaa_frames.emplace_back(camera, msaa);
   }
-  // Each camera is its own view: any two frames differ in more than a tenth of their pixels.
+  // Each camera is its own view: any two frames differ in more than a tenth of their pixels
+  // (measured: 43 k to 57 k of 57.6 k).
   for (size_t i = 0; i < msaa_frames.size(); ++i) {
     for (size_t j = i + 1; j < msaa_frames.size(); ++j) {
       EXPECT_GT(
