@@ -254,7 +254,7 @@ TEST(Cli, ARodThatHitsAFatalStopExitsFourAndKeepsTelemetry) {
   expectOneRunStoppedAt(dir.path, "rod_limit_hit", 1);  // free-swing logs every tick
   const auto summary = nlohmann::json::parse(readFile(dir.path / "summary.json"));
   // The hinge has 0.285 rad to go at no more than 6 rad/s (gravity slows it): >= 47.5 ms; well
-  // before 2 s.
+  // before 2 s (measured: 0.056 s).
   const double t_end = summary["simulated_time_s"].get<double>();
   EXPECT_GE(t_end, (M_PI / 4 - 0.5) / 6.0);
   EXPECT_LT(t_end, 0.5);
