@@ -17,11 +17,20 @@ SlidingModeController::SlidingModeController(const PlantModel& plant, const Slid
   if (!(gains.max_tilt_rad > 0.0 && gains.max_tilt_rad < M_PI / 2)) {
     throw std::invalid_argument("controller.gains.max_tilt_rad must be in (0, pi/2)");
   }
+  if (!(gains.k_i_x_1_s3 >= 0.0 && gains.k_i_y_1_s3 >= 0.0)) {
+    throw std::invalid_argument("controller.gains.k_i_x_1_s3 and k_i_y_1_s3 must be >= 0");
+  }
+  if (!(gains.integral_limit_m_s2 > 0.0)) {
+    throw std::invalid_argument("controller.gains.integral_limit_m_s2 must be > 0");
+  }
 }
 
 void SlidingModeController::reset() {
   alpha_integral_rad_s_ = 0.0;
   beta_integral_rad_s_ = 0.0;
+  integral_x_ = integral_y_ = PositionIntegral{};
+  last_accel_W_.setZero();
+  last_integral_accel_W_.setZero();
   last_theta_d_rad_ = last_phi_d_rad_ = last_x_d_m_ = 0.0;
 }
 
@@ -51,10 +60,21 @@ Command SlidingModeController::update(const Observation& o, const Reference& ref
   // Horizontal laws produce desired accelerations in the world frame, then in the heading frame.
   const Eigen::Vector3d e = o.p_W - p_d;
   const Eigen::Vector3d e_dot = o.v_W - v_d;
-  const double theta1_W =
-      slidingModeAcceleration(e.x(), e_dot.x(), a_d.x(), k.k_x_m_s2, k.lambda_x_1_s);
-  const double phi1_W =
-      slidingModeAcceleration(e.y(), e_dot.y(), a_d.y(), k.k_y_m_s2, k.lambda_y_1_s);
+  double theta1_W = slidingModeAcceleration(e.x(), e_dot.x(), a_d.x(), k.k_x_m_s2, k.lambda_x_1_s);
+  double phi1_W = slidingModeAcceleration(e.y(), e_dot.y(), a_d.y(), k.k_y_m_s2, k.lambda_y_1_s);
+  // Integral action (off at k_i = 0: nothing is added, so the paper's law is bit-identical).
+  const double max_accel_m_s2 = g * std::tan(k.max_tilt_rad);
+  if (k.k_i_x_1_s3 != 0.0) {
+    last_integral_accel_W_.x() = integral_x_.step(e.x(), dt, k.k_i_x_1_s3, k.integral_limit_m_s2,
+                                                  last_accel_W_.x(), max_accel_m_s2);
+    theta1_W += last_integral_accel_W_.x();
+  }
+  if (k.k_i_y_1_s3 != 0.0) {
+    last_integral_accel_W_.y() = integral_y_.step(e.y(), dt, k.k_i_y_1_s3, k.integral_limit_m_s2,
+                                                  last_accel_W_.y(), max_accel_m_s2);
+    phi1_W += last_integral_accel_W_.y();
+  }
+  last_accel_W_ = {theta1_W, phi1_W};
   const HeadingXY a_H = toHeadingFrame(theta1_W, phi1_W, std::cos(psi), std::sin(psi));
   const double theta_d = desiredPitchFromAcceleration(a_H.forward, g, k.max_tilt_rad);
   const double phi_d = desiredRollFromAcceleration(a_H.left, theta_d, g, k.max_tilt_rad);
@@ -90,6 +110,10 @@ void registerSlidingModeController(ControllerRegistry& registry) {
       {"k_tau_Nm", d.k_tau_Nm, "pitch torque gain (Table 1)"},
       {"lambda_theta_1_s", d.lambda_theta_1_s, "pitch surface slope (paper: 1)"},
       {"k_alpha_m_s_rad", d.k_alpha_m_s_rad, "alpha feedback gain (0 = without feedback)"},
+      {"k_i_x_1_s3", d.k_i_x_1_s3,
+       "integral gain on x - x_d (not in the paper; 0 = the paper's law)"},
+      {"k_i_y_1_s3", d.k_i_y_1_s3, "integral gain on y - y_d (not in the paper)"},
+      {"integral_limit_m_s2", d.integral_limit_m_s2, "anti-windup bound on |k_i * integral|"},
       {"k_y_m_s2", d.k_y_m_s2, "lateral gain"},
       {"lambda_y_1_s", d.lambda_y_1_s, "lateral surface slope"},
       {"k_tau_roll_Nm", d.k_tau_roll_Nm, "roll torque gain"},
@@ -104,6 +128,10 @@ void registerSlidingModeController(ControllerRegistry& registry) {
       {"lambda_y_1_s", 1.0},     {"lambda_z_1_s", 1.0},
   };
   entry.presets["no-alpha-feedback"] = {{"k_alpha_m_s_rad", 0.0}, {"k_beta_m_s_rad", 0.0}};
+  // The paper's law plus integral action on the horizontal position (README, Controllers):
+  // k_i = 0.2 1/s^3 puts the linearised x loop s^3 + (k_x + 1) s^2 + k_x lambda_x s + k_i at its
+  // best slowest pole (-0.28 +- 0.27j 1/s for the Table 1 k_x = 0.89, lambda_x = 1).
+  entry.presets["position-integral"] = {{"k_i_x_1_s3", 0.2}, {"k_i_y_1_s3", 0.2}};
   entry.make = [](const PlantModel& plant, const GainValues& v) -> std::unique_ptr<Controller> {
     SlidingModeGains g;
     g.k_z_N = v.at("k_z_N");
@@ -114,6 +142,9 @@ void registerSlidingModeController(ControllerRegistry& registry) {
     g.k_tau_Nm = v.at("k_tau_Nm");
     g.lambda_theta_1_s = v.at("lambda_theta_1_s");
     g.k_alpha_m_s_rad = v.at("k_alpha_m_s_rad");
+    g.k_i_x_1_s3 = v.at("k_i_x_1_s3");
+    g.k_i_y_1_s3 = v.at("k_i_y_1_s3");
+    g.integral_limit_m_s2 = v.at("integral_limit_m_s2");
     g.k_y_m_s2 = v.at("k_y_m_s2");
     g.lambda_y_1_s = v.at("lambda_y_1_s");
     g.k_tau_roll_Nm = v.at("k_tau_roll_Nm");
@@ -126,6 +157,8 @@ void registerSlidingModeController(ControllerRegistry& registry) {
   };
   entry.restrict({"max_tilt_rad"}, GainDomain::open(0.0, M_PI / 2));
   entry.restrict({"vertical_rate_scaled_by_mass"}, GainDomain::zeroOrOne());
+  entry.restrict({"k_i_x_1_s3", "k_i_y_1_s3"}, GainDomain::nonNegative());
+  entry.restrict({"integral_limit_m_s2"}, GainDomain::positive());
   registry.add(std::move(entry));
 }
 

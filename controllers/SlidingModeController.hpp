@@ -5,8 +5,11 @@
 //   x_d = x_ref + k_alpha * int(alpha), xdot_d = vx_ref + k_alpha * alpha,
 //   xddot_d = ax_ref + k_alpha * alphadot.
 // The lateral (y, roll) axis uses the same structure (with beta feedback), yaw a PD.
+// Optional integral action on the horizontal position error (k_i_x, k_i_y; 0 by default, which is
+// the paper's law exactly): theta1 -= k_i sum((x - x_d) dt), with anti-windup (PositionIntegral).
 
 #include "controllers/Controller.hpp"
+#include "controllers/SlidingModeLaws.hpp"
 
 namespace slungsim {
 
@@ -24,6 +27,10 @@ struct SlidingModeGains {
   double k_tau_Nm = 1.53;          ///< Table 1
   double lambda_theta_1_s = 20.0;  ///< fast attitude surface (MODEL.md); paper-literal: 1
   double k_alpha_m_s_rad = 1.0;    ///< alpha feedback gain; 0 = "without alpha feedback"
+  // Integral action on e = p - p_d (world x and y), not in the paper; 0 = the paper's law.
+  double k_i_x_1_s3 = 0.0;
+  double k_i_y_1_s3 = 0.0;
+  double integral_limit_m_s2 = 9.81;  ///< anti-windup: |k_i I| <= this (g tan(pi/4))
   // Lateral, same structure (not in the paper, which flies in x-z only).
   double k_y_m_s2 = 0.89;
   double lambda_y_1_s = 1.0;
@@ -52,6 +59,9 @@ class SlidingModeController final : public Controller {
   double lastDesiredRoll_rad() const { return last_phi_d_rad_; }
   /// The alpha-augmented longitudinal target x_d at the last update.
   double lastDesiredX_m() const { return last_x_d_m_; }
+  /// The integral terms -k_i I (world x, y) at the last update [m/s^2]; 0 without integral action.
+  double lastIntegralAccelX_m_s2() const { return last_integral_accel_W_.x(); }
+  double lastIntegralAccelY_m_s2() const { return last_integral_accel_W_.y(); }
 
  private:
   PlantModel plant_;
@@ -59,6 +69,9 @@ class SlidingModeController final : public Controller {
   // State (cleared by reset()).
   double alpha_integral_rad_s_ = 0.0;
   double beta_integral_rad_s_ = 0.0;
+  PositionIntegral integral_x_, integral_y_;
+  Eigen::Vector2d last_accel_W_ = Eigen::Vector2d::Zero();  ///< desired (theta1, phi1), world
+  Eigen::Vector2d last_integral_accel_W_ = Eigen::Vector2d::Zero();
   double last_theta_d_rad_ = 0.0, last_phi_d_rad_ = 0.0, last_x_d_m_ = 0.0;
 };
 

@@ -26,6 +26,21 @@ double slidingModeAcceleration(double e_m, double e_rate_m_s, double a_ref_m_s2,
   return -k_m_s2 * std::atan(s) + a_ref_m_s2 - e_rate_m_s;
 }
 
+double PositionIntegral::step(double e_m, double dt_s, double k_i_1_s3, double limit_m_s2,
+                              double last_accel_m_s2, double max_accel_m_s2) {
+  if (k_i_1_s3 == 0.0) return 0.0;
+  // The step pushes the term -k_i I toward -k_i e: skip it while the last demand was already
+  // clamped in that direction (it could not be flown; integrating would only wind up).
+  const double push = -k_i_1_s3 * e_m;
+  const bool clamped_that_way = (push > 0.0 && last_accel_m_s2 > max_accel_m_s2) ||
+                                (push < 0.0 && last_accel_m_s2 < -max_accel_m_s2);
+  if (!clamped_that_way) {
+    const double bound_m_s = limit_m_s2 / std::abs(k_i_1_s3);
+    integral_m_s = std::clamp(integral_m_s + e_m * dt_s, -bound_m_s, bound_m_s);
+  }
+  return -k_i_1_s3 * integral_m_s;
+}
+
 double desiredPitchFromAcceleration(double a_forward_m_s2, double g_m_s2, double max_tilt_rad) {
   return std::clamp(std::atan(a_forward_m_s2 / g_m_s2), -max_tilt_rad, max_tilt_rad);
 }

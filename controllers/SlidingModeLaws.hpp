@@ -8,6 +8,7 @@
 //   Horizontal (paper 2.4):   S_x = e_xdot + lambda_x e_x,
 //                             theta1 = -k_x atan(S_x) + xddot_d - e_xdot, theta_d = atan(theta1/g).
 //   Attitude:                 tau = -k_tau atan(thetadot + lambda_theta (theta - theta_d)).
+//   Integral (not in paper):  theta1 -= k_i I, I = sum of e dt (anti-windup: PositionIntegral).
 // The lateral (y, roll) axis uses the same structure (not in the paper, which flies in x-z only).
 
 #include "controllers/Attitude.hpp"
@@ -54,6 +55,24 @@ double desiredPitchFromAcceleration(double a_forward_m_s2, double g_m_s2, double
 /// clamped to +-max_tilt. `pitch_rad` is the pitch used for the projection.
 double desiredRollFromAcceleration(double a_left_m_s2, double pitch_rad, double g_m_s2,
                                    double max_tilt_rad);
+
+/// Integral action on one horizontal axis's position error (not in the paper, which has none:
+/// docs/MODEL.md; the variant a reader adds to hold a steady wind). The term -k_i I, I = sum of
+/// e dt, is added to the axis' desired acceleration theta1. Anti-windup, two ways:
+///  - the term is bounded: |k_i I| <= limit (I is clamped to +-limit / k_i), so after a long
+///    saturation it unwinds from the bound, not from an arbitrarily large sum;
+///  - conditional integration: no step is added while the previous desired acceleration was
+///    beyond the tilt clamp (g tan(max_tilt)) in the direction the step would push further.
+/// With k_i = 0 the term is exactly 0 and the law is the paper's.
+struct PositionIntegral {
+  double integral_m_s = 0.0;  ///< I [m s]
+
+  /// Adds e dt to I (subject to the anti-windup rules above) and returns the term -k_i I [m/s^2].
+  /// `last_accel_m_s2`: the axis' desired acceleration at the previous update;
+  /// `max_accel_m_s2`: the acceleration the tilt clamp allows (g tan(max_tilt)).
+  double step(double e_m, double dt_s, double k_i_1_s3, double limit_m_s2, double last_accel_m_s2,
+              double max_accel_m_s2);
+};
 
 /// Tilt -> torque half: tau = -k_tau atan(angle_rate + lambda (angle - angle_d)).
 double slidingModeAttitudeTorque(double angle_rad, double angle_rate_rad_s, double angle_d_rad,
