@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
+#include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "engine/Telemetry.hpp"
 #include "figures/GnuplotFigure.hpp"
@@ -34,18 +38,24 @@ Scenario scenarioFor(const ReproductionCase& c, const std::string& path,
     }
     sc.controller = ControllerChoice{c.controller, c.preset, kept};
   }
-  auto& sim = sc.setup.sim;
-  if (sim.duration_s > options.max_duration_s) {
-    const double hz = sim.rates.physics_rate_hz;
-    sim.duration_s = std::floor(options.max_duration_s * hz) / hz;
-  }
   return sc;
 }
 
-CaseOutcome outcomeOf(const ReproductionCase& c, const Scenario& sc, const RunOutput& out,
-                      const std::string& run_dir) {
+/// At most max_duration_s (rounded down to a physics tick).
+void cutHorizon(Scenario& sc, double max_duration_s) {
+  auto& sim = sc.setup.sim;
+  if (sim.duration_s > max_duration_s) {
+    const double hz = sim.rates.physics_rate_hz;
+    sim.duration_s = std::floor(max_duration_s * hz) / hz;
+  }
+}
+
+CaseOutcome outcomeOf(const ReproductionCase& c, const Scenario& sc, double world_duration_s,
+                      const RunOutput& out, const std::string& run_dir) {
   CaseOutcome o;
   o.spec = c;
+  o.world_duration_s = world_duration_s;
+  o.horizon_cut = sc.setup.sim.duration_s < world_duration_s;
   o.ran = true;
   o.run_dir = run_dir;
   o.controller =
@@ -108,6 +118,8 @@ std::string_view toString(Verdict v) {
       return "disagrees";
     case Verdict::NotMeasured:
       return "not measured";
+    case Verdict::NotJudged:
+      return "not judged (run cut)";
     case Verdict::Info:
       return "for comparison";
   }
@@ -151,6 +163,8 @@ std::vector<ReproductionCase> Reproduction::paperCases() {
       {"outdoor-sm", "Table 2", "outdoor-sawtooth", "", "", "sliding-mode, α feedback, wind", true},
       {"outdoor-no-feedback", "Table 2", "outdoor-sawtooth-no-feedback", "", "",
        "sliding-mode, no α feedback, wind", true},
+      {"outdoor-sm-integral", "Table 2 (variant)", "outdoor-sawtooth", "sliding-mode",
+       "position-integral", "sliding-mode + integral on position, α feedback, wind", true},
   };
 }
 
@@ -179,7 +193,7 @@ const std::vector<FigureSpec>& figureSpecs() {
        {"hover-sm", "hover-c37", "hover-pid", "hover-lqr", "hover-lqr-no-alpha"}},
       {"table2-outdoor.png",
        "Table 2 outdoor case - sawtooth in wind and gusts",
-       {"outdoor-sm", "outdoor-no-feedback"}},
+       {"outdoor-sm", "outdoor-no-feedback", "outdoor-sm-integral"}},
   };
   return specs;
 }
@@ -205,6 +219,37 @@ void drawFigures(ReproductionResult& result, const fs::path& out,
   }
 }
 
+/// One case to run: its spec, and its scenario (or why it is skipped).
+struct PlannedCase {
+  ReproductionCase spec;
+  std::string skip_reason;
+  Scenario scenario;
+  double world_duration_s = 0.0;
+};
+
+/// The selected cases in run order, loaded (a bad override or world throws here, before any run).
+std::vector<PlannedCase> planCases(const ReproductionOptions& opt, const std::string& worlds) {
+  std::vector<PlannedCase> plan;
+  for (const ReproductionCase& c : Reproduction::paperCases()) {
+    if (!opt.only_cases.empty() &&
+        std::find(opt.only_cases.begin(), opt.only_cases.end(), c.id) == opt.only_cases.end()) {
+      continue;
+    }
+    PlannedCase p{c, "", {}, 0.0};
+    const std::string path = (fs::path(worlds) / (c.world + ".yaml")).string();
+    if (!fs::exists(path)) {
+      if (!c.optional) throw std::invalid_argument("reproduce: world file missing: " + path);
+      p.skip_reason = "worlds/" + c.world + ".yaml is not present";
+    } else {
+      p.scenario = scenarioFor(c, path, opt);
+      p.world_duration_s = p.scenario.setup.sim.duration_s;
+      cutHorizon(p.scenario, opt.max_duration_s);
+    }
+    plan.push_back(std::move(p));
+  }
+  return plan;
+}
+
 }  // namespace
 
 ReproductionResult Reproduction::run(const ReproductionOptions& opt) {
@@ -212,43 +257,68 @@ ReproductionResult Reproduction::run(const ReproductionOptions& opt) {
   if (!(opt.max_duration_s > 0)) {
     throw std::invalid_argument("reproduce: max_duration_s must be > 0");
   }
+  if (opt.jobs < 1) throw std::invalid_argument("reproduce: jobs must be >= 1");
   const std::string worlds = opt.worlds_dir.empty() ? SLUNGSIM_WORLDS_DIR : opt.worlds_dir;
+  std::mutex say_mutex;
   auto say = [&](const std::string& line) {
+    const std::lock_guard<std::mutex> lock(say_mutex);
     if (opt.progress) opt.progress(line);
   };
   const fs::path out(opt.out_dir);
   fs::create_directories(out / "runs");
 
-  ReproductionResult result;
-  for (const ReproductionCase& c : paperCases()) {
-    if (!opt.only_cases.empty() &&
-        std::find(opt.only_cases.begin(), opt.only_cases.end(), c.id) == opt.only_cases.end()) {
-      continue;
+  // Run the cases, `jobs` at a time; each slot is filled by exactly one worker.
+  const std::vector<PlannedCase> plan = planCases(opt, worlds);
+  std::vector<std::optional<CaseOutcome>> slots(plan.size());
+  std::vector<std::exception_ptr> errors(plan.size());
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i = next++; i < plan.size(); i = next++) {
+      const PlannedCase& p = plan[i];
+      if (opt.stop_requested && opt.stop_requested->load()) return;
+      try {
+        if (!p.skip_reason.empty()) {
+          CaseOutcome skipped;
+          skipped.spec = p.spec;
+          skipped.skip_reason = p.skip_reason;
+          say("skip " + p.spec.id + " (" + p.skip_reason + ")");
+          slots[i] = std::move(skipped);
+          continue;
+        }
+        const std::string run_dir = (out / "runs" / p.spec.id).string();
+        RunOptions ro;
+        ro.out_dir = run_dir;
+        ro.stop_requested = opt.stop_requested;
+        const RunOutput run = runScenario(p.scenario, ro);
+        slots[i] = outcomeOf(p.spec, p.scenario, p.world_duration_s, run, run_dir);
+        say("ran " + p.spec.id + ": " + slots[i]->status + ", " + sec(run.result.t_end_s) + " in " +
+            sec(run.result.wall_time_s));
+      } catch (...) {
+        errors[i] = std::current_exception();
+        next = plan.size();  // start no further case
+      }
     }
-    if (opt.stop_requested && opt.stop_requested->load()) {
+  };
+  if (opt.jobs == 1) {
+    work();
+  } else {
+    std::vector<std::thread> workers;
+    for (int j = 0; j < std::min<int>(opt.jobs, static_cast<int>(plan.size())); ++j) {
+      workers.emplace_back(work);
+    }
+    for (std::thread& w : workers) w.join();
+  }
+  // In run order, as a sequential run would report: the first error, or up to the first
+  // interrupted (or never started) case.
+  ReproductionResult result;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    if (errors[i]) std::rethrow_exception(errors[i]);
+    if (!slots[i]) {
       result.interrupted = true;
       break;
     }
-    const std::string path = (fs::path(worlds) / (c.world + ".yaml")).string();
-    if (!fs::exists(path)) {
-      if (!c.optional) throw std::invalid_argument("reproduce: world file missing: " + path);
-      CaseOutcome skipped;
-      skipped.spec = c;
-      skipped.skip_reason = "worlds/" + c.world + ".yaml is not present";
-      say("skip " + c.id + " (" + skipped.skip_reason + ")");
-      result.cases.push_back(skipped);
-      continue;
-    }
-    const Scenario sc = scenarioFor(c, path, opt);
-    const std::string run_dir = (out / "runs" / c.id).string();
-    RunOptions ro;
-    ro.out_dir = run_dir;
-    ro.stop_requested = opt.stop_requested;
-    const RunOutput run = runScenario(sc, ro);
-    result.cases.push_back(outcomeOf(c, sc, run, run_dir));
-    say("ran " + c.id + ": " + result.cases.back().status + ", " + sec(run.result.t_end_s) +
-        " in " + sec(run.result.wall_time_s));
-    if (run.result.status == RunStatus::Interrupted) {
+    result.cases.push_back(std::move(*slots[i]));
+    if (result.cases.back().status == toString(RunStatus::Interrupted)) {
       result.interrupted = true;
       break;
     }

@@ -21,8 +21,12 @@ namespace slungsim {
 
 struct ReproductionOptions {
   std::string out_dir;  ///< required
-  /// Caps every case's simulated duration (CI: `--quick`); inf = the worlds' own durations.
+  /// Caps every case's simulated duration (`--max-duration`); inf = the worlds' own durations.
+  /// Every claim reads its runs to their end (the swing envelope and the position error at the
+  /// end, the settling after a stop), so a claim that reads a cut run is "not judged".
   double max_duration_s = std::numeric_limits<double>::infinity();
+  /// Cases run at once (threads); the results, files and report do not depend on it.
+  int jobs = 1;
   /// "key.path=value" overrides applied to every case. controller.gains.* keys are kept only
   /// for the cases whose controller has that gain (a case that switches the controller drops
   /// the others).
@@ -54,6 +58,8 @@ struct CaseOutcome {
   std::string status;      ///< RunStatus text
   std::string message;
   double t_end_s = 0.0;
+  double world_duration_s = 0.0;  ///< the world's own duration
+  bool horizon_cut = false;       ///< run shorter than its world (max_duration_s)
   Metrics metrics;
   double alpha_final_envelope_rad = 0.0;  ///< max |alpha| over the last 2 s of the run
   double hinge_peak_rad = 0.0;            ///< max |hinge angle| (against the rod stop)
@@ -69,7 +75,8 @@ struct CaseOutcome {
   GainValues gains;  ///< the controller's effective gains (defaults, preset, explicit)
 };
 
-enum class Verdict { Agrees, Partly, Disagrees, NotMeasured, Info };
+/// NotJudged: measured, but on a run cut shorter than its world, which the verdict would misread.
+enum class Verdict { Agrees, Partly, Disagrees, NotMeasured, NotJudged, Info };
 std::string_view toString(Verdict verdict);
 
 struct ClaimOutcome {
@@ -96,6 +103,8 @@ struct ReproductionResult {
 
 class Reproduction {
  public:
+  /// `slungsim reproduce --quick` (CI): the same runs, so the same verdicts, this many at a time.
+  static constexpr int kQuickJobs = 2;
   /// Every case, in run order.
   static std::vector<ReproductionCase> paperCases();
   /// Runs the cases and writes DIR. Throws std::invalid_argument (bad options, bad overrides:

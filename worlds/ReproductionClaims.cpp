@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "worlds/ReproductionSupport.hpp"
 
@@ -90,9 +91,13 @@ ClaimOutcome fig4cNoFeedback(ClaimOutcome c, const ReproductionResult& r) {
                  (fb ? " (with feedback: " + rad(fb->alpha_after_peak_rad) + ")" : "") +
                  "; max |α| over the last " + sec(kEnvelopeWindow_s) + " " +
                  rad(nf->alpha_final_envelope_rad) + " = " + num(ratio, 2) + " × the peak";
-    if (ratio >= kGrowsRatio || lostControl(*nf)) {
+    if (lostControl(*nf)) {
       c.verdict = Verdict::Agrees;
-      c.why = "the swing grows after the stop";
+      c.why = "without α feedback the swing takes the vehicle over: " + lostText(*nf);
+    } else if (ratio >= kGrowsRatio) {
+      c.verdict = Verdict::Agrees;
+      c.why = "the swing grows after the stop: its envelope at the end is " + num(ratio, 2) +
+              " × the post-stop peak (grows: at least " + num(kGrowsRatio, 1) + " ×)";
     } else if (ratio >= kPersistsRatio) {
       c.verdict = Verdict::Partly;
       c.why =
@@ -162,6 +167,46 @@ ClaimOutcome fig5Comparison37(ClaimOutcome c, const ReproductionResult& r) {
   }
 }
 
+/// The variant a reader tries next on the outdoor case: the same law with integral action on
+/// position (preset position-integral), judged on the same claim, and what it explains.
+void outdoorIntegralVariant(ClaimOutcome& c, const ReproductionResult& r) {
+  const CaseOutcome* lit = r.caseById("outdoor-sm");
+  const CaseOutcome* in = r.caseById("outdoor-sm-integral");
+  const StopResponse* si = firstStop(in);
+  if (!si || !lit || !lit->ran) return;
+  const ClaimOutcome variant = oneSecondClaim(c, r, "outdoor-sm-integral");
+  c.numbers["integral.final_position_error_m"] = in->final_position_error_m;
+  c.numbers["integral.alpha_1s_after_peak_rad"] = si->alpha_after_peak_rad;
+  c.numbers["integral.tracking_error_rms_m"] = in->metrics.tracking_error_rms_m;
+  c.measured += "; " + in->controller + " (the same law with integral action on position, k_i = " +
+                num(gainOr(in->gains, "k_i_x_1_s3", NAN), 2) + " 1/s³): final position error " +
+                metres(in->final_position_error_m) + " (" + metres(lit->final_position_error_m) +
+                " without), tracking RMS " + metres(in->metrics.tracking_error_rms_m) + " (" +
+                metres(lit->metrics.tracking_error_rms_m) + "), swing peak after the stop " +
+                rad(si->peak_alpha_rad) + ", |α| 1 s after the peak " +
+                rad(si->alpha_after_peak_rad);
+  const bool removes_drift = in->final_position_error_m < 0.1 * lit->final_position_error_m;
+  c.why +=
+      ". With integral action on position, in the same wind and gusts, the final position "
+      "error is " +
+      metres(in->final_position_error_m) + " against " + metres(lit->final_position_error_m) +
+      " and the largest " + metres(in->metrics.tracking_error_max_m) +
+      " (on the ramps into "
+      "the headwind) against " +
+      metres(lit->metrics.tracking_error_max_m) +
+      (removes_drift ? ": the drift is the published law's missing integral action, not the α "
+                       "feedback"
+                     : ": integral action does not remove the drift");
+  if (lostControl(*in)) {
+    c.why += "; by the report's rule (final error above " + metres(kLost_m) +
+             ") that run has still not held its reference at the end, so the 1 s claim is not "
+             "judged on it either";
+  } else {
+    c.why += "; judged on that run the claim reads \"" + std::string(toString(variant.verdict)) +
+             "\": " + variant.why;
+  }
+}
+
 ClaimOutcome table2Outdoor(ClaimOutcome c, const ReproductionResult& r) {
   c = oneSecondClaim(c, r, "outdoor-sm");
   const StopResponse* nf = firstStop(r.caseById("outdoor-no-feedback"));
@@ -170,6 +215,7 @@ ClaimOutcome table2Outdoor(ClaimOutcome c, const ReproductionResult& r) {
     c.measured += "; without α feedback: swing peak " + rad(nf->peak_alpha_rad) +
                   ", |α| 1 s after the peak " + rad(nf->alpha_after_peak_rad);
   }
+  if (c.verdict != Verdict::NotMeasured) outdoorIntegralVariant(c, r);
   return c;
 }
 
@@ -235,6 +281,28 @@ ClaimOutcome hoverAllControllers(ClaimOutcome c, const ReproductionResult& r) {
   }
 }
 
+/// Every verdict reads its runs to their end (the swing envelope over the last seconds, the final
+/// position error, the settling after a stop, whether control was lost), so a run cut shorter
+/// than its world would be misread: a claim that reads one keeps its numbers but is not judged.
+ClaimOutcome judgedOnWholeRuns(ClaimOutcome c, const ReproductionResult& r,
+                               const std::vector<std::string>& cases) {
+  if (c.verdict == Verdict::NotMeasured) return c;
+  std::string cut;
+  for (const std::string& id : cases) {
+    const CaseOutcome* k = r.caseById(id);
+    if (k && k->ran && k->horizon_cut) {
+      cut += (cut.empty() ? "" : ", ") + id + " ran " + sec(k->t_end_s) + " of its " +
+             sec(k->world_duration_s);
+    }
+  }
+  if (cut.empty()) return c;
+  c.verdict = Verdict::NotJudged;
+  c.why = "not judged: " + cut +
+          " (--max-duration), and the verdict reads the flight to its end (the swing and the "
+          "position error at the end, the settling after the stop)";
+  return c;
+}
+
 /// A claim of the paper: what it says (the report's words), and how it is measured.
 struct ClaimSpec {
   const char* id;
@@ -242,47 +310,78 @@ struct ClaimSpec {
   const char* paper_says;
   Verdict initial;
   ClaimOutcome (*measure)(ClaimOutcome claim, const ReproductionResult& r);
+  std::vector<std::string> cases;  ///< the cases it reads
 };
 
 // The claims, in report order.
 const ClaimSpec kClaims[] = {
-    {"fig2-hover", "Fig. 2",
+    {"fig2-hover",
+     "Fig. 2",
      "\"The angular position of the quadcopter θ and slung-mass angular position α reduce "
      "oscillations until they converge to almost zero.\"",
-     Verdict::NotMeasured, fig2Hover},
-    {"fig2-paper-literal", "Fig. 2, Table 1",
+     Verdict::NotMeasured,
+     fig2Hover,
+     {"hover-sm"}},
+    {"fig2-paper-literal",
+     "Fig. 2, Table 1",
      "The same hover with the laws as printed: Table 1 gains, every sliding surface of "
      "slope 1 (preset paper-literal)",
-     Verdict::NotMeasured, fig2PaperLiteral},
-    {"fig3-forward", "Fig. 3",
+     Verdict::NotMeasured,
+     fig2PaperLiteral,
+     {"hover-sm-literal"}},
+    {"fig3-forward",
+     "Fig. 3",
      "\"In this case, the performance of the simulations are similar to the hover flight "
      "simulations.\"",
-     Verdict::NotMeasured, fig3Forward},
-    {"fig4b-feedback", "Fig. 4b",
+     Verdict::NotMeasured,
+     fig3Forward,
+     {"forward-sm"}},
+    {"fig4b-feedback",
+     "Fig. 4b",
      "\"Applying α angle feedback, the oscillations are reduced in a bounded small "
      "region.\"",
-     Verdict::NotMeasured, fig4bFeedback},
-    {"abstract-1s", "Abstract, Sec. 5 (outdoor); simulated here on Fig. 4b",
+     Verdict::NotMeasured,
+     fig4bFeedback,
+     {"abrupt-stop-sm"}},
+    {"abstract-1s",
+     "Abstract, Sec. 5 (outdoor); simulated here on Fig. 4b",
      "\"In the case of α angle feedback the oscillations were reduced from 0.4 rads to almost "
      "0 in 1 s.\"",
-     Verdict::NotMeasured, abstractOneSecond},
-    {"fig4c-no-feedback", "Fig. 4c, Sec. 3.4",
-     "Without α feedback \"the oscillations increasing quickly\"", Verdict::NotMeasured,
-     fig4cNoFeedback},
-    {"fig5-comparison-37", "Fig. 5",
+     Verdict::NotMeasured,
+     abstractOneSecond,
+     {"abrupt-stop-sm"}},
+    {"fig4c-no-feedback",
+     "Fig. 4c, Sec. 3.4",
+     "Without α feedback \"the oscillations increasing quickly\"",
+     Verdict::NotMeasured,
+     fig4cNoFeedback,
+     {"abrupt-stop-no-feedback", "abrupt-stop-sm"}},
+    {"fig5-comparison-37",
+     "Fig. 5",
      "\"Figure 5 shows the α angle overshot and the simulation fails when the "
      "velocity reference changes abruptly with a sawtooth velocity input.\"",
-     Verdict::NotMeasured, fig5Comparison37},
-    {"table2-outdoor", "Table 2, Figs. 8-9",
+     Verdict::NotMeasured,
+     fig5Comparison37,
+     {"sawtooth-c37", "sawtooth-c37-literal", "abrupt-stop-sm"}},
+    {"table2-outdoor",
+     "Table 2, Figs. 8-9",
      "Outdoors (wind 10 m/s from the East, gusts 20 m/s), with α feedback the oscillation "
      "falls \"from 0.4 rads to almost 0 in 1 s\"; without it the oscillation persists",
-     Verdict::NotMeasured, table2Outdoor},
-    {"baselines-abrupt-stop", "not in the paper",
-     "PID cascade and LQR (with and without α) on the same abrupt stop", Verdict::Info,
-     baselinesAbruptStop},
-    {"hover-all-controllers", "not in the paper",
-     "Every controller stabilises hover from the paper's initial condition", Verdict::NotMeasured,
-     hoverAllControllers},
+     Verdict::NotMeasured,
+     table2Outdoor,
+     {"outdoor-sm", "outdoor-no-feedback", "outdoor-sm-integral"}},
+    {"baselines-abrupt-stop",
+     "not in the paper",
+     "PID cascade and LQR (with and without α) on the same abrupt stop",
+     Verdict::Info,
+     baselinesAbruptStop,
+     {"abrupt-stop-sm", "abrupt-stop-pid", "abrupt-stop-lqr", "abrupt-stop-lqr-no-alpha"}},
+    {"hover-all-controllers",
+     "not in the paper",
+     "Every controller stabilises hover from the paper's initial condition",
+     Verdict::NotMeasured,
+     hoverAllControllers,
+     {"hover-sm", "hover-c37", "hover-pid", "hover-lqr", "hover-lqr-no-alpha"}},
 };
 
 }  // namespace
@@ -290,8 +389,9 @@ const ClaimSpec kClaims[] = {
 std::vector<ClaimOutcome> buildClaims(const ReproductionResult& r) {
   std::vector<ClaimOutcome> claims;
   for (const ClaimSpec& spec : kClaims) {
-    claims.push_back(
-        spec.measure({spec.id, spec.paper_ref, spec.paper_says, "", spec.initial, "", {}}, r));
+    claims.push_back(judgedOnWholeRuns(
+        spec.measure({spec.id, spec.paper_ref, spec.paper_says, "", spec.initial, "", {}}, r), r,
+        spec.cases));
   }
   return claims;
 }

@@ -1,5 +1,6 @@
-// `reproduce` on a shortened horizon: it writes the report and valid PNG figures, and the
-// report's numbers come from the runs (changing a parameter changes the reported number).
+// `reproduce`: quick mode judges every claim as the full run does, a cut run is never judged, the
+// report writes valid PNG figures, and its numbers come from the runs (a changed parameter changes
+// the reported number).
 
 #include "worlds/Reproduction.hpp"
 
@@ -17,7 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kQuick_s = 18.0;  // the abrupt stop is at 15 s in the shipped worlds
+// The abrupt stop (15 s) and the "1 s after its peak" window fit in 18 s; the claims on such cut
+// runs are not judged, but their numbers are reported.
+constexpr double kCut_s = 18.0;
 
 fs::path tempDir(const std::string& tag) {
   const fs::path d =
@@ -45,17 +48,38 @@ std::string threeDecimals(double v) {
   return buf;
 }
 
-TEST(Reproduction, GivenQuickModeWhenRunThenReportFiguresAndRunFoldersExist) {
-  // GIVEN quick mode into a fresh folder
+/// The full reproduction (every case to its world's end, one at a time, no figures), run once
+/// for the tests that compare against it. It costs ~2.5 s of CPU (17 + 1 runs of 20-45 s at
+/// ~120x real time), so the suite can afford it beside the quick run: no cheaper stand-in needed.
+class ReproductionVerdicts : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    ReproductionOptions o;
+    o.out_dir = tempDir("full").string();
+    o.draw_figures = false;
+    full_ = new ReproductionResult(Reproduction::run(o));
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(fs::path(full_->report_path).parent_path());
+    delete full_;
+    full_ = nullptr;
+  }
+  static const ReproductionResult& full() { return *full_; }
+
+ private:
+  static inline ReproductionResult* full_ = nullptr;
+};
+
+TEST_F(ReproductionVerdicts, GivenQuickModeWhenRunThenEveryClaimHasTheFullRunsVerdictAndNumbers) {
+  // GIVEN quick mode (as `reproduce --quick` sets it) into a fresh folder
   ReproductionOptions o;
   o.out_dir = tempDir("quick").string();
-  o.max_duration_s = kQuick_s;
+  o.jobs = Reproduction::kQuickJobs;
   // WHEN every case is reproduced
   const ReproductionResult r = Reproduction::run(o);
   // THEN report.md exists, names every claim and links figures that are real PNGs
   const std::string report = readAll(r.report_path);
   ASSERT_FALSE(report.empty());
-  EXPECT_NE(report.find("quick mode"), std::string::npos);
   for (const char* id :
        {"fig2-hover", "fig2-paper-literal", "fig3-forward", "fig4b-feedback", "abstract-1s",
         "fig4c-no-feedback", "fig5-comparison-37", "table2-outdoor", "hover-all-controllers"}) {
@@ -67,16 +91,84 @@ TEST(Reproduction, GivenQuickModeWhenRunThenReportFiguresAndRunFoldersExist) {
     EXPECT_TRUE(isPng(f)) << f;
     EXPECT_NE(report.find("figures/" + fs::path(f).filename().string()), std::string::npos);
   }
-  for (const CaseOutcome& c : r.cases) {
+  // AND every case ran to its world's end, in the full run's order
+  ASSERT_EQ(r.cases.size(), full().cases.size());
+  for (std::size_t i = 0; i < r.cases.size(); ++i) {
+    const CaseOutcome& c = r.cases[i];
+    EXPECT_EQ(c.spec.id, full().cases[i].spec.id);
     if (!c.ran) continue;
     EXPECT_TRUE(fs::exists(fs::path(c.run_dir) / "telemetry.csv")) << c.spec.id;
-    EXPECT_TRUE(fs::exists(fs::path(c.run_dir) / "summary.json")) << c.spec.id;
-    EXPECT_LE(c.t_end_s, kQuick_s + 1e-9) << c.spec.id;
+    EXPECT_FALSE(c.horizon_cut) << c.spec.id;
+    EXPECT_EQ(c.t_end_s, c.world_duration_s) << c.spec.id;
   }
-  // and the abrupt stop was inside the shortened horizon, so the 1 s claim was measured
-  ASSERT_NE(r.claim("abstract-1s"), nullptr);
-  EXPECT_NE(r.claim("abstract-1s")->verdict, Verdict::NotMeasured);
+  // AND claim by claim the verdict and every measured number are the full run's (the same runs,
+  // so exactly equal; two at a time changes nothing)
+  ASSERT_EQ(r.claims.size(), full().claims.size());
+  for (std::size_t i = 0; i < r.claims.size(); ++i) {
+    const ClaimOutcome& q = r.claims[i];
+    const ClaimOutcome& f = full().claims[i];
+    EXPECT_EQ(q.id, f.id);
+    EXPECT_EQ(q.verdict, f.verdict)
+        << q.id << ": quick " << toString(q.verdict) << ", full " << toString(f.verdict);
+    EXPECT_EQ(q.numbers, f.numbers) << q.id;
+    EXPECT_EQ(q.why, f.why) << q.id;
+  }
   fs::remove_all(o.out_dir);
+}
+
+TEST_F(ReproductionVerdicts, GivenRunsCutShortThenEachClaimHasTheFullVerdictOrSaysItIsNotJudged) {
+  // GIVEN every run cut to 18 s (the abrupt stop at 15 s and 3 s after it: what `--quick` used to
+  // do, which read claims 4 and 5 as "disagrees" and 6 as "agrees" against the full "partly")
+  ReproductionOptions o;
+  o.out_dir = tempDir("cut").string();
+  o.max_duration_s = 18.0;
+  o.draw_figures = false;
+  o.jobs = 2;
+  // WHEN reproduced
+  const ReproductionResult r = Reproduction::run(o);
+  // THEN no claim contradicts the full run: its verdict is the full one, or it is not judged and
+  // says which run was cut to what
+  ASSERT_EQ(r.claims.size(), full().claims.size());
+  int not_judged = 0;
+  for (std::size_t i = 0; i < r.claims.size(); ++i) {
+    const ClaimOutcome& c = r.claims[i];
+    if (c.verdict == Verdict::NotJudged) {
+      ++not_judged;
+      EXPECT_NE(c.why.find("ran 18.00 s of its"), std::string::npos) << c.id << ": " << c.why;
+      EXPECT_NE(c.measured, "not measured") << c.id << ": the numbers are still shown";
+    } else {
+      EXPECT_EQ(c.verdict, full().claims[i].verdict) << c.id;
+    }
+  }
+  // AND the claims on the 20-45 s worlds are all cut (each reads its runs to their end)
+  EXPECT_EQ(not_judged, static_cast<int>(r.claims.size()));
+  EXPECT_NE(r.report_markdown.find("not judged (run cut)"), std::string::npos);
+  EXPECT_NE(r.report_markdown.find("cut to at most 18.00 s"), std::string::npos);
+  fs::remove_all(o.out_dir);
+}
+
+TEST_F(ReproductionVerdicts, TheOutdoorClaimMeasuresTheIntegralVariantBesideThePublishedLaw) {
+  // GIVEN the full reproduction's Table 2 claim and its two sliding-mode runs
+  const ClaimOutcome* t2 = full().claim("table2-outdoor");
+  const CaseOutcome* lit = full().caseById("outdoor-sm");
+  const CaseOutcome* in = full().caseById("outdoor-sm-integral");
+  ASSERT_TRUE(t2 && lit && in && lit->ran && in->ran);
+  // THEN the variant ran the same world with integral action on, and the literal law without
+  EXPECT_EQ(in->spec.world, lit->spec.world);
+  EXPECT_GT(in->gains.at("k_i_x_1_s3"), 0.0);
+  EXPECT_EQ(lit->gains.at("k_i_x_1_s3"), 0.0);
+  // AND the claim reports the variant's numbers as measured in its run
+  EXPECT_EQ(t2->numbers.at("integral.final_position_error_m"), in->final_position_error_m);
+  const std::string printed = threeDecimals(in->final_position_error_m) + " m against " +
+                              threeDecimals(lit->final_position_error_m) + " m";
+  EXPECT_NE(t2->why.find(printed), std::string::npos) << t2->why;
+  // AND it says what the variant explains, which holds for these numbers: the integrator removes
+  // the downwind drift of the published law (by more than 10x), so the drift is not the alpha term
+  EXPECT_LT(in->final_position_error_m, 0.1 * lit->final_position_error_m);
+  EXPECT_NE(t2->why.find("the drift is the published law's missing integral action"),
+            std::string::npos);
+  // AND the claim's verdict stays the published law's
+  EXPECT_EQ(t2->verdict, Verdict::Disagrees);
 }
 
 TEST(Reproduction, GivenAlphaGainChangedWhenRunThenTheReportedNumberChangesWithTheRun) {
@@ -84,7 +176,7 @@ TEST(Reproduction, GivenAlphaGainChangedWhenRunThenTheReportedNumberChangesWithT
   auto run = [](const std::string& tag, std::vector<std::string> sets) {
     ReproductionOptions o;
     o.out_dir = tempDir(tag).string();
-    o.max_duration_s = kQuick_s;
+    o.max_duration_s = kCut_s;
     o.only_cases = {"abrupt-stop-sm"};
     o.draw_figures = false;
     o.overrides = std::move(sets);
