@@ -167,46 +167,6 @@ ClaimOutcome fig5Comparison37(ClaimOutcome c, const ReproductionResult& r) {
   }
 }
 
-/// The variant a reader tries next on the outdoor case: the same law with integral action on
-/// position (preset position-integral), judged on the same claim, and what it explains.
-void outdoorIntegralVariant(ClaimOutcome& c, const ReproductionResult& r) {
-  const CaseOutcome* lit = r.caseById("outdoor-sm");
-  const CaseOutcome* in = r.caseById("outdoor-sm-integral");
-  const StopResponse* si = firstStop(in);
-  if (!si || !lit || !lit->ran) return;
-  const ClaimOutcome variant = oneSecondClaim(c, r, "outdoor-sm-integral");
-  c.numbers["integral.final_position_error_m"] = in->final_position_error_m;
-  c.numbers["integral.alpha_1s_after_peak_rad"] = si->alpha_after_peak_rad;
-  c.numbers["integral.tracking_error_rms_m"] = in->metrics.tracking_error_rms_m;
-  c.measured += "; " + in->controller + " (the same law with integral action on position, k_i = " +
-                num(gainOr(in->gains, "k_i_x_1_s3", NAN), 2) + " 1/s³): final position error " +
-                metres(in->final_position_error_m) + " (" + metres(lit->final_position_error_m) +
-                " without), tracking RMS " + metres(in->metrics.tracking_error_rms_m) + " (" +
-                metres(lit->metrics.tracking_error_rms_m) + "), swing peak after the stop " +
-                rad(si->peak_alpha_rad) + ", |α| 1 s after the peak " +
-                rad(si->alpha_after_peak_rad);
-  const bool removes_drift = in->final_position_error_m < 0.1 * lit->final_position_error_m;
-  c.why +=
-      ". With integral action on position, in the same wind and gusts, the final position "
-      "error is " +
-      metres(in->final_position_error_m) + " against " + metres(lit->final_position_error_m) +
-      " and the largest " + metres(in->metrics.tracking_error_max_m) +
-      " (on the ramps into "
-      "the headwind) against " +
-      metres(lit->metrics.tracking_error_max_m) +
-      (removes_drift ? ": the drift is the published law's missing integral action, not the α "
-                       "feedback"
-                     : ": integral action does not remove the drift");
-  if (lostControl(*in)) {
-    c.why += "; by the report's rule (final error above " + metres(kLost_m) +
-             ") that run has still not held its reference at the end, so the 1 s claim is not "
-             "judged on it either";
-  } else {
-    c.why += "; judged on that run the claim reads \"" + std::string(toString(variant.verdict)) +
-             "\": " + variant.why;
-  }
-}
-
 ClaimOutcome table2Outdoor(ClaimOutcome c, const ReproductionResult& r) {
   c = oneSecondClaim(c, r, "outdoor-sm");
   const StopResponse* nf = firstStop(r.caseById("outdoor-no-feedback"));

@@ -140,7 +140,18 @@ std::string simulatedSection(const ReproductionResult& r) {
   }
   s << "The [37] law's gains λ_a, k_a and its observer are not published; its runs use "
        "slungsim's default gains for it. No input noise, wind or drag unless a world sets "
-       "them (the outdoor worlds do).\n\n";
+       "them (the outdoor worlds do).";
+  const CaseOutcome* oi = r.caseById("outdoor-sm-integral");
+  if (oi && oi->ran) {
+    s << " Not in the paper: the outdoor case is also flown by the same law with integral action "
+         "on the position error, θ1 −= k_i ∫(x − x_d) dt with k_i = "
+      << num(gainOr(oi->gains, "k_i_x_1_s3", NAN), 2)
+      << " 1/s³ (preset *position-integral*; the term bounded at "
+      << num(gainOr(oi->gains, "integral_limit_m_s2", NAN), 2)
+      << " m/s² and not integrated while the tilt clamp holds the demand), the variant a reader "
+         "tries next when the published law drifts in the wind.";
+  }
+  s << "\n\n";
   s << "Verdict rules: *almost zero* = |α| below " << rad(kAlmostZero_rad)
     << " (the settling threshold); *at the end* = max |α| over the last " << sec(kEnvelopeWindow_s)
     << " of the run; *holds the position* = final error below " << metres(kHoldPosition_m)

@@ -63,7 +63,7 @@ inline bool hitRodStop(const CaseOutcome& c) {
 }
 
 /// Why a run lost control, from what the run shows (wind: the sliding-mode law's bounded
-/// Why a run lost control, from what the run shows.
+/// reaching term against the mean aerodynamic force; otherwise the swing).
 std::string lostWhy(const CaseOutcome& c);
 /// `c` marked not measured, for the reason given.
 ClaimOutcome notMeasured(ClaimOutcome c, const std::string& why);
@@ -76,5 +76,8 @@ ClaimOutcome convergenceClaim(ClaimOutcome claim, const ReproductionResult& r,
 /// "The swing falls to almost zero within 1 s of its peak", after the first abrupt stop.
 ClaimOutcome oneSecondClaim(ClaimOutcome claim, const ReproductionResult& r,
                             const std::string& case_id);
+/// Adds to the outdoor claim `c` the variant a reader tries next, the same law with integral
+/// action on position (case outdoor-sm-integral), and what it explains; nothing if it did not run.
+void outdoorIntegralVariant(ClaimOutcome& c, const ReproductionResult& r);
 
 }  // namespace slungsim::reproduction
