@@ -49,6 +49,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
+# libfyaml checks every YAML text before yaml-cpp sees it (worlds/YamlText.hpp).
+pkg_check_modules(LIBFYAML REQUIRED IMPORTED_TARGET libfyaml>=0.7)
 
 # Bullet in double precision: Debian's libbullet-dev ships BulletConfig-float64.cmake whose
 # paths are relative to its root; turn it into an imported target.

@@ -15,7 +15,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache clang-format
-  libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libtbb-dev
+  libbullet-dev libeigen3-dev libyaml-cpp-dev libfyaml-dev libcli11-dev nlohmann-json3-dev libtbb-dev
   libgtest-dev libbenchmark-dev
   libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   # surfaceless EGL: libEGL + headers (GLVND), Mesa's EGL vendor with EGL_PLATFORM_SURFACELESS_MESA

@@ -11,9 +11,9 @@
 #include <sstream>
 
 #include "engine/Telemetry.hpp"
-#include "worlds/InputText.hpp"
 #include "worlds/ScenarioError.hpp"
 #include "worlds/ScenarioLoader.hpp"
+#include "worlds/YamlText.hpp"
 
 namespace slungsim {
 namespace {
@@ -311,41 +311,15 @@ Experiment ExperimentLoader::loadFile(const std::string& path) {
 
 Experiment ExperimentLoader::loadString(const std::string& yaml, const std::string& file) {
   const Where where(file);
-  if (const auto bad = firstInvalidUtf8(yaml); bad != std::string::npos) {
-    throw ScenarioError(file, "",
-                        "the file is not valid UTF-8 (byte offset " + std::to_string(bad) + ")");
+  const YamlText parsed = parseYamlText(yaml, YamlOrigin::file(file, "experiment files"));
+  if (parsed.documents == 0) throw ScenarioError(file, "", "the file is empty");
+  if (parsed.documents > 1) {
+    throw ScenarioError(file + ":" + std::to_string(parsed.second_line0 + 1) + ":" +
+                            std::to_string(parsed.second_column0 + 1),
+                        "",
+                        "expected one YAML document, found " + std::to_string(parsed.documents));
   }
-  if (const auto control = firstControlCharacter(yaml); control != std::string::npos) {
-    const auto line = std::count(yaml.begin(), yaml.begin() + control, '\n') + 1;
-    throw ScenarioError(file + ":" + std::to_string(line), "",
-                        "control character " + printable(std::string(1, yaml[control])) +
-                            " is not allowed in YAML");
-  }
-  if (const auto comma = documentStartingWithComma(yaml); comma != std::string::npos) {
-    const auto line = std::count(yaml.begin(), yaml.begin() + comma, '\n') + 1;
-    throw ScenarioError(file + ":" + std::to_string(line), "",
-                        "YAML syntax error: a document cannot start with ','");
-  }
-  if (const auto tag = firstYamlTag(yaml); tag != std::string::npos) {
-    const auto line = std::count(yaml.begin(), yaml.begin() + tag, '\n') + 1;
-    throw ScenarioError(file + ":" + std::to_string(line), "",
-                        "YAML tags ('!') are not used in experiment files");
-  }
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAll(yaml);
-  } catch (const YAML::Exception& ex) {
-    throw ScenarioError(
-        file + ":" + std::to_string(ex.mark.line + 1) + ":" + std::to_string(ex.mark.column + 1),
-        "", "YAML syntax error: " + ex.msg);
-  }
-  if (docs.size() != 1) {
-    throw ScenarioError(file, "",
-                        docs.empty()
-                            ? "the file is empty"
-                            : "expected one YAML document, found " + std::to_string(docs.size()));
-  }
-  const YAML::Node root = docs.front();
+  const YAML::Node root = parsed.root;
   if (!root.IsMap())
     where.fail(root, "", "expected a mapping at the top level, got " + describe(root));
   Experiment e;

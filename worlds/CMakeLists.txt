@@ -1,8 +1,8 @@
-# Scenario files, their loader (yaml-cpp) and the reference trajectories.
+# Scenario files, their loader (libfyaml checks, yaml-cpp tree; worlds/YamlText.hpp) and the reference trajectories.
 file(GLOB SLUNGSIM_WORLDS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(slungsim_worlds STATIC ${SLUNGSIM_WORLDS_SOURCES})
 target_include_directories(slungsim_worlds PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slungsim_worlds PUBLIC slungsim_engine slungsim_controllers slungsim_text nlohmann_json::nlohmann_json
-                      PRIVATE slungsim_figures yaml-cpp)
+                      PRIVATE slungsim_figures yaml-cpp PkgConfig::LIBFYAML)
 target_compile_definitions(slungsim_worlds PUBLIC
                            SLUNGSIM_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

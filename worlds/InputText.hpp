@@ -15,17 +15,8 @@ bool isValidUtf8(std::string_view text);
 /// Offset of the first byte that does not start a valid UTF-8 sequence, or npos.
 std::size_t firstInvalidUtf8(std::string_view text);
 /// Offset of the first control character YAML does not allow (C0 other than tab, LF, CR), or
-/// npos. yaml-cpp 0.7 hangs on a NUL byte (found by the fuzzer), so text is checked first.
+/// npos. worlds/YamlText.hpp checks every YAML text with it (yaml-cpp 0.7 hangs on a NUL byte).
 std::size_t firstControlCharacter(std::string_view text);
-/// Offset of a ',' that starts a YAML document (the first token of the text or after a "---"
-/// line), or npos. Such a document is invalid YAML, and yaml-cpp 0.7 allocates without bound on
-/// it (found by the fuzzer: std::bad_alloc after 22 GB), so it is rejected before parsing.
-std::size_t documentStartingWithComma(std::string_view text);
-/// Offset of a YAML tag ('!' where a node starts, outside quotes and comments), or npos.
-/// Scenarios use no tags, and yaml-cpp 0.7 allocates without bound on some malformed ones
-/// (found by the fuzzer), so they are rejected before parsing.
-std::size_t firstYamlTag(std::string_view text);
-
 /// `text` with every byte that is not printable ASCII or part of valid UTF-8 written as \xHH,
 /// so a message that echoes user input stays valid UTF-8 itself.
 std::string printable(std::string_view text);

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <set>
 
+#include "support/BoundedRun.hpp"
 #include "worlds/ScenarioError.hpp"
+#include "worlds/YamlText.hpp"
 
 namespace slungsim {
 namespace {
@@ -119,9 +121,9 @@ TEST(Experiment, BadInputIsRejectedWithItsPosition) {
       {"base: hover\nrandom: {keys: {u: {uniform: [1, 3]}}}\n", "key 'random': needs 'count'"},
       {"base: hover\noutputs: [summary, video]\n", "key 'outputs': expected summary or telemetry"},
       {"grid: {a: [1]}\n", "key 'base': needs 'base'"},
-      {"base: hover\n---\nbase: hover\n", "expected one YAML document, found 2"},
+      {"base: hover\n---\nbase: hover\n", "exp.yaml:3:1: expected one YAML document, found 2"},
       {"- base\n", "expected a mapping at the top level"},
-      {"base: hover\n# \x01\n", "exp.yaml:2: control character"},
+      {"base: hover\n# \x01\n", "exp.yaml:2:3: control character"},
       {"base: hover\ngrid: {a: [1, 2]}\nseeds: 1000000\nrandom: {count: 100, keys: {u: {uniform: "
        "[0, 1]}}}\n",
        "more than 10000000 runs"},
@@ -132,6 +134,36 @@ TEST(Experiment, BadInputIsRejectedWithItsPosition) {
         << "input:\n"
         << yaml << "message: " << message << "\nexpected: " << expected;
   }
+}
+
+TEST(Experiment, TextGoesThroughTheScenarioLoadersHardenedEntryPoint) {
+  // worlds/YamlText.hpp: the checks scenario files get, including the byte-order mark the
+  // experiment loader's own copy of them used to miss, and the limits.
+  EXPECT_EQ(errorOf("base: hover\nname: \xEF\xBB\xBF\n"),
+            "exp.yaml:2:7: byte-order mark (U+FEFF) inside the file; only the first character may "
+            "be one");
+  EXPECT_EQ(errorOf("base: hover\nname: !x a\n"),
+            "exp.yaml:2:7: YAML tags ('!') are not used in experiment files");
+  EXPECT_EQ(errorOf("\xEF\xBB\xBF"
+                    "base: hover\n"),
+            "");
+  std::string wide = "base: hover\nseeds: [";
+  for (std::size_t i = 0; i < YamlText::kMaxNodes; ++i) wide += "1, ";
+  EXPECT_NE(errorOf(wide + "1]\n").find("YAML nodes; experiment files are smaller"),
+            std::string::npos);
+}
+
+TEST(Experiment, ACommaAfterTheTopLevelNodeIsRejectedAtOnce) {
+  // yaml-cpp 0.7 alone allocates until the process dies on this JSON with a trailing comma; in a
+  // child under hard limits (512 MB, 5 s of CPU) so that a regression fails instead.
+  const std::string json = "{\"base\": \"hover\", \"seeds\": [1, 2]},";
+  const testing::BoundedRun run = testing::runBounded([&] { return errorOf(json + "\n"); });
+  ASSERT_TRUE(run.finished) << "killed by a limit after " << run.elapsed_s << " s";
+  EXPECT_LT(run.elapsed_s, 1.0);  // the bound; the rejection takes microseconds
+  EXPECT_EQ(run.output.rfind(
+                "exp.yaml:1:" + std::to_string(json.rfind(',') + 1) + ": YAML syntax error: ", 0),
+            0u)
+      << run.output;
 }
 
 TEST(Experiment, StableHashIsFixedAcrossBuilds) {

@@ -38,21 +38,23 @@ TEST(ScenarioText, AControlCharacterIsRejectedBeforeYamlCppSeesIt) {
   EXPECT_EQ(errorOf("name: a\t# tab is fine\r\n"), "no error");
 }
 
-TEST(ScenarioText, ADocumentStartingWithACommaIsRejectedBeforeYamlCppSeesIt) {
+TEST(ScenarioText, ADocumentStartingWithACommaIsAPositionedSyntaxError) {
   // The fuzzer's finding: yaml-cpp 0.7 allocates without bound on such a document (bad_alloc
-  // after 22 GB), so this must fail at once with a position.
-  EXPECT_EQ(errorOf("# comment\n\n  ,x\n"),
-            "t.yaml:3:3: YAML syntax error: a document cannot start with ','");
-  EXPECT_EQ(errorOf("name: a\n---\n,\n"),
-            "t.yaml:3:1: YAML syntax error: a document cannot start with ','");
-  EXPECT_EQ(errorOf("--- ,\n"), "t.yaml:1:5: YAML syntax error: a document cannot start with ','");
-  EXPECT_NE(errorOf("name: a\n", {"name=,"}).find("cannot start with ','"), std::string::npos);
-  // a comma inside a flow list spanning lines is fine
+  // after 22 GB); libfyaml rejects it first (worlds/YamlText.hpp), at the ','.
+  const std::string message = "YAML syntax error: did not find expected node content at ','";
+  EXPECT_EQ(errorOf("# comment\n\n  ,x\n"), "t.yaml:3:3: " + message);
+  EXPECT_EQ(errorOf("name: a\n---\n,\n"), "t.yaml:3:1: " + message);
+  EXPECT_EQ(errorOf("--- ,\n"), "t.yaml:1:5: " + message);
+  EXPECT_EQ(errorOf("name: a\n", {"name=,"}),
+            "--set name=,: key 'name': value is not valid YAML: did not find expected node "
+            "content at ',' (at 1:1 of the value)");
+  // a comma inside a flow list spanning lines is fine, even indented no deeper than its key
   EXPECT_EQ(errorOf("initial:\n  position_m: [1\n  , 2, 3]\n"), "no error");
 }
 
 TEST(ScenarioText, YamlTagsAreRejectedBeforeYamlCppSeesThem) {
-  // The fuzzer's finding: a malformed tag made yaml-cpp 0.7 allocate without bound.
+  // The fuzzer's finding: a malformed tag made yaml-cpp 0.7 allocate without bound. libfyaml
+  // reports every tag (worlds/YamlText.hpp), at its '!'.
   EXPECT_EQ(errorOf("!hover_x:'''''.'''\n"),
             "t.yaml:1:1: YAML tags ('!') are not used in scenario files");
   EXPECT_EQ(errorOf("name: !str a\n"),
@@ -66,8 +68,9 @@ TEST(ScenarioText, YamlTagsAreRejectedBeforeYamlCppSeesThem) {
 TEST(ScenarioText, ASecondDocumentIsRejected) {
   EXPECT_EQ(errorOf("name: a\n---\nname: b\n"),
             "t.yaml:3:1: a second YAML document; a scenario is one document (one mapping)");
+  // an empty second document: its "---"
   EXPECT_EQ(errorOf("name: a\n---\n"),
-            "t.yaml:3:1: a second YAML document; a scenario is one document (one mapping)");
+            "t.yaml:2:1: a second YAML document; a scenario is one document (one mapping)");
 }
 
 TEST(ScenarioText, DuplicateKeysAreRejectedNotFirstWins) {
