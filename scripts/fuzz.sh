@@ -2,7 +2,8 @@
 # Builds the libFuzzer target for the scenario loader and the --set parser (fuzz/, clang 14,
 # ASan + UBSan) in ./build-fuzz and runs it for a bounded time on a copy of fuzz/corpus (the
 # repository is not modified). Exits non-zero on any crash, sanitizer report, leak, timeout
-# (> 10 s for one input) or out-of-memory (> 2 GB), and prints the reproducer.
+# (> 2 s for one input) or out-of-memory (> 1 GB resident, or one allocation > 100 MB), with no
+# exception for any library's stack, and prints the reproducer.
 #   usage: scripts/fuzz.sh [SECONDS]        (default 60)
 #   reproduce a finding: build-fuzz/scenario_fuzzer FILE   (add the file to fuzz/corpus/ once fixed)
 set -euo pipefail
@@ -35,27 +36,19 @@ rc=0
 # same exploration); unset, every run explores anew.
 SEED_ARGS=()
 [[ -n "${SLUNGSIM_FUZZ_SEED:-}" ]] && SEED_ARGS=(-seed="$SLUNGSIM_FUZZ_SEED")
-"$BUILD_DIR/scenario_fuzzer" "${SEED_ARGS[@]}" -max_total_time="$DURATION_S" -timeout=10 -rss_limit_mb=2048 \
-  -max_len=16384 -dict=fuzz/scenario.dict -print_final_stats=1 \
-  -artifact_prefix="$RUN_DIR/findings/" "$RUN_DIR/corpus" 2>&1 | tee "$RUN_DIR/fuzzer.log" >&2 || rc=${PIPESTATUS[0]}
+# Limits of one input (the loader must reject anything within 1 s and 100 MB; the ASan build is
+# a few times slower than a release build, and libFuzzer's RSS includes ASan's own ~100 MB):
+# more than TIMEOUT_S wall seconds, more than RSS_LIMIT_MB of resident memory, or one allocation
+# of more than MALLOC_LIMIT_MB is a finding, and every finding fails this stage, whatever the
+# stack (yaml-cpp's included: no input reaches it that libfyaml did not accept).
+TIMEOUT_S=2 RSS_LIMIT_MB=1024 MALLOC_LIMIT_MB=100
+"$BUILD_DIR/scenario_fuzzer" "${SEED_ARGS[@]}" -max_total_time="$DURATION_S" -timeout="$TIMEOUT_S" \
+  -rss_limit_mb="$RSS_LIMIT_MB" -malloc_limit_mb="$MALLOC_LIMIT_MB" -max_len=16384 \
+  -dict=fuzz/scenario.dict -print_final_stats=1 -artifact_prefix="$RUN_DIR/findings/" \
+  "$RUN_DIR/corpus" 2>&1 | tee "$RUN_DIR/fuzzer.log" >&2 || rc=${PIPESTATUS[0]}
 
 shopt -s nullglob
 findings=("$RUN_DIR"/findings/*)
-# yaml-cpp 0.7 (Debian 12's) hangs or allocates without bound on some malformed YAML; the inputs
-# found so far are rejected before parsing (worlds/InputText.hpp) and kept in the corpus. A new
-# timeout or out-of-memory whose stack is inside libyaml-cpp's parser is that known upstream
-# defect class: reported loudly with its reproducer, not a failure. Every other finding (a
-# crash, UB, a leak, a hang in our code) fails.
-if ((rc != 0)) && grep -qE "ERROR: libFuzzer: (timeout|out-of-memory)" "$RUN_DIR/fuzzer.log" &&
-  grep -qE "in YAML::(LoadAll|Parser::HandleNextDocument)" "$RUN_DIR/fuzzer.log"; then
-  echo "fuzz: WARNING: a new input on which yaml-cpp 0.7 itself hangs or exhausts memory" >&2
-  for f in "${findings[@]}"; do
-    echo "---- reproducer $f (reproduce: $BUILD_DIR/scenario_fuzzer $f); first 40 lines:" >&2
-    head -n 40 "$f" | cat -v >&2
-  done
-  echo "fuzz: OK apart from the yaml-cpp defect above (add a pre-parse check and the input to fuzz/corpus)" >&2
-  exit 0
-fi
 if ((rc != 0 || ${#findings[@]})); then
   echo "fuzz: FAILED (exit $rc): ${#findings[@]} finding(s); the report above has the stack" >&2
   for f in "${findings[@]}"; do
