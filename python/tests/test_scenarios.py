@@ -1,6 +1,11 @@
 """load_scenario: the CLI's loader and validation, errors as ScenarioError with file:line:col."""
 
+import os
 import pathlib
+import resource
+import subprocess
+import sys
+import textwrap
 
 import pytest
 
@@ -58,3 +63,49 @@ def test_an_unknown_key_and_an_unknown_world_get_did_you_mean():
 def test_an_override_of_an_unsupported_type_is_a_type_error():
     with pytest.raises(TypeError, match="must be a number"):
         slungsim.load_scenario("hover", overrides={"payload.mass_kg": object()})
+
+
+def _bounded_child():
+    """Hard limits for a child that must reject its input at once (512 MB, 5 s of CPU): yaml-cpp
+    0.7 alone allocates until the process dies on a ',' after a complete value."""
+    resource.setrlimit(resource.RLIMIT_AS, (512 << 20, 512 << 20))
+    resource.setrlimit(resource.RLIMIT_CPU, (5, 5))
+
+
+@pytest.mark.parametrize(
+    "key, value", [("name", '"x",'), ("initial.position_m", "[3,0,0],"), ("name", "&a,")]
+)
+def test_a_trailing_comma_in_an_override_is_rejected_at_once_with_its_column(key, value):
+    # In a child under the limits, so that a regression fails here instead of exhausting memory;
+    # the child times only the load (the import of numpy is not the loader's).
+    code = textwrap.dedent(
+        f"""
+        import time, slungsim
+        start = time.monotonic()
+        try:
+            slungsim.load_scenario("hover", overrides={{{key!r}: {value!r}}})
+            print("no error")
+        except slungsim.ScenarioError as e:
+            print(f"{{time.monotonic() - start:.3f}}")
+            print(e.location)
+            print(e.key)
+            print(e)
+        """
+    )
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
+    result = subprocess.run(
+        [sys.executable, "-c", code],
+        preexec_fn=_bounded_child,
+        capture_output=True,
+        text=True,
+        timeout=60,
+        env=env,
+    )
+    assert result.returncode == 0, result.stderr[-2000:]
+    elapsed_s, location, got_key, message = result.stdout.splitlines()[:4]
+    assert float(elapsed_s) < 1.0  # milliseconds in fact; 1 s is the issue's bound
+    assert location == f"--set {key}={value}"
+    assert got_key == key
+    column = value.rindex(",") + 1
+    assert message.endswith(f"(at 1:{column} of the value)"), message
+    assert "value is not valid YAML" in message
