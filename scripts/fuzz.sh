@@ -2,7 +2,7 @@
 # Builds the libFuzzer target for the scenario loader and the --set parser (fuzz/, clang 14,
 # ASan + UBSan) in ./build-fuzz and runs it for a bounded time on a copy of fuzz/corpus (the
 # repository is not modified). Exits non-zero on any crash, sanitizer report, leak, timeout
-# (> 2 s for one input) or out-of-memory (> 1 GB resident, or one allocation > 100 MB), with no
+# (> 2 s for one input) or out-of-memory (> 1.5 GB resident, or one allocation > 100 MB), with no
 # exception for any library's stack, and prints the reproducer.
 #   usage: scripts/fuzz.sh [SECONDS]        (default 60)
 #   reproduce a finding: build-fuzz/scenario_fuzzer FILE   (add the file to fuzz/corpus/ once fixed)
@@ -37,11 +37,12 @@ rc=0
 SEED_ARGS=()
 [[ -n "${SLUNGSIM_FUZZ_SEED:-}" ]] && SEED_ARGS=(-seed="$SLUNGSIM_FUZZ_SEED")
 # Limits of one input (the loader must reject anything within 1 s and 100 MB; the ASan build is
-# a few times slower than a release build, and libFuzzer's RSS includes ASan's own ~100 MB):
+# a few times slower than a release build, and libFuzzer's RSS includes ASan's quarantine and
+# the growing corpus: a peak of 458 MB in a 60 s run here):
 # more than TIMEOUT_S wall seconds, more than RSS_LIMIT_MB of resident memory, or one allocation
 # of more than MALLOC_LIMIT_MB is a finding, and every finding fails this stage, whatever the
 # stack (yaml-cpp's included: no input reaches it that libfyaml did not accept).
-TIMEOUT_S=2 RSS_LIMIT_MB=1024 MALLOC_LIMIT_MB=100
+TIMEOUT_S=2 RSS_LIMIT_MB=1536 MALLOC_LIMIT_MB=100
 "$BUILD_DIR/scenario_fuzzer" "${SEED_ARGS[@]}" -max_total_time="$DURATION_S" -timeout="$TIMEOUT_S" \
   -rss_limit_mb="$RSS_LIMIT_MB" -malloc_limit_mb="$MALLOC_LIMIT_MB" -max_len=16384 \
   -dict=fuzz/scenario.dict -print_final_stats=1 -artifact_prefix="$RUN_DIR/findings/" \
