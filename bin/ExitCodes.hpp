@@ -9,7 +9,7 @@ constexpr int kBadInput = 2;         ///< usage error, bad scenario file, bad --
 constexpr int kDiverged = 3;         ///< NaN/Inf or state out of bounds; telemetry kept
 constexpr int kRodLimitHit = 4;      ///< rod hit its stop with payload.alpha_limit.fatal = true
 constexpr int kControllerError = 5;  ///< the controller threw; telemetry up to then is written
-constexpr int kCrashed = 6;          ///< touched down faster than limits.max_touchdown_speed_m_s
+constexpr int kCrashed = 6;          ///< an impact faster than its limit (engine/Impacts.hpp)
 constexpr int kInterrupted = 130;    ///< SIGINT/SIGTERM; telemetry up to then is written
 }  // namespace slungsim::exit_code
 

@@ -160,9 +160,13 @@ struct DivergenceLimits {
   double max_distance_m = 10000.0;  ///< from the origin
   double max_speed_m_s = 200.0;
   double max_body_rate_rad_s = 200.0;
-  /// With the ground enabled, a vehicle touching down faster than this (along the ground normal)
-  /// ends the run with status Crashed.
+  /// An impact (engine/Impacts.hpp) of the vehicle on the ground faster than this ends the run
+  /// with status Crashed: 2 m/s, the speed of a 0.2 m free fall.
   double max_touchdown_speed_m_s = 2.0;
+  /// The same for the load and the payload's links on the ground. The same 2 m/s (a 0.2 m drop):
+  /// a load set down from the height of a hand is set down, one dropped from higher is not; the
+  /// vehicle and the load meeting each other are held to the smaller of the two limits.
+  double max_load_touchdown_speed_m_s = 2.0;
 };
 
 /// Run-wide settings; sensor realism lives in SimulationSetup::sensors (engine/SensorModel.hpp).

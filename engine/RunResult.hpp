@@ -9,8 +9,8 @@ namespace slungsim {
 /// A failed run is data, not a crash.
 /// ControllerError: the control law threw (e.g. an exception in a Python controller, or a value
 /// that is not a command); the message says what, the telemetry up to then is kept.
-/// Crashed: with the ground enabled, the vehicle touched down faster than
-/// limits.max_touchdown_speed_m_s; the message gives the speed.
+/// Crashed: a body met the ground or another body faster than its limit (engine/Impacts.hpp);
+/// the message names the bodies, the speed and the limit.
 enum class RunStatus { Completed, Diverged, RodLimitHit, Interrupted, ControllerError, Crashed };
 
 std::string_view toString(RunStatus status);
@@ -32,6 +32,13 @@ struct RunResult {
   std::int64_t touchdown_count = 0;
   double first_touchdown_time_s = std::numeric_limits<double>::quiet_NaN();
   double max_touchdown_speed_m_s = std::numeric_limits<double>::quiet_NaN();
+  /// The same for the payload's links on the ground (the load's, and a chain's link ends; a
+  /// link's first contact after none), and for the vehicle and the load meeting (their contact
+  /// spheres coming to overlap), with their closing speed (engine/Impacts.hpp).
+  std::int64_t load_touchdown_count = 0;
+  double max_load_touchdown_speed_m_s = std::numeric_limits<double>::quiet_NaN();
+  std::int64_t vehicle_load_contact_count = 0;
+  double max_vehicle_load_speed_m_s = std::numeric_limits<double>::quiet_NaN();
   /// Kind cable, over every physics step: the largest tension and when, how often the line came
   /// taut after being slack (a snatch), and when it first was taut (NaN: never).
   double max_line_tension_N = 0.0;

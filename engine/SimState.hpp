@@ -51,6 +51,14 @@ struct ActuatorState {
   Command pending_command;
 };
 
+/// Which contact pairs were touching after the last step: an impact is the onset of one
+/// (engine/Impacts.hpp).
+struct ContactFlags {
+  bool vehicle_ground = false;
+  std::vector<char> link_ground;  ///< per payload link (BodyKinematics::links), its end sphere
+  bool vehicle_load = false;
+};
+
 struct SimState {
   std::int64_t tick = 0;  ///< physics ticks completed
   MultibodyState bodies;
@@ -64,10 +72,10 @@ struct SimState {
   /// cannot be copied (Controller::clone returns null: e.g. a Python controller, which keeps its
   /// own state): setState then leaves the controller as it is.
   std::shared_ptr<const Controller> controller;
-  RunResult progress;           ///< status, message and fail-safe counts so far
-  bool finished = false;        ///< the run has ended (completed, diverged, ...)
-  bool ground_contact = false;  ///< the ground pushed the vehicle in the last step
-  bool line_taut = true;        ///< kind cable: the line was taut after the last step
+  RunResult progress;     ///< status, message and fail-safe counts so far
+  bool finished = false;  ///< the run has ended (completed, diverged, ...)
+  ContactFlags contacts;  ///< the pairs touching after the last step (engine/Impacts.hpp)
+  bool line_taut = true;  ///< kind cable: the line was taut after the last step
 };
 
 }  // namespace slungsim

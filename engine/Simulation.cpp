@@ -61,7 +61,8 @@ Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller>
       mixer_(setup.vehicle.rotors),
       input_noise_rng_(RandomStreams(setup.sim.seed).stream("input_noise")),
       jitter_rng_(RandomStreams(setup.sim.seed).stream("timing_jitter")),
-      sensors_(setup.sensors, RandomStreams(setup.sim.seed).stream("sensor_noise")) {
+      sensors_(setup.sensors, RandomStreams(setup.sim.seed).stream("sensor_noise")),
+      impacts_(setup.sim.limits, setup.vehicle, setup.payload, setup.sim.ground.enabled) {
   validateRates(setup.sim.rates);
   setup.sensors.validate(setup.sim.rates.control_period_ticks);
   if (!controller_) throw std::invalid_argument("a controller is required");
@@ -78,6 +79,9 @@ Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller>
   if (!(setup.sim.limits.max_touchdown_speed_m_s >= 0)) {
     throw std::invalid_argument("limits.max_touchdown_speed_m_s must be >= 0");
   }
+  if (!(setup.sim.limits.max_load_touchdown_speed_m_s >= 0)) {
+    throw std::invalid_argument("limits.max_load_touchdown_speed_m_s must be >= 0");
+  }
   if (setup.vehicle.rotors.motor_time_constant_s < 0) {
     throw std::invalid_argument("vehicle.rotors.motor_time_constant_s must be >= 0");
   }
@@ -90,6 +94,7 @@ Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller>
                                             dt_s_, setup.sim.ground);
   vehicle_->setInitialState(setup.initial);
   line_taut_ = vehicle_->lineTaut();
+  contacts_ = impacts_.initialContacts(vehicle_->kinematics());
   if (setup.aero.enabled()) aero_ = makeAeroFields(setup.aero, RandomStreams(setup.sim.seed));
   controller_->reset();
 }
@@ -289,7 +294,7 @@ bool Simulation::step() {
   }
   vehicle_->applyRotorForces(act_.rotor_force_N);
   vehicle_->applyPointForces(accumulator_.forces);
-  const double approach_speed_m_s = -vehicle_->kinematics().v_vehicle_W.z();
+  impacts_.beforeStep(vehicle_->kinematics());  // the closing speeds before the contact solver
   vehicle_->step();
   ++tick_;
 
@@ -301,7 +306,7 @@ bool Simulation::step() {
     return false;
   }
   if (setup_.payload.kind == PayloadKind::Cable) trackLine();
-  if (setup_.sim.ground.enabled && checkTouchdown(approach_speed_m_s)) return false;
+  if (checkImpacts()) return false;
   if (setup_.payload.kind == PayloadKind::Rod && setup_.payload.alpha_limit_enabled &&
       setup_.payload.alpha_limit_fatal && checkRodLimit()) {
     return false;
@@ -335,23 +340,16 @@ void Simulation::trackLine() {
   line_taut_ = taut;
 }
 
-bool Simulation::checkTouchdown(double approach_speed_m_s) {
-  const bool touching = vehicle_->groundContact().vehicle_touching;
-  const bool touchdown = touching && !ground_contact_;
-  ground_contact_ = touching;
-  if (!touchdown) return false;
-  // The speed toward the ground over the step in which the ground first pushed back.
-  const double speed = std::max(0.0, approach_speed_m_s);
-  if (result_.touchdown_count == 0) result_.first_touchdown_time_s = time_s();
-  ++result_.touchdown_count;
-  if (!(speed <= result_.max_touchdown_speed_m_s)) result_.max_touchdown_speed_m_s = speed;
-  const double limit = setup_.sim.limits.max_touchdown_speed_m_s;
-  if (speed <= limit) return false;
+bool Simulation::checkImpacts() {
+  vehicle_->groundContact(ground_seen_);
+  Impact impact;
+  if (!impacts_.afterStep(vehicle_->kinematics(), ground_seen_, time_s(), contacts_, result_,
+                          impact)) {
+    return false;
+  }
   notifyObservers(true);
-  std::ostringstream msg;
-  msg << "crashed at t = " << time_s() << " s: the vehicle touched down at " << speed
-      << " m/s (limits.max_touchdown_speed_m_s = " << limit << ")";
-  finish(RunStatus::Crashed, msg.str());
+  finish(RunStatus::Crashed,
+         crashMessage(impact, setup_.payload.kind, vehicle_->kinematics().links.size()));
   return true;
 }
 
@@ -400,7 +398,7 @@ SimState Simulation::state() const {
   s.controller = controller_->clone();
   s.progress = result_;
   s.finished = finished_;
-  s.ground_contact = ground_contact_;
+  s.contacts = contacts_;
   s.line_taut = line_taut_;
   return s;
 }
@@ -426,7 +424,7 @@ void Simulation::setState(const SimState& s) {
   if (s.controller) controller_ = s.controller->clone();
   result_ = s.progress;
   finished_ = s.finished;
-  ground_contact_ = s.ground_contact;
+  contacts_ = s.contacts;
   line_taut_ = s.line_taut;
 }
 

@@ -8,9 +8,9 @@
 //   4. motor lag, rotor forces, field forces applied; exactly one Bullet step of dt.
 // After the last tick observers get the final state. A diverged state (NaN/Inf, out of bounds)
 // stops the run cleanly with status Diverged; an external stop flag gives Interrupted; a
-// controller that throws gives ControllerError; with a ground, a vehicle touching down faster
-// than limits.max_touchdown_speed_m_s gives Crashed. The setup is immutable; everything that moves
-// is one copyable SimState (state() / setState(), engine/SimState.hpp).
+// controller that throws gives ControllerError; a body meeting the ground or another body faster
+// than its limit gives Crashed (engine/Impacts.hpp). The setup is immutable; everything that
+// moves is one copyable SimState (state() / setState(), engine/SimState.hpp).
 
 #include <atomic>
 #include <functional>
@@ -23,6 +23,7 @@
 #include "engine/AeroFields.hpp"
 #include "engine/AeroParams.hpp"
 #include "engine/ForceField.hpp"
+#include "engine/Impacts.hpp"
 #include "engine/Mixer.hpp"
 #include "engine/Params.hpp"
 #include "engine/RunResult.hpp"
@@ -105,9 +106,9 @@ class Simulation {
   void applyCommand(const Command& command);
   void notifyObservers(bool final_sample);
   bool checkDivergence(std::string& why) const;
-  /// Records a touchdown (the vehicle's first contact after none) and ends the run with Crashed
-  /// when it was faster than the limit; true then.
-  bool checkTouchdown(double approach_speed_m_s);
+  /// Counts the contacts' onsets of the last step and ends the run with Crashed when one was
+  /// faster than its limit (engine/Impacts.hpp); true then.
+  bool checkImpacts();
   /// Kind cable: the largest tension, the slack-to-taut snatches, the first taut time.
   void trackLine();
   /// With a fatal hinge stop: ends the run with RodLimitHit at the stop; true then.
@@ -126,15 +127,17 @@ class Simulation {
   std::mt19937_64 input_noise_rng_;
   std::mt19937_64 jitter_rng_;
   SensorModel sensors_;
-  Observation truth_;  ///< controlUpdate's true observation, refilled (not state: scratch)
+  Observation truth_;          ///< controlUpdate's true observation, refilled (not state: scratch)
+  ImpactCheck impacts_;        ///< the crash rule; its closing speeds are scratch of a step
+  GroundContact ground_seen_;  ///< the last step's ground contact (scratch)
   // State (all of it in SimState).
   std::int64_t tick_ = 0;
   ActuatorState act_;
   ForceAccumulator accumulator_;
   RunResult result_;
   bool finished_ = false;
-  bool ground_contact_ = false;  ///< the ground pushed the vehicle in the last step
-  bool line_taut_ = true;        ///< kind cable: the line was taut after the last step
+  ContactFlags contacts_;  ///< the pairs touching after the last step
+  bool line_taut_ = true;  ///< kind cable: the line was taut after the last step
 };
 
 /// The controller-facing plant model implied by vehicle and payload parameters.

@@ -154,28 +154,42 @@ void VehicleModel::applyRotorForces(const std::array<double, 4>& f) {
 
 GroundContact VehicleModel::groundContact() const {
   GroundContact c;
+  groundContact(c);
+  return c;
+}
+
+void VehicleModel::groundContact(GroundContact& c) const {
   const Bullet& b = *bullet_;
-  if (!b.ground) return c;
-  const btCollisionObject* vehicle = b.body->getBaseCollider();
-  const int n = b.dispatcher.getNumManifolds();
-  for (int m = 0; m < n; ++m) {
-    const btPersistentManifold* manifold = b.dispatcher.getManifoldByIndexInternal(m);
-    const btCollisionObject* other = manifold->getBody0() == b.ground.get()   ? manifold->getBody1()
-                                     : manifold->getBody1() == b.ground.get() ? manifold->getBody0()
-                                                                              : nullptr;
-    double impulse = 0.0;
-    for (int p = 0; p < manifold->getNumContacts(); ++p) {
-      impulse += manifold->getContactPoint(p).getAppliedImpulse();
-    }
-    if (other == vehicle) {
-      c.vehicle_impulse_Ns += impulse;
-    } else if (other != nullptr) {  // the load, or (chain) any link's end
+  c.vehicle_impulse_Ns = c.payload_impulse_Ns = 0.0;
+  c.link_impulse_Ns.assign(kinematics().links.size(), 0.0);
+  if (b.ground) {
+    const btCollisionObject* vehicle = b.body->getBaseCollider();
+    const int n = b.dispatcher.getNumManifolds();
+    for (int m = 0; m < n; ++m) {
+      const btPersistentManifold* manifold = b.dispatcher.getManifoldByIndexInternal(m);
+      const btCollisionObject* other = manifold->getBody0() == b.ground.get() ? manifold->getBody1()
+                                       : manifold->getBody1() == b.ground.get()
+                                           ? manifold->getBody0()
+                                           : nullptr;
+      if (other == nullptr) continue;
+      double impulse = 0.0;
+      for (int p = 0; p < manifold->getNumContacts(); ++p) {
+        impulse += manifold->getContactPoint(p).getAppliedImpulse();
+      }
+      if (other == vehicle) {
+        c.vehicle_impulse_Ns += impulse;
+        continue;
+      }
+      // A payload collider: the rod's or the cable's load (link 0 of the kinematics), or a chain
+      // link's end (its own index).
+      const btMultiBodyLinkCollider* collider = btMultiBodyLinkCollider::upcast(other);
+      const int link = b.kind == PayloadKind::Chain && collider != nullptr ? collider->m_link : 0;
       c.payload_impulse_Ns += impulse;
+      c.link_impulse_Ns[static_cast<std::size_t>(link)] += impulse;
     }
   }
   c.vehicle_touching = c.vehicle_impulse_Ns > 0;
   c.payload_touching = c.payload_impulse_Ns > 0;
-  return c;
 }
 
 void VehicleModel::applyPointForces(const std::vector<PointForce>& forces) {

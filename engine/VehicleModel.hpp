@@ -19,6 +19,7 @@
 
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "engine/ForceField.hpp"
 #include "engine/Mixer.hpp"
@@ -30,12 +31,16 @@
 
 namespace slungsim {
 
-/// The ground's contact with the two bodies over the last step (zero without a ground).
+/// The ground's contact with the bodies over the last step (zero without a ground).
 struct GroundContact {
-  bool vehicle_touching = false;  ///< the ground pushed the vehicle during the last step
-  bool payload_touching = false;
+  bool vehicle_touching = false;    ///< the ground pushed the vehicle during the last step
+  bool payload_touching = false;    ///< ... any payload link
   double vehicle_impulse_Ns = 0.0;  ///< normal impulse of the last step
-  double payload_impulse_Ns = 0.0;
+  double payload_impulse_Ns = 0.0;  ///< all payload links together
+  /// Per payload link, top to bottom as BodyKinematics::links: the normal impulse of the last
+  /// step on the sphere at its lower end (the rod's bob, a chain link's end, the cable's load).
+  std::vector<double> link_impulse_Ns;
+  bool linkTouching(std::size_t link) const { return link_impulse_Ns[link] > 0; }
 };
 
 /// Radius of the payload's contact sphere at the mass centre: the bob, or 1 cm for a point mass.
@@ -84,6 +89,8 @@ class VehicleModel {
   HingeState hinges() const;
   /// Contact with the ground during the last step.
   GroundContact groundContact() const;
+  /// The same into `contact`, reusing its storage (the loop asks every tick).
+  void groundContact(GroundContact& contact) const;
   /// The cable's pull at the attachment over the last step (>= 0; 0 for the other kinds).
   double lineTension_N() const;
   /// The cable is taut: it pulled over the last step, or the load is at the line's length (to
