@@ -181,6 +181,8 @@ void readLimits(YamlSection& root, DivergenceLimits& l) {
   touchdown.allow_infinity = true;  // .inf: never crash
   l.max_touchdown_speed_m_s =
       s.number("max_touchdown_speed_m_s", l.max_touchdown_speed_m_s, touchdown);
+  l.max_load_touchdown_speed_m_s =
+      s.number("max_load_touchdown_speed_m_s", l.max_load_touchdown_speed_m_s, touchdown);
   s.finish();
 }
 

@@ -233,7 +233,11 @@ std::string summaryJson(const Scenario& sc, const RunOutput& out,
         {"touchdowns", out.result.touchdown_count},
         {"first_touchdown_time_s", number(out.result.first_touchdown_time_s)},
         {"touchdown_speed_m_s", number(out.result.max_touchdown_speed_m_s)},
-        {"touchdown_speed_limit_m_s", number(sc.setup.sim.limits.max_touchdown_speed_m_s)}};
+        {"touchdown_speed_limit_m_s", number(sc.setup.sim.limits.max_touchdown_speed_m_s)},
+        {"load_touchdowns", out.result.load_touchdown_count},
+        {"load_touchdown_speed_m_s", number(out.result.max_load_touchdown_speed_m_s)},
+        {"load_touchdown_speed_limit_m_s",
+         number(sc.setup.sim.limits.max_load_touchdown_speed_m_s)}};
   }
   const PayloadParams& payload = sc.setup.payload;
   if (payload.kind != PayloadKind::Rod) {  // only then: the rod worlds keep their summary
