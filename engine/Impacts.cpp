@@ -60,14 +60,15 @@ void ImpactCheck::beforeStep(const BodyKinematics& k) {
   const double distance = d.norm();
   // The distance shrinks at -(d . v_rel) / |d| (0 for coincident centres: no direction).
   vehicle_load_m_s_ = distance > 0 ? -d.dot(k.v_mass_W - k.v_vehicle_W) / distance : 0.0;
+  vehicle_load_touching_ = vehicleLoadTouching(k);
   if (!ground_) return;
   vehicle_ground_m_s_ = -k.v_vehicle_W.z();
   link_ground_m_s_.resize(k.links.size());
   for (std::size_t i = 0; i < k.links.size(); ++i) link_ground_m_s_[i] = -k.links[i].v_end_W.z();
 }
 
-bool ImpactCheck::afterStep(const BodyKinematics& k, const GroundContact& ground, double t_s,
-                            ContactFlags& flags, RunResult& result, Impact& impact) const {
+bool ImpactCheck::afterStep(const GroundContact& ground, double t_s, ContactFlags& flags,
+                            RunResult& result, Impact& impact) const {
   bool crashed = false;
   auto judge = [&](Impact::Pair pair, std::size_t link, double speed_m_s, double limit_m_s,
                    const char* key) {
@@ -98,8 +99,7 @@ bool ImpactCheck::afterStep(const BodyKinematics& k, const GroundContact& ground
       flags.link_ground[i] = touching;
     }
   }
-  const bool touching = vehicleLoadTouching(k);
-  if (touching && !flags.vehicle_load) {
+  if (vehicle_load_touching_ && !flags.vehicle_load) {
     const double speed = std::max(0.0, vehicle_load_m_s_);
     countOnset(speed, result.vehicle_load_contact_count, result.max_vehicle_load_speed_m_s);
     const bool vehicle_stricter =
@@ -109,7 +109,7 @@ bool ImpactCheck::afterStep(const BodyKinematics& k, const GroundContact& ground
           vehicle_stricter ? "limits.max_touchdown_speed_m_s"
                            : "limits.max_load_touchdown_speed_m_s");
   }
-  flags.vehicle_load = touching;
+  flags.vehicle_load = vehicle_load_touching_;
   return crashed;
 }
 

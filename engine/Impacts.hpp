@@ -10,16 +10,17 @@
 //   - the vehicle with the load: their spheres overlap. Bullet does not collide the multibody
 //     with itself, so this pair is geometry only: it is judged, not solved (a cable's load still
 //     passes into the vehicle until the line's minimum distance holds it).
-// An impact is the onset of a contact: a pair touching after a step that was not touching after
-// the step before (at the start: the ground pairs not touching, the vehicle and the load
-// touching if their spheres overlap, so a start in contact is not an impact). Its speed is the
-// pair's closing speed along the contact normal in the state BEFORE that step, i.e. before the
-// contact solver has acted on it: for the ground -v_z of the sphere's centre (the plane's normal
-// is +z, and a turning sphere's surface moves along its normal as its centre does); for the
-// vehicle and the load the rate at which their centres' distance shrinks. That speed is the
-// speed at the moment of contact to within one step of free acceleration, |a| dt: the ground is
-// solved only once the sphere penetrates (no speculative contact), and the vehicle and the load
-// are judged in the step in which they come to overlap.
+// An impact is the onset of a contact: a pair found touching that was not touching before (at
+// the start: the ground pairs not touching, the vehicle and the load touching if their spheres
+// overlap, so a start in contact is not an impact). Its speed is the pair's closing speed along
+// the contact normal in the first state found in contact, before any solver has acted on it:
+// the ground pushes a body in the step that starts from the first state in which it penetrates
+// (no speculative contact), and the vehicle and the load are never solved. For the ground that
+// is -v_z of the sphere's centre (the plane's normal is +z, and a turning sphere's surface moves
+// along its normal as its centre does); for the vehicle and the load the rate at which their
+// centres' distance shrinks. The first state in contact lies less than one step past the moment
+// of contact, so the speed is that at the moment of contact to within one step of free
+// acceleration, |a| dt.
 // Limits: the vehicle on the ground limits.max_touchdown_speed_m_s, a payload link on the ground
 // limits.max_load_touchdown_speed_m_s, the vehicle and the load the smaller of the two (each body
 // takes no more than its own limit). A speed equal to its limit is not a crash.
@@ -60,14 +61,16 @@ class ImpactCheck {
 
   /// The pairs touching in a state before any step: the vehicle and the load if they overlap.
   ContactFlags initialContacts(const BodyKinematics& k) const;
-  /// Before a step: the closing speeds of the state about to be stepped (scratch, not state).
+  /// Before a step: the closing speeds of the state about to be stepped, and whether the
+  /// vehicle and the load overlap in it (scratch, not state).
   void beforeStep(const BodyKinematics& k);
-  /// After it: the contacts now (`ground` from VehicleModel::groundContact, `k` the new state),
-  /// every onset counted in `result` (touchdowns, the fastest); `flags` becomes the contacts
-  /// now. True, with `impact` filled, when an onset was faster than its limit (the first one
-  /// in the order vehicle-ground, links top to bottom, vehicle-load).
-  bool afterStep(const BodyKinematics& k, const GroundContact& ground, double t_s,
-                 ContactFlags& flags, RunResult& result, Impact& impact) const;
+  /// After it: the ground's contacts of that step (VehicleModel::groundContact) and the
+  /// vehicle-load overlap of the state it started from; every onset counted in `result`
+  /// (touchdowns, the fastest); `flags` becomes these contacts. True, with `impact` filled, when
+  /// an onset was faster than its limit (the first one in the order vehicle-ground, links top to
+  /// bottom, vehicle-load).
+  bool afterStep(const GroundContact& ground, double t_s, ContactFlags& flags, RunResult& result,
+                 Impact& impact) const;
 
  private:
   bool vehicleLoadTouching(const BodyKinematics& k) const;
@@ -77,6 +80,7 @@ class ImpactCheck {
   double vehicle_ground_m_s_ = 0.0;      ///< closing speeds before the step
   std::vector<double> link_ground_m_s_;  ///< per link
   double vehicle_load_m_s_ = 0.0;
+  bool vehicle_load_touching_ = false;  ///< in the state before the step
 };
 
 }  // namespace slungsim

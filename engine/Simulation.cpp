@@ -294,7 +294,7 @@ bool Simulation::step() {
   }
   vehicle_->applyRotorForces(act_.rotor_force_N);
   vehicle_->applyPointForces(accumulator_.forces);
-  impacts_.beforeStep(vehicle_->kinematics());  // the closing speeds before the contact solver
+  impacts_.beforeStep(vehicle_->kinematics());  // the closing speeds, before any solver acts
   vehicle_->step();
   ++tick_;
 
@@ -343,8 +343,7 @@ void Simulation::trackLine() {
 bool Simulation::checkImpacts() {
   vehicle_->groundContact(ground_seen_);
   Impact impact;
-  if (!impacts_.afterStep(vehicle_->kinematics(), ground_seen_, time_s(), contacts_, result_,
-                          impact)) {
+  if (!impacts_.afterStep(ground_seen_, time_s(), contacts_, result_, impact)) {
     return false;
   }
   notifyObservers(true);

@@ -138,6 +138,7 @@ TEST(Ground, TouchingDownBelowTheLimitDoesNot) {
   EXPECT_NEAR(slow.result.max_touchdown_speed_m_s, std::sqrt(2 * kG * 0.1), kG * 1e-3);
   SimulationSetup raised = dropSetup(0.5, 0.0);
   raised.sim.limits.max_touchdown_speed_m_s = 3.5;
+  raised.sim.limits.max_load_touchdown_speed_m_s = 3.5;  // the load lands next to it as fast
   const GroundRun fast = run(raised, off);
   EXPECT_EQ(fast.result.status, RunStatus::Completed) << fast.result.message;
   EXPECT_GE(fast.result.touchdown_count, 1);  // (the load's landing makes it hop)
@@ -150,6 +151,7 @@ TEST(Ground, RestitutionGivesThatReboundSpeedRatio) {
       // GIVEN a touchdown below the limit with restitution e
       SimulationSetup s = dropSetup(gap, e);
       s.sim.limits.max_touchdown_speed_m_s = 10.0;
+      s.sim.limits.max_load_touchdown_speed_m_s = 10.0;  // the load lands next to it as fast
       const GroundRun r = run(s, off);
       ASSERT_EQ(r.result.status, RunStatus::Completed) << r.result.message;
       // THEN the first rebound leaves at e times the touchdown speed, within 0.02 (the removal
@@ -184,6 +186,9 @@ TEST(Ground, ALoadRestingOnTheGroundCarriesItsWeightAndLiftsOffWhenTheVehicleCli
   const SimulationSetup s = restingLoadSetup();
   const GroundRun r = run(s, climbAfterHalfASecond);
   ASSERT_EQ(r.result.status, RunStatus::Completed) << r.result.message;
+  // (its one contact onset is the rest it starts in, at no speed: lifted, it does not land)
+  EXPECT_EQ(r.result.load_touchdown_count, 1);
+  EXPECT_EQ(r.result.max_load_touchdown_speed_m_s, 0.0);
   const double dt = s.sim.rates.physicsPeriod_s();
   // WHILE the vehicle holds only its own weight, the ground carries the load's: m g dt per step
   const GroundContact& resting = r.contacts[400];
@@ -244,10 +249,14 @@ TEST(GroundSimState, WithTheLoadRestingARestoreContinuesAsAFreshSimulationWould)
   ASSERT_TRUE(original->vehicle().groundContact().payload_touching);
   const SimState snapshot = original->state();
   const Rows uninterrupted = stepRows(*original, 1200);
+  const RunResult uninterrupted_result = original->result();
   // WHEN restored into a fresh Simulation, and when the original is rewound to it
   auto fresh = restingLoadSimulation(s);
   fresh->setState(snapshot);
   const Rows restored = stepRows(*fresh, 1200);
+  // (the load resting at the snapshot is no new touchdown: the contacts are part of the state)
+  EXPECT_EQ(fresh->result().load_touchdown_count, uninterrupted_result.load_touchdown_count);
+  EXPECT_EQ(uninterrupted_result.load_touchdown_count, 1);
   original->setState(snapshot);
   const Rows rewound = stepRows(*original, 1200);
   // THEN both continue bit-for-bit alike (setState empties the contact caches, so where the

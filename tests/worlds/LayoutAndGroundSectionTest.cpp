@@ -100,6 +100,27 @@ TEST(GroundSection, OffByDefaultAndReadWhenGiven) {
   EXPECT_EQ(sc.setup.sim.limits.max_touchdown_speed_m_s, 1.5);
 }
 
+TEST(GroundSection, TheLoadsTouchdownLimitDefaultsToTwoAndIsRead) {
+  // GIVEN nothing, THEN 2 m/s (a 0.2 m drop, as the vehicle's); GIVEN a value or .inf, THEN it
+  EXPECT_EQ(ScenarioLoader::loadString("name: t\n", "test.yaml")
+                .setup.sim.limits.max_load_touchdown_speed_m_s,
+            2.0);
+  const Scenario sc = ScenarioLoader::loadString(
+      "limits: {max_touchdown_speed_m_s: 1.5, max_load_touchdown_speed_m_s: 3.25}\n", "test.yaml");
+  EXPECT_EQ(sc.setup.sim.limits.max_load_touchdown_speed_m_s, 3.25);
+  EXPECT_EQ(sc.setup.sim.limits.max_touchdown_speed_m_s, 1.5);
+  EXPECT_TRUE(std::isinf(
+      ScenarioLoader::loadString("limits:\n  max_load_touchdown_speed_m_s: .inf\n", "test.yaml")
+          .setup.sim.limits.max_load_touchdown_speed_m_s));
+  // a bad value is an error at its own line and column
+  EXPECT_EQ(errorOf("ground: {enabled: false}\nlimits:\n  max_load_touchdown_speed_m_s: -0.5\n"),
+            "test.yaml:3:33: key 'limits.max_load_touchdown_speed_m_s': expected a number in [0, "
+            "1e+06] or .inf, got \"-0.5\"");
+  EXPECT_EQ(errorOf("limits: {max_load_touchdown_speed_m_s: fast}\n"),
+            "test.yaml:1:40: key 'limits.max_load_touchdown_speed_m_s': expected a number in [0, "
+            "1e+06] or .inf, got \"fast\"");
+}
+
 TEST(GroundSection, BadValuesAndAStartBelowTheGroundArePositionedErrors) {
   EXPECT_EQ(errorOf("ground: {restitution: 1.5}\n"),
             "test.yaml:1:23: key 'ground.restitution': expected a number in [0, 1], got \"1.5\"");
