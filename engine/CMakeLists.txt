@@ -11,4 +11,6 @@ add_dependencies(slungsim_engine slungsim_git_revision)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/BuildInfo.cpp PROPERTIES COMPILE_DEFINITIONS
   "SLUNGSIM_VERSION=\"${PROJECT_VERSION}\";SLUNGSIM_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";SLUNGSIM_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\"")
 target_include_directories(slungsim_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(slungsim_engine PUBLIC slungsim_controllers Eigen3::Eigen PRIVATE bullet_f64)
+# nlohmann_json: TelemetryReader checks telemetry.csv against the run's summary.json.
+target_link_libraries(slungsim_engine PUBLIC slungsim_controllers Eigen3::Eigen
+                      PRIVATE bullet_f64 nlohmann_json::nlohmann_json)

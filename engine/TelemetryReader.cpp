@@ -1,0 +1,433 @@
+#include "engine/TelemetryReader.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "engine/SlungPayload.hpp"
+#include "engine/Telemetry.hpp"
+
+namespace slungsim {
+
+namespace {
+
+// The times in the CSV and simulated_time_s in the summary are the same doubles (tick * dt),
+// both written in shortest round-trip form, so they compare exactly; the slack only absorbs the
+// rounding of the log period 1 / log_hz computed here (relative 1e-16 of a period).
+constexpr double kTimeSlack_s = 1e-9;
+constexpr std::size_t kMaxSummaryBytes = 16 << 20;  // a summary is a few kB
+constexpr std::size_t kMaxListed = 8;               // names listed per kind of header problem
+
+const char* fileKind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a folder";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a plain file";
+}
+
+/// `path` opened for reading, refused unless it is a regular file. O_NONBLOCK: opening a FIFO
+/// must not wait for a writer; fstat then says what it is before anything is read.
+int openRegular(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    const int e = errno;
+    if (e == ENOENT || e == ENOTDIR) throw TelemetryFileError(path + ": no such file");
+    throw TelemetryFileError(path + ": cannot open: " + std::strerror(e));
+  }
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    const std::string kind = fileKind(st.st_mode);
+    ::close(fd);
+    throw TelemetryFileError(path + ": not a regular file (" + kind +
+                             "): run files are read from plain files only");
+  }
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags >= 0) ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
+  return fd;
+}
+
+std::string fmt(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char b[32];
+  const auto r = std::to_chars(b, b + sizeof b, v);
+  return std::string(b, r.ptr);
+}
+
+/// "column 'a'", or "columns 'a' (and 3 more: 'b', 'c', 'd')": at most kMaxListed names, each
+/// echoed.
+std::string listNames(const std::string& what, const std::vector<std::string>& names) {
+  std::string out = what + " column '" + echoText(names.front()) + "'";
+  if (names.size() == 1) return out;
+  out += " and " + std::to_string(names.size() - 1) + " more (";
+  for (std::size_t i = 1; i < names.size() && i <= kMaxListed; ++i) {
+    out += (i > 1 ? ", '" : "'") + echoText(names[i]) + "'";
+  }
+  return out + (names.size() > kMaxListed + 1 ? ", …)" : ")");
+}
+
+/// The chain link index of "link<i>_x|_y|_z", or 0.
+int linkIndex(const std::string& name) {
+  if (name.size() < 7 || name.compare(0, 4, "link") != 0) return 0;
+  const std::string tail = name.substr(name.size() - 2);
+  if (tail != "_x" && tail != "_y" && tail != "_z") return 0;
+  int i = 0;
+  const char* first = name.data() + 4;
+  const char* last = name.data() + name.size() - 2;
+  const auto [ptr, ec] = std::from_chars(first, last, i);
+  return ec == std::errc() && ptr == last && *first != '0' ? i : 0;
+}
+
+using Json = nlohmann::json;
+
+const Json& key(const Json& j, const std::string& path, const std::string& file) {
+  const std::size_t dot = path.rfind('.');
+  const std::string name = dot == std::string::npos ? path : path.substr(dot + 1);
+  if (!j.is_object() || !j.contains(name)) {
+    throw TelemetryFileError(file + ": missing key '" + path +
+                             "' (summary.json written by an older slungsim? run the scenario "
+                             "again)");
+  }
+  return j.at(name);
+}
+
+double finiteNumber(const Json& j, const std::string& path, const std::string& file) {
+  const Json& v = key(j, path, file);
+  if (!v.is_number() || !std::isfinite(v.get<double>())) {
+    throw TelemetryFileError(file + ": key '" + path + "': expected a finite number, got " +
+                             echoText(v.dump()));
+  }
+  return v.get<double>();
+}
+
+}  // namespace
+
+std::string echoText(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (i == TelemetryReader::kMaxEchoChars) return out + "…";
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\x%02x", c);
+      out += b;
+    }
+  }
+  return out;
+}
+
+std::string readRegularFile(const std::string& path, std::size_t max_bytes) {
+  const int fd = openRegular(path);
+  std::string out;
+  char buffer[1 << 16];
+  while (true) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int e = errno;
+      ::close(fd);
+      throw TelemetryFileError(path + ": cannot read: " + std::strerror(e));
+    }
+    if (n == 0) break;
+    out.append(buffer, static_cast<std::size_t>(n));
+    if (out.size() > max_bytes) {
+      ::close(fd);
+      throw TelemetryFileError(path + ": larger than " + std::to_string(max_bytes) +
+                               " bytes: not a run's file");
+    }
+  }
+  ::close(fd);
+  return out;
+}
+
+TelemetryRunFacts readRunFacts(const std::string& summary_path) {
+  const std::string& file = summary_path;
+  Json j;
+  try {
+    j = Json::parse(readRegularFile(file, kMaxSummaryBytes));
+  } catch (const Json::exception& e) {
+    throw TelemetryFileError(file + ": not valid JSON (" + e.what() + ")");
+  }
+  TelemetryRunFacts f;
+  f.summary_path = file;
+  const Json& status = key(j, "status", file);
+  if (!status.is_string()) throw TelemetryFileError(file + ": key 'status': expected a string");
+  f.status = status.get<std::string>();
+  f.simulated_time_s = finiteNumber(j, "simulated_time_s", file);
+  f.log_rate_hz = finiteNumber(key(j, "rates", file), "rates.log_hz", file);
+  if (!(f.log_rate_hz > 0.0)) throw TelemetryFileError(file + ": key 'rates.log_hz': expected > 0");
+  if (!j.contains("scene")) return f;  // checked by whoever needs the scene (render --from)
+  const Json& s = j["scene"];
+  if (s.is_object() && s.contains("payload_kind")) {
+    const Json& k = s["payload_kind"];
+    const std::string kind = k.is_string() ? k.get<std::string>() : "";
+    if (kind != "rod" && kind != "chain" && kind != "cable") {
+      throw TelemetryFileError(file +
+                               ": key 'scene.payload_kind': expected \"rod\", \"chain\" or " +
+                               "\"cable\", got " + echoText(k.dump()));
+    }
+    f.payload_kind = kind == "chain"   ? PayloadKind::Chain
+                     : kind == "cable" ? PayloadKind::Cable
+                                       : PayloadKind::Rod;
+  }
+  if (f.payload_kind == PayloadKind::Chain) {
+    const double n = finiteNumber(s, "scene.payload_links", file);
+    if (!(n >= 1.0 && n <= SlungPayload::kMaxChainLinks && n == std::floor(n))) {
+      throw TelemetryFileError(file + ": key 'scene.payload_links': expected a whole number 1.." +
+                               std::to_string(SlungPayload::kMaxChainLinks) + ", got " +
+                               echoText(s["payload_links"].dump()));
+    }
+    f.payload_links = static_cast<int>(n);
+  }
+  return f;
+}
+
+std::optional<TelemetryRunFacts> runFactsBeside(const std::string& csv_path) {
+  const std::filesystem::path summary =
+      std::filesystem::path(csv_path).parent_path() / "summary.json";
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(summary, ec))) return std::nullopt;
+  return readRunFacts(summary.string());
+}
+
+TelemetryReader::TelemetryReader(std::string csv_path, std::optional<TelemetryRunFacts> facts)
+    : path_(std::move(csv_path)), facts_(std::move(facts)) {
+  fd_ = openRegular(path_);
+  buffer_.resize(1 << 16);
+  line_ = 0;
+  bool terminated = false;
+  if (!readLine(terminated) || text_.empty()) {
+    throw TelemetryFileError(path_ + ": empty file (no header row)");
+  }
+  if (!terminated) fail(1, 0, "truncated: the header row has no line end");
+  checkHeader();
+}
+
+TelemetryReader::~TelemetryReader() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void TelemetryReader::fail(std::int64_t line, std::size_t col, const std::string& what) const {
+  std::string where = path_;
+  if (line > 0) where += ":" + std::to_string(line);
+  if (line > 0 && col > 0) where += ":" + std::to_string(col);
+  throw TelemetryFileError(where + ": " + what);
+}
+
+bool TelemetryReader::readLine(bool& terminated) {
+  text_.clear();
+  while (true) {
+    if (buffer_pos_ == buffer_end_) {
+      if (eof_) {
+        terminated = false;
+        if (text_.empty()) return false;
+        ++line_;
+        return true;
+      }
+      const ssize_t n = ::read(fd_, buffer_.data(), buffer_.size());
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) fail(line_ + 1, 0, std::string("cannot read: ") + std::strerror(errno));
+      eof_ = n == 0;
+      buffer_pos_ = 0;
+      buffer_end_ = static_cast<std::size_t>(n);
+      continue;
+    }
+    const char* begin = buffer_.data() + buffer_pos_;
+    const std::size_t available = buffer_end_ - buffer_pos_;
+    const char* newline = static_cast<const char*>(std::memchr(begin, '\n', available));
+    const std::size_t take = newline ? static_cast<std::size_t>(newline - begin) : available;
+    if (text_.size() + take > kMaxLineBytes) {
+      fail(line_ + 1, 0,
+           "line longer than " + std::to_string(kMaxLineBytes) +
+               " bytes (a telemetry header or row is at most ~17 kB): not a telemetry file");
+    }
+    text_.append(begin, take);
+    buffer_pos_ += take;
+    if (newline) {
+      ++buffer_pos_;
+      ++line_;
+      terminated = true;
+      if (!text_.empty() && text_.back() == '\r') text_.pop_back();
+      return true;
+    }
+  }
+}
+
+void TelemetryReader::checkHeader() {
+  std::vector<std::size_t> cols;  // 1-based byte column of each name
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = std::min(text_.find(',', start), text_.size());
+    header_.push_back(text_.substr(start, comma - start));
+    cols.push_back(start + 1);
+    if (comma == text_.size()) break;
+    start = comma + 1;
+  }
+  PayloadParams payload;
+  if (facts_) {
+    payload.kind = facts_->payload_kind;
+    if (payload.kind == PayloadKind::Chain) payload.chain.resize(facts_->payload_links);
+  } else {  // no summary: the payload the header's own columns show
+    int links = 0;
+    for (const std::string& h : header_) links = std::max(links, linkIndex(h));
+    if (links > 0 && links <= SlungPayload::kMaxChainLinks) {
+      payload.kind = PayloadKind::Chain;
+      payload.chain.resize(links);
+    } else if (std::count(header_.begin(), header_.end(), "tension") ||
+               std::count(header_.begin(), header_.end(), "cable_distance")) {
+      payload.kind = PayloadKind::Cable;
+    }
+  }
+  const std::vector<TelemetryColumn> table = telemetryColumns(payload);
+  std::map<std::string, std::size_t> expected, seen;  // name -> 1-based field number
+  for (std::size_t i = 0; i < table.size(); ++i) expected.emplace(table[i].name, i + 1);
+  std::vector<std::string> twice, unknown, missing;
+  std::size_t first_bad = 0;
+  for (std::size_t i = 0; i < header_.size(); ++i) {
+    const std::string& h = header_[i];
+    const auto [it, fresh] = seen.emplace(h, i + 1);
+    if (!fresh) {
+      twice.push_back("column '" + echoText(h) + "' twice (fields " + std::to_string(it->second) +
+                      " and " + std::to_string(i + 1) + ")");
+    } else if (!expected.count(h)) {
+      unknown.push_back(h);
+    } else {
+      continue;
+    }
+    if (!first_bad) first_bad = cols[i];
+  }
+  for (const TelemetryColumn& c : table) {
+    if (!seen.count(c.name)) missing.push_back(c.name);
+  }
+  if (twice.empty() && unknown.empty() && missing.empty()) {
+    t_index_ = seen.at("t") - 1;
+    return;
+  }
+  std::string what = "header: ";
+  auto part = [&](const std::string& text) { what += (what.size() > 8 ? "; " : "") + text; };
+  for (std::size_t i = 0; i < twice.size() && i < kMaxListed; ++i) part(twice[i]);
+  if (!unknown.empty()) part(listNames("unknown", unknown));
+  if (!missing.empty()) part(listNames("missing", missing));
+  const std::string payload_text =
+      payload.kind == PayloadKind::Chain
+          ? "chain run with " + std::to_string(payload.chain.size()) + " links"
+          : std::string(payloadKindName(payload.kind)) + " run";
+  what += " (the telemetry of a " + payload_text + " has " + std::to_string(table.size()) +
+          " columns, each once" + (facts_ ? ": " + facts_->summary_path + " says so" : "") + ")";
+  fail(1, first_bad ? first_bad : 1, what);
+}
+
+std::optional<std::size_t> TelemetryReader::find(const std::string& name) const {
+  const auto it = std::find(header_.begin(), header_.end(), name);
+  if (it == header_.end()) return std::nullopt;
+  return static_cast<std::size_t>(it - header_.begin());
+}
+
+bool TelemetryReader::next(std::vector<double>& values) {
+  bool terminated = false;
+  if (!readLine(terminated)) {
+    if (rows_ == 0) fail(0, 0, "no rows after the header");
+    if (!facts_) return false;
+    const double end_s = facts_->simulated_time_s, period_s = 1.0 / facts_->log_rate_hz;
+    const std::string says = ", but " + facts_->summary_path + " says the run (" + facts_->status +
+                             ") ended at simulated_time_s = " + fmt(end_s);
+    if (last_t_s_ > end_s + kTimeSlack_s) {
+      fail(line_, 0, "the rows go on to t = " + fmt(last_t_s_) + says + ": from another run?");
+    }
+    if (last_t_s_ < end_s - period_s - kTimeSlack_s) {
+      fail(line_, 0,
+           "the rows stop at t = " + fmt(last_t_s_) + says + ", more than one log period (" +
+               fmt(period_s) + " s) later: the file was cut short (or is from another run)");
+    }
+    return false;
+  }
+  if (!terminated)
+    fail(line_, 0, "truncated: the last row has no line end (the file was cut short)");
+  const std::size_t n = header_.size();
+  values.assign(n, 0.0);
+  bool non_finite = false;
+  std::size_t field = 0, start = 0, t_col = 1;
+  while (true) {
+    const std::size_t comma = std::min(text_.find(',', start), text_.size());
+    if (field >= n) {
+      const std::size_t fields = 1 + std::count(text_.begin(), text_.end(), ',');
+      fail(line_, start + 1,
+           std::to_string(fields) + " fields, the header has " + std::to_string(n));
+    }
+    const char* first = text_.data() + start;
+    const char* last = text_.data() + comma;
+    // Messages are built only on the way out: this loop runs for every cell of the file.
+    auto bad = [&](const char* before, const char* after) {
+      std::string what = "column '";
+      what += header_[field];
+      what += "': ";
+      what += before;
+      if (first != last) {
+        what += '\'';
+        what += echoText(std::string(first, last));
+        what += '\'';
+      }
+      what += after;
+      fail(line_, start + 1, what);
+    };
+    if (first == last) bad("expected a number, got an empty cell", "");
+    double& v = values[field];
+    const auto [ptr, ec] = std::from_chars(first, last, v);
+    if (ec == std::errc::result_out_of_range) bad("", " is out of the range of a double");
+    if (ec != std::errc() || ptr != last) bad("expected a number, got ", "");
+    if (field == t_index_) t_col = start + 1;
+    if (!std::isfinite(v)) {
+      if (field == t_index_) bad("time must be finite, got ", "");
+      if (!facts_ || !facts_->diverged()) {
+        const std::string why =
+            " is not finite: NaN/Inf are accepted only in the last rows of a run whose "
+            "summary.json says \"diverged\" (" +
+            (facts_ ? facts_->summary_path + " says \"" + echoText(facts_->status) + "\""
+                    : std::string("there is no summary.json beside the file")) +
+            ")";
+        bad("", why.c_str());
+      }
+      non_finite = true;
+    }
+    ++field;
+    if (comma == text_.size()) break;
+    start = comma + 1;
+  }
+  if (field != n) {
+    fail(line_, 0,
+         "truncated row: " + std::to_string(field) + " of " + std::to_string(n) +
+             " fields (column '" + header_[field] + "' is missing)");
+  }
+  const double t = values[t_index_];
+  if (rows_ > 0 && !(t > last_t_s_)) {
+    fail(line_, t_col,
+         "column 't': " + fmt(t) + " does not come after the previous row's " + fmt(last_t_s_) +
+             " (time must strictly increase)");
+  }
+  if (!non_finite && first_non_finite_line_ > 0) {
+    fail(line_, 0,
+         "every value finite after the NaN/Inf of line " + std::to_string(first_non_finite_line_) +
+             ": a diverged run's non-finite values are its last rows (a diverged state never "
+             "comes back)");
+  }
+  if (non_finite && first_non_finite_line_ == 0) first_non_finite_line_ = line_;
+  if (first_non_finite_line_ == 0) ++finite_rows_;
+  row_finite_ = !non_finite;
+  last_t_s_ = t;
+  ++rows_;
+  return true;
+}
+
+}  // namespace slungsim
