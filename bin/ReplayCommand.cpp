@@ -55,6 +55,11 @@ int commandReplay(const ReplayArgs& a) {
             << (recorder.fallbackReason().empty() ? ""
                                                   : "; EGL not used: " + recorder.fallbackReason())
             << ")\n";
+  if (log.nonFiniteRows() > 0) {
+    std::cerr << "note: the run diverged: its last " << log.nonFiniteRows()
+              << " telemetry rows (from t = " << log.nonFiniteFrom_s()
+              << " s) hold NaN/Inf; rendering the " << log.rows() << " rows before them\n";
+  }
   ProgressBar progress("render", frames);
   const bool complete = replayFlight(
       log, stride, recorder, [&](int done) { progress.update(done); }, &stopRequested());

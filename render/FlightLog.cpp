@@ -4,10 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "render/TelemetryRows.hpp"
+#include "engine/TelemetryReader.hpp"
 
 namespace slungsim {
 
@@ -43,63 +42,61 @@ std::string text(const Json& j, const std::string& name, const std::string& file
   return v.get<std::string>();
 }
 
-/// The columns a sample is built from, by index; the optional ones may be absent.
+/// The columns a sample is built from, by index (the reader has checked that the header is the
+/// column table of the summary's payload, so every one is there).
 struct Columns {
-  std::size_t t, x, y, z, vx, vy, vz, roll, pitch, yaw, alpha, beta, f[4], x_ref, y_ref, z_ref,
-      mass_x, mass_y, mass_z, wind_x, wind_y, wind_z;
-  std::optional<std::size_t> alpha_dot, beta_dot, p, q, r, vx_ref, vy_ref, vz_ref, thrust;
+  std::size_t t, x, y, z, vx, vy, vz, roll, pitch, yaw, p, q, r, alpha, alpha_dot, beta, beta_dot,
+      thrust, f[4], x_ref, y_ref, z_ref, vx_ref, vy_ref, vz_ref, mass_x, mass_y, mass_z, wind_x,
+      wind_y, wind_z;
   std::vector<std::array<std::size_t, 3>> links;  ///< chain: link<i>_x/_y/_z, i = 1..N
   std::optional<std::size_t> tension, cable_distance;
 
-  Columns(const TelemetryRows& rows, const SceneInfo& scene) {
-    auto need = [&](const char* name, const char* why) { return rows.require(name, why); };
-    t = need("t", "time");
-    x = need("x", "vehicle position");
-    y = need("y", "vehicle position");
-    z = need("z", "vehicle position");
-    vx = need("vx", "vehicle velocity: the cameras lead with it");
-    vy = need("vy", "vehicle velocity: the cameras lead with it");
-    vz = need("vz", "vehicle velocity: the cameras lead with it");
-    roll = need("roll", "attitude");
-    pitch = need("pitch", "attitude");
-    yaw = need("yaw", "attitude");
-    alpha = need("alpha", "rod angle, shown in the HUD");
-    beta = need("beta", "rod angle, shown in the HUD");
+  Columns(const TelemetryReader& rows, const SceneInfo& scene) {
+    auto need = [&](const std::string& name) {
+      if (const auto i = rows.find(name)) return *i;
+      throw FlightLogError(rows.path() + ": missing column '" + name + "'");
+    };
+    t = need("t");
+    x = need("x");
+    y = need("y");
+    z = need("z");
+    vx = need("vx");
+    vy = need("vy");
+    vz = need("vz");
+    roll = need("roll");
+    pitch = need("pitch");
+    yaw = need("yaw");
+    p = need("p");
+    q = need("q");
+    r = need("r");
+    alpha = need("alpha");
+    alpha_dot = need("alpha_dot");
+    beta = need("beta");
+    beta_dot = need("beta_dot");
+    thrust = need("thrust");
     const char* names[4] = {"f1", "f2", "f3", "f4"};
-    for (int i = 0; i < 4; ++i) f[i] = need(names[i], "rotor forces: blade speed");
-    x_ref = need("x_ref", "reference path");
-    y_ref = need("y_ref", "reference path");
-    z_ref = need("z_ref", "reference path");
-    mass_x = need("mass_x", "slung-mass position");
-    mass_y = need("mass_y", "slung-mass position");
-    mass_z = need("mass_z", "slung-mass position");
-    wind_x = need("wind_x", "wind at the vehicle: the wind arrow");
-    wind_y = need("wind_y", "wind at the vehicle: the wind arrow");
-    wind_z = need("wind_z", "wind at the vehicle: the wind arrow");
-    alpha_dot = rows.find("alpha_dot");
-    beta_dot = rows.find("beta_dot");
-    p = rows.find("p");
-    q = rows.find("q");
-    r = rows.find("r");
-    vx_ref = rows.find("vx_ref");
-    vy_ref = rows.find("vy_ref");
-    vz_ref = rows.find("vz_ref");
-    thrust = rows.find("thrust");
+    for (int i = 0; i < 4; ++i) f[i] = need(names[i]);
+    x_ref = need("x_ref");
+    y_ref = need("y_ref");
+    z_ref = need("z_ref");
+    vx_ref = need("vx_ref");
+    vy_ref = need("vy_ref");
+    vz_ref = need("vz_ref");
+    mass_x = need("mass_x");
+    mass_y = need("mass_y");
+    mass_z = need("mass_z");
+    wind_x = need("wind_x");
+    wind_y = need("wind_y");
+    wind_z = need("wind_z");
     if (scene.payload_kind == PayloadKind::Chain) {
-      const std::string why_tail = " lower end: summary.json says scene.payload_kind chain with " +
-                                   std::to_string(scene.payload_links) + " links";
       for (int i = 1; i <= scene.payload_links; ++i) {
-        const std::string link = "link" + std::to_string(i),
-                          why = "chain link " + std::to_string(i) + why_tail;
-        links.push_back({rows.require(link + "_x", why), rows.require(link + "_y", why),
-                         rows.require(link + "_z", why)});
+        const std::string link = "link" + std::to_string(i);
+        links.push_back({need(link + "_x"), need(link + "_y"), need(link + "_z")});
       }
     }
     if (scene.payload_kind == PayloadKind::Cable) {
-      tension = rows.require("tension",
-                             "the cable's tension, shown in the HUD: summary.json says "
-                             "scene.payload_kind cable");
-      cable_distance = rows.find("cable_distance");
+      tension = need("tension");
+      cable_distance = need("cable_distance");
     }
   }
 
@@ -107,10 +104,6 @@ struct Columns {
     return {v[links[i][0]], v[links[i][1]], v[links[i][2]]};
   }
 };
-
-double opt(const std::vector<double>& v, const std::optional<std::size_t>& i) {
-  return i ? v[*i] : 0.0;
-}
 
 }  // namespace
 
@@ -121,20 +114,21 @@ FlightLog::FlightLog(const std::string& run_dir)
   if (!std::filesystem::is_directory(run_dir)) {
     throw FlightLogError("render --from " + run_dir + ": no such folder");
   }
-  readSummary();
-  scanTelemetry();
+  try {
+    readSummary();
+    facts_ = readRunFacts(summary_path_);
+    scanTelemetry();
+  } catch (const TelemetryFileError& e) {
+    throw FlightLogError(e.what());
+  }
 }
 
 void FlightLog::readSummary() {
   const std::string& file = summary_path_;
-  if (!std::filesystem::is_regular_file(file)) {
-    throw FlightLogError(file +
-                         ": no such file (a run folder holds telemetry.csv and summary.json)");
-  }
-  std::ifstream in(file, std::ios::binary);
+  constexpr std::size_t kMaxSummaryBytes = 16 << 20;  // a summary is a few kB
   Json j;
   try {
-    j = Json::parse(in);
+    j = Json::parse(readRegularFile(file, kMaxSummaryBytes));  // not a FIFO, device or folder
   } catch (const Json::exception& e) {
     throw FlightLogError(file + ": not valid JSON (" + e.what() + ")");
   }
@@ -247,7 +241,7 @@ void readPayloadAndGround(const Json& summary, const std::string& file, SceneInf
 }  // namespace
 
 void FlightLog::scanTelemetry() {
-  TelemetryRows rows(telemetry_path_);
+  TelemetryReader rows(telemetry_path_, facts_);
   const Columns c(rows, scene_);
   std::vector<double> v;
   // The reference path at the live renderer's times: n + 1 points over the requested duration.
@@ -255,7 +249,11 @@ void FlightLog::scanTelemetry() {
   int next_point = 0;
   std::vector<double> prev;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  while (rows.next(v)) {
+  while (rows.next(v)) {      // to the end: the reader checks every row and the summary's time
+    if (!rows.rowFinite()) {  // a diverged run's NaN/Inf tail: rendered up to it
+      if (non_finite_rows_++ == 0) non_finite_from_s_ = v[c.t];
+      continue;
+    }
     const Eigen::Vector3d ref(v[c.x_ref], v[c.y_ref], v[c.z_ref]);
     while (next_point <= n && duration_s_ * next_point / n <= v[c.t] + 1e-12) {
       const double t = duration_s_ * next_point / n;
@@ -264,11 +262,10 @@ void FlightLog::scanTelemetry() {
         const double w = std::clamp((t - prev[c.t]) / (v[c.t] - prev[c.t]), 0.0, 1.0);
         p = (1.0 - w) * Eigen::Vector3d(prev[c.x_ref], prev[c.y_ref], prev[c.z_ref]) + w * ref;
       }
-      if (p.allFinite()) scene_.reference_path_W.push_back(p);
+      scene_.reference_path_W.push_back(p);
       ++next_point;
     }
     auto include = [&](const Eigen::Vector3d& q) {
-      if (!q.allFinite()) return;
       lo = lo.cwiseMin(q);
       hi = hi.cwiseMax(q);
     };
@@ -278,12 +275,13 @@ void FlightLog::scanTelemetry() {
     prev = v;
     ++rows_;
   }
-  if (rows_ == 0) throw FlightLogError(telemetry_path_ + ": no rows after the header");
-  scene_.has_flight_extent = lo.x() <= hi.x();
-  if (scene_.has_flight_extent) {
-    scene_.flight_lo_W = lo;
-    scene_.flight_hi_W = hi;
+  if (rows_ == 0) {
+    throw FlightLogError(telemetry_path_ +
+                         ": no finite row to render (the run diverged at its first row)");
   }
+  scene_.has_flight_extent = true;
+  scene_.flight_lo_W = lo;
+  scene_.flight_hi_W = hi;
 }
 
 namespace {
@@ -319,10 +317,10 @@ void setLinks(const std::vector<double>& v, const Columns& c, const SceneInfo& s
 }  // namespace
 
 void FlightLog::forEachSample(const std::function<bool(std::int64_t, const SimSample&)>& f) const {
-  TelemetryRows rows(telemetry_path_);
+  TelemetryReader rows(telemetry_path_, facts_);
   const Columns c(rows, scene_);
   std::vector<double> v;
-  for (std::int64_t i = 0; rows.next(v); ++i) {
+  for (std::int64_t i = 0; i < rows_ && rows.next(v); ++i) {  // the finite rows
     SimSample s;
     s.tick = i;
     s.t_s = v[c.t];
@@ -336,7 +334,7 @@ void FlightLog::forEachSample(const std::function<bool(std::int64_t, const SimSa
              Eigen::AngleAxisd(s.pitch_rad, Eigen::Vector3d::UnitY()) *
              Eigen::AngleAxisd(s.roll_rad, Eigen::Vector3d::UnitX());
     b.R_WB = s.q_WB.toRotationMatrix();
-    b.w_B = {opt(v, c.p), opt(v, c.q), opt(v, c.r)};
+    b.w_B = {v[c.p], v[c.q], v[c.r]};
     b.p_hinge_W = b.p_vehicle_W + b.R_WB * Eigen::Vector3d(0, 0, -scene_.hinge_offset_m);
     b.p_mass_W = {v[c.mass_x], v[c.mass_y], v[c.mass_z]};
     setLinks(v, c, scene_, b);
@@ -344,9 +342,9 @@ void FlightLog::forEachSample(const std::function<bool(std::int64_t, const SimSa
     if (c.cable_distance) b.links[0].length_m = v[*c.cable_distance];
     s.alpha_rad = v[c.alpha];
     s.beta_rad = v[c.beta];
-    s.alpha_rate_rad_s = opt(v, c.alpha_dot);
-    s.beta_rate_rad_s = opt(v, c.beta_dot);
-    s.command.thrust_N = opt(v, c.thrust);
+    s.alpha_rate_rad_s = v[c.alpha_dot];
+    s.beta_rate_rad_s = v[c.beta_dot];
+    s.command.thrust_N = v[c.thrust];
     const double kf = thrust_coefficient_N_s2_;
     for (int k = 0; k < 4; ++k) {
       const double force = v[c.f[k]];
@@ -354,7 +352,7 @@ void FlightLog::forEachSample(const std::function<bool(std::int64_t, const SimSa
       s.rotor_speed_rad_s[k] = spin_[k] * (kf > 0 ? std::sqrt(std::max(0.0, force) / kf) : 0.0);
     }
     s.reference.p_W = {v[c.x_ref], v[c.y_ref], v[c.z_ref]};
-    s.reference.v_W = {opt(v, c.vx_ref), opt(v, c.vy_ref), opt(v, c.vz_ref)};
+    s.reference.v_W = {v[c.vx_ref], v[c.vy_ref], v[c.vz_ref]};
     s.reference.yaw_rad = scene_.reference_yaw_rad;
     s.aero.wind_vehicle_W = {v[c.wind_x], v[c.wind_y], v[c.wind_z]};
     if (!f(i, s)) return;

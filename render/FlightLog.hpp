@@ -5,22 +5,28 @@
 // hinge from the pose and the hinge offset; the mass from mass_x..z; rotor speeds from f1..f4
 // (spin * sqrt(f / k)); wind at the vehicle; the reference; a chain's links from link<i>_x..z
 // and a cable's tension (scene.payload_kind; a summary without it is a rod's). Everything is
-// checked when the log is opened — one streaming pass over every row — so a bad file is
-// reported before anything is rendered or written; the rows are then streamed again for
-// rendering (memory does not grow with the length of the run).
+// checked when the log is opened — one streaming pass over every row through the one telemetry
+// reader (engine/TelemetryReader.hpp: the column table, every cell, time strictly increasing,
+// the rows reaching the summary's simulated_time_s) — so a bad file is reported before anything
+// is rendered or written; the rows are then streamed again for rendering (memory does not grow
+// with the length of the run). A diverged run's final rows that hold NaN/Inf are left out: the
+// samples are the finite rows before them.
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "engine/SimSample.hpp"
+#include "engine/TelemetryReader.hpp"
 #include "render/SceneInfo.hpp"
 
 namespace slungsim {
 
 /// A run folder that cannot be replayed: missing folder or file, a JSON error, a missing key or
-/// column, a bad number, a truncated row. The message names the file (and line and column).
+/// column, a bad number, a truncated row, rows that disagree with the summary. The message names
+/// the file (and line and column).
 class FlightLogError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
@@ -35,7 +41,12 @@ class FlightLog {
   /// second of the requested duration, interpolated between rows) and the flight's extent.
   const SceneInfo& scene() const { return scene_; }
   double logRate_hz() const { return log_rate_hz_; }
+  /// The rows the samples come from: all of them, or a diverged run's rows before its NaN/Inf.
   std::int64_t rows() const { return rows_; }
+  /// The diverged run's final rows holding NaN/Inf, left out (0 for any other run), and the
+  /// time of the first of them.
+  std::int64_t nonFiniteRows() const { return non_finite_rows_; }
+  double nonFiniteFrom_s() const { return non_finite_from_s_; }
   const std::string& dir() const { return dir_; }
   const std::string& status() const { return status_; }
 
@@ -52,7 +63,9 @@ class FlightLog {
   double thrust_coefficient_N_s2_ = 0.0;
   std::array<int, 4> spin_{};
   std::string status_;
-  std::int64_t rows_ = 0;
+  std::optional<TelemetryRunFacts> facts_;
+  std::int64_t rows_ = 0, non_finite_rows_ = 0;
+  double non_finite_from_s_ = 0.0;
 };
 
 }  // namespace slungsim

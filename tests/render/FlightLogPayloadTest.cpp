@@ -56,9 +56,15 @@ SimSample chainSample(int k, int n) {
   return s;
 }
 
+/// The run folder; the summary gets simulated_time_s = the last row's t (the reader checks that
+/// the rows reach it).
 void writeFiles(const fs::path& dir, const std::string& summary, const std::string& csv) {
   fs::create_directories(dir);
-  std::ofstream(dir / "summary.json") << summary;
+  const std::size_t last = csv.rfind('\n', csv.size() - 2) + 1;
+  const std::string end_s =
+      csv.find('\n') + 1 == csv.size() ? "0" : csv.substr(last, csv.find(',', last) - last);
+  std::ofstream(dir / "summary.json")
+      << "{\"simulated_time_s\": " + end_s + ", " + summary.substr(1);
   std::ofstream(dir / "telemetry.csv", std::ios::binary) << csv;
 }
 

@@ -12,6 +12,7 @@
 #include "FlightLogErrors.hpp"
 #include "RenderTestUtil.hpp"
 #include "engine/Telemetry.hpp"
+#include "engine/TelemetryReader.hpp"
 #include "render/FlightReplay.hpp"
 
 namespace slungsim {
@@ -21,8 +22,11 @@ namespace fs = std::filesystem;
 
 constexpr double kHingeOffset_m = 0.05, kKf = 2.0e-6;
 
-std::string summaryText() {
-  return R"json({"scenario": "unit-run", "status": "completed", "duration_requested_s": 1.0,
+/// A summary saying `status` at `simulated_s` (the last row's t: the reader checks it).
+std::string summaryText(const std::string& status, double simulated_s) {
+  return R"json({"scenario": "unit-run", "status": ")json" + status +
+         R"json(", "duration_requested_s": 1.0, "simulated_time_s": )json" +
+         formatNumber(simulated_s) + R"json(,
     "rates": {"physics_hz": 1000, "log_hz": 10},
     "scene": {"rod_length_m": 0.3, "arm_length_m": 0.2, "hinge_offset_m": 0.05,
               "bob_radius_m": 0.04, "thrust_coefficient_N_s2": 2e-06,
@@ -47,10 +51,10 @@ SimSample rowSample(int k) {
   return s;
 }
 
-/// A run folder with `rows` rows of rowSample(k).
-void writeRun(const fs::path& dir, int rows) {
+/// A run folder with `rows` rows of rowSample(k), its summary saying `status` at the last row.
+void writeRun(const fs::path& dir, int rows, const std::string& status = "completed") {
   fs::create_directories(dir);
-  std::ofstream(dir / "summary.json") << summaryText();
+  std::ofstream(dir / "summary.json") << summaryText(status, rows > 0 ? 0.1 * (rows - 1) : 0.0);
   std::string csv;
   appendCsvHeader(csv);
   for (int k = 0; k < rows; ++k) appendCsvRow(csv, rowSample(k));
@@ -174,20 +178,48 @@ TEST(FlightLogTest, BadRunFoldersAreErrorsNamingTheFileAndTheColumn) {
   expectMentions(openError(run), {"telemetry.csv", "no rows"});
 }
 
-TEST(FlightLogTest, NonFiniteNumbersOfADivergedRunAreRead) {
+TEST(FlightLogTest, NonFiniteNumbersOfADivergedRunAreReadAndLeftOut) {
+  // GIVEN a run that diverged at 0.1 s: its last row holds NaN (x) and Inf (vx)
   test::TempDir dir("log_nan");
-  writeRun(dir.path, 3);
+  writeRun(dir.path, 2, "diverged");
   std::string csv;
   appendCsvHeader(csv);
-  SimSample s = rowSample(0);
+  SimSample s = rowSample(1);
   s.body.p_vehicle_W.x() = NAN;
   s.body.v_vehicle_W.x() = INFINITY;
   appendCsvRow(csv, rowSample(0));
   appendCsvRow(csv, s);
   std::ofstream(dir.path / "telemetry.csv", std::ios::binary) << csv;
+  // THEN the reader FlightLog reads through gives them back as written
+  const std::string path = (dir.path / "telemetry.csv").string();
+  TelemetryReader reader(path, runFactsBeside(path));
+  std::vector<double> v;
+  ASSERT_TRUE(reader.next(v));
+  EXPECT_TRUE(reader.rowFinite());
+  ASSERT_TRUE(reader.next(v));
+  EXPECT_FALSE(reader.rowFinite());
+  EXPECT_TRUE(std::isnan(v[*reader.find("x")]));
+  EXPECT_EQ(v[*reader.find("vx")], INFINITY);
+  EXPECT_EQ(v[*reader.find("y")], -0.5) << "the finite cells of that row as written";
+  EXPECT_FALSE(reader.next(v));
+  // ... and the log renders the rows before them
   const FlightLog log(dir.path.string());
-  EXPECT_EQ(log.rows(), 2);
+  EXPECT_EQ(log.rows(), 1);
+  EXPECT_EQ(log.nonFiniteRows(), 1);
+  EXPECT_DOUBLE_EQ(log.nonFiniteFrom_s(), 0.1);
+  int seen = 0;
+  log.forEachSample([&](std::int64_t, const SimSample& sample) {
+    EXPECT_TRUE(sample.body.p_vehicle_W.allFinite());
+    return ++seen > 0;
+  });
+  EXPECT_EQ(seen, 1);
   EXPECT_DOUBLE_EQ(log.scene().flight_lo_W.x(), 1.0) << "the NaN row is left out of the extent";
+  EXPECT_DOUBLE_EQ(log.scene().flight_hi_W.x(), 1.1) << "the mass of row 0";
+  // ... while the same rows under a completed run are an error at the NaN
+  writeRun(dir.path / "completed", 2);
+  std::ofstream(dir.path / "completed" / "telemetry.csv", std::ios::binary) << csv;
+  expectMentions(openError(dir.path / "completed"),
+                 {"telemetry.csv:3:", "column 'x': 'nan' is not finite"});
 }
 
 TEST(FlightReplayTest, OneFrameEveryStrideRowsPlusTheLastRow) {
