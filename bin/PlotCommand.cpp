@@ -2,6 +2,7 @@
 // telemetry channels of one or more runs, overlaid (small multiples beyond a few runs).
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 
 #include "Command.hpp"
 #include "ExitCodes.hpp"
+#include "engine/TelemetryReader.hpp"
 #include "figures/GnuplotFigure.hpp"
 #include "figures/PlotPanels.hpp"
 
@@ -22,7 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 
 /// What RUN_DIR/summary.json says about the run: its legend label ("scenario / controller
-/// [preset]"; the folder name without a summary) and its abrupt stops.
+/// [preset] (overrides)"; the folder name without a summary) and its abrupt stops. The summary
+/// is read as the telemetry reader reads it: a plain file only (a FIFO is refused, not waited on).
 struct RunInfo {
   std::string csv, label;
   std::vector<double> stop_times_s;
@@ -30,15 +33,26 @@ struct RunInfo {
 
 RunInfo infoFor(const fs::path& run_dir, const fs::path& csv) {
   RunInfo info{csv.string(), run_dir.filename().string(), {}};
-  std::ifstream in(run_dir / "summary.json");
-  if (!in) return info;
+  const fs::path summary = run_dir / "summary.json";
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(summary, ec))) return info;
+  constexpr std::size_t kMaxSummaryBytes = 16 << 20;  // a summary is a few kB
   try {
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json j =
+        nlohmann::json::parse(readRegularFile(summary.string(), kMaxSummaryBytes));
     info.label = j.value("scenario", info.label);
     const std::string controller = j.value("controller", "");
     const std::string preset = j.value("controller_preset", "");
     if (!controller.empty()) info.label += " / " + controller;
     if (!preset.empty()) info.label += " [" + preset + "]";
+    // Runs of one scenario and controller differ by their --set overrides: those tell them apart.
+    if (j.contains("overrides") && j["overrides"].is_array() && !j["overrides"].empty()) {
+      std::string sets;
+      for (const auto& o : j["overrides"]) {
+        sets += (sets.empty() ? "" : ", ") + (o.is_string() ? o.get<std::string>() : o.dump());
+      }
+      info.label += " (" + sets + ")";
+    }
     if (j.contains("metrics") && j["metrics"].contains("abrupt_stops")) {
       for (const auto& stop : j["metrics"]["abrupt_stops"]) {
         if (stop.contains("stop_time_s") && stop["stop_time_s"].is_number()) {
@@ -48,9 +62,20 @@ RunInfo infoFor(const fs::path& run_dir, const fs::path& csv) {
     }
     return info;
   } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument((run_dir / "summary.json").string() +
-                                " is not valid JSON: " + e.what());
+    throw std::invalid_argument(summary.string() + " is not valid JSON: " + e.what());
   }
+}
+
+/// The labels with any that occur more than once told apart by the RUN_DIR as given.
+std::vector<std::string> distinctLabels(std::vector<std::string> labels,
+                                        const std::vector<std::string>& run_dirs) {
+  std::vector<std::string> out = labels;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (std::count(labels.begin(), labels.end(), labels[i]) > 1) {
+      out[i] += " (" + run_dirs[i] + ")";
+    }
+  }
+  return out;
 }
 
 std::string text(double v) {
@@ -103,19 +128,23 @@ int commandPlot(const PlotArgs& a) {
   std::string common;
   if (labels.empty()) {
     for (const RunInfo& r : runs) labels.push_back(r.label);
-    labels = withoutCommonPrefix(labels, &common);
+    labels = withoutCommonPrefix(distinctLabels(labels, a.run_dirs), &common);
   }
-  std::vector<FigurePanel> panels;
-  if (!a.panels.empty()) {
-    panels = selectPanels(a.panels, TelemetryColumns::header(runs.front().csv));
-  } else {
-    std::vector<TelemetryColumns> data;
-    for (const RunInfo& r : runs) {
-      data.push_back(
-          TelemetryColumns::read(r.csv, featureColumns(TelemetryColumns::header(r.csv))));
+  // Every file is read and checked (engine/TelemetryReader.hpp) before gnuplot runs.
+  std::vector<TelemetryColumns> data;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const RunInfo& r = runs[i];
+    data.push_back(TelemetryColumns::read(r.csv, featureColumns(TelemetryColumns::header(r.csv))));
+    if (data.back().nonFiniteRows() > 0) {
+      std::cerr << "note: " << a.run_dirs[i] << ": the run diverged: its last "
+                << data.back().nonFiniteRows()
+                << " rows (from t = " << data.back().nonFiniteFrom_s()
+                << " s) hold NaN/Inf; plotted up to the last finite row\n";
     }
-    panels = defaultPanels(data);
   }
+  const std::vector<FigurePanel> panels =
+      a.panels.empty() ? defaultPanels(data)
+                       : selectPanels(a.panels, TelemetryColumns::header(runs.front().csv));
   GnuplotFigure figure(a.title.empty() ? common : a.title, panels);
   applyWindow(figure, a.from, a.to);
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -132,7 +161,8 @@ std::string panelsHelp() {
     help += g.name + (&g == &panelGroups().back() ? "" : ", ");
   }
   return help +
-         "); default: z, x, theta, alpha, u, plus y and beta for 3-D motion and the wind "
+         "; theta and u are aliases of pitch and thrust); default: z, x, pitch, alpha, thrust "
+         "(the paper's z, x, theta, alpha, u), plus y and beta for 3-D motion and the wind "
          "components that are non-zero";
 }
 

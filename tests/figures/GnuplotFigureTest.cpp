@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "figures/TelemetryFiles.hpp"
+
 namespace slungsim {
 namespace {
 
@@ -31,21 +33,26 @@ class GnuplotFigureTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  /// A tiny synthetic run: a decaying swing, a climb to z_ref = 5; columns in a scrambled order
-  /// so only a lookup by name finds them.
+  /// A tiny synthetic run: a decaying swing, a climb to z_ref = 5 (every telemetry column; the
+  /// rest are 0), the columns in reverse order so only a lookup by name finds them; `drop`
+  /// leaves one out.
   std::string writeRun(const std::string& name, double amplitude_rad,
-                       const std::string& header = "alpha,t,x_ref,thrust,z,pitch,x,z_ref") {
-    const fs::path run = dir_ / name;
-    fs::create_directories(run);
-    std::ofstream out(run / "telemetry.csv");
-    out << header << "\n";
-    for (int i = 0; i <= 200; ++i) {
-      const double t = i * 0.05;
-      out << amplitude_rad * std::exp(-0.3 * t) * std::cos(7.5 * t) << "," << t << ",2,"
-          << 6.9 + 0.1 * std::exp(-t) << "," << 5 * (1 - std::exp(-t)) << "," << 0.1 * std::exp(-t)
-          << "," << 2 + std::exp(-t) << ",5\n";
-    }
-    return (run / "telemetry.csv").string();
+                       const std::string& drop = "") {
+    const fs::path csv = dir_ / name / "telemetry.csv";
+    test::writeTelemetry(
+        csv, 201, 20.0,
+        [&](const std::string& c, double t) {
+          if (c == "alpha") return amplitude_rad * std::exp(-0.3 * t) * std::cos(7.5 * t);
+          if (c == "x_ref") return 2.0;
+          if (c == "thrust") return 6.9 + 0.1 * std::exp(-t);
+          if (c == "z") return 5 * (1 - std::exp(-t));
+          if (c == "pitch") return 0.1 * std::exp(-t);
+          if (c == "x") return 2 + std::exp(-t);
+          if (c == "z_ref") return 5.0;
+          return 0.0;
+        },
+        true, drop);
+    return csv.string();
   }
 
   static std::string readBytes(const fs::path& p) {
@@ -122,8 +129,8 @@ TEST_F(GnuplotFigureTest, GivenScrambledColumnsWhenScriptedThenColumnsAreFoundBy
   const std::string csv = writeRun("a", 0.3);
   figure.addRun(csv, "a");
   const std::string script = figure.script("x.png", "x.png.tmp");
-  // The data go inline: t, then value and reference per panel (z, x, pitch, alpha, u); the
-  // synthetic CSV holds 6 significant digits
+  // The data go inline: t, then value and reference per panel (z, x, pitch, alpha, u), each
+  // with the 12 significant digits of the script (so 1e-5 is loose)
   const auto rows = dataBlock(script, "$run0");
   ASSERT_EQ(rows.size(), 201u);
   const double t = 0.05 * 40;
@@ -195,13 +202,13 @@ TEST_F(GnuplotFigureTest, GivenMoreRunsThanReadableThenSmallMultiples) {
 
 TEST_F(GnuplotFigureTest, GivenMissingColumnWhenWrittenThenErrorNamesColumnAndNoFile) {
   GnuplotFigure figure;
-  figure.addRun(writeRun("a", 0.3, "t,x,x_ref,thrust,z,pitch,q,z_ref"), "a");  // no alpha
+  figure.addRun(writeRun("a", 0.3, "alpha"), "a");
   const fs::path png = dir_ / "fig.png";
   try {
     figure.write(png.string());
     FAIL() << "expected an error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("no column 'alpha'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("missing column 'alpha'"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(png));
   EXPECT_FALSE(leftoverTemporaries());

@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "figures/TelemetryFiles.hpp"
+
 namespace slungsim {
 namespace {
 
@@ -25,23 +27,23 @@ std::vector<std::string> columnsOf(const std::vector<FigurePanel>& panels) {
   return out;
 }
 
-/// A telemetry file with kHeader: a swing alpha, beta = beta_amp sin, y drifting at y_rate,
-/// wind_y = wind.
+/// A telemetry file (every column): a swing alpha, beta = beta_amp sin, y drifting at y_rate,
+/// wind_y = wind, the rest as in a hover.
 TelemetryColumns run(double beta_amp, double y_rate, double wind) {
-  const fs::path csv =
-      fs::temp_directory_path() / ("slungsim-panels-" + std::to_string(::getpid()) + ".csv");
-  {
-    std::ofstream out(csv);
-    for (std::size_t i = 0; i < kHeader.size(); ++i) out << (i ? "," : "") << kHeader[i];
-    out << "\n";
-    for (int k = 0; k <= 100; ++k) {
-      const double t = 0.1 * k;
-      out << t << ",2," << y_rate * t << ",5,0," << 0.1 * std::cos(7 * t) << ","
-          << beta_amp * std::sin(7 * t) << ",6.9,2,0,5,0," << wind << ",0\n";
-    }
-  }
+  const fs::path csv = fs::temp_directory_path() /
+                       ("slungsim-panels-" + std::to_string(::getpid())) / "telemetry.csv";
+  test::writeTelemetry(csv, 101, 10.0, [&](const std::string& c, double t) {
+    if (c == "x" || c == "x_ref") return 2.0;
+    if (c == "y") return y_rate * t;
+    if (c == "z" || c == "z_ref") return 5.0;
+    if (c == "alpha") return 0.1 * std::cos(7 * t);
+    if (c == "beta") return beta_amp * std::sin(7 * t);
+    if (c == "thrust") return 6.9;
+    if (c == "wind_y") return wind;
+    return 0.0;
+  });
   TelemetryColumns c = TelemetryColumns::read(csv.string(), featureColumns(kHeader));
-  fs::remove(csv);
+  fs::remove_all(csv.parent_path());
   return c;
 }
 

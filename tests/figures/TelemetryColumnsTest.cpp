@@ -8,23 +8,31 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+
+#include "cli/CliTestSupport.hpp"
+#include "figures/TelemetryFiles.hpp"
 
 namespace slungsim {
 namespace {
 
 namespace fs = std::filesystem;
 
+/// A telemetry file (every column) in a folder of its own, without a summary.json.
 struct CsvFile {
   fs::path path;
-  explicit CsvFile(const std::string& text) {
-    path = fs::temp_directory_path() / ("slungsim-columns-" + std::to_string(::getpid()) + ".csv");
-    std::ofstream(path) << text;
+  CsvFile(int rows, const std::function<double(const std::string&, double)>& value) {
+    path = fs::temp_directory_path() / ("slungsim-columns-" + std::to_string(::getpid())) /
+           "telemetry.csv";
+    test::writeTelemetry(path, rows, 100.0, value);
   }
-  ~CsvFile() { fs::remove(path); }
+  ~CsvFile() { fs::remove_all(path.parent_path()); }
 };
 
 TEST(TelemetryColumns, ReadsTheColumnsAskedForByName) {
-  const CsvFile f("alpha,t,z\n0.1,0,5\n-0.2,0.01,5.5\n");
+  const CsvFile f(2, [](const std::string& c, double t) {
+    return c == "alpha" ? (t == 0 ? 0.1 : -0.2) : c == "z" ? 5 + 50 * t : 0.0;
+  });
   const auto c = TelemetryColumns::read(f.path.string(), {"z", "alpha"});
   ASSERT_EQ(c.rows(), 2u);
   EXPECT_EQ(c.t(), (std::vector<double>{0.0, 0.01}));
@@ -35,19 +43,26 @@ TEST(TelemetryColumns, ReadsTheColumnsAskedForByName) {
 }
 
 TEST(TelemetryColumns, AMissingColumnOrABadFieldNamesTheFile) {
-  const CsvFile f("t,z\n0,5\n0.01,fast\n");
+  const CsvFile f(2, [](const std::string&, double) { return 0.0; });
   try {
-    TelemetryColumns::read(f.path.string(), {"alpha"});
+    TelemetryColumns::read(f.path.string(), {"alpha_ddot"});
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("no column 'alpha' (columns: t, z)"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("no column 'alpha_ddot' (columns: t, x, y, z, vx,"),
+              std::string::npos)
         << e.what();
   }
+  // "fast" for the second row's z: the fourth field, at byte 1 + len("0.01,0,0,")
+  std::string text = slungsim::testing::readFile(f.path);
+  const std::size_t row = text.find("\n0.01,") + 1;
+  text.replace(text.find(",", text.find(",", text.find(",", row) + 1) + 1) + 1, 1, "fast");
+  std::ofstream(f.path, std::ios::binary) << text;
   try {
     TelemetryColumns::read(f.path.string(), {"z"});
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(f.path.string() + ":3: expected a number, got \"fast\""),
+    EXPECT_NE(std::string(e.what()).find(f.path.string() +
+                                         ":3:10: column 'z': expected a number, got 'fast'"),
               std::string::npos)
         << e.what();
   }
