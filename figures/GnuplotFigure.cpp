@@ -54,7 +54,8 @@ void GnuplotFigure::setSize(int width_px, int height_px) {
 }
 
 void GnuplotFigure::setTimeWindow(double from_s, double to_s) {
-  if (!std::isfinite(from_s) || !std::isfinite(to_s) || !(from_s < to_s)) {
+  // An open side is an infinity (`plot --to 2` alone); NaN (no order) and an empty window fail.
+  if (!(from_s < to_s)) {
     throw std::invalid_argument("time window: expected finite --from < --to, got " +
                                 number(from_s) + " and " + number(to_s));
   }

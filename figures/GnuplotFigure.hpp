@@ -55,8 +55,8 @@ class GnuplotFigure {
   /// Default: 1000 px wide per column of panels (650 with small multiples), 150 + 220 px per
   /// panel.
   void setSize(int width_px, int height_px);
-  /// Only samples with from_s <= t <= to_s; throws std::invalid_argument unless both are finite
-  /// and from_s < to_s.
+  /// Only samples with from_s <= t <= to_s; either side may be open (-inf, +inf); throws
+  /// std::invalid_argument for NaN or unless from_s < to_s.
   void setTimeWindow(double from_s, double to_s);
   /// The program to run (default: $SLUNGSIM_GNUPLOT or "gnuplot", looked up on PATH).
   void setGnuplotExecutable(std::string executable);

@@ -76,6 +76,12 @@ bool contains(const std::vector<std::string>& list, const std::string& name) {
   return std::find(list.begin(), list.end(), name) != list.end();
 }
 
+/// The paper's symbols for two columns (its panels are z, x, theta, alpha, u).
+const std::map<std::string, std::string>& columnAliases() {
+  static const std::map<std::string, std::string> aliases = {{"theta", "pitch"}, {"u", "thrust"}};
+  return aliases;
+}
+
 }  // namespace
 
 const std::vector<PanelGroup>& panelGroups() {
@@ -127,7 +133,9 @@ std::vector<FigurePanel> selectPanels(const std::vector<std::string>& names,
   auto add = [&](const std::string& c) {
     if (!contains(columns, c)) columns.push_back(c);
   };
-  for (const std::string& name : names) {
+  for (const std::string& given : names) {
+    const auto alias = columnAliases().find(given);
+    const std::string& name = alias != columnAliases().end() ? alias->second : given;
     const auto group = std::find_if(panelGroups().begin(), panelGroups().end(),
                                     [&](const PanelGroup& g) { return g.name == name; });
     if (group != panelGroups().end()) {
@@ -138,11 +146,13 @@ std::vector<FigurePanel> selectPanels(const std::vector<std::string>& names,
       std::vector<std::string> candidates;
       for (const PanelGroup& g : panelGroups()) candidates.push_back(g.name);
       const std::vector<std::string> groups = candidates;
+      for (const auto& a : columnAliases()) candidates.push_back(a.first);
       candidates.insert(candidates.end(), header.begin(), header.end());
       std::string message = "--panels '" + name + "': no such panel group or telemetry column";
-      throw std::invalid_argument(message + didYouMean(name, candidates) +
-                                  " (groups: " + joinNames(groups) +
-                                  "; or any column of telemetry.csv: " + joinNames(header) + ")");
+      throw std::invalid_argument(
+          message + didYouMean(name, candidates) + " (groups: " + joinNames(groups) +
+          "; theta and u for pitch and thrust; or any column of telemetry.csv: " +
+          joinNames(header) + ")");
     }
   }
   if (columns.empty()) throw std::invalid_argument("--panels: the list is empty");

@@ -26,8 +26,9 @@ const std::vector<PanelGroup>& panelGroups();
 /// stop (alpha, hinge_alpha); any other column a panel labelled with its name.
 FigurePanel panelForColumn(const std::string& column);
 
-/// The panels for `names` (group names or column names of `header`, in order, each column
-/// once). Throws std::invalid_argument for an unknown name, with the closest group or column.
+/// The panels for `names` (group names, column names of `header`, or the paper's symbols
+/// theta and u for pitch and thrust; in order, each column once). Throws std::invalid_argument for
+/// an unknown name, with the closest group or column.
 std::vector<FigurePanel> selectPanels(const std::vector<std::string>& names,
                                       const std::vector<std::string>& header);
 
