@@ -37,10 +37,10 @@ SimSample rowSample(int k) {
 
 /// A run folder: `rows` rows of rowSample(k) (t = 0 .. (rows - 1) / 100 s) and a summary saying
 /// `status` at `simulated_s` (by default the last row's t).
-struct Run {
+struct RunFolder {
   TempDir dir;
   fs::path csv, summary;
-  explicit Run(int rows, const std::string& status = "completed", double simulated_s = NAN)
+  explicit RunFolder(int rows, const std::string& status = "completed", double simulated_s = NAN)
       : dir("telemetry-reader-" + std::to_string(++count())),
         csv(dir.path / "telemetry.csv"),
         summary(dir.path / "summary.json") {
@@ -55,7 +55,7 @@ struct Run {
                            << "\", \"simulated_time_s\": " << formatNumber(simulated_s)
                            << ", \"rates\": {\"log_hz\": 100}}";
   }
-  static int& count() {  // each Run its own folder: several live at once
+  static int& count() {  // each RunFolder its own folder: several live at once
     static int n = 0;
     return n;
   }
@@ -80,7 +80,7 @@ struct Run {
 };
 
 /// Every row read through a reader with the summary beside the file.
-std::vector<std::vector<double>> readAll(const Run& run) {
+std::vector<std::vector<double>> readAll(const RunFolder& run) {
   TelemetryReader reader(run.csv.string(), runFactsBeside(run.csv.string()));
   std::vector<std::vector<double>> rows;
   for (std::vector<double> v; reader.next(v);) rows.push_back(v);
@@ -88,7 +88,7 @@ std::vector<std::vector<double>> readAll(const Run& run) {
 }
 
 /// The message reading `run` gives ("" if none).
-std::string readError(const Run& run) {
+std::string readError(const RunFolder& run) {
   try {
     readAll(run);
   } catch (const TelemetryFileError& e) {
@@ -105,7 +105,7 @@ void expectMentions(const std::string& message, std::initializer_list<std::strin
 }
 
 TEST(TelemetryReaderTest, TheEnginesRowsReadBackToTheSameDoubles) {
-  const Run run(11);
+  const RunFolder run(11);
   const auto rows = readAll(run);
   ASSERT_EQ(rows.size(), 11u);
   const std::vector<TelemetryColumn>& table = telemetryColumns();
@@ -130,7 +130,7 @@ TEST(TelemetryReaderTest, ABadCellIsAnErrorAtItsLineAndColumn) {
       {"alpha", "+0.1", {"column 'alpha': expected a number, got '+0.1'"}},
   };
   for (const Case& c : cases) {
-    const Run run(3);
+    const RunFolder run(3);
     const std::size_t col = run.setCell(3, c.column, c.cell);
     const std::string e = readError(run);
     expectMentions(e, {run.csv.string() + ":3:" + std::to_string(col) + ": "});
@@ -139,7 +139,7 @@ TEST(TelemetryReaderTest, ABadCellIsAnErrorAtItsLineAndColumn) {
 }
 
 TEST(TelemetryReaderTest, ARowWithAFieldTooManyOrTooFewIsAnError) {
-  const Run run(3);
+  const RunFolder run(3);
   std::string t = run.text();
   const std::size_t end_of_line_2 = t.find('\n', t.find('\n') + 1);
   run.write(t.substr(0, end_of_line_2) + ",7" + t.substr(end_of_line_2));
@@ -152,7 +152,7 @@ TEST(TelemetryReaderTest, ARowWithAFieldTooManyOrTooFewIsAnError) {
 }
 
 TEST(TelemetryReaderTest, AHeaderWithAColumnTwiceAndAnotherMissingNamesBoth) {
-  const Run run(3);
+  const RunFolder run(3);
   std::string t = run.text();
   t.replace(t.find(",y,"), 3, ",x,");  // "t,x,x,z,...": x twice, y missing
   run.write(t);
@@ -191,10 +191,12 @@ TEST(TelemetryReaderTest, NonRegularFilesAreRefusedBeforeTheyAreRead) {
 
 TEST(TelemetryReaderTest, WhatIsQuotedFromTheFileIsCut) {
   // A 200-character cell: the message quotes its first kMaxEchoChars, then "…"
-  const Run run(3);
+  const RunFolder run(3);
   run.setCell(2, "z", std::string(200, '7') + "q");
   const std::string e = readError(run);
-  expectMentions(e, {"'" + std::string(TelemetryReader::kMaxEchoChars, '7') + "…'"});
+  std::string quoted = "'";
+  quoted.append(TelemetryReader::kMaxEchoChars, '7').append("…'");
+  expectMentions(e, {quoted});
   EXPECT_EQ(e.find(std::string(TelemetryReader::kMaxEchoChars + 1, '7')), std::string::npos);
   // A header line of 2 MiB (no line end in it): refused at kMaxLineBytes, nothing of it quoted
   std::string header(2 << 20, 'a');
@@ -203,7 +205,7 @@ TEST(TelemetryReaderTest, WhatIsQuotedFromTheFileIsCut) {
   expectMentions(h, {run.csv.string() + ":1: line longer than 1048576 bytes"});
   EXPECT_LT(h.size(), 400u) << h;
   // An unknown column of 200 characters is cut too
-  const Run named(2);
+  const RunFolder named(2);
   std::string t = named.text();
   t.replace(0, 1, std::string(200, 'n'));  // "t" -> "nnn...n"
   named.write(t);
@@ -215,21 +217,21 @@ TEST(TelemetryReaderTest, WhatIsQuotedFromTheFileIsCut) {
 TEST(TelemetryReaderTest, NonFiniteValuesOnlyInTheLastRowsOfADivergedRun) {
   // A completed run with nan in x: a positioned error saying why
   {
-    const Run run(4);
+    const RunFolder run(4);
     const std::size_t col = run.setCell(3, "x", "nan");
     expectMentions(readError(run), {run.csv.string() + ":3:" + std::to_string(col) +
                                         ": column 'x': 'nan' is not finite",
                                     "says \"completed\""});
   }
   {  // inf in mass_x, and no summary at all
-    const Run run(4);
+    const RunFolder run(4);
     run.setCell(4, "mass_x", "inf");
     fs::remove(run.summary);
     expectMentions(readError(run), {":4:", "column 'mass_x': 'inf' is not finite",
                                     "no summary.json beside the file"});
   }
   {  // a diverged run: NaN and Inf in its last two rows come back as they were written
-    const Run run(5, "diverged", 0.045);
+    const RunFolder run(5, "diverged", 0.045);
     run.setCell(5, "x", "nan");
     run.setCell(6, "vx", "inf");
     run.setCell(6, "f1", "-inf");
@@ -250,19 +252,19 @@ TEST(TelemetryReaderTest, NonFiniteValuesOnlyInTheLastRowsOfADivergedRun) {
     EXPECT_EQ(rows[4][1], 1.0 + 4) << "the finite cells of the tail as written";
   }
   {  // ... but a finite row after them is no divergence
-    const Run run(5, "diverged", 0.045);
+    const RunFolder run(5, "diverged", 0.045);
     run.setCell(3, "x", "nan");
     expectMentions(readError(run), {":4: every value finite after the NaN/Inf of line 3"});
   }
   {  // ... and time is never NaN
-    const Run run(5, "diverged", 0.045);
+    const RunFolder run(5, "diverged", 0.045);
     run.setCell(5, "t", "nan");
     expectMentions(readError(run), {":5:1: column 't': time must be finite, got 'nan'"});
   }
 }
 
 TEST(TelemetryReaderTest, TimeMustStrictlyIncrease) {
-  const Run run(5);
+  const RunFolder run(5);
   run.setCell(5, "t", "0.01");  // after 0.02
   expectMentions(readError(run), {run.csv.string() + ":5:1: column 't': 0.01 does not come after "
                                                      "the previous row's 0.02"});
@@ -272,7 +274,7 @@ TEST(TelemetryReaderTest, TimeMustStrictlyIncrease) {
 
 TEST(TelemetryReaderTest, TheRowsMustReachTheSummarysEnd) {
   // GIVEN rows at t = 0 .. 1 s (101 rows, 100 Hz) and a summary saying 2 s completed
-  const Run run(101, "completed", 2.0);
+  const RunFolder run(101, "completed", 2.0);
   expectMentions(readError(run), {run.csv.string() + ":102: the rows stop at t = 1, but ",
                                   "says the run (completed) ended at simulated_time_s = 2",
                                   "one log period (0.01 s)"});
