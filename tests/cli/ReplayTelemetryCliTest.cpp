@@ -70,8 +70,9 @@ TEST_F(ReplayTelemetryCliTest, AFifoIsRefusedAtOnce) {
   ASSERT_EQ(::mkfifo((run / "telemetry.csv").c_str(), 0600), 0);
   // Bounded by `timeout` only so that a reader waiting on the FIFO fails here instead of hanging
   // the suite: the refusal itself takes no time.
-  const CliResult r = runShell("timeout 60 " + std::string(SLUNGSIM_CLI_PATH) + " render --from " +
-                               shellQuoted(run) + " --out " + shellQuoted(out) + kSmall + " 2>&1");
+  const CliResult r =
+      runShell("timeout -k 5 60 " + std::string(SLUNGSIM_CLI_PATH) + " render --from " +
+               shellQuoted(run) + " --out " + shellQuoted(out) + kSmall + " 2>&1");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("telemetry.csv: not a regular file (a FIFO)"), std::string::npos)
       << r.output;

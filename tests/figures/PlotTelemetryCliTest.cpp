@@ -57,7 +57,7 @@ TEST_F(PlotTelemetryCliTest, AFifoIsRefusedAtOnce) {
   ASSERT_EQ(::mkfifo((run / "telemetry.csv").c_str(), 0600), 0);
   // Bounded by `timeout` only so that a reader waiting on the FIFO fails here instead of hanging
   // the suite: the refusal itself takes no time.
-  const auto r = runShell("timeout 60 " + std::string(SLUNGSIM_CLI_PATH) + " plot " +
+  const auto r = runShell("timeout -k 5 60 " + std::string(SLUNGSIM_CLI_PATH) + " plot " +
                           shellQuoted(run) + " -o " + shellQuoted(figure) + " 2>&1");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("telemetry.csv: not a regular file (a FIFO)"), std::string::npos)
