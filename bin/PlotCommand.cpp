@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -36,7 +35,6 @@ RunInfo infoFor(const fs::path& run_dir, const fs::path& csv) {
   const fs::path summary = run_dir / "summary.json";
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(summary, ec))) return info;
-  constexpr std::size_t kMaxSummaryBytes = 16 << 20;  // a summary is a few kB
   try {
     const nlohmann::json j =
         nlohmann::json::parse(readRegularFile(summary.string(), kMaxSummaryBytes));
@@ -67,7 +65,7 @@ RunInfo infoFor(const fs::path& run_dir, const fs::path& csv) {
 }
 
 /// The labels with any that occur more than once told apart by the RUN_DIR as given.
-std::vector<std::string> distinctLabels(std::vector<std::string> labels,
+std::vector<std::string> distinctLabels(const std::vector<std::string>& labels,
                                         const std::vector<std::string>& run_dirs) {
   std::vector<std::string> out = labels;
   for (std::size_t i = 0; i < labels.size(); ++i) {

@@ -49,8 +49,16 @@ struct TelemetryRunFacts {
   bool diverged() const { return status == "diverged"; }
 };
 
-/// The whole of `path` (a regular file of at most `max_bytes`: not a FIFO, device or folder,
-/// refused before it is read). Throws TelemetryFileError naming the file.
+/// A summary.json is a few kB; more is not a run's summary.
+constexpr std::size_t kMaxSummaryBytes = 16 << 20;
+
+/// `path` opened read-only (a descriptor the caller closes), refused unless it is a regular
+/// file: a FIFO, device, socket or folder is named and refused before anything is read (opened
+/// O_NONBLOCK, then fstat). Throws TelemetryFileError naming the file.
+int openRegularFile(const std::string& path);
+
+/// The whole of `path` (a regular file, see openRegularFile, of at most `max_bytes`). Throws
+/// TelemetryFileError naming the file.
 std::string readRegularFile(const std::string& path, std::size_t max_bytes);
 
 /// status, simulated_time_s, rates.log_hz and scene.payload_kind/payload_links of a summary.json.

@@ -125,7 +125,6 @@ FlightLog::FlightLog(const std::string& run_dir)
 
 void FlightLog::readSummary() {
   const std::string& file = summary_path_;
-  constexpr std::size_t kMaxSummaryBytes = 16 << 20;  // a summary is a few kB
   Json j;
   try {
     j = Json::parse(readRegularFile(file, kMaxSummaryBytes));  // not a FIFO, device or folder
