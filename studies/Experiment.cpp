@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "engine/Telemetry.hpp"
+#include "worlds/InputText.hpp"
 #include "worlds/ScenarioError.hpp"
 #include "worlds/ScenarioLoader.hpp"
 #include "worlds/YamlText.hpp"

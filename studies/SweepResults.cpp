@@ -40,6 +40,8 @@ void addField(std::string& out, const std::string& field) {
 /// large for a double) is no value a run writes: an error naming the file, the key and the value.
 std::string numberCell(const Json& v, const std::string& file, const std::string& key) {
   if (v.is_null()) return "";
+  // A warning's flag (warnings.rotor_saturation, ...) is a yes/no: 1 or 0 in the table.
+  if (v.is_boolean() && key.rfind("warnings.", 0) == 0) return v.get<bool>() ? "1" : "0";
   if (v.is_number() && std::isfinite(v.get<double>())) return formatNumber(v.get<double>());
   throw ScenarioError(file, key,
                       "expected a number or null, got " + v.dump() +
@@ -62,7 +64,8 @@ void flatten(const Json& object, const std::string& column_prefix, const std::st
                         "expected an object, got " + object.dump());
   }
   for (const auto& [key, value] : object.items()) {
-    if (key == "abrupt_stops") continue;
+    // the per-stop list is the caller's; the warnings' per-rotor lists stay in summary.json
+    if (key == "abrupt_stops" || (key_prefix == "warnings." && key == "rotors")) continue;
     const std::string column = column_prefix + key, path = key_prefix + key;
     if (value.is_object()) {
       flatten(value, column + "_", path + ".", file, out);

@@ -139,7 +139,7 @@ void outdoorIntegralVariant(ClaimOutcome& c, const ReproductionResult& r) {
   if (!si || !lit || !lit->ran) return;
   const ClaimOutcome variant = oneSecondClaim(c, r, "outdoor-sm-integral");
   c.numbers["integral.final_position_error_m"] = in->final_position_error_m;
-  c.numbers["integral.alpha_1s_after_peak_rad"] = si->alpha_after_peak_rad;
+  c.numbers["integral.alpha_1s_after_peak_rad"] = valueOrNaN(si->alpha_after_peak_rad);
   c.numbers["integral.tracking_error_rms_m"] = in->metrics.tracking_error_rms_m;
   c.measured += "; " + in->controller + " (the same law with integral action on position, k_i = " +
                 num(gainOr(in->gains, "k_i_x_1_s3", NAN), 2) + " 1/s³): final position error " +

@@ -165,17 +165,21 @@ void addSwingMetrics(nlohmann::ordered_json& metrics, const Metrics& m) {
 nlohmann::ordered_json warningsJson(const RunOutput& out) {
   const Metrics& m = out.metrics;
   const double share = m.duration_s > 0 ? m.command_saturation_time_s / m.duration_s : 0.0;
+  // Scalars first (a sweep's results.csv has a column for each, true/false as 1/0), the
+  // per-rotor lists in "rotors" (not in the table).
   return {{"controller_failsafe", out.result.controller_failsafe_count},
           {"first_failsafe_time_s", number(out.result.first_failsafe_time_s)},
           {"rotor_saturation", m.saturation_warning},
           {"rotor_saturated_share", number(share)},
           {"rotor_saturated_share_limit", m.options.saturation_warning_share},
+          {"rotor_chatter", !m.chattering_rotors.empty()},
           {"rotor_chatter_gap_s", m.options.chatter_gap_s},
           {"rotor_chatter_min_rehits", m.options.chatter_warning_rehits},
-          {"rotor_saturated_time_s", m.rotor_saturation_time_s},
-          {"rotor_bound_rehits", m.rotor_bound_rehits},
-          {"rotor_longest_rehit_run", m.rotor_longest_rehit_run},
-          {"rotor_chatter", m.chattering_rotors}};
+          {"rotors",
+           {{"saturated_time_s", m.rotor_saturation_time_s},
+            {"bound_rehits", m.rotor_bound_rehits},
+            {"longest_rehit_run", m.rotor_longest_rehit_run},
+            {"chattering", m.chattering_rotors}}}};
 }
 
 }  // namespace

@@ -23,9 +23,9 @@ static_assert(sizeof(CableParams) == 24, "a CableParams field: add it to writePa
 static_assert(sizeof(PayloadParams) == 128, "a PayloadParams field: add it to writePayload");
 static_assert(sizeof(RateParams) == 16, "a RateParams field: add it to writeRun");
 static_assert(sizeof(InputNoiseParams) == 16, "an InputNoiseParams field: add it to writeRun");
-static_assert(sizeof(DivergenceLimits) == 32, "a DivergenceLimits field: add it to writeRun");
+static_assert(sizeof(DivergenceLimits) == 40, "a DivergenceLimits field: add it to writeRun");
 static_assert(sizeof(GroundParams) == 32, "a GroundParams field: add it to writeRun");
-static_assert(sizeof(SimulationParams) == 120, "a SimulationParams field: add it to writeRun");
+static_assert(sizeof(SimulationParams) == 128, "a SimulationParams field: add it to writeRun");
 static_assert(sizeof(InitialState) == 136, "an InitialState field: add it to writeInitial");
 static_assert(sizeof(SensorParams) == 72, "a SensorParams field: add it to writeSensors");
 static_assert(sizeof(MeanWindParams) == 40, "a MeanWindParams field: add it to writeAero");
@@ -35,7 +35,7 @@ static_assert(sizeof(ShearParams) == 32, "a ShearParams field: add it to writeAe
 static_assert(sizeof(DragParams) == 88, "a DragParams field: add it to writeAero");
 static_assert(sizeof(WindParams) == 176, "a WindParams member: add it to writeAero");
 static_assert(sizeof(AeroParams) == 264, "an AeroParams member: add it to writeAero");
-static_assert(sizeof(SimulationSetup) == 992, "a SimulationSetup member: add it here");
+static_assert(sizeof(SimulationSetup) == 1000, "a SimulationSetup member: add it here");
 static_assert(sizeof(ReferenceSpec) == 136, "a ReferenceSpec field: add it to writeReference");
 static_assert(sizeof(ControllerChoice) == 112,
               "a ControllerChoice field: add it to writeController");
@@ -134,6 +134,7 @@ void writeRun(const SimulationParams& s, Lines& l) {
   l.number("limits.max_speed_m_s", s.limits.max_speed_m_s);
   l.number("limits.max_body_rate_rad_s", s.limits.max_body_rate_rad_s);
   l.number("limits.max_touchdown_speed_m_s", s.limits.max_touchdown_speed_m_s);
+  l.number("limits.max_load_touchdown_speed_m_s", s.limits.max_load_touchdown_speed_m_s);
   l.flag("ground.enabled", s.ground.enabled);
   l.number("ground.height_m", s.ground.height_m);
   l.number("ground.friction", s.ground.friction);

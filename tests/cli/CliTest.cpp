@@ -302,9 +302,11 @@ TEST(Cli, ACleanRunReportsNoControllerFailSafes) {
   // counting itself is tested in the engine (SensorModel.NonFiniteMeasurements...); here the
   // summary's warnings block and the absence of a warning line.
   TempDir dir("failsafe");
-  // AND a clean run has a zero count, a null time and no warning
+  // AND a clean run has a zero count, a null time and no warning (2 s: in the first 0.04 s the
+  // climb from the ground commands rotors to a bound, which in a 0.2 s run is 20 % of it and
+  // rightly warned about)
   const auto clean =
-      runCli("run " + world("hover") + " --set duration_s=0.2 --out " + dir.path.string());
+      runCli("run " + world("hover") + " --set duration_s=2 --out " + dir.path.string());
   ASSERT_EQ(clean.exit_code, 0) << clean.output;
   const auto quiet = nlohmann::json::parse(readFile(dir.path / "summary.json"));
   EXPECT_EQ(quiet["warnings"]["controller_failsafe"], 0);

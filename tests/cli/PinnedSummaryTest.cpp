@@ -8,10 +8,14 @@
 // (those are beside it: wall_time_s, real_time_factor, build, source; checked below). It is
 // dumped by nlohmann::json (keys sorted, doubles in round-trip form) and hashed by sha256sum.
 // Like the telemetry pin, the hashes are of the Release (GCC) build; a sanitizer build (clang)
-// may round differently, so it skips. Two worlds end less than 1.5 s after a peak, so their
-// "1 s after the peak" values are the 0.0 of a metric that never happened (a change that makes
-// those null changes these two pins and no other): free-swing (beta peak at 9.742 s of 10 s) and
-// hover-paper-literal (alpha, beta and swing peaks at 29.99 s, 29.17 s, 29.99 s of 30 s).
+// may round differently, so it skips. Two worlds end less than 1.5 s after a peak: free-swing
+// (beta peak at 9.742 s of 10 s) and hover-paper-literal (alpha, beta and swing peaks at
+// 29.99 s, 29.17 s, 29.99 s of 30 s). At 2daaa67 their "1 s after the peak" values were the 0.0
+// of a metric that never happened; since metrics that never happened are null, their pins are
+// the new ones, and replacing exactly those nulls (free-swing: beta_1s_after_peak_rad;
+// hover-paper-literal: alpha_, beta_, swing_1s_after_peak_rad) by 0.0 gives back the 2daaa67
+// hashes 4540fd08... and 813f9df6... (checked with Python's json.dumps(sort_keys=True,
+// separators=(',', ':')), which reproduces every other pin): nothing else changed.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -47,9 +51,9 @@ const std::map<std::string, std::string>& pinnedMetrics() {
       {"crosswind-hover", "fbdb98fdc7cd467c8f432669fa156828be36fa5c42767e0668f1c65a5ff9f126"},
       {"drag-study", "14df25c1dc5a4f2f6bb34c63ad2514c13ac4e531ce419c39767a92c140575ca9"},
       {"forward", "3bf64cdc160179ba96c7489a30f25219d30c6cab48080971ffe764043f6c9a23"},
-      {"free-swing", "4540fd08d254539158f51e00a0558d95517adf1646d6575e6b90c5c12966125a"},
+      {"free-swing", "8a260e60763cadf8c5d6348324827379b60cd008bc657cd28cd90f1dd4f88ef3"},
       {"hover", "dab0d2a46e29a2e324d14cd0b96b20c00e32af2669174669d698f13c37d85dae"},
-      {"hover-paper-literal", "813f9df6c379c2b314a79b9a8a3375d937e35d3571d9bd52c7392d47c9c44b44"},
+      {"hover-paper-literal", "04ee704e871860cd582f9a2ce9024cd12bf19d3084f95647830f006197f1acce"},
       {"long-cable-abrupt-stop",
        "b4cd845f7ec6f3d4e737cb6f8f35dacbe40e83591846875498cb5a553a6a5f6d"},
       {"long-cable-abrupt-stop-no-feedback",

@@ -119,8 +119,9 @@ TEST(RunReport, ADragLimitCycleWarnsOfSaturationAndChatter) {
   EXPECT_TRUE(contains(text, "chatter")) << text;
   const nlohmann::json w = nlohmann::json::parse(summaryJson(sc, out)).at("warnings");
   EXPECT_TRUE(w.at("rotor_saturation").get<bool>());
-  EXPECT_EQ(w.at("rotor_chatter").get<std::vector<int>>(), m.chattering_rotors);
-  EXPECT_EQ(w.at("rotor_bound_rehits").get<std::vector<int>>(), rehits);
+  EXPECT_TRUE(w.at("rotor_chatter").get<bool>());
+  EXPECT_EQ(w.at("rotors").at("chattering").get<std::vector<int>>(), m.chattering_rotors);
+  EXPECT_EQ(w.at("rotors").at("bound_rehits").get<std::vector<int>>(), rehits);
 }
 
 }  // namespace
