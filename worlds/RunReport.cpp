@@ -3,14 +3,14 @@
 #include <cmath>
 #include <sstream>
 
+#include "worlds/YamlSection.hpp"
+
 namespace slungsim {
 namespace {
 
-/// Shortest form a reader needs (6 significant digits, as the stream prints).
+/// Six significant digits, as every loader message prints numbers.
 std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
+  return numberText(v);
 }
 
 /// "settles after 18.06 s" (from the start), "settles 3.06 s after the stop", "never settles".

@@ -25,6 +25,20 @@ extern char** environ;
 
 namespace slungsim::testing {
 
+/// A clang ASan/UBSan build (scripts/sanitize.sh), which may round differently from the Release
+/// GCC build that byte pins (PinnedTelemetry, PinnedSummary) are taken with.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kSanitizerBuild = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
+inline constexpr bool kSanitizerBuild = true;
+#else
+inline constexpr bool kSanitizerBuild = false;
+#endif
+#else
+inline constexpr bool kSanitizerBuild = false;
+#endif
+
 struct CliResult {
   int exit_code = -1;
   std::string output;  ///< stdout and stderr together

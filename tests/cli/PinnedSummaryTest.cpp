@@ -30,18 +30,6 @@
 namespace slungsim::testing {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitizerBuild = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
-constexpr bool kSanitizerBuild = true;
-#else
-constexpr bool kSanitizerBuild = false;
-#endif
-#else
-constexpr bool kSanitizerBuild = false;
-#endif
-
 /// World name -> SHA-256 of its summary's metrics block (see the file comment).
 const std::map<std::string, std::string>& pinnedMetrics() {
   static const std::map<std::string, std::string> pins = {
