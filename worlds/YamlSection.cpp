@@ -49,7 +49,21 @@ std::optional<T> parseWhole(const std::string& s, bool& out_of_range) {
   return value;
 }
 
+thread_local NumberKeyRecorder* active_recorder = nullptr;
+
 }  // namespace
+
+NumberKeyRecorder::NumberKeyRecorder() : previous_(active_recorder) {
+  active_recorder = this;
+}
+
+NumberKeyRecorder::~NumberKeyRecorder() {
+  active_recorder = previous_;
+}
+
+void NumberKeyRecorder::record(const std::string& path, Kind kind) {
+  if (active_recorder != nullptr) active_recorder->keys_.push_back({path, kind});
+}
 
 std::string numberText(double v) {
   char buffer[32];
@@ -169,6 +183,7 @@ YAML::Node YamlSection::value(const std::string& key, const std::string& expecte
 }
 
 double YamlSection::number(const std::string& key, double fallback, const NumberRule& rule) {
+  NumberKeyRecorder::record(keyPath(key), NumberKeyRecorder::Kind::Number);
   const YAML::Node n = value(key, rule.expectation());
   if (!n) return fallback;
   const std::optional<double> v = n.IsScalar() ? parseNumber(n.Scalar()) : std::nullopt;
@@ -181,6 +196,7 @@ double YamlSection::number(const std::string& key, double fallback, const Number
 int YamlSection::integer(const std::string& key, int fallback, int min_value, int max_value) {
   const std::string expected =
       "a whole number in [" + std::to_string(min_value) + ", " + std::to_string(max_value) + "]";
+  NumberKeyRecorder::record(keyPath(key), NumberKeyRecorder::Kind::Integer);
   const YAML::Node n = value(key, expected);
   if (!n) return fallback;
   bool out_of_range = false;
@@ -194,6 +210,7 @@ int YamlSection::integer(const std::string& key, int fallback, int min_value, in
 
 std::uint64_t YamlSection::unsignedInteger(const std::string& key, std::uint64_t fallback) {
   const std::string expected = "a whole number in [0, 18446744073709551615]";
+  NumberKeyRecorder::record(keyPath(key), NumberKeyRecorder::Kind::Integer);
   const YAML::Node n = value(key, expected);
   if (!n) return fallback;
   bool out_of_range = false;
@@ -230,6 +247,7 @@ std::string YamlSection::text(const std::string& key, const std::string& fallbac
 Eigen::Vector3d YamlSection::vector3(const std::string& key, const Eigen::Vector3d& fallback,
                                      const NumberRule& rule) {
   const std::string expected = "a list of 3 numbers [x, y, z], each " + rule.expectation();
+  NumberKeyRecorder::record(keyPath(key), NumberKeyRecorder::Kind::Vector);
   const YAML::Node n = value(key, expected);
   if (!n) return fallback;
   Eigen::Vector3d v;

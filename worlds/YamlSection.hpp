@@ -45,6 +45,31 @@ struct NumberRule {
 /// A number for messages: "0.2", "1e+06", "3.14159".
 std::string numberText(double v);
 
+/// Test hook: the loader's numeric keys as it reads them. While a recorder is alive, every
+/// number(), integer(), unsignedInteger() and vector3() read on its thread appends the full key
+/// path and kind, whether or not the key is present, so a test can enumerate every numeric key the
+/// loader reads for an input (tests/worlds/ScenarioLoaderTest.cpp checks each rejects .inf, NaN and
+/// 1e308). Recording changes nothing else; recorders nest (the innermost one records).
+class NumberKeyRecorder {
+ public:
+  enum class Kind { Number, Integer, Vector };
+  struct Key {
+    std::string path;
+    Kind kind;
+  };
+  NumberKeyRecorder();
+  ~NumberKeyRecorder();
+  NumberKeyRecorder(const NumberKeyRecorder&) = delete;
+  NumberKeyRecorder& operator=(const NumberKeyRecorder&) = delete;
+  const std::vector<Key>& keys() const { return keys_; }
+  /// Called by YamlSection's numeric reads; a no-op when no recorder is alive.
+  static void record(const std::string& path, Kind kind);
+
+ private:
+  std::vector<Key> keys_;
+  NumberKeyRecorder* previous_;
+};
+
 struct YamlDocument {
   std::string file;                              ///< for messages
   std::map<std::string, std::string> overrides;  ///< key path -> "--set k=v" text

@@ -6,7 +6,16 @@
 
 #include "support/LoaderErrors.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "worlds/YamlSection.hpp"
 
 namespace slungsim {
 namespace {
@@ -184,95 +193,166 @@ TEST(ScenarioLoader, IntegerKeysHaveTheirRealRange) {
             "[1, 1000000], got \"2147483647\"");
 }
 
-// Every number key the loader reads, with a value of its kind.
-const std::vector<std::string>& numberKeys() {
-  static const std::vector<std::string> keys = {"duration_s",
-                                                "gravity_m_s2",
-                                                "rates.physics_hz",
-                                                "rates.control_hz",
-                                                "rates.log_hz",
-                                                "vehicle.mass_kg",
-                                                "vehicle.rotors.arm_length_m",
-                                                "vehicle.rotors.max_thrust_N",
-                                                "vehicle.rotors.motor_time_constant_s",
-                                                "vehicle.rotors.yaw_moment_per_thrust_m",
-                                                "vehicle.rotors.thrust_coefficient_N_s2",
-                                                "payload.mass_kg",
-                                                "payload.rod_length_m",
-                                                "payload.rod_mass_kg",
-                                                "payload.bob_radius_m",
-                                                "payload.hinge_offset_m",
-                                                "payload.bearing_friction_Nm_s",
-                                                "payload.alpha_limit.angle_rad",
-                                                "initial.roll_rad",
-                                                "initial.pitch_rad",
-                                                "initial.yaw_rad",
-                                                "initial.alpha_rad",
-                                                "initial.alpha_rate_rad_s",
-                                                "initial.beta_rad",
-                                                "initial.beta_rate_rad_s",
-                                                "reference.yaw_rad",
-                                                "reference.start_s",
-                                                "reference.v_max_m_s",
-                                                "reference.ramp_s",
-                                                "reference.hold_s",
-                                                "input_noise.thrust_variance_N2",
-                                                "input_noise.torque_variance_Nm2",
-                                                "sensors.alpha_noise_rad",
-                                                "sensors.alpha_bias_rad",
-                                                "sensors.alpha_rate_noise_rad_s",
-                                                "sensors.alpha_rate_bias_rad_s",
-                                                "sensors.position_noise_m",
-                                                "sensors.velocity_noise_m_s",
-                                                "sensors.attitude_noise_rad",
-                                                "sensors.body_rate_noise_rad_s",
-                                                "limits.max_distance_m",
-                                                "limits.max_speed_m_s",
-                                                "limits.max_body_rate_rad_s",
-                                                "wind.mean.speed_m_s",
-                                                "wind.mean.from_azimuth_deg",
-                                                "wind.turbulence.wind20ft_m_s",
-                                                "wind.turbulence.altitude_m",
-                                                "wind.turbulence.airspeed_m_s",
-                                                "wind.turbulence.min_airspeed_m_s",
-                                                "wind.shear.exponent",
-                                                "wind.shear.reference_height_m",
-                                                "wind.shear.roughness_length_m",
-                                                "drag.air_density_kg_m3",
-                                                "drag.mass_cd",
-                                                "drag.mass_diameter_m",
-                                                "drag.rod_cd",
-                                                "drag.rod_diameter_m"};
-  return keys;
+// Item 4 / issue 17 item 10: .inf, NaN and absurd magnitudes are rejected at the key, for every
+// numeric key. The keys are not a hand-kept list: they are what the loader itself reads
+// (NumberKeyRecorder, worlds/YamlSection.hpp) while loading every shipped world and the inputs
+// below, which between them take every branch that reads a number: each payload kind (a chain as
+// a count and as a list), rotor arms by degrees and by radians, every wind part (two gusts, by
+// duration and by length), drag, ground, limits, sensors, noise and a gain.
+const std::vector<std::string>& branchInputs() {
+  static const std::vector<std::string> inputs = {
+      // rod with beta, its stop and friction; arms in degrees; every section that has numbers
+      "vehicle:\n"
+      "  collision_radius_m: 0.2\n"
+      "  rotors:\n"
+      "    arms:\n"
+      "      - {angle_deg: 0, spin: ccw, length_m: 0.16, thrust_axis: [0, 0, 1]}\n"
+      "      - {angle_deg: 90, spin: cw, length_m: 0.16}\n"
+      "      - {angle_deg: 180, spin: ccw, length_m: 0.16}\n"
+      "      - {angle_deg: 270, spin: cw, length_m: 0.16}\n"
+      "payload:\n"
+      "  beta_enabled: true\n"
+      "  bearing_friction_Nm_s: 0.001\n"
+      "  alpha_limit: {enabled: true, angle_rad: 0.7}\n"
+      "initial: {alpha_rad: 0.1, beta_rad: 0.05, beta_rate_rad_s: 0.1}\n"
+      "controller: {name: sliding-mode, gains: {k_alpha_m_s_rad: 0.5}}\n"
+      "reference: {kind: sawtooth-velocity, cycles: 2}\n"
+      "sensors: {latency_control_periods: 1, jitter_max_ticks: 1}\n"
+      "ground: {enabled: true, height_m: -10, friction: 0.5, restitution: 0.2}\n"
+      "limits: {max_touchdown_speed_m_s: 5}\n"
+      "wind:\n"
+      "  mean: {speed_m_s: 2, from_azimuth_deg: 90}\n"
+      "  gusts:\n"
+      "    - {onset_s: 1, duration_s: 2, amplitude_m_s: [1, 0, 0]}\n"
+      "    - {shape: return_to_zero, onset_s: 3, length_m: 10, reference_airspeed_m_s: 5}\n"
+      "  turbulence: {wind20ft_m_s: 3, altitude_m: 10}\n"
+      "  shear: {kind: logarithmic, reference_height_m: 10, roughness_length_m: 0.1}\n"
+      "drag: {mass_cd: 0.5}\n",
+      // arms in radians; the mean wind as a vector; turbulence by sigma
+      "vehicle:\n"
+      "  rotors:\n"
+      "    arms:\n"
+      "      - {angle_rad: 0, spin: ccw, length_m: 0.16}\n"
+      "      - {angle_rad: 1.5707963, spin: cw, length_m: 0.16}\n"
+      "      - {angle_rad: 3.1415927, spin: ccw, length_m: 0.16}\n"
+      "      - {angle_rad: 4.712389, spin: cw, length_m: 0.16}\n"
+      "wind:\n"
+      "  mean: {velocity_m_s: [1, 0, 0]}\n"
+      "  turbulence: {sigma_m_s: [1, 1, 1], scale_length_m: [10, 10, 10]}\n",
+      // a chain as a count
+      "payload: {kind: chain, links: 3, length_m: 1, line_mass_kg: 0.03, link_mass_kg: 0.01,\n"
+      "          bearing_friction_Nm_s: 0.001}\n",
+      // a chain as a list
+      "payload:\n"
+      "  kind: chain\n"
+      "  links:\n"
+      "    - {length_m: 0.5, mass_kg: 0.01, line_mass_kg: 0.01}\n"
+      "    - {length_m: 0.5, line_mass_kg: 0.01}\n",
+      // an elastic cable starting slack
+      "payload: {kind: cable, length_m: 1, elastic: {stiffness_EA_N: 100, damping_ratio: 0.1}}\n"
+      "initial: {load_distance_m: 0.5}\n",
+  };
+  return inputs;
 }
 
-const std::vector<std::string>& vectorKeys() {
-  static const std::vector<std::string> keys = {
-      "vehicle.inertia_kgm2",      "initial.position_m",
-      "initial.velocity_m_s",      "initial.body_rate_rad_s",
-      "reference.position_m",      "reference.velocity_m_s",
-      "reference.direction",       "wind.mean.velocity_m_s",
-      "wind.turbulence.sigma_m_s", "wind.turbulence.scale_length_m",
-      "drag.vehicle_cd_area_m2",   "drag.rotor_drag_N_s_m"};
-  return keys;
-}
+struct RecordedKey {
+  NumberKeyRecorder::Key key;
+  std::string yaml;  ///< an input in which the loader reads it
+};
 
-// Item 4: .inf, NaN and absurd magnitudes are rejected at the key, for every key.
-TEST(ScenarioLoader, EveryNumberKeyRejectsNonFiniteAndHugeValues) {
-  for (const std::string& key : numberKeys()) {
-    for (const std::string v : {".inf", "-.inf", ".nan", "1e308"}) {
-      const std::string e = errorOf("name: t\n", {key + "=" + v});
-      EXPECT_EQ(e.rfind("--set " + key + "=" + v + ": key '" + key + "': expected ", 0), 0u) << e;
-      EXPECT_NE(e.find("got \"" + v + "\""), std::string::npos) << e;
+/// Every numeric key the loader reads, each with the first input that reads it.
+std::vector<RecordedKey> numericKeysTheLoaderReads() {
+  std::vector<std::string> inputs = branchInputs();
+  for (const std::string& path : ScenarioLoader::shippedWorlds()) {
+    std::ifstream in(path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    inputs.push_back(text.str());
+  }
+  std::vector<RecordedKey> out;
+  std::set<std::string> seen;
+  for (const std::string& yaml : inputs) {
+    NumberKeyRecorder recorder;
+    EXPECT_NO_THROW(ScenarioLoader::loadString(yaml, "test.yaml")) << yaml;
+    for (const NumberKeyRecorder::Key& key : recorder.keys()) {
+      if (seen.insert(key.path).second) out.push_back({key, yaml});
     }
   }
-  for (const std::string& key : vectorKeys()) {
-    const std::string e = errorOf("name: t\n", {key + "=[1, .inf, 1]"});
-    EXPECT_EQ(e.rfind("--set " + key + "=[1, .inf, 1]: key '" + key + "': expected a list", 0), 0u)
-        << e;
+  return out;
+}
+
+/// The key names the loader's sources read with a literal name (`.number("mass_kg"`, ...).
+std::set<std::string> literalNumericKeysInTheLoaderSources() {
+  const std::regex read(R"re(\.(number|integer|unsignedInteger|vector3)\(\s*"([A-Za-z0-9_]+)")re");
+  std::set<std::string> names;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(SLUNGSIM_SOURCE_DIR) + "/worlds")) {
+    if (entry.path().extension() != ".cpp") continue;
+    std::ifstream in(entry.path());
+    std::ostringstream text;
+    text << in.rdbuf();
+    const std::string source = text.str();
+    for (auto it = std::sregex_iterator(source.begin(), source.end(), read);
+         it != std::sregex_iterator(); ++it) {
+      names.insert((*it)[2]);
+    }
   }
-  // The one key where .inf means something: a constant-velocity reference that never stops.
+  return names;
+}
+
+TEST(ScenarioLoader, EveryNumberKeyRejectsNonFiniteAndHugeValues) {
+  const std::vector<RecordedKey> keys = numericKeysTheLoaderReads();
+  // The inputs reach every read site: each name the loader's sources read as a number is among
+  // the recorded keys (a key added in a branch no input takes fails here, naming it).
+  std::set<std::string> leaves;
+  for (const RecordedKey& k : keys) leaves.insert(k.key.path.substr(k.key.path.rfind('.') + 1));
+  const std::set<std::string> literal = literalNumericKeysInTheLoaderSources();
+  EXPECT_GT(literal.size(), 60u);  // the scan itself works
+  for (const std::string& name : literal) {
+    EXPECT_TRUE(leaves.contains(name)) << "no input makes the loader read '" << name << "'";
+  }
+  // The keys where .inf means something ("never"): a constant-velocity reference that never
+  // stops, a ground that never crashes the vehicle. Every other key rejects it.
+  const std::set<std::string> infinity_allowed = {"reference.duration_s",
+                                                  "limits.max_touchdown_speed_m_s"};
+  int checked = 0;
+  for (const RecordedKey& k : keys) {
+    const std::string& key = k.key.path;
+    std::vector<std::string> values = {"[1, .inf, 1]", "[.nan, 0, 1]", "[0, 1, 1e308]"};
+    if (k.key.kind != NumberKeyRecorder::Kind::Vector) values = {".inf", "-.inf", ".nan", "1e308"};
+    for (const std::string& v : values) {
+      if (v == ".inf" && infinity_allowed.contains(key)) continue;
+      const std::string e = errorOf(k.yaml, {key + "=" + v});
+      EXPECT_EQ(e.rfind("--set " + key + "=" + v + ": key '" + key + "': expected ", 0), 0u) << e;
+      if (k.key.kind != NumberKeyRecorder::Kind::Vector) {
+        EXPECT_NE(e.find("got \"" + v + "\""), std::string::npos) << e;
+      }
+      ++checked;
+    }
+  }
+  for (const std::string& key : infinity_allowed) {
+    EXPECT_TRUE(std::any_of(keys.begin(), keys.end(), [&](const RecordedKey& k) {
+      return k.key.path == key;
+    })) << key;
+  }
+  std::printf(
+      "%zu numeric keys read by the loader (%zu names in its sources), %d values rejected\n",
+      keys.size(), literal.size(), checked);
+  // ... and the previously missed parts are among them
+  for (const std::string key : {"payload.links", "payload.length_m", "payload.links.0.line_mass_kg",
+                                "payload.elastic.stiffness_EA_N", "initial.load_distance_m",
+                                "ground.height_m", "limits.max_touchdown_speed_m_s",
+                                "wind.gusts.1.length_m", "vehicle.rotors.arms.0.angle_deg",
+                                "controller.gains.k_alpha_m_s_rad", "seed", "reference.cycles"}) {
+    EXPECT_TRUE(std::any_of(keys.begin(), keys.end(), [&](const RecordedKey& k) {
+      return k.key.path == key;
+    })) << key;
+  }
+  // The .inf that means "never" loads as +inf.
   EXPECT_EQ(ScenarioLoader::loadString("reference: {duration_s: .inf}\n", "t").reference.duration_s,
+            INFINITY);
+  EXPECT_EQ(ScenarioLoader::loadString("limits: {max_touchdown_speed_m_s: .inf}\n", "t")
+                .setup.sim.limits.max_touchdown_speed_m_s,
             INFINITY);
 }
 
