@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <cstdio>
+#include <vector>
 
 #include "controllers/ControllerRegistry.hpp"
 #include "controllers/LqrDesign.hpp"
@@ -103,13 +105,123 @@ TEST_P(LqrControllerTest, GainIsComputedFromThePlant) {
   const LqrController h(heavy, variant(GetParam()));
   EXPECT_GT((h.pitchGain() - nominal.pitchGain()).norm(), 1e-3 * nominal.pitchGain().norm());
   EXPECT_LT((h.rollGain() - nominal.rollGain()).norm(), 1e-12 * nominal.rollGain().norm());
-  // AND K matches a direct design with the same weights (so the controller uses the DARE gain)
-  const LinearModel model = GetParam() ? planarSlungLinearModel(0.6, 0.1, 0.2, 0.0075, 9.81)
-                                       : planarLumpedLinearModel(0.7, 0.0075, 9.81);
-  const DiscreteLqr d = designDiscreteLqr(model, lqrStateWeights(variant(GetParam())),
-                                          lqrInputWeights(variant(GetParam())), 0.004);
-  EXPECT_LT((d.K - nominal.pitchGain()).norm(), 1e-12 * d.K.norm());
-  EXPECT_LT(d.relative_residual, 1e-8);
+}
+
+// --- An independent design of the same LQR (no project design code) -----------------------------
+// The plant: the planar reference model (tests/support/PlanarSlungModel.hpp, its own Lagrangian)
+// linearised about hover (u0 = (M+m) g) by central differences; the lumped variant is the same
+// model with the payload's mass in the vehicle. The ZOH: the power series of exp(A dt) and of
+// int_0^dt exp(A s) ds B. The DARE: the Riccati difference equation iterated from P = Q to its
+// fixed point (value iteration, linearly convergent), not the implementation's doubling.
+
+using Matrix = Eigen::MatrixXd;
+
+/// d(state)/dt of the planar model at hover + (dx, du): the 8 states, inputs (du, tau).
+Eigen::Matrix<double, 8, 1> hoverDerivative(const PlanarParams& p,
+                                            const Eigen::Matrix<double, 8, 1>& dx,
+                                            const Eigen::Vector2d& du) {
+  PlanarInputs in;
+  in.thrust_N = (p.vehicle_mass_kg + p.payload_mass_kg) * p.gravity_m_s2 + du(0);
+  in.torque_Nm = du(1);
+  return planarDerivative(p, dx, in);
+}
+
+/// (A, B) of the planar model about hover by central differences with step h. The error of a
+/// central difference is h^2/6 f''' (relative 1.7e-11 at h = 1e-5 for the sin/cos terms) plus
+/// round-off eps |f| / h (~1e-10 for |f| ~ 10): ~1e-10 per entry.
+LinearModel independentLinearModel(const PlanarParams& p, const std::vector<int>& states) {
+  const double h = 1e-5;
+  const int n = static_cast<int>(states.size());
+  LinearModel m{Matrix::Zero(n, n), Matrix::Zero(n, 2)};
+  using State = Eigen::Matrix<double, 8, 1>;
+  auto column = [&](const State& plus, const State& minus, Matrix& into, int col) {
+    for (int r = 0; r < n; ++r) into(r, col) = (plus(states[r]) - minus(states[r])) / (2 * h);
+  };
+  for (int c = 0; c < n; ++c) {
+    State dx = State::Zero();
+    dx(states[c]) = h;
+    column(hoverDerivative(p, dx, Eigen::Vector2d::Zero()),
+           hoverDerivative(p, -dx, Eigen::Vector2d::Zero()), m.A, c);
+  }
+  for (int c = 0; c < 2; ++c) {
+    Eigen::Vector2d du = Eigen::Vector2d::Zero();
+    du(c) = h;
+    column(hoverDerivative(p, State::Zero(), du), hoverDerivative(p, State::Zero(), -du), m.B, c);
+  }
+  return m;
+}
+
+/// A_d = sum (A dt)^k / k!, B_d = sum A^k dt^(k+1) / (k+1)! B, summed until a term is below
+/// 1e-17 of the sum (||A dt|| ~ 0.3 here: ~25 terms).
+LinearModel seriesZoh(const LinearModel& c, double dt) {
+  const Eigen::Index n = c.A.rows();
+  Matrix Ad = Matrix::Identity(n, n), integral = Matrix::Identity(n, n) * dt;
+  Matrix term = Matrix::Identity(n, n);  // (A dt)^k / k!
+  for (int k = 1; k < 60; ++k) {
+    term = term * c.A * dt / k;
+    Ad += term;
+    integral += term * dt / (k + 1);
+    if (term.norm() < 1e-17 * Ad.norm()) break;
+  }
+  return {Ad, integral * c.B};
+}
+
+struct ValueIterationLqr {
+  Matrix K;
+  int iterations = 0;
+};
+
+/// P <- Q + A^T P A - A^T P B (R + B^T P B)^-1 B^T P A from P = Q until the relative change of a
+/// step is below 1e-15.
+ValueIterationLqr valueIterationLqr(const LinearModel& d, const Matrix& Q, const Matrix& R) {
+  Matrix P = Q;
+  ValueIterationLqr out;
+  for (out.iterations = 1; out.iterations < 1000000; ++out.iterations) {
+    const Matrix S = R + d.B.transpose() * P * d.B;
+    const Matrix K = S.ldlt().solve(d.B.transpose() * P * d.A);
+    Matrix next = Q + d.A.transpose() * P * (d.A - d.B * K);
+    next = 0.5 * (next + next.transpose());
+    const double change = (next - P).norm() / next.norm();
+    P = next;
+    if (change < 1e-15) break;
+  }
+  out.K = (R + d.B.transpose() * P * d.B).ldlt().solve(d.B.transpose() * P * d.A);
+  return out;
+}
+
+TEST_P(LqrControllerTest, GainIsTheDiscreteLqrOfTheIndependentPlanarModel) {
+  // GIVEN the nominal plant (M 0.6, m 0.1, l 0.2, J_y 0.0075, 250 Hz) and the default weights,
+  //       written out here from LqrGains' documented defaults (Q in state order, R = (r_du, r_tau))
+  const bool slung = GetParam();
+  PlanarParams p;
+  std::vector<int> states = {0, 1, 2, 3, 4, 5, 6, 7};
+  Eigen::VectorXd q(8);
+  q << 4, 4, 10, 1, 1, 1, 0.1, 0.1;
+  if (!slung) {  // the lumped design: the payload in the vehicle, no alpha states
+    p.vehicle_mass_kg = 0.7;
+    p.payload_mass_kg = 0.0;
+    states = {0, 1, 2, 4, 5, 6};
+    q.resize(6);
+    q << 4, 4, 10, 1, 1, 0.1;
+  }
+  const Matrix Q = q.asDiagonal(), R = Eigen::Vector2d(1.0, 10.0).asDiagonal();
+  // WHEN designed independently
+  const LinearModel d = seriesZoh(independentLinearModel(p, states), 0.004);
+  const ValueIterationLqr reference = valueIterationLqr(d, Q, R);
+  const LqrController controller(nominalPlant(), variant(slung));
+  const double error = (reference.K - controller.pitchGain()).norm() / reference.K.norm();
+  std::printf("%s: ||K - K_independent|| / ||K|| = %.2e (%d Riccati iterations)\n",
+              slung ? "lqr" : "lqr-no-alpha", error, reference.iterations);
+  // THEN the controller's gain is that LQR. The reference's own error: the central differences'
+  // round-off, eps |f| / (2h) ~ 1e-16 x 7 N / 2e-5 ~ 4e-11 absolute on entries of size 1..60
+  // (truncation h^2/6 ~ 2e-11 relative), i.e. ~1e-11 relative, passed through the DARE about 1:1;
+  // the value iteration's stop adds 1e-15 / (1 - rho^2) ~ 1e-13 (rho^2 ~ 0.988, from its 2.8e3
+  // iterations to a 1e-15 step). Measured 8.3e-12 (lqr) and 8.4e-12 (lqr-no-alpha); the bound is
+  // 6x that. (A model error of 1e-6 in one entry moves K by ~1e-7.)
+  EXPECT_LT(error, 5e-11);
+  // AND its closed loop on the independent model is stable
+  const Eigen::VectorXcd poles = (d.A - d.B * controller.pitchGain()).eigenvalues();
+  for (const auto& pole : poles) EXPECT_LT(std::abs(pole), 1.0);
 }
 
 TEST_P(LqrControllerTest, TiltSetPointIsLimited) {
