@@ -330,12 +330,19 @@ TEST(CableValidation, ElasticLineStretchesByMgLOverEA) {
     test::holdVehicle(model, test::kHeldVehicleMass_kg + m, kG);
     model.step();
   }
-  // THEN the stretch is m g L / EA within 1 %, and the tension m g
+  // THEN the stretch is m g L / EA and the tension m g to round-off: the static state is a fixed
+  // point of the discrete step (k delta = m g exactly, whatever dt), and the transient has
+  // decayed by exp(-58) (< 1e-25). What remains is the length's round-off: the stretch is the
+  // difference of two lengths of 1.5 m, one ulp of which (2.2e-16 m) is 3.0e-13 of the stretch;
+  // the tension is k times it. Measured -1.2e-12 and -1.0e-12 (4 ulp); bound 30 ulp, 1e-11.
   const double stretch = model.kinematics().links[0].length_m - L, expected = m * kG * L / EA;
-  std::printf("elastic: stretch %.6e m, m g L / EA %.6e m, tension %.6f N\n", stretch, expected,
-              model.lineTension_N());
-  EXPECT_NEAR(stretch / expected, 1.0, 1e-2);
-  EXPECT_NEAR(model.lineTension_N() / (m * kG), 1.0, 1e-2);
+  std::printf(
+      "elastic: stretch %.6e m, m g L / EA %.6e m (rel. error %.2e), tension %.6f N (rel. "
+      "error %.2e)\n",
+      stretch, expected, stretch / expected - 1, model.lineTension_N(),
+      model.lineTension_N() / (m * kG) - 1);
+  EXPECT_NEAR(stretch / expected, 1.0, 1e-11);
+  EXPECT_NEAR(model.lineTension_N() / (m * kG), 1.0, 1e-11);
 }
 
 TEST(CableValidation, ElasticAxialModeOscillatesAtSqrtKOverReducedMass) {
@@ -361,7 +368,9 @@ TEST(CableValidation, ElasticAxialModeOscillatesAtSqrtKOverReducedMass) {
     min_tension = std::min(min_tension, model.lineTension_N());
   }
   // THEN the relative coordinate oscillates at sqrt(k / mu), mu = M m / (M + m) the reduced
-  // mass (not sqrt(k / m): the vehicle recoils), within 1 % (Euler: (w dt)^2 / 24 = 6.5e-4)
+  // mass (not sqrt(k / m): the vehicle recoils), raised by semi-implicit Euler's frequency error
+  // (w dt)^2 / 24 = 6.48e-4 (measured +6.50e-4; sqrt(k / m) would be -7.4 %): the error is that
+  // term within 20 % of it
   int crossings = 0;
   const double omega = 2 * M_PI / test::zeroCrossingPeriod_s(offset, dt, &crossings);
   const double M = vehicle.mass_kg + VehicleModel::kGimbalMass_kg, mu = M * m / (M + m);
@@ -372,7 +381,8 @@ TEST(CableValidation, ElasticAxialModeOscillatesAtSqrtKOverReducedMass) {
       omega, expected, omega / expected - 1, std::sqrt(k / m), min_tension);
   EXPECT_GE(crossings, 10);
   EXPECT_GT(min_tension, 0.25 * m * kG);
-  EXPECT_NEAR(omega / expected, 1.0, 1e-2);
+  const double euler = std::pow(expected * dt, 2) / 24;
+  EXPECT_NEAR(omega / expected - 1, euler, 0.2 * euler);
 }
 
 }  // namespace

@@ -58,7 +58,7 @@ double heldModalPeriod_s(const PayloadParams& payload, const Eigen::VectorXd& th
   return test::zeroCrossingPeriod_s(q, dt_s, crossings);
 }
 
-TEST(ChainValidation, DoublePendulumNormalModesMatchTheClosedFormWithinHalfAPercent) {
+TEST(ChainValidation, DoublePendulumNormalModesMatchTheClosedFormWithinTheIntegratorsError) {
   // GIVEN two point masses on massless links under a held vehicle: m1 at the end of link 1 (its
   // end mass), m2 the load at the end of link 2 (whose own end mass is 0)
   const double l1 = 0.3, l2 = 0.2, m1 = 0.15, m2 = 0.1;
@@ -85,12 +85,18 @@ TEST(ChainValidation, DoublePendulumNormalModesMatchTheClosedFormWithinHalfAPerc
     const double measured =
         heldModalPeriod_s(payload, theta0, theta0, 10 * period_s + 0.01, 1e-3, &crossings);
     EXPECT_GE(crossings, 9);
-    // THEN the measured frequency is the closed form's within 0.5 % (semi-implicit Euler's
-    // frequency error (w dt)^2/24 is 1e-6 and 5e-6 here; measured: see the printout)
+    // THEN the measured frequency is the closed form's within twice the errors the experiment
+    // has: semi-implicit Euler raises a frequency by (w dt)^2/24 (its map's eigenvalues are
+    // exp(+-i 2 asin(w dt / 2))): 9.9e-7 and 4.7e-6 here; the 2 mrad amplitude lowers it by at
+    // most a^2/16 = 2.5e-7; the zero crossings are interpolated where the signal is straight.
+    // Measured +9.5e-7 and +2.9e-6 (a link length wrong by 1e-4 moves them by ~5e-5).
     const double omega = 2 * M_PI / measured, expected = std::sqrt(w2);
-    std::printf("double pendulum mode %d: omega %.6f rad/s, closed form %.6f, rel. error %.2e\n",
-                mode + 1, omega, expected, omega / expected - 1);
-    EXPECT_NEAR(omega / expected, 1.0, 5e-3) << "mode " << mode + 1;
+    const double euler = std::pow(expected * 1e-3, 2) / 24, amplitude = std::pow(2e-3, 2) / 16;
+    std::printf(
+        "double pendulum mode %d: omega %.6f rad/s, closed form %.6f, rel. error %.2e (bound "
+        "%.2e)\n",
+        mode + 1, omega, expected, omega / expected - 1, 2 * (euler + amplitude));
+    EXPECT_NEAR(omega / expected, 1.0, 2 * (euler + amplitude)) << "mode " << mode + 1;
   }
 }
 
@@ -123,9 +129,11 @@ TEST(ChainValidation, HangingChainFirstModeConvergesToTheContinuumBesselFrequenc
     const double sim_vs_cont = measured / continuum - 1;
     std::printf("| %d | %.5f | %.5f | %.5f | %+.2e | %+.2e | %+.2e |\n", n, measured, eigen,
                 continuum, sim_vs_eigen, eigen_vs_cont, sim_vs_cont);
-    // THEN the simulation is the discrete chain within 0.1 % (amplitude and Euler errors are
-    // ~1e-5; measured 2e-6 to 3e-6)
-    EXPECT_NEAR(sim_vs_eigen, 0.0, 1e-3) << "N = " << n;
+    // THEN the simulation is the discrete chain within twice the experiment's errors: Euler's
+    // (w dt)^2/24 = 5.9e-7 (up) and the amplitude's at most a^2/16 = 6.3e-6 (down; 0.01 rad is
+    // the largest link's angle, the others swing less). Measured -1.8e-6 to -3.3e-6.
+    const double bound = 2 * (std::pow(eigen * 1e-3, 2) / 24 + std::pow(0.01, 2) / 16);
+    EXPECT_NEAR(sim_vs_eigen, 0.0, bound) << "N = " << n;
     // ... and the error against the continuum at least halves with every doubling of N (it is
     // second order in 1/N: measured 3.5x to 4.8x per doubling)
     EXPECT_LT(std::abs(sim_vs_cont), 0.5 * previous_error) << "N = " << n;

@@ -77,11 +77,18 @@ TEST_P(Conservation, LinearMomentumIsConservedWithoutGravityAndThrust) {
   // ... with no drift: the last second's mean momentum stays within 3e-4 of the start (the
   // size of the O(dt) error itself; it does not grow with time)
   EXPECT_LT(at_1khz.momentum_drift_rel, 3e-4);
-  // ... and energy within 0.5 % (no secular drift for this symplectic-like integrator)
-  EXPECT_LT(at_1khz.energy_rel, 5e-3);
-  std::printf("momentum error %.3g (1 kHz) %.3g (4 kHz), drift %.3g, energy %.3g\n",
-              at_1khz.momentum_rel, at_4khz.momentum_rel, at_1khz.momentum_drift_rel,
-              at_1khz.energy_rel);
+  // ... and energy: semi-implicit Euler keeps it within a bounded O(dt) error (no secular
+  // drift). Its constant, from the 4 kHz runs: C = 2.6e-5 / 0.25 ms = 0.11 /s (alpha) and
+  // 2.2e-5 / 0.25 ms = 0.087 /s (alpha+beta), predicting C dt = 1.1e-4 and 8.7e-5 at 1 kHz
+  // (measured 1.06e-4 and 8.7e-5, the README's 0.011 %). Bound: 3e-4, ~3x the prediction; and
+  // the error must fall with dt as the first order says (a dissipative or energy-injecting
+  // force would leave an error that does not shrink).
+  EXPECT_LT(at_1khz.energy_rel, 3e-4);
+  EXPECT_LT(at_4khz.energy_rel, 0.4 * at_1khz.energy_rel);
+  std::printf(
+      "momentum error %.3g (1 kHz) %.3g (4 kHz), drift %.3g, energy %.3g (1 kHz) %.3g (4 kHz)\n",
+      at_1khz.momentum_rel, at_4khz.momentum_rel, at_1khz.momentum_drift_rel, at_1khz.energy_rel,
+      at_4khz.energy_rel);
 }
 
 INSTANTIATE_TEST_SUITE_P(AlphaOnlyAndAlphaBeta, Conservation, ::testing::Values(false, true));

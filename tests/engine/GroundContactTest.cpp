@@ -107,7 +107,12 @@ TEST(Ground, ADroppedVehicleComesToRestOnItsContactSphereAndStays) {
     fastest = std::max(fastest, std::abs(x.body.v_vehicle_W.z()));
   }
   EXPECT_LT(worst, 1e-4);
-  EXPECT_LT(fastest, 1e-3);
+  // At rest |v_z| is round-off: the step's g dt = 9.8e-3 m/s is taken out again to ~eps of it,
+  // and a position resolved to ulp(1.05 m) = 2.2e-16 m moves at most ulp / dt = 2.2e-13 m/s when
+  // corrected over a step. Measured 7e-14; bound 5 ulp / dt.
+  const double ulp_per_step =
+      (std::nextafter(rest_z, 2.0) - rest_z) / s.sim.rates.physicsPeriod_s();
+  EXPECT_LT(fastest, 5 * ulp_per_step);
   std::printf("measured: |z - 1.05| <= %.3g m, |v_z| <= %.3g m/s over [3, 4] s\n", worst, fastest);
   // and the load lies on the ground as well: its 1 cm sphere at the plane
   EXPECT_NEAR(r.samples.back().body.p_mass_W.z(), 1.0 + 0.01, 1e-4);
