@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "worlds/ScenarioLoader.hpp"
@@ -42,11 +43,31 @@ TEST_P(LqrAbruptStop, GivenSawtoothStopWhenRunThenVehicleRecoversAndSwingSettles
   EXPECT_LT(alpha_tail, 0.1);
   // AND the tilt stays near the configured limit (default 0.5 rad): the vehicle never tumbles
   EXPECT_LT(tilt_after_stop, 0.6);
-  // AND the swing after the stop stays off the hinge's pi/4 stop range and settles (for lqr,
-  //     whose alpha feedback damps it, within 5 s of the stop)
+  // AND the swing after the stop stays off the hinge's stop: the stop acts on the hinge angle
+  //     (the rod relative to the vehicle, alpha + pitch), which peaks at 0.570 rad (lqr) and
+  //     0.487 rad (lqr-no-alpha) against the stop's pi/4 = 0.785 rad; required: at least 10 %
+  //     clear of it. (The absolute alpha peaks higher, 1.070 and 0.989 rad, because the vehicle
+  //     pitches back ~0.5 rad as it brakes.)
   ASSERT_EQ(out.metrics.stops.size(), 1u);
   const StopResponse& stop = out.metrics.stops.front();
-  EXPECT_LT(stop.peak_alpha_rad, 1.3);
+  double hinge_peak = 0.0;
+  for (const SimSample& x : s) {
+    if (x.t_s >= stop.stop_time_s) hinge_peak = std::max(hinge_peak, std::abs(x.hinge_alpha_rad));
+  }
+  std::printf(
+      "%s: |hinge| peak %.4f rad (stop %.4f), |alpha| peak %.4f rad at %.2f s, after "
+      "peak %.4f rad, settling %.2f s\n",
+      controller.c_str(), hinge_peak, sc.setup.payload.alpha_limit_rad, stop.peak_alpha_rad,
+      stop.peak_time_s, stop.alpha_after_peak_rad, stop.settling_time_s);
+  EXPECT_NEAR(sc.setup.payload.alpha_limit_rad, M_PI / 4, 1e-15);
+  EXPECT_LT(hinge_peak, 0.9 * sc.setup.payload.alpha_limit_rad);
+  EXPECT_GT(hinge_peak, 0.3);  // the swing is large (the check is not vacuous)
+  // ... and so the same run with a fatal stop completes too (the stop is never touched)
+  const Scenario fatal =
+      ScenarioLoader::loadFile(ScenarioLoader::resolve("abrupt-stop"),
+                               {"controller.name=" + controller, "payload.alpha_limit.fatal=true"});
+  const RunOutput fatal_out = runScenario(fatal);
+  EXPECT_EQ(fatal_out.result.status, RunStatus::Completed) << fatal_out.result.message;
   EXPECT_LT(stop.alpha_after_peak_rad, 0.6);
   if (controller == "lqr") {
     EXPECT_LT(stop.settling_time_s, 5.0);
