@@ -5,7 +5,9 @@
 
 #include "support/LoaderErrors.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "engine/Telemetry.hpp"
 #include "worlds/ScenarioLoader.hpp"
@@ -202,6 +204,57 @@ TEST(PayloadSection, TheLiftOffSnatchesTheLoadOnceAndHangsItAtItsWeight) {
   const SimSample& last = out.telemetry.samples().back();
   EXPECT_NEAR(last.line_tension_N, weight_N, 0.01 * weight_N);
   for (const SimSample& sample : out.telemetry.samples()) EXPECT_GE(sample.line_tension_N, 0.0);
+}
+
+// README (Validation, "The rod worlds are pinned"): the long rope's abrupt stop with and without
+// alpha feedback. Each world is 40 s of a six-link chain at 1 kHz.
+struct RopeSwing {
+  double peak_at_stop_rad = 0.0;  ///< the stop metric's peak |alpha|
+  double max_20_30_rad = 0.0;     ///< largest |alpha| with t in [20, 30) s
+  double max_30_40_rad = 0.0;     ///< ... in [30, 40] s
+};
+
+RopeSwing ropeSwing(const std::string& world) {
+  const Scenario s = ScenarioLoader::loadFile(ScenarioLoader::worldsDirectory() + "/" + world);
+  RunOptions options;
+  options.keep_samples = true;
+  const RunOutput out = runScenario(s, options);
+  EXPECT_EQ(out.result.status, RunStatus::Completed) << out.result.message;
+  RopeSwing swing;
+  EXPECT_EQ(out.metrics.stops.size(), 1u) << world;
+  if (!out.metrics.stops.empty()) swing.peak_at_stop_rad = out.metrics.stops.front().peak_alpha_rad;
+  for (const SimSample& x : out.telemetry.samples()) {
+    const double a = std::abs(x.alpha_rad);
+    if (x.t_s >= 20.0 && x.t_s < 30.0) swing.max_20_30_rad = std::max(swing.max_20_30_rad, a);
+    if (x.t_s >= 30.0) swing.max_30_40_rad = std::max(swing.max_30_40_rad, a);
+  }
+  std::printf("%s: peak at the stop %.4f rad, max |alpha| 20-30 s %.4f rad, 30-40 s %.4f rad\n",
+              world.c_str(), swing.peak_at_stop_rad, swing.max_20_30_rad, swing.max_30_40_rad);
+  return swing;
+}
+
+TEST(PayloadSection, TheLongRopeSwingsLessAndDiesOutWithAlphaFeedback) {
+  // GIVEN the 3 m rope's abrupt stop (the reference drops from 8 m/s to 0 at t = 15 s) with the
+  //       sliding-mode law's alpha feedback and without it (k_alpha = 0, all else equal)
+  // WHEN both 40 s worlds run (~2 s each)
+  const RopeSwing with = ropeSwing("long-cable-abrupt-stop.yaml");
+  const RopeSwing without = ropeSwing("long-cable-abrupt-stop-no-feedback.yaml");
+  // THEN the numbers the README quotes hold. The runs are deterministic; the tolerance is the
+  // README's rounding, half a unit in its last digit, plus as much again for a compiler that
+  // rounds differently (scripts/sanitize.sh's clang build). Measured
+  // 0.9935 / 1.2126 rad at the stop, 0.2441 / 0.7145 rad in 20-30 s, 0.0093 / 0.2354 rad in
+  // 30-40 s.
+  EXPECT_NEAR(with.peak_at_stop_rad, 0.99, 0.01);
+  EXPECT_NEAR(without.peak_at_stop_rad, 1.21, 0.01);
+  EXPECT_NEAR(with.max_20_30_rad, 0.24, 0.01);
+  EXPECT_NEAR(without.max_20_30_rad, 0.71, 0.01);
+  EXPECT_NEAR(with.max_30_40_rad, 0.009, 0.001);
+  EXPECT_NEAR(without.max_30_40_rad, 0.235, 0.001);
+  // AND what they mean: the feedback lowers the peak, and the swing it leaves in 30-40 s is
+  //     more than 20x smaller
+  EXPECT_LT(with.peak_at_stop_rad, without.peak_at_stop_rad);
+  EXPECT_LT(with.max_20_30_rad, without.max_20_30_rad);
+  EXPECT_LT(20 * with.max_30_40_rad, without.max_30_40_rad);
 }
 
 }  // namespace
