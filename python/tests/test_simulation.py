@@ -144,6 +144,9 @@ def test_the_gil_is_released_between_the_calls_of_a_python_law():
     sim = slungsim.Simulation(slungsim.load_scenario("hover", STILL), law)
     seen, interrupted = watcher_during(lambda: sim.run(), interrupt=True)
     assert seen is True and interrupted and sim.result().status == "interrupted"
-    # every control tick before the interruption called the law: ticks 0, 1000, ... < tick
-    assert len(calls) == -(-sim.tick // 1000)
+    # every control tick before the interruption called the law: ticks 0, 1000, ... < tick. The
+    # Ctrl-C may land inside the last call (raised by the first Python line of the law, before it
+    # records the call), so that one may be missing; none other.
+    control_ticks = -(-sim.tick // 1000)
+    assert control_ticks - 1 <= len(calls) <= control_ticks
     assert calls == [k * 1.0 for k in range(len(calls))]

@@ -312,9 +312,10 @@ TEST(ScenarioLoader, EveryNumberKeyRejectsNonFiniteAndHugeValues) {
     EXPECT_TRUE(leaves.contains(name)) << "no input makes the loader read '" << name << "'";
   }
   // The keys where .inf means something ("never"): a constant-velocity reference that never
-  // stops, a ground that never crashes the vehicle. Every other key rejects it.
+  // stops, a ground that never crashes the vehicle or the load. Every other key rejects it.
   const std::set<std::string> infinity_allowed = {"reference.duration_s",
-                                                  "limits.max_touchdown_speed_m_s"};
+                                                  "limits.max_touchdown_speed_m_s",
+                                                  "limits.max_load_touchdown_speed_m_s"};
   int checked = 0;
   for (const RecordedKey& k : keys) {
     const std::string& key = k.key.path;
@@ -353,6 +354,9 @@ TEST(ScenarioLoader, EveryNumberKeyRejectsNonFiniteAndHugeValues) {
             INFINITY);
   EXPECT_EQ(ScenarioLoader::loadString("limits: {max_touchdown_speed_m_s: .inf}\n", "t")
                 .setup.sim.limits.max_touchdown_speed_m_s,
+            INFINITY);
+  EXPECT_EQ(ScenarioLoader::loadString("limits: {max_load_touchdown_speed_m_s: .inf}\n", "t")
+                .setup.sim.limits.max_load_touchdown_speed_m_s,
             INFINITY);
 }
 
