@@ -86,7 +86,18 @@ ClaimOutcome oneSecondClaim(ClaimOutcome claim, const ReproductionResult& r,
   const StopResponse* s = firstStop(c);
   if (!s) return notMeasured(claim, missingWhy(r, case_id));
   if (!s->alpha_after_peak_rad) {
-    return notMeasured(claim, case_id + " ends before the window 1 s after the swing peak");
+    // The run ends before the window 1 s after the peak: nothing to judge. On a run cut by
+    // --max-duration that is "not judged" (judgedOnWholeRuns names the cut), else not measured.
+    if (!c->horizon_cut) {
+      return notMeasured(claim, case_id + " ends before the window 1 s after the swing peak");
+    }
+    claim.numbers = {{"stop_peak_alpha_rad", s->peak_alpha_rad}};
+    claim.measured = c->controller + ", stop at " + sec(s->stop_time_s) + ": swing peak " +
+                     rad(s->peak_alpha_rad) + "; |α| 1 s after the peak " +
+                     rad(s->alpha_after_peak_rad);
+    claim.verdict = Verdict::NotJudged;
+    claim.why = "not judged: " + case_id + " ends before the window 1 s after the swing peak";
+    return claim;
   }
   const double after_peak_rad = *s->alpha_after_peak_rad;
   const double k_alpha = gainOr(c->gains, "k_alpha_m_s_rad", 0.0);
