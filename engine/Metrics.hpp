@@ -61,10 +61,11 @@ struct Metrics {
   // The warnings read the mixer's rotor commands, which sit exactly at a bound when saturated;
   // the actual forces only approach it through the motor lag.
   double command_saturation_time_s = 0.0;       ///< time with any rotor commanded to a bound
+  double command_saturation_share = 0.0;        ///< ... as a share of the run (0 to 1)
   std::vector<double> rotor_saturation_time_s;  ///< per rotor, time commanded to 0 or f_max
   std::vector<int> rotor_bound_rehits;          ///< per rotor, returns to a bound within the gap
   std::vector<int> rotor_longest_rehit_run;     ///< per rotor, most re-hits in a row
-  bool saturation_warning = false;     ///< command_saturation_time_s > saturation_warning_share
+  bool saturation_warning = false;     ///< command_saturation_share > saturation_warning_share
   std::vector<int> chattering_rotors;  ///< 1-based, >= chatter_warning_rehits re-hits in a row
   double max_tilt_rad = 0.0;
   double wind_mean_m_s = 0.0;  ///< mean |wind| at the vehicle

@@ -95,13 +95,13 @@ void MetricsAccumulator::add(const SimSample& x) {
 }
 
 Metrics MetricsAccumulator::result() const {
-  Metrics m = m_;
-  m.options = options_;
   if (count_ == 0) {
     Metrics empty;
     empty.options = options_;
     return empty;
   }
+  Metrics m = m_;
+  m.options = options_;
   const double n = static_cast<double>(count_);
   const double t1 = previous_.t_s;
   m.duration_s = t1 - first_t_s_;
@@ -124,8 +124,8 @@ Metrics MetricsAccumulator::result() const {
   m.tracking_error_rms_m = std::sqrt(sum_e2_ / n);
   m.lateral_error_rms_m = std::sqrt(sum_ey2_ / n);
   m.wind_mean_m_s = sum_w_ / n;
-  m.saturation_warning =
-      m.command_saturation_time_s > options_.saturation_warning_share * m.duration_s;
+  m.command_saturation_share = m.duration_s > 0 ? m.command_saturation_time_s / m.duration_s : 0.0;
+  m.saturation_warning = m.command_saturation_share > options_.saturation_warning_share;
   for (std::size_t i = 0; i < m.rotor_longest_rehit_run.size(); ++i) {
     if (m.rotor_longest_rehit_run[i] >= options_.chatter_warning_rehits) {
       m.chattering_rotors.push_back(static_cast<int>(i + 1));

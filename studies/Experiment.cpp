@@ -27,8 +27,7 @@ class Where {
   explicit Where(std::string file) : file_(std::move(file)) {}
   std::string at(const YAML::Node& node) const {
     if (node && node.Mark().line >= 0) {
-      return file_ + ":" + std::to_string(node.Mark().line + 1) + ":" +
-             std::to_string(node.Mark().column + 1);
+      return positionText(file_, node.Mark().line, node.Mark().column);
     }
     return file_;
   }
@@ -387,9 +386,7 @@ Experiment ExperimentLoader::loadString(const std::string& yaml, const std::stri
   const YamlText parsed = parseYamlText(yaml, YamlOrigin::file(file, "experiment files"));
   if (parsed.documents == 0) throw ScenarioError(file, "", "the file is empty");
   if (parsed.documents > 1) {
-    throw ScenarioError(file + ":" + std::to_string(parsed.second_line0 + 1) + ":" +
-                            std::to_string(parsed.second_column0 + 1),
-                        "",
+    throw ScenarioError(positionText(file, parsed.second_line0, parsed.second_column0), "",
                         "expected one YAML document, found " + std::to_string(parsed.documents) +
                             " (the second starts here)");
   }

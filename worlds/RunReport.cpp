@@ -42,8 +42,8 @@ void printWarnings(std::ostream& o, const RunOutput& out) {
   if (m.saturation_warning) {
     o << "warning: a rotor was commanded to its thrust bound (0 or max) for "
       << num(m.command_saturation_time_s) << " s of " << num(m.duration_s) << " s ("
-      << num(std::round(1000.0 * m.command_saturation_time_s / m.duration_s) / 10.0)
-      << " %, more than " << num(100.0 * m.options.saturation_warning_share)
+      << num(std::round(1000.0 * m.command_saturation_share) / 10.0) << " %, more than "
+      << num(100.0 * m.options.saturation_warning_share)
       << " %): the response is limited by the actuators\n";
   }
   if (!m.chattering_rotors.empty()) {

@@ -161,16 +161,16 @@ void addSwingMetrics(nlohmann::ordered_json& metrics, const Metrics& m) {
 }
 
 /// What a study must not read as physics: the controller's fail-safe, rotors held at a bound for
-/// a share of the run, rotors switching between their bounds (a limit cycle of the actuators).
+/// a share of the run, rotors going back to a bound again and again (a limit cycle of the
+/// actuators).
 nlohmann::ordered_json warningsJson(const RunOutput& out) {
   const Metrics& m = out.metrics;
-  const double share = m.duration_s > 0 ? m.command_saturation_time_s / m.duration_s : 0.0;
   // Scalars first (a sweep's results.csv has a column for each, true/false as 1/0), the
   // per-rotor lists in "rotors" (not in the table).
   return {{"controller_failsafe", out.result.controller_failsafe_count},
           {"first_failsafe_time_s", number(out.result.first_failsafe_time_s)},
           {"rotor_saturation", m.saturation_warning},
-          {"rotor_saturated_share", number(share)},
+          {"rotor_saturated_share", number(m.command_saturation_share)},
           {"rotor_saturated_share_limit", m.options.saturation_warning_share},
           {"rotor_chatter", !m.chattering_rotors.empty()},
           {"rotor_chatter_gap_s", m.options.chatter_gap_s},

@@ -14,10 +14,6 @@ namespace {
 
 const std::string kBom = "\xEF\xBB\xBF";
 
-std::string at(const std::string& file, std::size_t line0, std::size_t column0) {
-  return file + ":" + std::to_string(line0 + 1) + ":" + std::to_string(column0 + 1);
-}
-
 std::vector<std::string> splitPath(const std::string& path) {
   std::vector<std::string> parts;
   std::stringstream in(path);
@@ -51,7 +47,7 @@ YAML::Node parseOverrideValue(const std::string& text, const std::string& origin
 YAML::Node parseScenarioText(const std::string& yaml, const std::string& file) {
   const YamlText parsed = parseYamlText(yaml, YamlOrigin::file(file, "scenario files"));
   if (parsed.documents > 1) {
-    throw ScenarioError(at(file, parsed.second_line0, parsed.second_column0), "",
+    throw ScenarioError(positionText(file, parsed.second_line0, parsed.second_column0), "",
                         "a second YAML document; a scenario is one document (one mapping)");
   }
   const YAML::Node root = parsed.root;
@@ -61,7 +57,7 @@ YAML::Node parseScenarioText(const std::string& yaml, const std::string& file) {
     if (root.IsScalar()) got = std::string(1, '"').append(printable(root.Scalar())).append(1, '"');
     const YAML::Mark m = parsed.documents == 0 ? YAML::Mark() : root.Mark();
     throw ScenarioError(
-        at(file, m.line >= 0 ? m.line : 0, m.column >= 0 ? m.column : 0), "",
+        positionText(file, m.line >= 0 ? m.line : 0, m.column >= 0 ? m.column : 0), "",
         "expected a mapping of keys at the top level (key: value lines), got " + got);
   }
   return root;

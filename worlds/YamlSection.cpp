@@ -13,7 +13,7 @@ namespace slungsim {
 namespace {
 
 std::string mark(const std::string& file, const YAML::Mark& m) {
-  return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+  return positionText(file, m.line, m.column);
 }
 
 /// A YAML scalar as a finite double, or +inf for the YAML infinity spellings; nullopt otherwise.

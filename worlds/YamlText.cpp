@@ -36,7 +36,7 @@ std::string lineColumn(std::size_t line0, std::size_t column0) {
     throw ScenarioError(origin.name, origin.key,
                         message + " (at " + lineColumn(line0, column0) + " of the value)");
   }
-  throw ScenarioError(origin.name + ":" + lineColumn(line0, column0), "", message);
+  throw ScenarioError(positionText(origin.name, line0, column0), "", message);
 }
 
 /// 0-based line and column (in bytes) of byte `offset`.
