@@ -75,11 +75,12 @@ void RawStep(benchmark::State& state) {
   const int links = static_cast<int>(state.range(0));
   const Scenario sc = abruptStop(links);
   const SimulationSetup& s = sc.setup;
-  VehicleModel model(s.vehicle, s.payload, s.sim.gravity_m_s2, 1.0 / s.sim.rates.physics_rate_hz,
-                     s.sim.ground);
-  model.setInitialState(s.initial);
+  VehicleModel model(s.vehicles[0].params, s.payload, s.sim.gravity_m_s2,
+                     1.0 / s.sim.rates.physics_rate_hz, s.sim.ground);
+  model.setInitialState(s.vehicles[0].initial);
   const MultibodyState initial = model.state();
-  const double hover = (s.vehicle.mass_kg + payloadMass_kg(s.payload)) * s.sim.gravity_m_s2 / 4.0;
+  const double hover =
+      (s.vehicles[0].params.mass_kg + payloadMass_kg(s.payload)) * s.sim.gravity_m_s2 / 4.0;
   const std::int64_t run_ticks = std::llround(s.sim.duration_s * s.sim.rates.physics_rate_hz);
   std::int64_t ticks = 0;
   for (auto _ : state) {

@@ -25,8 +25,9 @@ Scenario abruptStop() {
 
 void RawBulletStep(benchmark::State& state) {
   const Scenario sc = abruptStop();
-  VehicleModel model(sc.setup.vehicle, sc.setup.payload, sc.setup.sim.gravity_m_s2, 1e-3);
-  model.setInitialState(sc.setup.initial);
+  VehicleModel model(sc.setup.vehicles[0].params, sc.setup.payload, sc.setup.sim.gravity_m_s2,
+                     1e-3);
+  model.setInitialState(sc.setup.vehicles[0].initial);
   const double hover = (0.7 * 9.81) / 4;
   for (auto _ : state) {
     model.applyRotorForces({hover, hover, hover, hover});

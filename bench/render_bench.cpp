@@ -26,16 +26,18 @@ SimSample sampleAt(int k) {
   const double t = k / 30.0;
   SimSample s;
   s.t_s = t;
-  s.body.p_vehicle_W = Eigen::Vector3d(3.0 - t, 0.2 * std::sin(t), 2.0 + 0.1 * std::sin(2 * t));
-  s.body.v_vehicle_W = Eigen::Vector3d(-1.0, 0.0, 0.0);
-  s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.1 * std::sin(t), Eigen::Vector3d::UnitY()));
+  s.body.vehicles.front().p_W =
+      Eigen::Vector3d(3.0 - t, 0.2 * std::sin(t), 2.0 + 0.1 * std::sin(2 * t));
+  s.body.vehicles.front().v_W = Eigen::Vector3d(-1.0, 0.0, 0.0);
+  s.vehicles.front().q_WB =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.1 * std::sin(t), Eigen::Vector3d::UnitY()));
   const double a = 0.3 * std::sin(4.0 * t);
-  s.body.p_hinge_W = s.body.p_vehicle_W;
+  s.body.vehicles.front().p_attachment_W = s.body.vehicles.front().p_W;
   s.body.links[0].dir_W = Eigen::Vector3d(std::sin(a), 0.0, -std::cos(a));
-  s.body.p_mass_W = s.body.p_hinge_W + 0.2 * s.body.links[0].dir_W;
-  s.alpha_rad = a;
-  s.rotor_speed_rad_s = {950.0, 950.0, -940.0, -960.0};
-  s.aero.wind_vehicle_W = Eigen::Vector3d(-2.0 - std::sin(t), 0.5, 0.0);
+  s.body.p_mass_W = s.body.vehicles.front().p_attachment_W + 0.2 * s.body.links[0].dir_W;
+  s.vehicles.front().alpha_rad = a;
+  s.vehicles.front().rotor_speed_rad_s = {950.0, 950.0, -940.0, -960.0};
+  s.aero.vehicles.front().wind_W = Eigen::Vector3d(-2.0 - std::sin(t), 0.5, 0.0);
   return s;
 }
 

@@ -42,7 +42,7 @@ SceneInfo liveScene(const Scenario& sc) {
   info.scenario_name = sc.name;
   info.controller_name = controllerLabel(sc);
   info.rod_length_m = sc.setup.payload.rod_length_m;
-  info.arm_length_m = sc.setup.vehicle.rotors.arm_length_m;
+  info.arm_length_m = sc.setup.vehicles[0].params.rotors.arm_length_m;
   info.hinge_offset_m = sc.setup.payload.hinge_offset_m;
   info.mass_radius_m = sc.setup.payload.bob_radius_m;
   const auto reference = makeReference(sc.reference);

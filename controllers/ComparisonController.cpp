@@ -43,7 +43,7 @@ Command ComparisonController::update(const Observation& o, const Reference& ref)
   const double e_x = e_H.forward, e_x_dot = e_dot_H.forward;
 
   Command cmd;
-  const double torque_max_Nm = plant_.max_rotor_thrust_N * plant_.arm_length_m;
+  const Eigen::Vector3d& torque_max_Nm = plant_.max_torque_B_Nm;  // the layout's, per axis
   // Longitudinal / pitch: the [37] law.
   const double rate_term = rates.pitch_rate_rad_s + k.velocity_weight_rad_s_m * e_x_dot;
   const double gamma_a = rate_term + k.lambda_a_1_s * (theta + k.position_weight_rad_m * e_x);
@@ -53,7 +53,7 @@ Command ComparisonController::update(const Observation& o, const Reference& ref)
       k.k_a_1_s * gamma_a;
   const double law = -k.lambda_a_1_s * rate_term + v_aux;
   const double tau_pitch = k.inertia_scaled ? plant_.inertia_B_kgm2.y() * law : law;
-  cmd.torque_B_Nm.y() = std::clamp(tau_pitch, -torque_max_Nm, torque_max_Nm);
+  cmd.torque_B_Nm.y() = std::clamp(tau_pitch, -torque_max_Nm.y(), torque_max_Nm.y());
 
   // Lateral: the sliding-mode laws of SlidingModeLaws.hpp (as SlidingModeController, without
   // beta feedback; the roll projection uses the measured pitch).
@@ -62,7 +62,7 @@ Command ComparisonController::update(const Observation& o, const Reference& ref)
   const double phi_d = desiredRollFromAcceleration(a_left, theta, g, k.max_tilt_rad);
   cmd.torque_B_Nm.x() = std::clamp(slidingModeAttitudeTorque(phi, rates.roll_rate_rad_s, phi_d,
                                                              k.k_tau_roll_Nm, k.lambda_phi_1_s),
-                                   -torque_max_Nm, torque_max_Nm);
+                                   -torque_max_Nm.x(), torque_max_Nm.x());
   cmd.torque_B_Nm.z() =
       yawHoldTorque(psi, rates.yaw_rate_rad_s, ref.yaw_rad, k.kp_yaw_Nm_rad, k.kd_yaw_Nm_s_rad);
 

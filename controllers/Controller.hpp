@@ -68,8 +68,14 @@ struct PlantModel {
   double rod_length_m = 0.2;     ///< attachment to the load (the rod; a chain's or cable's length)
   Eigen::Vector3d inertia_B_kgm2{0.0075, 0.0075, 0.013};  ///< vehicle principal inertia
   double gravity_m_s2 = 9.81;
-  double arm_length_m = 0.16;
-  double max_rotor_thrust_N = 4.0;
+  double arm_length_m = 0.16;       ///< the layout's nominal arm (RotorParams::arm_length_m)
+  double max_rotor_thrust_N = 4.0;  ///< per rotor
+  /// The layout's authority (engine/Mixer.hpp): the largest collective thrust, and per body axis
+  /// the lever of one unit of rotor force and the largest torque about that axis alone. Defaults:
+  /// the paper's "+" layout of four 4 N rotors on 0.16 m arms (yaw: 2 x 0.016 m per newton).
+  double max_thrust_N = 16.0;
+  Eigen::Vector3d torque_arm_B_m{0.16, 0.16, 0.032};
+  Eigen::Vector3d max_torque_B_Nm{0.64, 0.64, 0.128};
   double control_period_s = 0.004;
   double totalMass_kg() const { return vehicle_mass_kg + payload_mass_kg; }
 };

@@ -169,20 +169,22 @@ Command LqrController::update(const Observation& o, const Reference& ref) {
                                               k.max_tilt_rad, k.max_attitude_error_rad);
 
   Command cmd;
-  const double f_max = plant_.max_rotor_thrust_N, d = plant_.arm_length_m;
-  const double torque_max_Nm = f_max * d;
-  cmd.torque_B_Nm.y() = std::clamp(tau_pitch, -torque_max_Nm, torque_max_Nm);
-  cmd.torque_B_Nm.x() = std::clamp(-tau_roll_like, -torque_max_Nm, torque_max_Nm);
+  const Eigen::Vector3d& torque_max_Nm = plant_.max_torque_B_Nm;  // the layout's, per axis
+  cmd.torque_B_Nm.y() = std::clamp(tau_pitch, -torque_max_Nm.y(), torque_max_Nm.y());
+  cmd.torque_B_Nm.x() = std::clamp(-tau_roll_like, -torque_max_Nm.x(), torque_max_Nm.x());
   cmd.torque_B_Nm.z() =
       yawHoldTorque(psi, rates.yaw_rate_rad_s, ref.yaw_rad, k.kp_yaw_Nm_rad, k.kd_yaw_Nm_s_rad);
   const double m_tot = plant_.totalMass_kg();
   const double tilt_cos = tiltCompensationCos(euler, k.max_tilt_rad);
   // Attitude priority: the mixer keeps the collective and scales roll/pitch when a rotor
   // saturates, so leave each rotor pair the room its differential torque needs
-  // (f = u/4 + |tau|/(2 d) <= f_max); a saturated collective would otherwise remove all
-  // attitude authority.
-  const double tau_need = std::max(std::abs(cmd.torque_B_Nm.x()), std::abs(cmd.torque_B_Nm.y()));
-  const double u_max = std::max(0.0, 4.0 * f_max - 2.0 * tau_need / d);
+  // (for the "+" layout f = u/4 + |tau|/(2 d) <= f_max, i.e. u <= 4 f_max - 2 |tau| / d; for any
+  // layout the same with its collective limit and each axis' torque arm); a saturated collective
+  // would otherwise remove all attitude authority.
+  const Eigen::Vector3d& arm_m = plant_.torque_arm_B_m;
+  const double force_need_N = std::max(std::abs(cmd.torque_B_Nm.x()) / arm_m.x(),
+                                       std::abs(cmd.torque_B_Nm.y()) / arm_m.y());
+  const double u_max = std::max(0.0, plant_.max_thrust_N - 2.0 * force_need_N);
   const double u = (m_tot * (plant_.gravity_m_s2 + ref.a_W.z()) + du) / tilt_cos;
   cmd.thrust_N = std::clamp(u, 0.0, u_max);
   return cmd;

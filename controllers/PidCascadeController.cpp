@@ -75,7 +75,7 @@ Command PidCascadeController::update(const Observation& o, const Reference& ref)
   const double dt = plant_.control_period_s;
   const double g = plant_.gravity_m_s2;
   const double m_tot = plant_.totalMass_kg();
-  const double thrust_max = 4.0 * plant_.max_rotor_thrust_N;
+  const double thrust_max = plant_.max_thrust_N;
 
   // Position P -> velocity setpoint (feed-forward + clamped correction).
   const Eigen::Vector3d e_p = ref.p_W - o.p_W;
@@ -156,10 +156,10 @@ Command PidCascadeController::update(const Observation& o, const Reference& ref)
   const Eigen::Vector3d w_dot =
       has_previous_ ? Eigen::Vector3d((o.w_B - prev_w_B_rad_s_) / dt) : Eigen::Vector3d::Zero();
   Eigen::Vector3d torque = kp_w.cwiseProduct(e_w) + rate_integral_Nm_ - kd_w.cwiseProduct(w_dot);
-  const double torque_max_Nm = plant_.max_rotor_thrust_N * plant_.arm_length_m;
+  const Eigen::Vector3d& torque_max_Nm = plant_.max_torque_B_Nm;  // the layout's, per axis
   Command cmd;
   for (int i = 0; i < 3; ++i) {
-    const double clamped = std::clamp(torque(i), -torque_max_Nm, torque_max_Nm);
+    const double clamped = std::clamp(torque(i), -torque_max_Nm(i), torque_max_Nm(i));
     const double increment = ki_w(i) * e_w(i) * dt;
     const bool saturated = clamped != torque(i);
     if (!(saturated && increment * torque(i) > 0.0)) {

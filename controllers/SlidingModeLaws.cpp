@@ -16,7 +16,7 @@ double paperVerticalThrust(const PlantModel& plant, const VerticalSlidingModeGai
   const double rate_gain = gains.rate_scaled_by_mass ? m_tot : 1.0;
   const double r1 = -rate_gain * e_z_rate_m_s - gains.k_z_N * std::atan(s_z);
   const double tilt_cos = tiltCompensationCos(attitude, gains.max_tilt_rad);  // valid |tilt|<pi/4
-  const double thrust_max = 4.0 * plant.max_rotor_thrust_N;
+  const double thrust_max = plant.max_thrust_N;
   return std::clamp((m_tot * (plant.gravity_m_s2 + ref.a_W.z()) + r1) / tilt_cos, 0.0, thrust_max);
 }
 

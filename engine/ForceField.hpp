@@ -11,15 +11,10 @@
 
 namespace slungsim {
 
-/// Bodies are indexed: the vehicle is 0, the payload's links follow top to bottom (the rod and
-/// the cable are one link; a force on the cable's massless line is carried by its two ends).
-constexpr int kVehicleBody = 0;
-constexpr int payloadLinkBody(int link) {
-  return 1 + link;
-}
-
+/// A force on one body of the body table (engine/SimSample.hpp BodyId: vehicleBody(i) or
+/// linkBody(i)).
 struct PointForce {
-  int body = kVehicleBody;                            ///< kVehicleBody or payloadLinkBody(i)
+  BodyId body = vehicleBody(0);
   Eigen::Vector3d point_W = Eigen::Vector3d::Zero();  ///< application point [m]
   Eigen::Vector3d force_W = Eigen::Vector3d::Zero();  ///< [N]
 };
@@ -30,7 +25,7 @@ struct ForceAccumulator {
   AeroSample aero;
   void clear() {
     forces.clear();
-    aero = AeroSample{};
+    aero.clear();
   }
 };
 

@@ -45,7 +45,7 @@ ImpactCheck::ImpactCheck(const DivergenceLimits& limits, const VehicleParams& ve
       ground_(ground_enabled) {}
 
 bool ImpactCheck::vehicleLoadTouching(const BodyKinematics& k) const {
-  return (k.p_mass_W - k.p_vehicle_W).norm() <= contact_distance_m_;
+  return (k.p_mass_W - k.vehicles.front().p_W).norm() <= contact_distance_m_;
 }
 
 ContactFlags ImpactCheck::initialContacts(const BodyKinematics& k) const {
@@ -56,13 +56,13 @@ ContactFlags ImpactCheck::initialContacts(const BodyKinematics& k) const {
 }
 
 void ImpactCheck::beforeStep(const BodyKinematics& k) {
-  const Eigen::Vector3d d = k.p_mass_W - k.p_vehicle_W;
+  const Eigen::Vector3d d = k.p_mass_W - k.vehicles.front().p_W;
   const double distance = d.norm();
   // The distance shrinks at -(d . v_rel) / |d| (0 for coincident centres: no direction).
-  vehicle_load_m_s_ = distance > 0 ? -d.dot(k.v_mass_W - k.v_vehicle_W) / distance : 0.0;
+  vehicle_load_m_s_ = distance > 0 ? -d.dot(k.v_mass_W - k.vehicles.front().v_W) / distance : 0.0;
   vehicle_load_touching_ = vehicleLoadTouching(k);
   if (!ground_) return;
-  vehicle_ground_m_s_ = -k.v_vehicle_W.z();
+  vehicle_ground_m_s_ = -k.vehicles.front().v_W.z();
   link_ground_m_s_.resize(k.links.size());
   for (std::size_t i = 0; i < k.links.size(); ++i) link_ground_m_s_[i] = -k.links[i].v_end_W.z();
 }

@@ -27,15 +27,16 @@ int boundOf(double f_N, double max_N) {
 
 void MetricsAccumulator::integrateEfforts(const SimSample& x, double dt) {
   // Integrals use the held inputs over the interval to the next sample.
-  m_.thrust_effort_N2s += x.command.thrust_N * x.command.thrust_N * dt;
-  m_.torque_effort_N2m2s += x.command.torque_B_Nm.squaredNorm() * dt;
-  const bool saturated =
-      std::any_of(x.rotor_thrust_N.begin(), x.rotor_thrust_N.end(),
-                  [&](double f) { return boundOf(f, max_rotor_thrust_N_) != 0; });
+  m_.thrust_effort_N2s +=
+      x.vehicles.front().command.thrust_N * x.vehicles.front().command.thrust_N * dt;
+  m_.torque_effort_N2m2s += x.vehicles.front().command.torque_B_Nm.squaredNorm() * dt;
+  const bool saturated = std::any_of(
+      x.vehicles.front().rotor_thrust_N.begin(), x.vehicles.front().rotor_thrust_N.end(),
+      [&](double f) { return boundOf(f, max_rotor_thrust_N_) != 0; });
   if (saturated) m_.thrust_saturation_time_s += dt;
   bool any = false;
-  for (std::size_t i = 0; i < x.rotor_command_N.size(); ++i) {
-    if (boundOf(x.rotor_command_N[i], max_rotor_thrust_N_) == 0) continue;
+  for (std::size_t i = 0; i < x.vehicles.front().rotor_command_N.size(); ++i) {
+    if (boundOf(x.vehicles.front().rotor_command_N[i], max_rotor_thrust_N_) == 0) continue;
     any = true;
     m_.rotor_saturation_time_s[i] += dt;
   }
@@ -43,8 +44,8 @@ void MetricsAccumulator::integrateEfforts(const SimSample& x, double dt) {
 }
 
 void MetricsAccumulator::addRotorBounds(const SimSample& x) {
-  for (std::size_t i = 0; i < x.rotor_command_N.size(); ++i) {
-    const bool at_bound = boundOf(x.rotor_command_N[i], max_rotor_thrust_N_) != 0;
+  for (std::size_t i = 0; i < x.vehicles.front().rotor_command_N.size(); ++i) {
+    const bool at_bound = boundOf(x.vehicles.front().rotor_command_N[i], max_rotor_thrust_N_) != 0;
     RotorBound& r = rotor_bounds_[i];
     if (at_bound && !r.at_bound && r.has_left) {
       if (x.t_s - r.left_t_s <= options_.chatter_gap_s) {
@@ -65,29 +66,31 @@ void MetricsAccumulator::addRotorBounds(const SimSample& x) {
 void MetricsAccumulator::add(const SimSample& x) {
   if (count_ == 0) {
     first_t_s_ = x.t_s;
-    rotor_bounds_.assign(x.rotor_command_N.size(), RotorBound{});
-    m_.rotor_saturation_time_s.assign(x.rotor_command_N.size(), 0.0);
-    m_.rotor_bound_rehits.assign(x.rotor_command_N.size(), 0);
-    m_.rotor_longest_rehit_run.assign(x.rotor_command_N.size(), 0);
+    rotor_bounds_.assign(x.vehicles.front().rotor_command_N.size(), RotorBound{});
+    m_.rotor_saturation_time_s.assign(x.vehicles.front().rotor_command_N.size(), 0.0);
+    m_.rotor_bound_rehits.assign(x.vehicles.front().rotor_command_N.size(), 0);
+    m_.rotor_longest_rehit_run.assign(x.vehicles.front().rotor_command_N.size(), 0);
   }
   addRotorBounds(x);
   if (have_previous_) integrateEfforts(previous_, x.t_s - previous_.t_s);
   ++count_;
-  alpha_.add(x.t_s, std::abs(x.alpha_rad));
-  beta_.add(x.t_s, std::abs(x.beta_rad));
-  swing_.add(x.t_s, std::sqrt(x.alpha_rad * x.alpha_rad + x.beta_rad * x.beta_rad));
-  const double e = (x.body.p_vehicle_W - x.reference.p_W).norm();
+  alpha_.add(x.t_s, std::abs(x.vehicles.front().alpha_rad));
+  beta_.add(x.t_s, std::abs(x.vehicles.front().beta_rad));
+  swing_.add(x.t_s, std::sqrt(x.vehicles.front().alpha_rad * x.vehicles.front().alpha_rad +
+                              x.vehicles.front().beta_rad * x.vehicles.front().beta_rad));
+  const double e = (x.body.vehicles.front().p_W - x.vehicles.front().reference.p_W).norm();
   sum_e2_ += e * e;
   m_.tracking_error_max_m = std::max(m_.tracking_error_max_m, e);
   m_.final_tracking_error_m = e;
-  const double ey = std::abs(x.body.p_vehicle_W.y() - x.reference.p_W.y());
+  const double ey =
+      std::abs(x.body.vehicles.front().p_W.y() - x.vehicles.front().reference.p_W.y());
   sum_ey2_ += ey * ey;
   m_.lateral_error_max_m = std::max(m_.lateral_error_max_m, ey);
   m_.final_lateral_error_m = ey;
-  m_.final_position_W_m = x.body.p_vehicle_W;
-  const double tilt = std::acos(std::clamp(x.body.R_WB(2, 2), -1.0, 1.0));
+  m_.final_position_W_m = x.body.vehicles.front().p_W;
+  const double tilt = std::acos(std::clamp(x.body.vehicles.front().R_WB(2, 2), -1.0, 1.0));
   m_.max_tilt_rad = std::max(m_.max_tilt_rad, tilt);
-  const double w = x.aero.wind_vehicle_W.norm();
+  const double w = x.aero.vehicles.front().wind_W.norm();
   sum_w_ += w;
   m_.wind_peak_m_s = std::max(m_.wind_peak_m_s, w);
   previous_ = x;

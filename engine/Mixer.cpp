@@ -37,11 +37,11 @@ void validate(const RotorParams& r) {
   }
 }
 
-bool isPlus(const std::array<RotorGeometry, 4>& g, double d) {
+bool isPlus(const std::array<RotorGeometry, kRotorCount>& g, double d) {
   const std::array<Eigen::Vector3d, 4> plus{Eigen::Vector3d(0, d, 0), Eigen::Vector3d(0, -d, 0),
                                             Eigen::Vector3d(-d, 0, 0), Eigen::Vector3d(d, 0, 0)};
   const std::array<int, 4> spins{-1, -1, +1, +1};
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < kRotorCount; ++i) {
     if (g[i].position_B_m != plus[i] || g[i].thrust_axis_B != Eigen::Vector3d::UnitZ() ||
         g[i].spin != spins[i]) {
       return false;
@@ -52,9 +52,9 @@ bool isPlus(const std::array<RotorGeometry, 4>& g, double d) {
 
 }  // namespace
 
-std::array<RotorGeometry, 4> rotorGeometry(const RotorParams& rotors) {
-  std::array<RotorGeometry, 4> g;
-  for (int i = 0; i < 4; ++i) {
+std::array<RotorGeometry, kRotorCount> rotorGeometry(const RotorParams& rotors) {
+  std::array<RotorGeometry, kRotorCount> g;
+  for (int i = 0; i < kRotorCount; ++i) {
     const RotorArm& a = rotors.arms[i];
     const double length = a.length_m > 0 ? a.length_m : rotors.arm_length_m;
     g[i].position_B_m = {length * snapped(std::cos(a.angle_rad)),
@@ -70,7 +70,7 @@ Mixer::Mixer(const RotorParams& rotors) : rotors_(rotors) {
   geometry_ = rotorGeometry(rotors);
   const double k = rotors.yaw_moment_per_thrust_m;
   double vertical = 0.0;
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < kRotorCount; ++i) {
     const RotorGeometry& r = geometry_[i];
     effectiveness_(0, i) = r.thrust_axis_B.z();
     effectiveness_.block<3, 1>(1, i) =
@@ -86,10 +86,19 @@ Mixer::Mixer(const RotorParams& rotors) : rotors_(rotors) {
   }
   allocation_ = effectiveness_.inverse();
   max_total_thrust_N_ = vertical * rotors.max_thrust_N;
+  for (int axis = 0; axis < 3; ++axis) {
+    double positive = 0.0, negative = 0.0;
+    for (int i = 0; i < kRotorCount; ++i) {
+      const double e = effectiveness_(1 + axis, i);
+      positive += std::max(0.0, e);
+      negative += std::max(0.0, -e);
+    }
+    torque_arm_B_m_[axis] = std::min(positive, negative);
+  }
   plus_ = isPlus(geometry_, rotors.arm_length_m);
 }
 
-std::array<double, 4> Mixer::unconstrained(double u, const Eigen::Vector3d& tau) const {
+RotorValues Mixer::unconstrained(double u, const Eigen::Vector3d& tau) const {
   if (plus_) {  // E^-1 of the "+" layout in closed form (the paper's map, inverted)
     const double d = rotors_.arm_length_m, k = rotors_.yaw_moment_per_thrust_m;
     const double pair_y = 0.5 * (u + tau.z() / k);  // f1 + f2
@@ -101,9 +110,9 @@ std::array<double, 4> Mixer::unconstrained(double u, const Eigen::Vector3d& tau)
   return {f[0], f[1], f[2], f[3]};
 }
 
-std::array<double, 4> Mixer::rotorForces_N(const Command& command) const {
+RotorValues Mixer::rotorForces_N(const Command& command) const {
   const double f_max = rotors_.max_thrust_N;
-  auto fits = [f_max](const std::array<double, 4>& f) {
+  auto fits = [f_max](const RotorValues& f) {
     return std::all_of(f.begin(), f.end(),
                        [f_max](double v) { return v >= -1e-12 && v <= f_max * (1 + 1e-12); });
   };
@@ -122,7 +131,7 @@ std::array<double, 4> Mixer::rotorForces_N(const Command& command) const {
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(torque[i])) torque[i] = 0.0;
   }
-  std::array<double, 4> f = unconstrained(thrust, torque);
+  RotorValues f = unconstrained(thrust, torque);
   if (fits(f)) return f;
   // 1. Thrust itself must be feasible.
   thrust = std::clamp(thrust, 0.0, max_total_thrust_N_);
@@ -143,7 +152,7 @@ std::array<double, 4> Mixer::rotorForces_N(const Command& command) const {
   return f;
 }
 
-Command Mixer::wrench(const std::array<double, 4>& f) const {
+Command Mixer::wrench(const RotorValues& f) const {
   Command c;
   if (plus_) {
     const double d = rotors_.arm_length_m, k = rotors_.yaw_moment_per_thrust_m;

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/Rotors.hpp"
+
 namespace slungsim {
 
 /// One rotor of the layout: where it sits, where it pushes, which way it spins (engine/Mixer.hpp
@@ -21,7 +23,7 @@ struct RotorArm {
 
 /// The paper's "+" layout (Section 2.1): rotor 1 at +y, 2 at -y, 3 at -x, 4 at +x; rotors 1, 2
 /// spin clockwise, 3, 4 counter-clockwise; every arm arm_length_m long, thrust along +z_B.
-inline std::array<RotorArm, 4> plusLayout() {
+inline std::array<RotorArm, kRotorCount> plusLayout() {
   constexpr double kHalfPi = 1.5707963267948966;
   return {{{kHalfPi, 0.0, -1}, {-kHalfPi, 0.0, -1}, {2 * kHalfPi, 0.0, +1}, {0.0, 0.0, +1}}};
 }
@@ -29,7 +31,7 @@ inline std::array<RotorArm, 4> plusLayout() {
 /// The "x" layout: the "+" turned 45 degrees counter-clockwise seen from above, each rotor keeping
 /// its number and spin: 1 at 135 deg (rear left), 2 at -45 deg (front right), 3 at -135 deg (rear
 /// right), 4 at 45 deg (front left).
-inline std::array<RotorArm, 4> xLayout() {
+inline std::array<RotorArm, kRotorCount> xLayout() {
   constexpr double kQuarterPi = 0.7853981633974483;
   return {{{3 * kQuarterPi, 0.0, -1},
            {-kQuarterPi, 0.0, -1},
@@ -39,11 +41,11 @@ inline std::array<RotorArm, 4> xLayout() {
 
 struct RotorParams {
   double arm_length_m = 0.16;  ///< d: CoM to each rotor unless an arm says otherwise (Table 1)
-  std::array<RotorArm, 4> arms = plusLayout();  ///< the layout; default the paper's "+"
-  double max_thrust_N = 4.0;                    ///< per rotor; thrust range [0, max_thrust_N]
-  double motor_time_constant_s = 0.0;           ///< first-order lag on rotor force; 0 = ideal
-  double yaw_moment_per_thrust_m = 0.016;       ///< reaction torque per unit rotor force
-  double thrust_coefficient_N_s2 = 1.5e-6;      ///< f = k w^2, only used to report rotor speed
+  std::array<RotorArm, kRotorCount> arms = plusLayout();  ///< the layout; default the paper's "+"
+  double max_thrust_N = 4.0;                ///< per rotor; thrust range [0, max_thrust_N]
+  double motor_time_constant_s = 0.0;       ///< first-order lag on rotor force; 0 = ideal
+  double yaw_moment_per_thrust_m = 0.016;   ///< reaction torque per unit rotor force
+  double thrust_coefficient_N_s2 = 1.5e-6;  ///< f = k w^2, only used to report rotor speed
 };
 
 struct VehicleParams {
@@ -153,6 +155,12 @@ struct InitialState {
   /// Kind cable: attachment-to-load distance at the start; 0 = the cable's length (taut). Below
   /// it the line starts slack (e.g. the load resting on the ground under the vehicle).
   double load_distance_m = 0.0;
+};
+
+/// One vehicle of a run: its parameters and the state it starts in (SimulationSetup::vehicles).
+struct VehicleSetup {
+  VehicleParams params;
+  InitialState initial;
 };
 
 /// A run stops with status Diverged when the state leaves these bounds (or is not finite).

@@ -51,11 +51,13 @@ void QuadraticDrag::accumulate(double t_s, const BodyKinematics& body, ForceAccu
   const double rho = params_.air_density_kg_m3;
 
   if (params_.vehicleEnabled()) {
-    const Eigen::Vector3d v_rel = body.v_vehicle_W - wind(t_s, body.p_vehicle_W);
-    const Eigen::Vector3d f_W =
-        vehicleDrag_W_N(rho, params_.vehicle_cd_area_B_m2, body.R_WB, v_rel);
-    out.forces.push_back({kVehicleBody, body.p_vehicle_W, f_W});
-    out.aero.drag_vehicle_W += f_W;
+    for (std::size_t i = 0; i < body.vehicles.size(); ++i) {
+      const VehicleKinematics& v = body.vehicles[i];
+      const Eigen::Vector3d v_rel = v.v_W - wind(t_s, v.p_W);
+      const Eigen::Vector3d f_W = vehicleDrag_W_N(rho, params_.vehicle_cd_area_B_m2, v.R_WB, v_rel);
+      out.forces.push_back({vehicleBody(static_cast<int>(i)), v.p_W, f_W});
+      out.aero.vehicles[i].drag_W += f_W;
+    }
   }
 
   const int last_link = static_cast<int>(body.links.size()) - 1;
@@ -64,7 +66,7 @@ void QuadraticDrag::accumulate(double t_s, const BodyKinematics& body, ForceAccu
     const double area_m2 =
         0.25 * std::numbers::pi * params_.mass_diameter_m * params_.mass_diameter_m;
     const Eigen::Vector3d f_W = quadraticDrag_N(rho, params_.mass_cd * area_m2, v_rel);
-    out.forces.push_back({payloadLinkBody(last_link), body.p_mass_W, f_W});
+    out.forces.push_back({linkBody(last_link), body.p_mass_W, f_W});
     out.aero.drag_mass_W += f_W;
   }
 
@@ -88,7 +90,7 @@ void QuadraticDrag::accumulate(double t_s, const BodyKinematics& body, ForceAccu
             0.5 * exposed_m * kGaussWeights[i] *
             crossFlowDragPerLength_N_m(rho, params_.rod_cd, params_.rod_diameter_m, e,
                                        v - wind(t_s, p));
-        out.forces.push_back({payloadLinkBody(link), p, f_W});
+        out.forces.push_back({linkBody(link), p, f_W});
         out.aero.drag_rod_W += f_W;
       }
     }

@@ -1,7 +1,7 @@
 #pragma once
 // Quadratic (form) drag on the vehicle body, the load and every payload link's line, with
 // v_rel = v_body - v_wind (engine/AERO.md):
-//   vehicle (at the CoM, kVehicleBody):     F_B = -1/2 rho |v_rel| diag(CdA_B) v_rel_B,
+//   vehicle (at the CoM, vehicleBody(i)):     F_B = -1/2 rho |v_rel| diag(CdA_B) v_rel_B,
 //                                           v_rel_B = R_WB^T v_rel, F_W = R_WB F_B;
 //   load (sphere at p_mass_W, last link):   F = -1/2 rho C_d (pi D^2/4) |v_rel| v_rel;
 //   line (cylinder in cross-flow, per link): dF/ds = -1/2 rho C_d D |v_n| v_n, v_n = v_rel minus
@@ -11,7 +11,7 @@
 //       distributed load. A straight link's velocity is affine along it, taken through its
 //       v_mid_W and v_end_W; the wind is sampled at every node. The rod is one such link.
 // The wind is sampled at the vehicle CoM, along every link and at the load; a null wind is still
-// air. Reports drag_vehicle_W, drag_mass_W, drag_rod_W (added) in ForceAccumulator::aero.
+// air. Reports vehicles[i].drag_W, drag_mass_W, drag_rod_W (added) in ForceAccumulator::aero.
 
 #include <memory>
 

@@ -20,12 +20,13 @@ Eigen::Vector3d RotorDrag::force_W_N(const Eigen::Vector3d& coefficients_B_N_s_m
 }
 
 void RotorDrag::accumulate(double t_s, const BodyKinematics& body, ForceAccumulator& out) {
-  const Eigen::Vector3d wind_W =
-      wind_ ? wind_->velocity_W(t_s, body.p_vehicle_W) : Eigen::Vector3d::Zero();
-  const Eigen::Vector3d f_W =
-      force_W_N(coefficients_B_N_s_m_, body.R_WB, body.v_vehicle_W - wind_W);
-  out.forces.push_back({kVehicleBody, body.p_vehicle_W, f_W});
-  out.aero.drag_vehicle_W += f_W;
+  for (std::size_t i = 0; i < body.vehicles.size(); ++i) {
+    const VehicleKinematics& v = body.vehicles[i];
+    const Eigen::Vector3d wind_W = wind_ ? wind_->velocity_W(t_s, v.p_W) : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d f_W = force_W_N(coefficients_B_N_s_m_, v.R_WB, v.v_W - wind_W);
+    out.forces.push_back({vehicleBody(static_cast<int>(i)), v.p_W, f_W});
+    out.aero.vehicles[i].drag_W += f_W;
+  }
 }
 
 }  // namespace slungsim

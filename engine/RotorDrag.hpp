@@ -1,8 +1,8 @@
 #pragma once
 // Linear rotor drag (blade flapping and induced drag, Faessler et al. 2018):
 //   F_W = -R_WB diag(D) R_WB^T v_rel,  v_rel = v_vehicle - v_wind(p_vehicle),
-// at the vehicle CoM on kVehicleBody; D in N s/m per body axis (x, y, z). Adds to
-// ForceAccumulator::aero.drag_vehicle_W. A null wind is still air.
+// at the vehicle CoM on vehicleBody(i); D in N s/m per body axis (x, y, z). Adds to
+// ForceAccumulator::aero.vehicles[i].drag_W. A null wind is still air.
 
 #include <memory>
 

@@ -42,11 +42,11 @@ struct MultibodyState {
 
 /// The held command and motor state of the vehicle.
 struct ActuatorState {
-  Command held_command;                     ///< in effect (zero-order hold)
-  std::array<double, 4> rotor_command_N{};  ///< mixer output of the held command
-  std::array<double, 4> rotor_force_N{};    ///< motor state (after the lag)
-  bool first_command = true;                ///< the rotors spin up to the first command
-  bool command_pending = false;             ///< computed, waiting for its jittered tick
+  Command held_command;           ///< in effect (zero-order hold)
+  RotorValues rotor_command_N{};  ///< mixer output of the held command
+  RotorValues rotor_force_N{};    ///< motor state (after the lag)
+  bool first_command = true;      ///< the rotors spin up to the first command
+  bool command_pending = false;   ///< computed, waiting for its jittered tick
   std::int64_t pending_apply_tick = 0;
   Command pending_command;
 };
@@ -59,19 +59,26 @@ struct ContactFlags {
   bool vehicle_load = false;
 };
 
-struct SimState {
-  std::int64_t tick = 0;  ///< physics ticks completed
-  MultibodyState bodies;
+/// Everything that moves for one vehicle besides its bodies: its actuators, its own random
+/// streams (vehicle 0's are the run's "input_noise", "timing_jitter" and "sensor_noise"; vehicle
+/// i > 0 has the same names suffixed "/vehicle<i>"), its sensor pipeline and its controller.
+struct VehicleState {
   ActuatorState actuators;
   std::mt19937_64 input_noise_rng;  ///< stream "input_noise"
   std::mt19937_64 jitter_rng;       ///< stream "timing_jitter"
   SensorModel::State sensors;       ///< stream "sensor_noise" and the latency pipeline
-  std::optional<DrydenTurbulence::State> turbulence;  ///< stream "turbulence" and its filters
-  AeroSample aero;  ///< what the force fields reported for the last tick
   /// A copy of the controller's internal state (integrators, filters). Null when the controller
   /// cannot be copied (Controller::clone returns null: e.g. a Python controller, which keeps its
   /// own state): setState then leaves the controller as it is.
   std::shared_ptr<const Controller> controller;
+};
+
+struct SimState {
+  std::int64_t tick = 0;  ///< physics ticks completed
+  MultibodyState bodies;
+  std::vector<VehicleState> vehicles;                 ///< as SimulationSetup::vehicles
+  std::optional<DrydenTurbulence::State> turbulence;  ///< stream "turbulence" and its filters
+  AeroSample aero;        ///< what the force fields reported for the last tick
   RunResult progress;     ///< status, message and fail-safe counts so far
   bool finished = false;  ///< the run has ended (completed, diverged, ...)
   ContactFlags contacts;  ///< the pairs touching after the last step (engine/Impacts.hpp)

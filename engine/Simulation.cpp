@@ -36,37 +36,104 @@ double fastestLink_rad_s(const BodyKinematics& k) {
   return fastest;
 }
 
+/// The stream of vehicle `index` for `consumer`: the run's own name for vehicle 0 (so a
+/// one-vehicle run draws what it always drew), suffixed "/vehicle<i>" for the others.
+std::mt19937_64 vehicleStream(const SimulationSetup& run, std::size_t index,
+                              const std::string& consumer) {
+  const RandomStreams streams(run.sim.seed);
+  return streams.stream(index == 0 ? consumer : consumer + "/vehicle" + std::to_string(index));
+}
+
+const VehicleSetup& onlyVehicle(const SimulationSetup& setup) {
+  if (setup.vehicles.size() != 1) {
+    throw std::invalid_argument("the engine builds exactly one vehicle and its payload; got " +
+                                std::to_string(setup.vehicles.size()) + " vehicles");
+  }
+  return setup.vehicles.front();
+}
+
 }  // namespace
 
-PlantModel plantModelFor(const SimulationSetup& s) {
+PlantModel plantModelFor(const SimulationSetup& s, std::size_t vehicle) {
+  const VehicleParams& v = s.vehicles.at(vehicle).params;
+  const Mixer mixer(v.rotors);
   PlantModel p;
-  p.vehicle_mass_kg = s.vehicle.mass_kg;
+  p.vehicle_mass_kg = v.mass_kg;
   p.payload_mass_kg = payloadMass_kg(s.payload);
   p.rod_length_m = payloadLength_m(s.payload);
-  p.inertia_B_kgm2 = s.vehicle.inertia_B_kgm2;
+  p.inertia_B_kgm2 = v.inertia_B_kgm2;
   p.gravity_m_s2 = s.sim.gravity_m_s2;
-  p.arm_length_m = s.vehicle.rotors.arm_length_m;
-  p.max_rotor_thrust_N = s.vehicle.rotors.max_thrust_N;
+  p.arm_length_m = v.rotors.arm_length_m;
+  p.max_rotor_thrust_N = v.rotors.max_thrust_N;
+  p.max_thrust_N = mixer.maxThrust_N();
+  p.torque_arm_B_m = mixer.torqueArm_B_m();
+  p.max_torque_B_Nm = mixer.maxTorque_B_Nm();
   p.control_period_s = s.sim.rates.control_period_ticks / s.sim.rates.physics_rate_hz;
   return p;
 }
 
+Simulation::VehicleRuntime::VehicleRuntime(const VehicleSetup& setup, const SimulationSetup& run,
+                                           std::size_t index, std::unique_ptr<Controller> law)
+    : controller(std::move(law)),
+      mixer(setup.params.rotors),
+      sensors(run.sensors, vehicleStream(run, index, "sensor_noise")),
+      input_noise_rng(vehicleStream(run, index, "input_noise")),
+      jitter_rng(vehicleStream(run, index, "timing_jitter")) {
+  if (!controller) throw std::invalid_argument("a controller is required");
+  if (setup.params.rotors.motor_time_constant_s < 0) {
+    throw std::invalid_argument("vehicle.rotors.motor_time_constant_s must be >= 0");
+  }
+}
+
+namespace {
+std::vector<std::unique_ptr<Controller>> oneController(std::unique_ptr<Controller> controller) {
+  std::vector<std::unique_ptr<Controller>> controllers;
+  controllers.push_back(std::move(controller));
+  return controllers;
+}
+}  // namespace
+
 Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller> controller,
+                       std::shared_ptr<const ReferenceTrajectory> reference)
+    : Simulation(setup, oneController(std::move(controller)), std::move(reference)) {}
+
+Simulation::Simulation(const SimulationSetup& setup,
+                       std::vector<std::unique_ptr<Controller>> controllers,
                        std::shared_ptr<const ReferenceTrajectory> reference)
     : setup_(setup),
       dt_s_(1.0 / setup.sim.rates.physics_rate_hz),
       total_ticks_(0),
-      controller_(std::move(controller)),
       reference_(std::move(reference)),
-      mixer_(setup.vehicle.rotors),
-      input_noise_rng_(RandomStreams(setup.sim.seed).stream("input_noise")),
-      jitter_rng_(RandomStreams(setup.sim.seed).stream("timing_jitter")),
-      sensors_(setup.sensors, RandomStreams(setup.sim.seed).stream("sensor_noise")),
-      impacts_(setup.sim.limits, setup.vehicle, setup.payload, setup.sim.ground.enabled) {
+      impacts_(setup.sim.limits, onlyVehicle(setup).params, setup.payload,
+               setup.sim.ground.enabled) {
+  if (controllers.size() != setup.vehicles.size()) {
+    throw std::invalid_argument(
+        "one controller per vehicle: " + std::to_string(controllers.size()) + " for " +
+        std::to_string(setup.vehicles.size()) + " vehicles");
+  }
   validateRates(setup.sim.rates);
   setup.sensors.validate(setup.sim.rates.control_period_ticks);
-  if (!controller_) throw std::invalid_argument("a controller is required");
+  vehicles_.reserve(setup.vehicles.size());
+  for (std::size_t i = 0; i < setup.vehicles.size(); ++i) {
+    vehicles_.emplace_back(setup.vehicles[i], setup, i, std::move(controllers[i]));
+  }
   if (!reference_) throw std::invalid_argument("a reference trajectory is required");
+  validateSetup();
+  total_ticks_ = std::llround(setup.sim.duration_s * setup.sim.rates.physics_rate_hz);
+  const VehicleSetup& vehicle = setup.vehicles.front();
+  model_ = std::make_unique<VehicleModel>(vehicle.params, setup.payload, setup.sim.gravity_m_s2,
+                                          dt_s_, setup.sim.ground);
+  model_->setInitialState(vehicle.initial);
+  line_taut_ = model_->lineTaut();
+  contacts_ = impacts_.initialContacts(model_->kinematics());
+  accumulator_.aero.vehicles.resize(setup.vehicles.size());
+  sample_.vehicles.resize(setup.vehicles.size());
+  if (setup.aero.enabled()) aero_ = makeAeroFields(setup.aero, RandomStreams(setup.sim.seed));
+  for (VehicleRuntime& v : vehicles_) v.controller->reset();
+}
+
+void Simulation::validateSetup() const {
+  const SimulationSetup& setup = setup_;
   // The tick count must be an exact integer (llround of anything larger is unspecified).
   const double ticks = setup.sim.duration_s * setup.sim.rates.physics_rate_hz;
   if (!(setup.sim.duration_s > 0) || !(ticks <= kMaxTicks)) {
@@ -82,27 +149,16 @@ Simulation::Simulation(const SimulationSetup& setup, std::unique_ptr<Controller>
   if (!(setup.sim.limits.max_load_touchdown_speed_m_s >= 0)) {
     throw std::invalid_argument("limits.max_load_touchdown_speed_m_s must be >= 0");
   }
-  if (setup.vehicle.rotors.motor_time_constant_s < 0) {
-    throw std::invalid_argument("vehicle.rotors.motor_time_constant_s must be >= 0");
-  }
   if (setup.sim.input_noise.thrust_variance_N2 < 0 ||
       setup.sim.input_noise.torque_variance_Nm2 < 0) {
     throw std::invalid_argument("noise variances must be >= 0");
   }
-  total_ticks_ = std::llround(setup.sim.duration_s * setup.sim.rates.physics_rate_hz);
-  vehicle_ = std::make_unique<VehicleModel>(setup.vehicle, setup.payload, setup.sim.gravity_m_s2,
-                                            dt_s_, setup.sim.ground);
-  vehicle_->setInitialState(setup.initial);
-  line_taut_ = vehicle_->lineTaut();
-  contacts_ = impacts_.initialContacts(vehicle_->kinematics());
-  if (setup.aero.enabled()) aero_ = makeAeroFields(setup.aero, RandomStreams(setup.sim.seed));
-  controller_->reset();
 }
 
 Simulation::~Simulation() = default;
 
-PlantModel Simulation::plantModel() const {
-  return plantModelFor(setup_);
+PlantModel Simulation::plantModel(std::size_t vehicle) const {
+  return plantModelFor(setup_, vehicle);
 }
 
 void Simulation::addForceField(std::unique_ptr<ForceField> field) {
@@ -114,22 +170,24 @@ void Simulation::addObserver(int period_ticks, Observer callback) {
   observers_.push_back({period_ticks, std::move(callback)});
 }
 
-Observation Simulation::trueObservation() const {
+Observation Simulation::trueObservation(std::size_t vehicle) const {
+  if (vehicle >= vehicles_.size()) throw std::out_of_range("no vehicle " + std::to_string(vehicle));
   Observation o;
-  fillTrueObservation(o);
+  fillTrueObservation(vehicle, o);
   return o;
 }
 
 // Every field assigned (whatever `o` held before), the payload's vectors resized in place: the
 // loop refills one Observation every control tick without allocating.
-void Simulation::fillTrueObservation(Observation& o) const {
+void Simulation::fillTrueObservation(std::size_t vehicle, Observation& o) const {
   o.t_s = time_s();
-  const BodyKinematics& k = vehicle_->kinematics();
-  o.p_W = k.p_vehicle_W;
-  o.v_W = k.v_vehicle_W;
-  o.q_WB = vehicle_->attitude_WB();
-  o.w_B = k.w_B;
-  vehicle_->rodAngles(o.alpha_rad, o.alpha_rate_rad_s, o.beta_rad, o.beta_rate_rad_s);
+  const BodyKinematics& k = model_->kinematics();
+  const VehicleKinematics& v = k.vehicles[vehicle];
+  o.p_W = v.p_W;
+  o.v_W = v.v_W;
+  o.q_WB = model_->attitude_WB();
+  o.w_B = v.w_B;
+  model_->rodAngles(o.alpha_rad, o.alpha_rate_rad_s, o.beta_rad, o.beta_rate_rad_s);
   PayloadObservation& payload = o.payload;
   payload.link_dir_W.resize(k.links.size());
   payload.link_dir_rate_W.resize(k.links.size());
@@ -141,15 +199,16 @@ void Simulation::fillTrueObservation(Observation& o) const {
   payload.attachment_dir_rate_W = payload.link_dir_rate_W.front();
   payload.load_p_W = k.p_mass_W;
   payload.load_v_W = k.v_mass_W;
-  payload.line_tension_N = vehicle_->lineTension_N();
-  payload.line_taut = vehicle_->lineTaut();
+  payload.line_tension_N = model_->lineTension_N();
+  payload.line_taut = model_->lineTaut();
 }
 
-void Simulation::controlUpdate() {
+void Simulation::controlUpdate(std::size_t vehicle) {
+  VehicleRuntime& v = vehicles_[vehicle];
   const double t = time_s();
   const Reference reference = reference_->at(t);
-  fillTrueObservation(truth_);
-  Command c = controller_->update(sensors_.measure(truth_), reference);
+  fillTrueObservation(vehicle, v.truth);
+  Command c = v.controller->update(v.sensors.measure(v.truth), reference);
   if (c.fail_safe) {
     if (result_.controller_failsafe_count == 0) result_.first_failsafe_time_s = t;
     ++result_.controller_failsafe_count;
@@ -157,54 +216,67 @@ void Simulation::controlUpdate() {
   const InputNoiseParams& noise = setup_.sim.input_noise;
   if (noise.thrust_variance_N2 > 0 || noise.torque_variance_Nm2 > 0) {
     std::normal_distribution<double> unit(0.0, 1.0);
-    c.thrust_N += std::sqrt(noise.thrust_variance_N2) * unit(input_noise_rng_);
+    c.thrust_N += std::sqrt(noise.thrust_variance_N2) * unit(v.input_noise_rng);
     for (int i = 0; i < 3; ++i) {
-      c.torque_B_Nm[i] += std::sqrt(noise.torque_variance_Nm2) * unit(input_noise_rng_);
+      c.torque_B_Nm[i] += std::sqrt(noise.torque_variance_Nm2) * unit(v.input_noise_rng);
     }
   }
+  ActuatorState& act = v.actuators;
   const int jitter = setup_.sensors.jitter_max_ticks;
-  if (jitter > 0 && !act_.first_command) {
-    act_.pending_command = c;
-    act_.pending_apply_tick = tick_ + std::uniform_int_distribution<int>(0, jitter)(jitter_rng_);
-    act_.command_pending = true;
+  if (jitter > 0 && !act.first_command) {
+    act.pending_command = c;
+    act.pending_apply_tick = tick_ + std::uniform_int_distribution<int>(0, jitter)(v.jitter_rng);
+    act.command_pending = true;
   } else {
-    applyCommand(c);
+    applyCommand(v, c);
   }
 }
 
-void Simulation::applyCommand(const Command& c) {
-  act_.held_command = c;
-  act_.rotor_command_N = mixer_.rotorForces_N(c);
-  if (act_.first_command) {
-    act_.rotor_force_N = act_.rotor_command_N;  // rotors start spun up to the first command
-    act_.first_command = false;
+void Simulation::applyCommand(VehicleRuntime& v, const Command& c) {
+  ActuatorState& act = v.actuators;
+  act.held_command = c;
+  act.rotor_command_N = v.mixer.rotorForces_N(c);
+  if (act.first_command) {
+    act.rotor_force_N = act.rotor_command_N;  // rotors start spun up to the first command
+    act.first_command = false;
   }
 }
 
 SimSample Simulation::sample() const {
   SimSample s;
+  fillSample(s);
+  return s;
+}
+
+// Every field assigned; the vectors keep their storage (the observers' sample is refilled every
+// logged tick without allocating).
+void Simulation::fillSample(SimSample& s) const {
   s.tick = tick_;
   s.t_s = time_s();
-  s.body = vehicle_->kinematics();
-  s.q_WB = vehicle_->attitude_WB();
-  const EulerZYX e = eulerZYX(s.q_WB);
-  s.roll_rad = e.roll_rad;
-  s.pitch_rad = e.pitch_rad;
-  s.yaw_rad = e.yaw_rad;
-  vehicle_->rodAngles(s.alpha_rad, s.alpha_rate_rad_s, s.beta_rad, s.beta_rate_rad_s);
-  s.hinge_alpha_rad = vehicle_->hinges().alpha_q_rad;
-  s.line_tension_N = vehicle_->lineTension_N();
-  s.command = act_.held_command;
-  s.rotor_command_N = act_.rotor_command_N;
-  s.rotor_thrust_N = act_.rotor_force_N;
-  const double kf = setup_.vehicle.rotors.thrust_coefficient_N_s2;
-  for (int i = 0; i < 4; ++i) {
-    s.rotor_speed_rad_s[i] = mixer_.rotors()[i].spin *
-                             (kf > 0 ? std::sqrt(std::max(0.0, act_.rotor_force_N[i]) / kf) : 0);
+  s.body = model_->kinematics();
+  s.vehicles.resize(vehicles_.size());
+  for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+    const VehicleRuntime& v = vehicles_[i];
+    VehicleSample& out = s.vehicles[i];
+    out.q_WB = model_->attitude_WB();
+    const EulerZYX e = eulerZYX(out.q_WB);
+    out.roll_rad = e.roll_rad;
+    out.pitch_rad = e.pitch_rad;
+    out.yaw_rad = e.yaw_rad;
+    model_->rodAngles(out.alpha_rad, out.alpha_rate_rad_s, out.beta_rad, out.beta_rate_rad_s);
+    out.hinge_alpha_rad = model_->hinges().alpha_q_rad;
+    out.line_tension_N = model_->lineTension_N();
+    out.command = v.actuators.held_command;
+    out.rotor_command_N = v.actuators.rotor_command_N;
+    out.rotor_thrust_N = v.actuators.rotor_force_N;
+    const double kf = setup_.vehicles[i].params.rotors.thrust_coefficient_N_s2;
+    for (int r = 0; r < kRotorCount; ++r) {
+      const double f = std::max(0.0, v.actuators.rotor_force_N[r]);
+      out.rotor_speed_rad_s[r] = v.mixer.rotors()[r].spin * (kf > 0 ? std::sqrt(f / kf) : 0);
+    }
+    out.reference = reference_->at(s.t_s);  // the reference at this sample's time, not the held
   }
-  s.reference = reference_->at(s.t_s);  // the reference at this sample's time, not the held one
   s.aero = accumulator_.aero;
-  return s;
 }
 
 void Simulation::notifyObservers(bool final_sample) {
@@ -213,25 +285,26 @@ void Simulation::notifyObservers(bool final_sample) {
     if (final_sample || tick_ % o.period_ticks == 0) any = true;
   }
   if (!any) return;
-  const SimSample s = sample();
+  fillSample(sample_);
   for (const ObserverEntry& o : observers_) {
-    if (final_sample || tick_ % o.period_ticks == 0) o.callback(s);
+    if (final_sample || tick_ % o.period_ticks == 0) o.callback(sample_);
   }
 }
 
 bool Simulation::checkDivergence(std::string& why) const {
-  const BodyKinematics& k = vehicle_->kinematics();
-  const HingeState h = vehicle_->hinges();
+  const BodyKinematics& k = model_->kinematics();
+  const VehicleKinematics& vehicle = k.vehicles.front();
+  const HingeState h = model_->hinges();
   const DivergenceLimits& limits = setup_.sim.limits;
-  const bool not_finite = !k.p_vehicle_W.allFinite() || !k.v_vehicle_W.allFinite() ||
-                          !k.w_B.allFinite() || !k.R_WB.allFinite() ||
+  const bool not_finite = !vehicle.p_W.allFinite() || !vehicle.v_W.allFinite() ||
+                          !vehicle.w_B.allFinite() || !vehicle.R_WB.allFinite() ||
                           !std::isfinite(h.alpha_q_rad) || !std::isfinite(h.alpha_qd_rad_s) ||
                           !std::isfinite(h.beta_q_rad) || !std::isfinite(h.beta_qd_rad_s) ||
                           !std::isfinite(k.p_mass_W.squaredNorm() + k.v_mass_W.squaredNorm());
-  const bool too_far = !not_finite && k.p_vehicle_W.norm() > limits.max_distance_m;
-  const bool too_fast = !not_finite && !too_far && k.v_vehicle_W.norm() > limits.max_speed_m_s;
+  const bool too_far = !not_finite && vehicle.p_W.norm() > limits.max_distance_m;
+  const bool too_fast = !not_finite && !too_far && vehicle.v_W.norm() > limits.max_speed_m_s;
   const bool turning_too_fast = !not_finite && !too_far && !too_fast &&
-                                (k.w_B.norm() > limits.max_body_rate_rad_s ||
+                                (vehicle.w_B.norm() > limits.max_body_rate_rad_s ||
                                  std::abs(h.alpha_qd_rad_s) > limits.max_body_rate_rad_s ||
                                  (setup_.payload.kind != PayloadKind::Rod &&
                                   fastestLink_rad_s(k) > limits.max_body_rate_rad_s));
@@ -242,10 +315,10 @@ bool Simulation::checkDivergence(std::string& why) const {
   if (not_finite) {
     msg << "state became NaN/Inf";
   } else if (too_far) {
-    msg << "vehicle " << k.p_vehicle_W.norm()
+    msg << "vehicle " << vehicle.p_W.norm()
         << " m from the origin (limits.max_distance_m = " << limits.max_distance_m << ")";
   } else if (too_fast) {
-    msg << "vehicle speed " << k.v_vehicle_W.norm()
+    msg << "vehicle speed " << vehicle.v_W.norm()
         << " m/s (limits.max_speed_m_s = " << limits.max_speed_m_s << ")";
   } else {
     msg << "angular rate above limits.max_body_rate_rad_s = " << limits.max_body_rate_rad_s
@@ -266,7 +339,7 @@ bool Simulation::step() {
   const double t = time_s();
   if (tick_ % setup_.sim.rates.control_period_ticks == 0) {
     try {
-      controlUpdate();
+      for (std::size_t i = 0; i < vehicles_.size(); ++i) controlUpdate(i);
     } catch (const std::exception& e) {
       // A failing control law is a result, not a crash: the run ends here, its telemetry kept.
       notifyObservers(true);
@@ -275,28 +348,33 @@ bool Simulation::step() {
       return false;
     }
   }
-  if (act_.command_pending && tick_ >= act_.pending_apply_tick) {
-    applyCommand(act_.pending_command);
-    act_.command_pending = false;
+  for (VehicleRuntime& v : vehicles_) {
+    if (v.actuators.command_pending && tick_ >= v.actuators.pending_apply_tick) {
+      applyCommand(v, v.actuators.pending_command);
+      v.actuators.command_pending = false;
+    }
   }
   aero_.advanceTo(t);
   accumulator_.clear();
   if (!aero_.fields.empty() || !fields_.empty()) {
-    const BodyKinematics& k = vehicle_->kinematics();
+    const BodyKinematics& k = model_->kinematics();
     aero_.accumulate(t, k, accumulator_);
     for (const auto& field : fields_) field->accumulate(t, k, accumulator_);
   }
   notifyObservers(false);
-  // Motor lag: exact discretisation of tau f' = f_cmd - f over one tick.
-  const double tau = setup_.vehicle.rotors.motor_time_constant_s;
-  const double blend = tau > 0 ? 1.0 - std::exp(-dt_s_ / tau) : 1.0;
-  for (int i = 0; i < 4; ++i) {
-    act_.rotor_force_N[i] += blend * (act_.rotor_command_N[i] - act_.rotor_force_N[i]);
+  for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+    // Motor lag: exact discretisation of tau f' = f_cmd - f over one tick.
+    const double tau = setup_.vehicles[i].params.rotors.motor_time_constant_s;
+    const double blend = tau > 0 ? 1.0 - std::exp(-dt_s_ / tau) : 1.0;
+    ActuatorState& act = vehicles_[i].actuators;
+    for (int r = 0; r < kRotorCount; ++r) {
+      act.rotor_force_N[r] += blend * (act.rotor_command_N[r] - act.rotor_force_N[r]);
+    }
+    model_->applyRotorForces(act.rotor_force_N);
   }
-  vehicle_->applyRotorForces(act_.rotor_force_N);
-  vehicle_->applyPointForces(accumulator_.forces);
-  impacts_.beforeStep(vehicle_->kinematics());  // the closing speeds, before any solver acts
-  vehicle_->step();
+  model_->applyPointForces(accumulator_.forces);
+  impacts_.beforeStep(model_->kinematics());  // the closing speeds, before any solver acts
+  model_->step();
   ++tick_;
 
   std::string why;
@@ -316,7 +394,7 @@ bool Simulation::step() {
 }
 
 bool Simulation::checkRodLimit() {
-  const HingeState h = vehicle_->hinges();
+  const HingeState h = model_->hinges();
   const double margin = 1e-3;
   const bool at_stop = std::abs(h.alpha_q_rad) >= setup_.payload.alpha_limit_rad - margin ||
                        std::abs(h.beta_q_rad) >= setup_.payload.alpha_limit_rad - margin;
@@ -330,8 +408,8 @@ bool Simulation::checkRodLimit() {
 }
 
 void Simulation::trackLine() {
-  const double tension = vehicle_->lineTension_N();
-  const bool taut = vehicle_->lineTaut();
+  const double tension = model_->lineTension_N();
+  const bool taut = model_->lineTaut();
   if (tension > result_.max_line_tension_N) {
     result_.max_line_tension_N = tension;
     result_.max_line_tension_time_s = time_s();
@@ -342,14 +420,14 @@ void Simulation::trackLine() {
 }
 
 bool Simulation::checkImpacts() {
-  vehicle_->groundContact(ground_seen_);
+  model_->groundContact(ground_seen_);
   Impact impact;
   if (!impacts_.afterStep(ground_seen_, time_s(), contacts_, result_, impact)) {
     return false;
   }
   notifyObservers(true);
   finish(RunStatus::Crashed,
-         crashMessage(impact, setup_.payload.kind, vehicle_->kinematics().links.size()));
+         crashMessage(impact, setup_.payload.kind, model_->kinematics().links.size()));
   return true;
 }
 
@@ -388,14 +466,14 @@ RunResult Simulation::run(const std::atomic<bool>* stop_requested) {
 SimState Simulation::state() const {
   SimState s;
   s.tick = tick_;
-  s.bodies = vehicle_->state();
-  s.actuators = act_;
-  s.input_noise_rng = input_noise_rng_;
-  s.jitter_rng = jitter_rng_;
-  s.sensors = sensors_.state();
+  s.bodies = model_->state();
+  s.vehicles.reserve(vehicles_.size());
+  for (const VehicleRuntime& v : vehicles_) {
+    s.vehicles.push_back(
+        {v.actuators, v.input_noise_rng, v.jitter_rng, v.sensors.state(), v.controller->clone()});
+  }
   if (aero_.turbulence) s.turbulence = aero_.turbulence->state();
   s.aero = accumulator_.aero;
-  s.controller = controller_->clone();
   s.progress = result_;
   s.finished = finished_;
   s.contacts = contacts_;
@@ -412,16 +490,26 @@ void Simulation::setState(const SimState& s) {
     throw std::invalid_argument(
         "state and simulation disagree on turbulence: the state comes from another setup");
   }
-  vehicle_->setState(s.bodies);
+  if (s.vehicles.size() != vehicles_.size() ||
+      s.aero.vehicles.size() != accumulator_.aero.vehicles.size()) {
+    throw std::invalid_argument("the state has " + std::to_string(s.vehicles.size()) +
+                                " vehicles, this simulation " + std::to_string(vehicles_.size()) +
+                                ": the state comes from another setup");
+  }
+  model_->setState(s.bodies);
   tick_ = s.tick;
-  act_ = s.actuators;
-  input_noise_rng_ = s.input_noise_rng;
-  jitter_rng_ = s.jitter_rng;
-  sensors_.setState(s.sensors);
+  for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+    VehicleRuntime& v = vehicles_[i];
+    const VehicleState& from = s.vehicles[i];
+    v.actuators = from.actuators;
+    v.input_noise_rng = from.input_noise_rng;
+    v.jitter_rng = from.jitter_rng;
+    v.sensors.setState(from.sensors);
+    if (from.controller) v.controller = from.controller->clone();
+  }
   if (aero_.turbulence) aero_.turbulence->setState(*s.turbulence);
   accumulator_.clear();
   accumulator_.aero = s.aero;
-  if (s.controller) controller_ = s.controller->clone();
   result_ = s.progress;
   finished_ = s.finished;
   contacts_ = s.contacts;

@@ -37,10 +37,11 @@ namespace slungsim {
 /// Everything a Simulation is built from (parameters only; no state). With a controller and a
 /// reference trajectory it is a whole run: no YAML needed (makeSimulation).
 struct SimulationSetup {
-  VehicleParams vehicle;
+  /// The vehicles, indexed as everywhere else (body table, telemetry's vehicle blocks, state).
+  /// The engine builds one vehicle and its payload today (a team is built on this list later).
+  std::vector<VehicleSetup> vehicles = std::vector<VehicleSetup>(1);
   PayloadParams payload;
   SimulationParams sim;
-  InitialState initial;
   SensorParams sensors;  ///< measurement noise, bias, latency, jitter (all off by default)
   AeroParams aero;       ///< wind, gusts, turbulence and drag (all off by default)
 };
@@ -53,6 +54,9 @@ class Simulation {
   /// setup.aero (turbulence from the seed's "turbulence" stream). Throws std::invalid_argument
   /// for inconsistent rates or non-physical parameters.
   Simulation(const SimulationSetup& setup, std::unique_ptr<Controller> controller,
+             std::shared_ptr<const ReferenceTrajectory> reference);
+  /// The same with one controller per vehicle, in the order of setup.vehicles.
+  Simulation(const SimulationSetup& setup, std::vector<std::unique_ptr<Controller>> controllers,
              std::shared_ptr<const ReferenceTrajectory> reference);
   ~Simulation();
 
@@ -82,28 +86,47 @@ class Simulation {
   void setState(const SimState& state);
 
   SimSample sample() const;
-  /// The true (noise-free) observation of the current state, as a controller would get it
-  /// without a sensor model; consumes no random numbers.
-  Observation trueObservation() const;
+  /// The true (noise-free) observation of the current state by vehicle `vehicle`, as its
+  /// controller would get it without a sensor model; consumes no random numbers.
+  Observation trueObservation(std::size_t vehicle = 0) const;
   std::int64_t tick() const { return tick_; }
   std::int64_t totalTicks() const { return total_ticks_; }
   double time_s() const { return static_cast<double>(tick_) * dt_s_; }
-  const VehicleModel& vehicle() const { return *vehicle_; }
+  const VehicleModel& vehicle() const { return *model_; }
   const SimulationSetup& setup() const { return setup_; }
-  const Controller& controller() const { return *controller_; }
+  std::size_t vehicleCount() const { return vehicles_.size(); }
+  const Controller& controller(std::size_t vehicle = 0) const {
+    return *vehicles_.at(vehicle).controller;
+  }
   const ReferenceTrajectory& reference() const { return *reference_; }
-  PlantModel plantModel() const;
+  /// What vehicle `vehicle`'s controller may know of its plant (plantModelFor).
+  PlantModel plantModel(std::size_t vehicle = 0) const;
 
  private:
   struct ObserverEntry {
     int period_ticks;
     Observer callback;
   };
-  void controlUpdate();
-  void fillTrueObservation(Observation& o) const;
-  Command callController(const Observation& measured, const Reference& reference);
+  /// One vehicle's part of the run: its controller, mixer and sensors (built from its setup)
+  /// and its state (engine/SimState.hpp VehicleState, kept here unpacked).
+  struct VehicleRuntime {
+    VehicleRuntime(const VehicleSetup& setup, const SimulationSetup& run, std::size_t index,
+                   std::unique_ptr<Controller> law);
+    std::unique_ptr<Controller> controller;
+    Mixer mixer;
+    SensorModel sensors;
+    std::mt19937_64 input_noise_rng;
+    std::mt19937_64 jitter_rng;
+    ActuatorState actuators;
+    Observation truth;  ///< controlUpdate's true observation, refilled (not state: scratch)
+  };
+  void validateSetup() const;
+  void controlUpdate(std::size_t vehicle);
+  void fillTrueObservation(std::size_t vehicle, Observation& o) const;
+  void fillSample(SimSample& s) const;
   void finish(RunStatus status, std::string message);
-  void applyCommand(const Command& command);
+  void applyCommand(VehicleRuntime& v, const Command& command);
+  void applyRotors(VehicleRuntime& v);
   void notifyObservers(bool final_sample);
   bool checkDivergence(std::string& why) const;
   /// Counts the contacts' onsets of the last step and ends the run with Crashed when one was
@@ -117,22 +140,17 @@ class Simulation {
   SimulationSetup setup_;
   double dt_s_;
   std::int64_t total_ticks_;
-  std::unique_ptr<VehicleModel> vehicle_;
-  std::unique_ptr<Controller> controller_;
+  std::unique_ptr<VehicleModel> model_;  ///< the bodies: vehicle and payload (Bullet)
+  std::vector<VehicleRuntime> vehicles_;
   std::shared_ptr<const ReferenceTrajectory> reference_;
-  Mixer mixer_;
   AeroFields aero_;  ///< the scenario's wind and drag fields
   std::vector<std::unique_ptr<ForceField>> fields_;
   std::vector<ObserverEntry> observers_;
-  std::mt19937_64 input_noise_rng_;
-  std::mt19937_64 jitter_rng_;
-  SensorModel sensors_;
-  Observation truth_;          ///< controlUpdate's true observation, refilled (not state: scratch)
   ImpactCheck impacts_;        ///< the crash rule; its closing speeds are scratch of a step
   GroundContact ground_seen_;  ///< the last step's ground contact (scratch)
+  mutable SimSample sample_;   ///< the observers' sample, refilled in place (scratch)
   // State (all of it in SimState).
   std::int64_t tick_ = 0;
-  ActuatorState act_;
   ForceAccumulator accumulator_;
   RunResult result_;
   bool finished_ = false;
@@ -140,8 +158,9 @@ class Simulation {
   bool line_taut_ = true;  ///< kind cable: the line was taut after the last step
 };
 
-/// The controller-facing plant model implied by vehicle and payload parameters.
-PlantModel plantModelFor(const SimulationSetup& setup);
+/// The controller-facing plant model of vehicle `vehicle`, implied by its parameters (and its
+/// layout's authority: engine/Mixer.hpp) and the payload's.
+PlantModel plantModelFor(const SimulationSetup& setup, std::size_t vehicle = 0);
 
 /// One whole run from parameters, a controller and a reference (tests, benchmarks, Python).
 std::unique_ptr<Simulation> makeSimulation(const SimulationSetup& setup,

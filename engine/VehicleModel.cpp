@@ -132,11 +132,11 @@ void VehicleModel::setState(const MultibodyState& s) {
   kinematics_valid_ = false;
 }
 
-void VehicleModel::applyRotorForces(const std::array<double, 4>& f) {
+void VehicleModel::applyRotorForces(const RotorValues& f) {
   Bullet& b = *bullet_;
-  const Eigen::Matrix3d& R_WB = kinematics().R_WB;
+  const Eigen::Matrix3d& R_WB = kinematics().vehicles.front().R_WB;
   Eigen::Vector3d force_W = Eigen::Vector3d::Zero(), torque_W = Eigen::Vector3d::Zero();
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < kRotorCount; ++i) {
     const RotorGeometry& r = rotors_[i];
     const Eigen::Vector3d axis_W = r.thrust_axis_B == Eigen::Vector3d::UnitZ()
                                        ? Eigen::Vector3d(R_WB.col(2))
@@ -196,20 +196,26 @@ void VehicleModel::applyPointForces(const std::vector<PointForce>& forces) {
   if (forces.empty()) return;
   Bullet& b = *bullet_;
   const BodyKinematics& k = kinematics();  // once for all forces of this tick
+  const VehicleKinematics& vehicle = k.vehicles.front();
   auto on_vehicle = [&](const Eigen::Vector3d& point_W, const Eigen::Vector3d& force_W) {
     b.body->addBaseForce(toBt(force_W));
-    b.body->addBaseTorque(toBt((point_W - k.p_vehicle_W).cross(force_W)));
+    b.body->addBaseTorque(toBt((point_W - vehicle.p_W).cross(force_W)));
   };
+  const int vehicle_count = static_cast<int>(k.vehicles.size());
+  const int link_count = static_cast<int>(k.links.size());
   for (const PointForce& pf : forces) {
-    const int link = pf.body - payloadLinkBody(0);
-    if (pf.body == kVehicleBody) {
+    const int index = pf.body.index;
+    const bool on_a_vehicle = pf.body.kind == BodyKind::Vehicle;
+    if (index < 0 || index >= (on_a_vehicle ? vehicle_count : link_count)) {
+      throw std::out_of_range(std::string("a force on ") + (on_a_vehicle ? "vehicle " : "link ") +
+                              std::to_string(index) + ", which this model does not have");
+    }
+    const int link = index;
+    if (on_a_vehicle) {
       on_vehicle(pf.point_W, pf.force_W);
-    } else if (link < 0 || link >= static_cast<int>(k.links.size())) {
-      throw std::out_of_range("a force on body " + std::to_string(pf.body) +
-                              ", which this model does not have");
     } else if (b.kind == PayloadKind::Rod) {
       const Eigen::Vector3d link_com_W =
-          k.p_hinge_W + k.links[0].dir_W * bullet_->mass_props.com_distance_m;
+          vehicle.p_attachment_W + k.links[0].dir_W * bullet_->mass_props.com_distance_m;
       b.body->addLinkForce(b.rod_link, toBt(pf.force_W));
       b.body->addLinkTorque(b.rod_link, toBt((pf.point_W - link_com_W).cross(pf.force_W)));
     } else if (b.kind == PayloadKind::Chain) {
@@ -316,13 +322,15 @@ const BodyKinematics& VehicleModel::kinematics() const {
 void VehicleModel::computeKinematics(BodyKinematics& k) const {
   const Bullet& b = *bullet_;
   const Eigen::Matrix3d R_WB = attitude_WB().toRotationMatrix();
-  k.R_WB = R_WB;
-  k.p_vehicle_W = toEigen(b.body->getBasePos());
-  k.v_vehicle_W = toEigen(b.body->getBaseVel());
+  k.vehicles.resize(1);
+  VehicleKinematics& v = k.vehicles.front();
+  v.R_WB = R_WB;
+  v.p_W = toEigen(b.body->getBasePos());
+  v.v_W = toEigen(b.body->getBaseVel());
   const Eigen::Vector3d w_W = toEigen(b.body->getBaseOmega());
-  k.w_B = R_WB.transpose() * w_W;
-  k.p_hinge_W = k.p_vehicle_W + R_WB * Eigen::Vector3d(0, 0, -payload_.hinge_offset_m);
-  const Eigen::Vector3d v_hinge_W = k.v_vehicle_W + w_W.cross(k.p_hinge_W - k.p_vehicle_W);
+  v.w_B = R_WB.transpose() * w_W;
+  v.p_attachment_W = v.p_W + R_WB * Eigen::Vector3d(0, 0, -payload_.hinge_offset_m);
+  const Eigen::Vector3d v_hinge_W = v.v_W + w_W.cross(v.p_attachment_W - v.p_W);
   if (b.kind != PayloadKind::Rod) {
     chainOrCableKinematics(k, w_W, v_hinge_W);
     return;
@@ -338,11 +346,11 @@ void VehicleModel::computeKinematics(BodyKinematics& k) const {
   rod.length_m = l;
   rod.length_rate_m_s = 0.0;
   rod.dir_W = -R_WL.col(2);
-  rod.p_top_W = k.p_hinge_W;
+  rod.p_top_W = v.p_attachment_W;
   rod.v_top_W = v_hinge_W;
-  rod.p_mid_W = k.p_hinge_W + 0.5 * l * rod.dir_W;
+  rod.p_mid_W = v.p_attachment_W + 0.5 * l * rod.dir_W;
   rod.v_mid_W = v_hinge_W + w_rod_W.cross(0.5 * l * rod.dir_W);
-  rod.p_end_W = k.p_hinge_W + l * rod.dir_W;
+  rod.p_end_W = v.p_attachment_W + l * rod.dir_W;
   rod.v_end_W = v_hinge_W + w_rod_W.cross(l * rod.dir_W);
   rod.w_W = w_rod_W;
   k.p_mass_W = rod.p_end_W;
@@ -364,8 +372,8 @@ void VehicleModel::chainOrCableKinematics(BodyKinematics& k, const Eigen::Vector
     const btScalar* qd = body.getJointVelMultiDof(i);
     return Eigen::Vector3d(qd[0], qd[1], qd[2]);
   };
-  Eigen::Matrix3d R_parent = k.R_WB;
-  Eigen::Vector3d w_parent = w_W, p_top = k.p_hinge_W, v_top = v_hinge_W;
+  Eigen::Matrix3d R_parent = k.vehicles.front().R_WB;
+  Eigen::Vector3d w_parent = w_W, p_top = k.vehicles.front().p_attachment_W, v_top = v_hinge_W;
   const int n = bullet_->kind == PayloadKind::Chain ? static_cast<int>(link_props_.size()) : 1;
   k.links.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {

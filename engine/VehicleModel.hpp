@@ -74,7 +74,7 @@ class VehicleModel {
   /// Rotor forces along their thrust axes at the rotor positions (the layout of
   /// VehicleParams::rotors) plus each rotor's reaction torque about its axis.
   /// Accumulates until the next step().
-  void applyRotorForces(const std::array<double, 4>& rotor_forces_N);
+  void applyRotorForces(const RotorValues& rotor_forces_N);
   /// Forces at world points on indexed bodies (ForceField.hpp: the vehicle, or a payload link),
   /// each with its moment about that body's centre of mass; a force on the cable's massless
   /// line is shared by its ends (the load and, at the attachment, the vehicle) in proportion to
@@ -117,7 +117,7 @@ class VehicleModel {
   GroundParams ground_;
   double gravity_m_s2_;
   double dt_s_;
-  std::array<RotorGeometry, 4> rotors_;
+  std::array<RotorGeometry, kRotorCount> rotors_;
   PayloadMassProperties mass_props_;
   std::vector<PayloadMassProperties> link_props_;  ///< per payload link (SlungPayload)
   std::unique_ptr<Bullet> bullet_;

@@ -32,9 +32,12 @@ Eigen::Vector3d VehicleModel::linearMomentum_W() const {
   if (payload_.kind != PayloadKind::Rod) return linkMomentum_W(k);
   const double lc = mass_props_.com_distance_m;
   const Eigen::Vector3d v_hinge_W =
-      k.v_vehicle_W + (k.R_WB * k.w_B).cross(k.p_hinge_W - k.p_vehicle_W);
+      k.vehicles.front().v_W +
+      (k.vehicles.front().R_WB * k.vehicles.front().w_B)
+          .cross(k.vehicles.front().p_attachment_W - k.vehicles.front().p_W);
   const Eigen::Vector3d v_com_W = v_hinge_W + k.links[0].w_W.cross(lc * k.links[0].dir_W);
-  Eigen::Vector3d p = vehicle_.mass_kg * k.v_vehicle_W + mass_props_.link_mass_kg * v_com_W;
+  Eigen::Vector3d p =
+      vehicle_.mass_kg * k.vehicles.front().v_W + mass_props_.link_mass_kg * v_com_W;
   if (payload_.beta_enabled) p += kGimbalMass_kg * v_hinge_W;
   return p;
 }
@@ -44,20 +47,23 @@ double VehicleModel::mechanicalEnergy_J() const {
   if (payload_.kind != PayloadKind::Rod) return linkEnergy_J(k);
   const HingeState h = hinges();
   const double lc = mass_props_.com_distance_m;
-  const Eigen::Vector3d w_W = k.R_WB * k.w_B;
-  const Eigen::Vector3d v_hinge_W = k.v_vehicle_W + w_W.cross(k.p_hinge_W - k.p_vehicle_W);
+  const Eigen::Vector3d w_W = k.vehicles.front().R_WB * k.vehicles.front().w_B;
+  const Eigen::Vector3d v_hinge_W =
+      k.vehicles.front().v_W +
+      w_W.cross(k.vehicles.front().p_attachment_W - k.vehicles.front().p_W);
   const Eigen::Vector3d v_com_W = v_hinge_W + k.links[0].w_W.cross(lc * k.links[0].dir_W);
-  const Eigen::Vector3d p_com_W = k.p_hinge_W + lc * k.links[0].dir_W;
-  Eigen::Matrix3d R_WL = k.R_WB * rotY(h.alpha_q_rad);
+  const Eigen::Vector3d p_com_W = k.vehicles.front().p_attachment_W + lc * k.links[0].dir_W;
+  Eigen::Matrix3d R_WL = k.vehicles.front().R_WB * rotY(h.alpha_q_rad);
   if (payload_.beta_enabled) R_WL = R_WL * rotX(h.beta_q_rad);
   const Eigen::Vector3d w_rod_L = R_WL.transpose() * k.links[0].w_W;
   const Eigen::Vector3d I_L(mass_props_.inertia_perp_kgm2, mass_props_.inertia_perp_kgm2,
                             mass_props_.inertia_axial_kgm2);
-  const double kinetic = 0.5 * vehicle_.mass_kg * k.v_vehicle_W.squaredNorm() +
-                         0.5 * k.w_B.dot(vehicle_.inertia_B_kgm2.cwiseProduct(k.w_B)) +
+  const double kinetic = 0.5 * vehicle_.mass_kg * k.vehicles.front().v_W.squaredNorm() +
+                         0.5 * k.vehicles.front().w_B.dot(
+                                   vehicle_.inertia_B_kgm2.cwiseProduct(k.vehicles.front().w_B)) +
                          0.5 * mass_props_.link_mass_kg * v_com_W.squaredNorm() +
                          0.5 * w_rod_L.dot(I_L.cwiseProduct(w_rod_L));
-  const double potential = gravity_m_s2_ * (vehicle_.mass_kg * k.p_vehicle_W.z() +
+  const double potential = gravity_m_s2_ * (vehicle_.mass_kg * k.vehicles.front().p_W.z() +
                                             mass_props_.link_mass_kg * p_com_W.z());
   return kinetic + potential;
 }
@@ -65,7 +71,7 @@ double VehicleModel::mechanicalEnergy_J() const {
 // Chain and cable: every link's centre of mass at l_c along it from its top (the cable's load at
 // its end, its direction link a 1e-6 kg point at the attachment), moving with the link.
 Eigen::Vector3d VehicleModel::linkMomentum_W(const BodyKinematics& k) const {
-  Eigen::Vector3d p = vehicle_.mass_kg * k.v_vehicle_W;
+  Eigen::Vector3d p = vehicle_.mass_kg * k.vehicles.front().v_W;
   if (payload_.kind == PayloadKind::Cable) {
     return p + kGimbalMass_kg * k.links[0].v_top_W + link_props_[0].link_mass_kg * k.v_mass_W;
   }
@@ -79,9 +85,10 @@ Eigen::Vector3d VehicleModel::linkMomentum_W(const BodyKinematics& k) const {
 
 double VehicleModel::linkEnergy_J(const BodyKinematics& k) const {
   const double g = gravity_m_s2_;
-  double energy = 0.5 * vehicle_.mass_kg * k.v_vehicle_W.squaredNorm() +
-                  0.5 * k.w_B.dot(vehicle_.inertia_B_kgm2.cwiseProduct(k.w_B)) +
-                  g * vehicle_.mass_kg * k.p_vehicle_W.z();
+  double energy = 0.5 * vehicle_.mass_kg * k.vehicles.front().v_W.squaredNorm() +
+                  0.5 * k.vehicles.front().w_B.dot(
+                            vehicle_.inertia_B_kgm2.cwiseProduct(k.vehicles.front().w_B)) +
+                  g * vehicle_.mass_kg * k.vehicles.front().p_W.z();
   auto rotational = [](const PayloadMassProperties& props, const LinkKinematics& l) {
     const double axial = l.w_W.dot(l.dir_W);
     const double perp2 = l.w_W.squaredNorm() - axial * axial;

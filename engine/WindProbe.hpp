@@ -1,6 +1,6 @@
 #pragma once
-// A force-free field that reports the wind at the vehicle CoM and at the slung mass in
-// ForceAccumulator::aero (wind_vehicle_W, wind_mass_W; assigned, not added).
+// A force-free field that reports the wind at every vehicle's CoM and at the slung mass
+// in ForceAccumulator::aero (vehicles[i].wind_W, wind_mass_W; assigned, not added).
 
 #include <memory>
 
@@ -14,7 +14,9 @@ class WindProbe final : public ForceField {
   explicit WindProbe(std::shared_ptr<const WindField> wind);  ///< throws on null
 
   void accumulate(double t_s, const BodyKinematics& body, ForceAccumulator& out) override {
-    out.aero.wind_vehicle_W = wind_->velocity_W(t_s, body.p_vehicle_W);
+    for (std::size_t i = 0; i < body.vehicles.size(); ++i) {
+      out.aero.vehicles[i].wind_W = wind_->velocity_W(t_s, body.vehicles[i].p_W);
+    }
     out.aero.wind_mass_W = wind_->velocity_W(t_s, body.p_mass_W);
   }
   std::string_view name() const override { return "wind_probe"; }

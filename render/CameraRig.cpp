@@ -78,8 +78,8 @@ Camera CameraRig::makeCamera(const Eigen::Vector3d& eye_W, const Eigen::Vector3d
 }
 
 Camera CameraRig::update(const SimSample& s) {
-  const Eigen::Vector3d p = s.body.p_vehicle_W;
-  const Eigen::Matrix3d R = s.q_WB.toRotationMatrix();
+  const Eigen::Vector3d p = s.body.vehicles.front().p_W;
+  const Eigen::Matrix3d R = s.vehicles.front().q_WB.toRotationMatrix();
   const double yaw = std::atan2(R(1, 0), R(0, 0));
   // Aim a little below the vehicle so the rod and the mass stay in the middle of the picture.
   const Eigen::Vector3d aim = p - Eigen::Vector3d(0, 0, 0.5 * rod_length_m_);
@@ -96,7 +96,7 @@ Camera CameraRig::update(const SimSample& s) {
     // Velocity lead: a first-order filter on (p + v tau) follows a constant velocity with no
     // lag, so a fast vehicle (8 m/s in the abrupt stop) stays in frame; the smoothing still
     // takes out jerks.
-    const Eigen::Vector3d lead_aim = aim + kPositionTimeConstant_s * s.body.v_vehicle_W;
+    const Eigen::Vector3d lead_aim = aim + kPositionTimeConstant_s * s.body.vehicles.front().v_W;
     target_W_ += a_p * (lead_aim - target_W_);
     yaw_rad_ = wrapPi(yaw_rad_ + a_y * wrapPi(yaw - yaw_rad_));
   }
@@ -123,7 +123,7 @@ Camera CameraRig::update(const SimSample& s) {
 }
 
 void CameraRig::initFixed(const SimSample& s) {
-  Eigen::Vector3d lo = s.body.p_vehicle_W, hi = lo;
+  Eigen::Vector3d lo = s.body.vehicles.front().p_W, hi = lo;
   if (!lo.allFinite()) lo = hi = Eigen::Vector3d::Zero();
   auto include = [&](const Eigen::Vector3d& q) {
     if (!q.allFinite()) return;
@@ -142,7 +142,7 @@ void CameraRig::initFixed(const SimSample& s) {
 }
 
 void CameraRig::updateFixed(const SimSample& s, double dt_s) {
-  for (const Eigen::Vector3d& q : {s.body.p_vehicle_W, s.body.p_mass_W}) {
+  for (const Eigen::Vector3d& q : {s.body.vehicles.front().p_W, s.body.p_mass_W}) {
     if (!q.allFinite()) continue;
     const bool inside =
         (q.array() >= box_lo_W_.array()).all() && (q.array() <= box_hi_W_.array()).all();

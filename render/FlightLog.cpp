@@ -301,12 +301,12 @@ LinkKinematics linkBetween(const Eigen::Vector3d& top, const Eigen::Vector3d& en
 void setLinks(const std::vector<double>& v, const Columns& c, const SceneInfo& scene,
               BodyKinematics& b) {
   if (c.links.empty()) {  // rod or cable: one link from the hinge to the load
-    b.links.assign(1, linkBetween(b.p_hinge_W, b.p_mass_W));
+    b.links.assign(1, linkBetween(b.vehicles.front().p_attachment_W, b.p_mass_W));
     if (scene.payload_kind == PayloadKind::Rod) b.links[0].length_m = scene.rod_length_m;
     return;
   }
   b.links.clear();
-  Eigen::Vector3d top = b.p_hinge_W;
+  Eigen::Vector3d top = b.vehicles.front().p_attachment_W;
   for (std::size_t i = 0; i < c.links.size(); ++i) {
     b.links.push_back(linkBetween(top, c.link(v, i)));
     top = b.links.back().p_end_W;
@@ -324,36 +324,40 @@ void FlightLog::forEachSample(const std::function<bool(std::int64_t, const SimSa
     s.tick = i;
     s.t_s = v[c.t];
     BodyKinematics& b = s.body;
-    b.p_vehicle_W = {v[c.x], v[c.y], v[c.z]};
-    b.v_vehicle_W = {v[c.vx], v[c.vy], v[c.vz]};
-    s.roll_rad = v[c.roll];
-    s.pitch_rad = v[c.pitch];
-    s.yaw_rad = v[c.yaw];
-    s.q_WB = Eigen::AngleAxisd(s.yaw_rad, Eigen::Vector3d::UnitZ()) *
-             Eigen::AngleAxisd(s.pitch_rad, Eigen::Vector3d::UnitY()) *
-             Eigen::AngleAxisd(s.roll_rad, Eigen::Vector3d::UnitX());
-    b.R_WB = s.q_WB.toRotationMatrix();
-    b.w_B = {v[c.p], v[c.q], v[c.r]};
-    b.p_hinge_W = b.p_vehicle_W + b.R_WB * Eigen::Vector3d(0, 0, -scene_.hinge_offset_m);
+    b.vehicles.front().p_W = {v[c.x], v[c.y], v[c.z]};
+    b.vehicles.front().v_W = {v[c.vx], v[c.vy], v[c.vz]};
+    s.vehicles.front().roll_rad = v[c.roll];
+    s.vehicles.front().pitch_rad = v[c.pitch];
+    s.vehicles.front().yaw_rad = v[c.yaw];
+    s.vehicles.front().q_WB =
+        Eigen::AngleAxisd(s.vehicles.front().yaw_rad, Eigen::Vector3d::UnitZ()) *
+        Eigen::AngleAxisd(s.vehicles.front().pitch_rad, Eigen::Vector3d::UnitY()) *
+        Eigen::AngleAxisd(s.vehicles.front().roll_rad, Eigen::Vector3d::UnitX());
+    b.vehicles.front().R_WB = s.vehicles.front().q_WB.toRotationMatrix();
+    b.vehicles.front().w_B = {v[c.p], v[c.q], v[c.r]};
+    b.vehicles.front().p_attachment_W =
+        b.vehicles.front().p_W +
+        b.vehicles.front().R_WB * Eigen::Vector3d(0, 0, -scene_.hinge_offset_m);
     b.p_mass_W = {v[c.mass_x], v[c.mass_y], v[c.mass_z]};
     setLinks(v, c, scene_, b);
-    if (c.tension) s.line_tension_N = v[*c.tension];
+    if (c.tension) s.vehicles.front().line_tension_N = v[*c.tension];
     if (c.cable_distance) b.links[0].length_m = v[*c.cable_distance];
-    s.alpha_rad = v[c.alpha];
-    s.beta_rad = v[c.beta];
-    s.alpha_rate_rad_s = v[c.alpha_dot];
-    s.beta_rate_rad_s = v[c.beta_dot];
-    s.command.thrust_N = v[c.thrust];
+    s.vehicles.front().alpha_rad = v[c.alpha];
+    s.vehicles.front().beta_rad = v[c.beta];
+    s.vehicles.front().alpha_rate_rad_s = v[c.alpha_dot];
+    s.vehicles.front().beta_rate_rad_s = v[c.beta_dot];
+    s.vehicles.front().command.thrust_N = v[c.thrust];
     const double kf = thrust_coefficient_N_s2_;
     for (int k = 0; k < 4; ++k) {
       const double force = v[c.f[k]];
-      s.rotor_thrust_N[k] = force;
-      s.rotor_speed_rad_s[k] = spin_[k] * (kf > 0 ? std::sqrt(std::max(0.0, force) / kf) : 0.0);
+      s.vehicles.front().rotor_thrust_N[k] = force;
+      s.vehicles.front().rotor_speed_rad_s[k] =
+          spin_[k] * (kf > 0 ? std::sqrt(std::max(0.0, force) / kf) : 0.0);
     }
-    s.reference.p_W = {v[c.x_ref], v[c.y_ref], v[c.z_ref]};
-    s.reference.v_W = {v[c.vx_ref], v[c.vy_ref], v[c.vz_ref]};
-    s.reference.yaw_rad = scene_.reference_yaw_rad;
-    s.aero.wind_vehicle_W = {v[c.wind_x], v[c.wind_y], v[c.wind_z]};
+    s.vehicles.front().reference.p_W = {v[c.x_ref], v[c.y_ref], v[c.z_ref]};
+    s.vehicles.front().reference.v_W = {v[c.vx_ref], v[c.vy_ref], v[c.vz_ref]};
+    s.vehicles.front().reference.yaw_rad = scene_.reference_yaw_rad;
+    s.aero.vehicles.front().wind_W = {v[c.wind_x], v[c.wind_y], v[c.wind_z]};
     if (!f(i, s)) return;
   }
 }

@@ -115,9 +115,10 @@ void FlightRecorder::addSample(const SimSample& s) {
   m.last_t_s = s.t_s;
   for (int i = 0; i < 4; ++i) {
     m.rotor_angle_rad[i] = std::remainder(
-        m.rotor_angle_rad[i] + kBladeSpinRatio * s.rotor_speed_rad_s[i] * dt, 2.0 * M_PI);
+        m.rotor_angle_rad[i] + kBladeSpinRatio * s.vehicles.front().rotor_speed_rad_s[i] * dt,
+        2.0 * M_PI);
   }
-  const Eigen::Vector3d& p = s.body.p_vehicle_W;
+  const Eigen::Vector3d& p = s.body.vehicles.front().p_W;
   if (p.allFinite() && (m.trail_W.empty() || (p - m.trail_W.back()).norm() > 0.01)) {
     m.trail_W.push_back(p);
     if (static_cast<int>(m.trail_W.size()) > m.config.trail_max_points) {

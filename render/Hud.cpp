@@ -45,11 +45,11 @@ std::string Hud::defaultFontPath() {
 std::vector<std::string> Hud::panelLines(const SimSample& s, const SceneInfo& scene) {
   std::vector<std::string> lines = {
       format("t       %.2f s", s.t_s),
-      format("speed  %.2f m/s", s.body.v_vehicle_W.norm()),
-      format("alt      %.2f m", s.body.p_vehicle_W.z()),
-      format("α        %+.1f°", tenthsDeg(s.alpha_rad)),
-      format("β        %+.1f°", tenthsDeg(s.beta_rad)),
-      format("wind   %.1f m/s", s.aero.wind_vehicle_W.norm()),
+      format("speed  %.2f m/s", s.body.vehicles.front().v_W.norm()),
+      format("alt      %.2f m", s.body.vehicles.front().p_W.z()),
+      format("α        %+.1f°", tenthsDeg(s.vehicles.front().alpha_rad)),
+      format("β        %+.1f°", tenthsDeg(s.vehicles.front().beta_rad)),
+      format("wind   %.1f m/s", s.aero.vehicles.front().wind_W.norm()),
       "ctrl    " + (scene.controller_name.empty() ? std::string("?") : scene.controller_name)};
   const std::vector<std::string> load = payloadLines(s, scene);
   lines.insert(lines.end(), load.begin(), load.end());
@@ -61,8 +61,9 @@ std::vector<std::string> Hud::payloadLines(const SimSample& s, const SceneInfo& 
   std::vector<std::string> lines = {std::string(payloadKindName(scene.payload_kind)) + " x" +
                                     std::to_string(std::max(scene.payload_links, 1))};
   if (scene.payload_kind == PayloadKind::Cable) {
-    lines.push_back(cableSlack(s, scene) ? std::string("tension  slack")
-                                         : format("tension %.2f N", s.line_tension_N));
+    lines.push_back(cableSlack(s, scene)
+                        ? std::string("tension  slack")
+                        : format("tension %.2f N", s.vehicles.front().line_tension_N));
   }
   return lines;
 }

@@ -64,12 +64,12 @@ std::vector<Eigen::Vector3d> slackCableCurve(const Eigen::Vector3d& top_W,
 
 bool cableSlack(const SimSample& s, const SceneInfo& scene) {
   if (scene.payload_kind != PayloadKind::Cable) return false;
-  const double distance = (s.body.p_mass_W - s.body.p_hinge_W).norm();
+  const double distance = (s.body.p_mass_W - s.body.vehicles.front().p_attachment_W).norm();
   return distance < scene.cable_length_m - kCableSlackTolerance_m;
 }
 
 std::vector<Eigen::Vector3d> payloadPolyline(const SimSample& s, const SceneInfo& scene) {
-  const Eigen::Vector3d& hinge = s.body.p_hinge_W;
+  const Eigen::Vector3d& hinge = s.body.vehicles.front().p_attachment_W;
   const Eigen::Vector3d& load = s.body.p_mass_W;
   if (scene.payload_kind == PayloadKind::Chain) {
     std::vector<Eigen::Vector3d> pts{hinge};
@@ -86,7 +86,7 @@ GroundTouch groundTouch(const SimSample& s, const SceneInfo& scene) {
   GroundTouch t;
   if (!scene.ground_enabled) return t;
   const double h = scene.ground_height_m + kGroundContactTolerance_m;
-  t.vehicle = s.body.p_vehicle_W.z() - scene.vehicle_contact_radius_m <= h;
+  t.vehicle = s.body.vehicles.front().p_W.z() - scene.vehicle_contact_radius_m <= h;
   t.load = s.body.p_mass_W.z() - scene.load_contact_radius_m <= h;
   return t;
 }

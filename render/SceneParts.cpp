@@ -73,8 +73,8 @@ void SceneParts::clear() {
 
 void addVehicle(SceneParts& parts, const SimSample& s, const SceneInfo& scene,
                 const std::array<double, 4>& rotor_angle_rad) {
-  const Eigen::Matrix3d R = s.q_WB.toRotationMatrix();
-  const Eigen::Vector3d p = s.body.p_vehicle_W;
+  const Eigen::Matrix3d R = s.vehicles.front().q_WB.toRotationMatrix();
+  const Eigen::Vector3d p = s.body.vehicles.front().p_W;
   const double d = scene.arm_length_m, sc = d / kReferenceArm_m;
   auto body = [&](const Eigen::Vector3d& t_B, const Eigen::Matrix3d& R_B,
                   const Eigen::Vector3d& size) { return trs(p + R * t_B, R * R_B, size); };
@@ -93,7 +93,7 @@ void addVehicle(SceneParts& parts, const SimSample& s, const SceneInfo& scene,
     parts.boxes.push_back(inst(body(rotor_B[i] + Eigen::Vector3d(0, 0, 0.03 * sc), spin,
                                     {2.0 * prop_r, 0.016 * sc, 0.003 * sc}),
                                Eigen::Vector4f(0.92f, 0.92f, 0.95f, 1.0f)));
-    const double w = std::abs(s.rotor_speed_rad_s[i]);
+    const double w = std::abs(s.vehicles.front().rotor_speed_rad_s[i]);
     const float alpha = static_cast<float>(0.06 + 0.22 * std::min(w / 1000.0, 1.0));
     parts.discs.push_back(inst(body(rotor_B[i] + Eigen::Vector3d(0, 0, 0.03 * sc), I,
                                     {2.0 * prop_r, 2.0 * prop_r, 0.002 * sc}),
@@ -105,7 +105,7 @@ void addPayload(SceneParts& parts, const SimSample& s, const SceneInfo& scene, d
                 const PartStyle& style) {
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   const double sc = scene.arm_length_m / kReferenceArm_m;
-  const Eigen::Vector3d hinge = s.body.p_hinge_W, mass = s.body.p_mass_W;
+  const Eigen::Vector3d hinge = s.body.vehicles.front().p_attachment_W, mass = s.body.p_mass_W;
   parts.spheres.push_back(inst(trs(hinge, I, Eigen::Vector3d::Constant(0.022 * sc)),
                                Eigen::Vector4f(0.25f, 0.28f, 0.33f, 1.0f)));
   const Eigen::Vector3f& lc = style.link_marker_rgb;
@@ -151,9 +151,10 @@ void addPayload(SceneParts& parts, const SimSample& s, const SceneInfo& scene, d
 
 WindArrow windArrow(const SimSample& s, const SceneInfo& scene) {
   WindArrow a;
-  const Eigen::Vector3d wind = s.aero.wind_vehicle_W;
+  const Eigen::Vector3d wind = s.aero.vehicles.front().wind_W;
   a.speed_m_s = wind.norm();
-  if (!(a.speed_m_s > 0.05) || !wind.allFinite() || !s.body.p_vehicle_W.allFinite()) return a;
+  if (!(a.speed_m_s > 0.05) || !wind.allFinite() || !s.body.vehicles.front().p_W.allFinite())
+    return a;
   a.visible = true;
   a.saturated = a.speed_m_s > kWindArrowFullSpeed_m_s;
   const double full_m = kWindArrowArms * scene.arm_length_m;
@@ -162,7 +163,7 @@ WindArrow windArrow(const SimSample& s, const SceneInfo& scene) {
   const Eigen::Vector3d dir = wind / a.speed_m_s;
   // Centred above the vehicle, clear of the rotors.
   const Eigen::Vector3d centre =
-      s.body.p_vehicle_W +
+      s.body.vehicles.front().p_W +
       Eigen::Vector3d(0, 0, 1.4 * scene.arm_length_m + 0.5 * scene.rod_length_m);
   a.tail_W = centre - 0.5 * len * dir;
   a.tip_W = centre + 0.5 * len * dir;
@@ -184,10 +185,11 @@ void addWindArrow(SceneParts& parts, const SimSample& s, const SceneInfo& scene)
 }
 
 void addGhost(SceneParts& parts, const SimSample& s, const SceneInfo& scene) {
-  const Eigen::Vector3d p = s.reference.p_W;
+  const Eigen::Vector3d p = s.vehicles.front().reference.p_W;
   if (!p.allFinite()) return;
   const Eigen::Matrix3d R =
-      Eigen::AngleAxisd(s.reference.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      Eigen::AngleAxisd(s.vehicles.front().reference.yaw_rad, Eigen::Vector3d::UnitZ())
+          .toRotationMatrix();
   const double d = scene.arm_length_m, sc = d / kReferenceArm_m;
   constexpr float kAlpha = 0.35f;
   addFrame(parts.ghost_boxes, nullptr, p, R, d, scene.rotor_positions_B_m, kAlpha);

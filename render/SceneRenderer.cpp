@@ -210,7 +210,7 @@ struct SceneRenderer::Impl {
   /// Soft shadows of the vehicle and the mass: {x, y, radius, strength}.
   std::array<Eigen::Vector4f, 2> shadowBlobs(const SimSample& s) const {
     const double d = scene.arm_length_m, g = scene.groundZ_m();
-    const Eigen::Vector3d& pv = s.body.p_vehicle_W;
+    const Eigen::Vector3d& pv = s.body.vehicles.front().p_W;
     const Eigen::Vector3d& pm = s.body.p_mass_W;
     const double zv = std::max(pv.z() - g, 0.0), zm = std::max(pm.z() - g, 0.0);
     return {
@@ -223,7 +223,7 @@ struct SceneRenderer::Impl {
   /// Rings on the ground around the vehicle and the load while they touch it: {x, y, r, on}.
   std::array<Eigen::Vector4f, 2> contactRings(const SimSample& s) const {
     const GroundTouch touch = groundTouch(s, scene);
-    const Eigen::Vector3d& pv = s.body.p_vehicle_W;
+    const Eigen::Vector3d& pv = s.body.vehicles.front().p_W;
     const Eigen::Vector3d& pm = s.body.p_mass_W;
     return {
         Eigen::Vector4d(pv.x(), pv.y(), 1.6 * scene.arm_length_m, touch.vehicle ? 1.0 : 0.0)
@@ -249,13 +249,13 @@ struct SceneRenderer::Impl {
     plane.set("u_ring_color", scene_colors::kContact);
     const auto blobs = shadowBlobs(s);
     const double g = scene.groundZ_m();
-    const bool above = s.body.p_vehicle_W.z() > g - 0.01;
+    const bool above = s.body.vehicles.front().p_W.z() > g - 0.01;
     const Eigen::Vector3d ground_c(std::round(cam.eye_W().x()), std::round(cam.eye_W().y()), g);
     drawPlane(ground_c, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 400.0,
               Eigen::Vector3f(0.60f, 0.64f, 0.56f), above, blobs, contactRings(s));
     if (f.xz_backdrop) {
-      const Eigen::Vector3d back_c(std::round(s.body.p_vehicle_W.x()), s.body.p_vehicle_W.y() + 8.0,
-                                   0.0);
+      const Eigen::Vector3d back_c(std::round(s.body.vehicles.front().p_W.x()),
+                                   s.body.vehicles.front().p_W.y() + 8.0, 0.0);
       drawPlane(back_c, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(), 300.0,
                 Eigen::Vector3f(0.86f, 0.89f, 0.93f), false, blobs,
                 {Eigen::Vector4f::Zero(), Eigen::Vector4f::Zero()});
@@ -304,7 +304,8 @@ struct SceneRenderer::Impl {
     style.link_marker = opt.link_marker;
     style.link_marker_rgb = opt.link_marker_rgb;
     if (scene.payload_kind != PayloadKind::Rod) {  // ~1.5 px where the payload hangs
-      const Eigen::Vector3d mid = 0.5 * (f.sample.body.p_hinge_W + f.sample.body.p_mass_W);
+      const Eigen::Vector3d mid =
+          0.5 * (f.sample.body.vehicles.front().p_attachment_W + f.sample.body.p_mass_W);
       const double mpp = mid.allFinite() ? cam.metresPerPixel(mid) : 0.0;
       if (std::isfinite(mpp)) style.line_min_diameter_m = std::min(1.5 * mpp, 0.2);
     }

@@ -71,14 +71,15 @@ CaseOutcome outcomeOf(const ReproductionCase& c, const Scenario& sc, double worl
   const double t_last = samples.empty() ? 0.0 : samples.back().t_s;
   for (const SimSample& s : samples) {
     if (s.t_s >= t_last - kEnvelopeWindow_s) {
-      o.alpha_final_envelope_rad = std::max(o.alpha_final_envelope_rad, std::abs(s.alpha_rad));
+      o.alpha_final_envelope_rad =
+          std::max(o.alpha_final_envelope_rad, std::abs(s.vehicles.front().alpha_rad));
     }
-    o.hinge_peak_rad = std::max(o.hinge_peak_rad, std::abs(s.hinge_alpha_rad));
+    o.hinge_peak_rad = std::max(o.hinge_peak_rad, std::abs(s.vehicles.front().hinge_alpha_rad));
   }
-  const double total_mass_kg = sc.setup.vehicle.mass_kg + sc.setup.payload.mass_kg;
+  const double total_mass_kg = sc.setup.vehicles[0].params.mass_kg + sc.setup.payload.mass_kg;
   double aero_sum = 0.0;
   for (const SimSample& s : samples) {
-    aero_sum += (s.aero.drag_vehicle_W + s.aero.drag_mass_W + s.aero.drag_rod_W).norm();
+    aero_sum += (s.aero.vehicles.front().drag_W + s.aero.drag_mass_W + s.aero.drag_rod_W).norm();
   }
   if (!samples.empty()) aero_sum /= static_cast<double>(samples.size());
   o.mean_aero_accel_m_s2 = aero_sum / total_mass_kg;
@@ -87,21 +88,24 @@ CaseOutcome outcomeOf(const ReproductionCase& c, const Scenario& sc, double worl
     double last_paper = NAN, last_almost = NAN;
     for (const SimSample& s : samples) {
       if (s.t_s < stop_s) continue;
-      if (std::abs(s.alpha_rad) >= kPaperSwing_rad) last_paper = s.t_s;
-      if (std::abs(s.alpha_rad) >= kAlmostZero_rad) last_almost = s.t_s;
+      if (std::abs(s.vehicles.front().alpha_rad) >= kPaperSwing_rad) last_paper = s.t_s;
+      if (std::abs(s.vehicles.front().alpha_rad) >= kAlmostZero_rad) last_almost = s.t_s;
     }
-    const bool settled = !samples.empty() && std::abs(samples.back().alpha_rad) < kAlmostZero_rad;
+    const bool settled =
+        !samples.empty() && std::abs(samples.back().vehicles.front().alpha_rad) < kAlmostZero_rad;
     o.paper_level_to_almost_zero_s =
         std::isnan(last_paper) ? NAN : (settled ? last_almost - last_paper : INFINITY);
   }
   if (!samples.empty()) {
     o.final_position_error_m =
-        (samples.back().body.p_vehicle_W - samples.back().reference.p_W).norm();
+        (samples.back().body.vehicles.front().p_W - samples.back().vehicles.front().reference.p_W)
+            .norm();
   }
   const auto& p = sc.setup.payload;
   o.alpha_limit_rad = p.alpha_limit_enabled ? p.alpha_limit_rad : 0.0;
   o.rod_length_m = p.rod_length_m;
-  const double M = sc.setup.vehicle.mass_kg, m = p.mass_kg, g = sc.setup.sim.gravity_m_s2;
+  const double M = sc.setup.vehicles[0].params.mass_kg, m = p.mass_kg,
+               g = sc.setup.sim.gravity_m_s2;
   o.swing_period_s = 2.0 * M_PI / std::sqrt((g / p.rod_length_m) * (M + m) / M);
   return o;
 }

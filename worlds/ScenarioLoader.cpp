@@ -209,7 +209,7 @@ void checkRunLength(YamlSection& root, const SimulationParams& sim) {
 /// The start must lie inside the hinge stop, and a locked beta hinge cannot start deflected.
 void checkInitialAngles(YamlSection& root, const SimulationSetup& setup) {
   const PayloadParams& p = setup.payload;
-  const InitialState& i = setup.initial;
+  const InitialState& i = setup.vehicles[0].initial;
   YamlSection initial = root.section("initial");
   const double relative_rad = i.alpha_rad + i.pitch_rad;
   if (p.alpha_limit_enabled && std::abs(relative_rad) >= p.alpha_limit_rad) {
@@ -268,9 +268,9 @@ Scenario parse(YAML::Node root_node, const std::string& file,
   sim.gravity_m_s2 = root.number("gravity_m_s2", sim.gravity_m_s2, NumberRule::nonNegative(100));
   sim.seed = root.unsignedInteger("seed", 1);
   readRates(root, sim);
-  readVehicleSection(root, sc.setup.vehicle);
+  readVehicleSection(root, sc.setup.vehicles[0].params);
   readPayloadSection(root, sc.setup.payload);
-  readInitial(root, sc.setup.initial);
+  readInitial(root, sc.setup.vehicles[0].initial);
   readController(root, sc.controller);
   readReference(root, sc.reference);
   readNoise(root, sim.input_noise);

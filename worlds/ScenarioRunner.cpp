@@ -46,7 +46,7 @@ MetricsAccumulator metricsAccumulatorFor(const Scenario& scenario,
   const double log_period_s = 1.0 / scenario.setup.sim.rates.logRate_hz();
   return MetricsAccumulator(
       reference.abruptChangeTimes_s(scenario.setup.sim.duration_s, log_period_s),
-      scenario.setup.vehicle.rotors.max_thrust_N, options);
+      scenario.setup.vehicles[0].params.rotors.max_thrust_N, options);
 }
 
 namespace {

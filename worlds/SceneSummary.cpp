@@ -13,17 +13,17 @@ std::string controllerLabel(const Scenario& sc) {
 nlohmann::ordered_json sceneSummary(const Scenario& sc) {
   nlohmann::ordered_json spins = nlohmann::ordered_json::array();
   nlohmann::ordered_json hubs = nlohmann::ordered_json::array();
-  for (const RotorGeometry& r : rotorGeometry(sc.setup.vehicle.rotors)) {
+  for (const RotorGeometry& r : rotorGeometry(sc.setup.vehicles[0].params.rotors)) {
     spins.push_back(r.spin);
     hubs.push_back({r.position_B_m.x(), r.position_B_m.y(), r.position_B_m.z()});
   }
   const PayloadParams& payload = sc.setup.payload;
   nlohmann::ordered_json scene = {
       {"rod_length_m", sc.setup.payload.rod_length_m},
-      {"arm_length_m", sc.setup.vehicle.rotors.arm_length_m},
+      {"arm_length_m", sc.setup.vehicles[0].params.rotors.arm_length_m},
       {"hinge_offset_m", sc.setup.payload.hinge_offset_m},
       {"bob_radius_m", sc.setup.payload.bob_radius_m},
-      {"thrust_coefficient_N_s2", sc.setup.vehicle.rotors.thrust_coefficient_N_s2},
+      {"thrust_coefficient_N_s2", sc.setup.vehicles[0].params.rotors.thrust_coefficient_N_s2},
       {"rotor_spin_directions", spins},
       {"rotor_positions_B_m", hubs},
       {"reference_yaw_rad", sc.reference.yaw_rad},
@@ -36,7 +36,7 @@ nlohmann::ordered_json sceneSummary(const Scenario& sc) {
   const GroundParams& ground = sc.setup.sim.ground;
   if (ground.enabled) {
     scene["ground_height_m"] = ground.height_m;
-    scene["vehicle_contact_radius_m"] = sc.setup.vehicle.collision_radius_m;
+    scene["vehicle_contact_radius_m"] = sc.setup.vehicles[0].params.collision_radius_m;
     scene["load_contact_radius_m"] = payloadCollisionRadius_m(payload);
   }
   return scene;

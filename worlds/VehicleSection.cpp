@@ -89,7 +89,7 @@ void readGroundSection(YamlSection& root, GroundParams& g) {
 void checkGroundClearance(YamlSection& root, const SimulationSetup& setup) {
   const GroundParams& g = setup.sim.ground;
   if (!g.enabled) return;
-  const InitialState& i = setup.initial;
+  const InitialState& i = setup.vehicles[0].initial;
   const PayloadParams& p = setup.payload;
   // Hinge below the CoM along -z_B; rod direction from its absolute angles (engine/RodAngles.hpp:
   // tan alpha = d_x / -d_z, tan beta = d_y / -d_z).
@@ -101,7 +101,7 @@ void checkGroundClearance(YamlSection& root, const SimulationSetup& setup) {
                               ? i.load_distance_m
                               : payloadLength_m(p);
   const double mass_z = hinge_z - length_m / std::sqrt(1 + ta * ta + tb * tb);
-  const double vehicle_gap = i.p_W_m.z() - setup.vehicle.collision_radius_m - g.height_m;
+  const double vehicle_gap = i.p_W_m.z() - setup.vehicles[0].params.collision_radius_m - g.height_m;
   const double load_gap = mass_z - payloadCollisionRadius_m(p) - g.height_m;
   constexpr double kTolerance_m = 1e-9;
   if (vehicle_gap >= -kTolerance_m && load_gap >= -kTolerance_m) return;

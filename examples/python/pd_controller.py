@@ -28,7 +28,7 @@ class CascadedPD:
         self.kp_att = attitude_bandwidth_rad_s ** 2  # critically damped attitude loop
         self.kd_att = 2.0 * attitude_bandwidth_rad_s
         self.max_tilt = max_tilt_rad
-        self.max_thrust_N = 4.0 * plant.max_rotor_thrust_N
+        self.max_thrust_N = plant.max_thrust_N
         self.reset()
 
     def reset(self):

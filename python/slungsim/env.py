@@ -110,9 +110,8 @@ class SlungLoadEnv(_EnvBase):
         base = load_scenario(scenario, self._overrides)  # validate now, not at the first reset
         self._default_seed = base.seed
         plant = base.plant
-        torque = plant.arm_length_m * plant.max_rotor_thrust_N
-        self.action_space = _box([0.0, -torque, -torque, -torque],
-                                 [4.0 * plant.max_rotor_thrust_N, torque, torque, torque])
+        torque = [float(t) for t in plant.max_torque_B_Nm]  # the layout's authority, per axis
+        self.action_space = _box([0.0] + [-t for t in torque], [plant.max_thrust_N] + torque)
         self.observation_space = _box(np.full(17, -np.inf), np.full(17, np.inf))
         self.hover_action = np.array([plant.total_mass_kg * plant.gravity_m_s2, 0.0, 0.0, 0.0])
         self._law = _HeldAction()

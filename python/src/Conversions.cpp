@@ -243,6 +243,11 @@ void bindPlainTypes(py::module_& m) {
       .def_readonly("gravity_m_s2", &PlantModel::gravity_m_s2)
       .def_readonly("arm_length_m", &PlantModel::arm_length_m)
       .def_readonly("max_rotor_thrust_N", &PlantModel::max_rotor_thrust_N)
+      .def_readonly("max_thrust_N", &PlantModel::max_thrust_N,
+                    "the layout's largest collective thrust")
+      .def_property_readonly(
+          "max_torque_B_Nm", [](const PlantModel& p) { return vec(p.max_torque_B_Nm); },
+          "the layout's largest torque about each body axis alone (roll, pitch, yaw)")
       .def_readonly("control_period_s", &PlantModel::control_period_s)
       .def_property_readonly("total_mass_kg", &PlantModel::totalMass_kg);
 }

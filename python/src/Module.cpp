@@ -108,7 +108,13 @@ void bindState(py::module_& m) {
           "tick", [](const PyState& s) { return s.state.tick; }, "physics ticks completed")
       .def_property_readonly("finished", [](const PyState& s) { return s.state.finished; })
       .def_property_readonly(
-          "has_controller_state", [](const PyState& s) { return s.state.controller != nullptr; },
+          "has_controller_state",
+          [](const PyState& s) {
+            for (const VehicleState& v : s.state.vehicles) {
+              if (v.controller == nullptr) return false;
+            }
+            return true;
+          },
           "False for Python controllers: they keep their own state")
       .def_property_readonly(
           "fingerprint", [](const PyState& s) { return s.origin->hash; },

@@ -35,7 +35,8 @@ static_assert(sizeof(ShearParams) == 32, "a ShearParams field: add it to writeAe
 static_assert(sizeof(DragParams) == 88, "a DragParams field: add it to writeAero");
 static_assert(sizeof(WindParams) == 176, "a WindParams member: add it to writeAero");
 static_assert(sizeof(AeroParams) == 264, "an AeroParams member: add it to writeAero");
-static_assert(sizeof(SimulationSetup) == 1000, "a SimulationSetup member: add it here");
+static_assert(sizeof(VehicleSetup) == 408, "a VehicleSetup member: add it here");
+static_assert(sizeof(SimulationSetup) == 616, "a SimulationSetup member: add it here");
 static_assert(sizeof(ReferenceSpec) == 136, "a ReferenceSpec field: add it to writeReference");
 static_assert(sizeof(ControllerChoice) == 112,
               "a ControllerChoice field: add it to writeController");
@@ -260,10 +261,11 @@ std::string fnv1a64Hex(const std::vector<std::pair<std::string, std::string>>& p
 ScenarioFingerprint scenarioFingerprint(const Scenario& scenario, bool python_controller) {
   ScenarioFingerprint out;
   Lines lines(out);
-  writeVehicle(scenario.setup.vehicle, lines);
+  // One vehicle: its keys as the one-vehicle form spells them (vehicle., initial.).
+  writeVehicle(scenario.setup.vehicles.front().params, lines);
   writePayload(scenario.setup.payload, lines);
   writeRun(scenario.setup.sim, lines);
-  writeInitial(scenario.setup.initial, lines);
+  writeInitial(scenario.setup.vehicles.front().initial, lines);
   writeSensors(scenario.setup.sensors, lines);
   writeAero(scenario.setup.aero, lines);
   writeReference(scenario.reference, lines);

@@ -36,8 +36,11 @@ def test_reset_and_step_return_the_gymnasium_types_and_shapes():
     assert terminated is False and truncated is False
     assert info["time_s"] == pytest.approx(0.004)  # one control period per step
     # action space: thrust in [0, 4 f_max], torques within +-d f_max (d 0.16 m, f_max 4 N)
-    np.testing.assert_allclose(env.action_space.low, [0, -0.64, -0.64, -0.64])
-    np.testing.assert_allclose(env.action_space.high, [16, 0.64, 0.64, 0.64])
+    # The "+" layout's authority (Table 1: 4 N rotors on 0.16 m arms, k = 0.016 m): 4 x 4 N of
+    # collective; roll and pitch one rotor at 4 N on its 0.16 m arm; yaw the two rotors of one
+    # spin at 4 N, each reacting with k f.
+    np.testing.assert_allclose(env.action_space.low, [0, -0.64, -0.64, -2 * 0.016 * 4])
+    np.testing.assert_allclose(env.action_space.high, [16, 0.64, 0.64, 2 * 0.016 * 4])
     a = env.action_space.sample()
     assert env.action_space.contains(a)
 

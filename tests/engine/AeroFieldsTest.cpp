@@ -61,9 +61,9 @@ TEST(AeroFieldsTest, GivenFullScenario_ThenWindSumsPartsAndFieldsReportIt) {
   ForceAccumulator acc;
   fields.accumulate(2.0, body, acc);
   // THEN the wind is mean + gust, rotor drag pushes the still vehicle downwind
-  EXPECT_TRUE(acc.aero.wind_vehicle_W.isApprox(Eigen::Vector3d(-10.0, 2.0, 0.0), 1e-12));
+  EXPECT_TRUE(acc.aero.vehicles.front().wind_W.isApprox(Eigen::Vector3d(-10.0, 2.0, 0.0), 1e-12));
   EXPECT_TRUE(acc.aero.wind_mass_W.isApprox(Eigen::Vector3d(-10.0, 2.0, 0.0), 1e-12));
-  EXPECT_TRUE(acc.aero.drag_vehicle_W.isApprox(Eigen::Vector3d(-0.5, 0.1, 0.0), 1e-12));
+  EXPECT_TRUE(acc.aero.vehicles.front().drag_W.isApprox(Eigen::Vector3d(-0.5, 0.1, 0.0), 1e-12));
   // and the still mass feels 1/2 rho C_d A |w| w (defaults rho 1.225, C_d 0.47)
   const Eigen::Vector3d w(-10.0, 2.0, 0.0);
   const double cd_area = 0.47 * std::numbers::pi / 4.0 * 0.05 * 0.05;

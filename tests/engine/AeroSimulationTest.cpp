@@ -22,9 +22,9 @@ TEST(AeroSimulation, BodyReleasedWithDragReachesTerminalVelocity) {
   // GIVEN a vehicle with isotropic body drag C_d*A = 0.05 m^2, rotors off, released at rest
   //       1 km up in still air; the payload has no drag
   SimulationSetup setup;
-  setup.initial.p_W_m = {0, 0, 1000};
-  setup.initial.pitch_rad = 0.0;
-  setup.initial.alpha_rad = 0.0;
+  setup.vehicles[0].initial.p_W_m = {0, 0, 1000};
+  setup.vehicles[0].initial.pitch_rad = 0.0;
+  setup.vehicles[0].initial.alpha_rad = 0.0;
   setup.sim.duration_s = 12.0;
   setup.sim.gravity_m_s2 = kG_m_s2;
   const double cd_area_m2 = 0.05;
@@ -42,12 +42,12 @@ TEST(AeroSimulation, BodyReleasedWithDragReachesTerminalVelocity) {
   const RunResult result = sim.run();
   // THEN its speed is the terminal velocity sqrt(2 (M + m) g / (rho C_d A)) within 1%
   ASSERT_EQ(result.status, RunStatus::Completed) << result.message;
-  const double total_mass_kg = setup.vehicle.mass_kg + setup.payload.mass_kg;
+  const double total_mass_kg = setup.vehicles[0].params.mass_kg + setup.payload.mass_kg;
   const double v_terminal_m_s =
       std::sqrt(2.0 * total_mass_kg * kG_m_s2 / (kRho_kg_m3 * cd_area_m2));
-  EXPECT_NEAR(-last.body.v_vehicle_W.z(), v_terminal_m_s, 0.01 * v_terminal_m_s);
-  EXPECT_NEAR(last.body.v_mass_W.z(), last.body.v_vehicle_W.z(), 0.01 * v_terminal_m_s);
-  EXPECT_LT(last.body.p_vehicle_W.z(), 1000.0 - 100.0);  // it really fell
+  EXPECT_NEAR(-last.body.vehicles.front().v_W.z(), v_terminal_m_s, 0.01 * v_terminal_m_s);
+  EXPECT_NEAR(last.body.v_mass_W.z(), last.body.vehicles.front().v_W.z(), 0.01 * v_terminal_m_s);
+  EXPECT_LT(last.body.vehicles.front().p_W.z(), 1000.0 - 100.0);  // it really fell
 }
 
 TEST(AeroSimulation, MassSettlesAtDragOverGravitySwingAngleInSteadyCrosswind) {
@@ -55,9 +55,9 @@ TEST(AeroSimulation, MassSettlesAtDragOverGravitySwingAngleInSteadyCrosswind) {
   //       lateral hinge free (with viscous bearing friction so the swing settles), and an
   //       8 m/s wind from +y acting on the slung mass only (150 mm sphere, C_d 0.47)
   SimulationSetup setup;
-  setup.initial.p_W_m = {0, 0, 10};
-  setup.initial.pitch_rad = 0.0;
-  setup.initial.alpha_rad = 0.0;
+  setup.vehicles[0].initial.p_W_m = {0, 0, 10};
+  setup.vehicles[0].initial.pitch_rad = 0.0;
+  setup.vehicles[0].initial.alpha_rad = 0.0;
   setup.payload.beta_enabled = true;
   setup.payload.bearing_friction_Nm_s = 0.01;
   setup.sim.duration_s = 25.0;
@@ -80,7 +80,7 @@ TEST(AeroSimulation, MassSettlesAtDragOverGravitySwingAngleInSteadyCrosswind) {
   int n = 0;
   sim.addObserver(10, [&](const SimSample& s) {
     if (s.t_s < 22.0) return;
-    const Eigen::Vector3d r = s.body.p_mass_W - s.body.p_hinge_W;
+    const Eigen::Vector3d r = s.body.p_mass_W - s.body.vehicles.front().p_attachment_W;
     tan_sum += r.y() / -r.z();
     speed_max_m_s = std::max(speed_max_m_s, s.body.v_mass_W.norm());
     ++n;

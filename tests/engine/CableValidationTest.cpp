@@ -68,9 +68,9 @@ Swing hoverSwing(bool cable, double physics_hz) {
   s.sim.duration_s = 3.0;
   s.sim.rates.physics_rate_hz = physics_hz;
   s.sim.rates.control_period_ticks = static_cast<int>(physics_hz / 250.0);
-  s.initial.alpha_rate_rad_s = 0.5;
-  s.initial.beta_rad = 0.25;
-  s.initial.beta_rate_rad_s = -0.8;
+  s.vehicles[0].initial.alpha_rate_rad_s = 0.5;
+  s.vehicles[0].initial.beta_rad = 0.25;
+  s.vehicles[0].initial.beta_rate_rad_s = -0.8;
   s.payload.rod_length_m = 0.5;
   if (cable) {
     s.payload = cablePayload(0.5, s.payload.mass_kg);
@@ -99,9 +99,10 @@ RodCableDeviation compareRodAndCable(double physics_hz) {
   RodCableDeviation d;
   for (std::size_t i = 0; i < std::min(rod.samples.size(), cable.samples.size()); ++i) {
     const BodyKinematics &a = rod.samples[i].body, &b = cable.samples[i].body;
-    d.position_m = std::max(
-        {d.position_m, (a.p_mass_W - b.p_mass_W).norm(), (a.p_vehicle_W - b.p_vehicle_W).norm()});
-    if (i > 0) d.min_tension_N = std::min(d.min_tension_N, cable.samples[i].line_tension_N);
+    d.position_m = std::max({d.position_m, (a.p_mass_W - b.p_mass_W).norm(),
+                             (a.vehicles.front().p_W - b.vehicles.front().p_W).norm()});
+    if (i > 0)
+      d.min_tension_N = std::min(d.min_tension_N, cable.samples[i].vehicles.front().line_tension_N);
   }
   std::printf("%.0f Hz: max |rod - cable| position %.2e m, min tension %.3f N\n", physics_hz,
               d.position_m, d.min_tension_N);
@@ -210,7 +211,7 @@ Bobbing bob(double dt) {
     const double t = i * dt;
     const BodyKinematics before = model.kinematics();
     const Eigen::Vector3d force(0, 0, M * (kG - A * w * w * std::sin(w * t)) + m * kG);
-    model.applyPointForces({PointForce{kVehicleBody, before.p_vehicle_W, force}});
+    model.applyPointForces({PointForce{vehicleBody(0), before.vehicles.front().p_W, force}});
     model.step();
     const BodyKinematics& after = model.kinematics();
     // The line's pull on the load from the load's own momentum balance over the step,
@@ -268,10 +269,10 @@ Jerk jerk(double distance_m, double v_rel, double M, double m) {
   model.setInitialState(s);
   setLoadVelocity(model, v_rel * model.kinematics().links[0].dir_W);
   auto kinetic = [&](const BodyKinematics& k) {
-    return 0.5 * M * k.v_vehicle_W.squaredNorm() + 0.5 * m * k.v_mass_W.squaredNorm();
+    return 0.5 * M * k.vehicles.front().v_W.squaredNorm() + 0.5 * m * k.v_mass_W.squaredNorm();
   };
   auto momentum = [&](const BodyKinematics& k) {
-    return Eigen::Vector3d(M * k.v_vehicle_W + m * k.v_mass_W);
+    return Eigen::Vector3d(M * k.vehicles.front().v_W + m * k.v_mass_W);
   };
   const Eigen::Vector3d p0 = momentum(model.kinematics());
   const double e0 = kinetic(model.kinematics());
@@ -285,7 +286,7 @@ Jerk jerk(double distance_m, double v_rel, double M, double m) {
   const BodyKinematics& k = model.kinematics();
   j.length_m = k.links[0].length_m;
   j.rate_after_m_s = k.links[0].length_rate_m_s;
-  j.speed_apart_m_s = (k.v_mass_W - k.v_vehicle_W).norm();
+  j.speed_apart_m_s = (k.v_mass_W - k.vehicles.front().v_W).norm();
   j.energy_lost_J = e0 - kinetic(k);
   return j;
 }
@@ -362,7 +363,7 @@ TEST(CableValidation, ElasticAxialModeOscillatesAtSqrtKOverReducedMass) {
   double min_tension = 1e9;
   for (int i = 0; i < 600; ++i) {
     offset.push_back(model.kinematics().links[0].length_m - (L + delta));
-    model.applyPointForces({PointForce{kVehicleBody, model.kinematics().p_vehicle_W,
+    model.applyPointForces({PointForce{vehicleBody(0), model.kinematics().vehicles.front().p_W,
                                        Eigen::Vector3d(0, 0, (vehicle.mass_kg + m) * kG)}});
     model.step();
     min_tension = std::min(min_tension, model.lineTension_N());

@@ -163,9 +163,10 @@ struct EnergyMomentum {
 /// inertia 1e-6 m l^2 of links made of point masses (VehicleModel.hpp).
 EnergyMomentum sumOverBodies(const VehicleParams& v, const BodyKinematics& k) {
   EnergyMomentum s;
-  s.energy_J = 0.5 * v.mass_kg * k.v_vehicle_W.squaredNorm() +
-               0.5 * k.w_B.dot(v.inertia_B_kgm2.cwiseProduct(k.w_B));
-  s.momentum_W = v.mass_kg * k.v_vehicle_W;
+  s.energy_J =
+      0.5 * v.mass_kg * k.vehicles.front().v_W.squaredNorm() +
+      0.5 * k.vehicles.front().w_B.dot(v.inertia_B_kgm2.cwiseProduct(k.vehicles.front().w_B));
+  s.momentum_W = v.mass_kg * k.vehicles.front().v_W;
   for (std::size_t i = 0; i < kTumblingChain.size(); ++i) {
     const ChainLink& c = kTumblingChain[i];
     const LinkKinematics& l = k.links[i];
@@ -285,7 +286,7 @@ Track abruptStop(bool chain, double physics_hz) {
     setup.payload.chain = {ChainLink{setup.payload.rod_length_m, 0.0, 0.0}};
     // The rod's beta gimbal is a 1e-6 kg point at the attachment, here the vehicle's CoM: the
     // same mass on the chain's vehicle (without it the two part by ~5e-5 m over the run).
-    setup.vehicle.mass_kg += VehicleModel::kGimbalMass_kg;
+    setup.vehicles[0].params.mass_kg += VehicleModel::kGimbalMass_kg;
   }
   Simulation sim(setup, std::move(controller), makeReference(sc.reference));
   Track t;
@@ -307,11 +308,13 @@ RodChainDeviation compareRodAndChain(double physics_hz) {
   RodChainDeviation d;
   for (std::size_t i = 0; i < std::min(rod.samples.size(), chain.samples.size()); ++i) {
     const SimSample &a = rod.samples[i], &b = chain.samples[i];
-    d.angle_rad = std::max(
-        {d.angle_rad, std::abs(a.alpha_rad - b.alpha_rad), std::abs(a.beta_rad - b.beta_rad)});
-    d.position_m = std::max({d.position_m, (a.body.p_vehicle_W - b.body.p_vehicle_W).norm(),
-                             (a.body.p_mass_W - b.body.p_mass_W).norm()});
-    d.peak_alpha_rad = std::max(d.peak_alpha_rad, std::abs(a.alpha_rad));
+    d.angle_rad = std::max({d.angle_rad,
+                            std::abs(a.vehicles.front().alpha_rad - b.vehicles.front().alpha_rad),
+                            std::abs(a.vehicles.front().beta_rad - b.vehicles.front().beta_rad)});
+    d.position_m =
+        std::max({d.position_m, (a.body.vehicles.front().p_W - b.body.vehicles.front().p_W).norm(),
+                  (a.body.p_mass_W - b.body.p_mass_W).norm()});
+    d.peak_alpha_rad = std::max(d.peak_alpha_rad, std::abs(a.vehicles.front().alpha_rad));
   }
   std::printf(
       "%.0f Hz: max |rod - chain| alpha/beta %.2e rad, vehicle/load %.2e m (peak alpha "

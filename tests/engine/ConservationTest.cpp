@@ -19,14 +19,14 @@ SimulationSetup tumblingSetup(bool beta_enabled) {
   s.payload.beta_enabled = beta_enabled;
   s.payload.hinge_offset_m = 0.05;  // off-CoM hinge couples rod and body rotation
   s.payload.bob_radius_m = 0.02;
-  s.initial.p_W_m = {0, 0, 0};
-  s.initial.v_W_m_s = {1.0, 0.5, -0.3};
-  s.initial.w_B_rad_s = {0.3, -0.5, 0.2};
-  s.initial.pitch_rad = 0.05;
-  s.initial.alpha_rad = 0.3;
-  s.initial.alpha_rate_rad_s = 2.0;
-  s.initial.beta_rad = beta_enabled ? -0.2 : 0.0;
-  s.initial.beta_rate_rad_s = beta_enabled ? 1.0 : 0.0;
+  s.vehicles[0].initial.p_W_m = {0, 0, 0};
+  s.vehicles[0].initial.v_W_m_s = {1.0, 0.5, -0.3};
+  s.vehicles[0].initial.w_B_rad_s = {0.3, -0.5, 0.2};
+  s.vehicles[0].initial.pitch_rad = 0.05;
+  s.vehicles[0].initial.alpha_rad = 0.3;
+  s.vehicles[0].initial.alpha_rate_rad_s = 2.0;
+  s.vehicles[0].initial.beta_rad = beta_enabled ? -0.2 : 0.0;
+  s.vehicles[0].initial.beta_rate_rad_s = beta_enabled ? 1.0 : 0.0;
   return s;
 }
 
@@ -107,8 +107,8 @@ TEST(Conservation, MomentumEqualsTheSumOverBodiesComputedFromPositions) {
   sim.step();
   const BodyKinematics k1 = sim.vehicle().kinematics();
   const double dt = 1e-3;
-  const Eigen::Vector3d fd =
-      0.6 * (k1.p_vehicle_W - k0.p_vehicle_W) / dt + 0.1 * (k1.p_mass_W - k0.p_mass_W) / dt;
+  const Eigen::Vector3d fd = 0.6 * (k1.vehicles.front().p_W - k0.vehicles.front().p_W) / dt +
+                             0.1 * (k1.p_mass_W - k0.p_mass_W) / dt;
   // Semi-implicit Euler: positions advance with the new velocities, so compare with them.
   EXPECT_LT((fd - sim.vehicle().linearMomentum_W()).norm(), 1e-3 * fd.norm());
 }

@@ -92,10 +92,10 @@ void expectDirectEqualsWorld(const PayloadParams& payload) {
     for (VehicleModel* m : {&direct, &world}) {
       const BodyKinematics& k = m->kinematics();
       std::vector<PointForce> forces;
-      forces.push_back({kVehicleBody, k.p_vehicle_W + Eigen::Vector3d(0.01, 0, 0),
+      forces.push_back({vehicleBody(0), k.vehicles.front().p_W + Eigen::Vector3d(0.01, 0, 0),
                         Eigen::Vector3d(0.02 * std::sin(t), 0.01, 0)});
       for (int i = 0; i < links; ++i) {
-        forces.push_back({payloadLinkBody(i), k.links[i].p_mid_W,
+        forces.push_back({linkBody(i), k.links[i].p_mid_W,
                           Eigen::Vector3d(0.001 * std::cos(t + i), 0.002, -0.001)});
       }
       m->applyRotorForces(rotors);
@@ -105,7 +105,7 @@ void expectDirectEqualsWorld(const PayloadParams& payload) {
     ASSERT_TRUE(sameState(direct.state(), world.state())) << "after tick " << tick + 1;
   }
   // It moved: the chain swung and the vehicle flew.
-  EXPECT_GT((direct.kinematics().p_vehicle_W - Eigen::Vector3d(3, 0, 0)).norm(), 0.5);
+  EXPECT_GT((direct.kinematics().vehicles.front().p_W - Eigen::Vector3d(3, 0, 0)).norm(), 0.5);
 }
 
 TEST(DirectStep, ChainOfTenLinksEqualsTheWorldsStepBitForBit) {

@@ -16,8 +16,9 @@ namespace {
 double measuredPeriod_s(const std::vector<SimSample>& s) {
   std::vector<double> crossings;
   for (size_t i = 1; i < s.size(); ++i) {
-    if (s[i - 1].alpha_rad < 0 && s[i].alpha_rad >= 0) {
-      const double f = -s[i - 1].alpha_rad / (s[i].alpha_rad - s[i - 1].alpha_rad);
+    if (s[i - 1].vehicles.front().alpha_rad < 0 && s[i].vehicles.front().alpha_rad >= 0) {
+      const double f = -s[i - 1].vehicles.front().alpha_rad /
+                       (s[i].vehicles.front().alpha_rad - s[i - 1].vehicles.front().alpha_rad);
       crossings.push_back(s[i - 1].t_s + f * (s[i].t_s - s[i - 1].t_s));
     }
   }
@@ -28,7 +29,8 @@ double measuredPeriod_s(const std::vector<SimSample>& s) {
 double peakAlpha(const std::vector<SimSample>& s, double from_s, double to_s) {
   double peak = 0;
   for (const SimSample& x : s) {
-    if (x.t_s >= from_s && x.t_s <= to_s) peak = std::max(peak, std::abs(x.alpha_rad));
+    if (x.t_s >= from_s && x.t_s <= to_s)
+      peak = std::max(peak, std::abs(x.vehicles.front().alpha_rad));
   }
   return peak;
 }
@@ -87,13 +89,13 @@ TEST(FreeSwing, PositiveAlphaMeansTheMassIsTowardPlusX) {
   const auto run = testing::runOpenLoop(setup, {});
   // THEN the mass sits at x + l sin(alpha), z - l cos(alpha) (MODEL.md)
   const SimSample& s0 = run.samples.front();
-  EXPECT_NEAR(s0.alpha_rad, 0.2, 1e-12);
-  EXPECT_NEAR(s0.body.p_mass_W.x() - s0.body.p_vehicle_W.x(), 0.2 * std::sin(0.2), 1e-12);
-  EXPECT_NEAR(s0.body.p_mass_W.z() - s0.body.p_vehicle_W.z(), -0.2 * std::cos(0.2), 1e-12);
+  EXPECT_NEAR(s0.vehicles.front().alpha_rad, 0.2, 1e-12);
+  EXPECT_NEAR(s0.body.p_mass_W.x() - s0.body.vehicles.front().p_W.x(), 0.2 * std::sin(0.2), 1e-12);
+  EXPECT_NEAR(s0.body.p_mass_W.z() - s0.body.vehicles.front().p_W.z(), -0.2 * std::cos(0.2), 1e-12);
   // ... and gravity pulls it back: alpha decreases, the vehicle recoils toward +x
   const SimSample& s1 = run.samples.back();
-  EXPECT_LT(s1.alpha_rad, 0.2);
-  EXPECT_GT(s1.body.v_vehicle_W.x(), 0.0);
+  EXPECT_LT(s1.vehicles.front().alpha_rad, 0.2);
+  EXPECT_GT(s1.body.vehicles.front().v_W.x(), 0.0);
 }
 
 }  // namespace

@@ -48,9 +48,9 @@ SimulationSetup dropSetup(double gap_m, double restitution) {
   s.sim.ground.enabled = true;
   s.sim.ground.height_m = 1.0;
   s.sim.ground.restitution = restitution;
-  s.initial.p_W_m = {0, 0, 1.0 + s.vehicle.collision_radius_m + gap_m};
-  s.initial.pitch_rad = 0.0;
-  s.initial.alpha_rad = 1.5;
+  s.vehicles[0].initial.p_W_m = {0, 0, 1.0 + s.vehicles[0].params.collision_radius_m + gap_m};
+  s.vehicles[0].initial.pitch_rad = 0.0;
+  s.vehicles[0].initial.alpha_rad = 1.5;
   s.payload.alpha_limit_enabled = false;
   s.sim.duration_s = 3.0;
   return s;
@@ -84,7 +84,7 @@ double reboundSpeed(const GroundRun& r) {
   for (std::size_t i = 0; i + 1 < r.samples.size(); ++i) {
     landed = landed || r.contacts[i].vehicle_touching;
     if (!landed) continue;
-    const double vz = r.samples[i + 1].body.v_vehicle_W.z();
+    const double vz = r.samples[i + 1].body.vehicles.front().v_W.z();
     if (vz < 0 && up > 0) break;
     up = std::max(up, vz);
   }
@@ -99,12 +99,12 @@ TEST(Ground, ADroppedVehicleComesToRestOnItsContactSphereAndStays) {
   ASSERT_EQ(r.result.status, RunStatus::Completed) << r.result.message;
   // THEN over the last second its CoM stays at ground + radius = 1.05 m within 0.1 mm, at rest
   // vertically (the sphere may still roll: it has no rolling resistance)
-  const double rest_z = 1.0 + s.vehicle.collision_radius_m;
+  const double rest_z = 1.0 + s.vehicles[0].params.collision_radius_m;
   double worst = 0.0, fastest = 0.0;
   for (const SimSample& x : r.samples) {
     if (x.t_s < 3.0) continue;
-    worst = std::max(worst, std::abs(x.body.p_vehicle_W.z() - rest_z));
-    fastest = std::max(fastest, std::abs(x.body.v_vehicle_W.z()));
+    worst = std::max(worst, std::abs(x.body.vehicles.front().p_W.z() - rest_z));
+    fastest = std::max(fastest, std::abs(x.body.vehicles.front().v_W.z()));
   }
   EXPECT_LT(worst, 1e-4);
   // At rest |v_z| is round-off: the step's g dt = 9.8e-3 m/s is taken out again to ~eps of it,
@@ -175,16 +175,18 @@ SimulationSetup restingLoadSetup() {
   SimulationSetup s;
   s.sim.ground.enabled = true;
   s.sim.ground.height_m = 0.0;
-  s.initial.p_W_m = {0, 0, 0.01 + s.payload.rod_length_m};  // bob sphere on the plane
-  s.initial.pitch_rad = 0.0;
-  s.initial.alpha_rad = 0.0;
+  s.vehicles[0].initial.p_W_m = {0, 0, 0.01 + s.payload.rod_length_m};  // bob sphere on the plane
+  s.vehicles[0].initial.pitch_rad = 0.0;
+  s.vehicles[0].initial.alpha_rad = 0.0;
   s.sim.duration_s = 1.5;
   return s;
 }
 
 double climbAfterHalfASecond(double t) {
   const SimulationSetup s;
-  return (t < 0.5 ? s.vehicle.mass_kg : 1.3 * (s.vehicle.mass_kg + s.payload.mass_kg)) * kG;
+  return (t < 0.5 ? s.vehicles[0].params.mass_kg
+                  : 1.3 * (s.vehicles[0].params.mass_kg + s.payload.mass_kg)) *
+         kG;
 }
 
 TEST(Ground, ALoadRestingOnTheGroundCarriesItsWeightAndLiftsOffWhenTheVehicleClimbs) {
@@ -206,8 +208,9 @@ TEST(Ground, ALoadRestingOnTheGroundCarriesItsWeightAndLiftsOffWhenTheVehicleCli
   EXPECT_FALSE(r.contacts.back().payload_touching);
   const BodyKinematics& end = r.samples.back().body;
   EXPECT_GT(end.p_mass_W.z(), 0.01 + 0.2);
-  EXPECT_NEAR((end.p_mass_W - end.p_hinge_W).norm(), s.payload.rod_length_m, 1e-9);
-  EXPECT_NEAR(end.p_hinge_W.z() - end.p_mass_W.z(), s.payload.rod_length_m,
+  EXPECT_NEAR((end.p_mass_W - end.vehicles.front().p_attachment_W).norm(), s.payload.rod_length_m,
+              1e-9);
+  EXPECT_NEAR(end.vehicles.front().p_attachment_W.z() - end.p_mass_W.z(), s.payload.rod_length_m,
               1e-4);  // hangs straight
 }
 
@@ -295,7 +298,7 @@ TEST(GroundSimState, ABouncingRollingVehicleRestoresBitExact) {
   // GIVEN a vehicle dropped with sideways speed onto the ground (restitution 0.3, friction 0.8):
   //       snapshots in flight, in the bounces, and rolling with the load on the ground
   SimulationSetup s = dropSetup(0.15, 0.3);
-  s.initial.v_W_m_s = {0.7, 0.2, 0};
+  s.vehicles[0].initial.v_W_m_s = {0.7, 0.2, 0};
   auto make = [&] {
     return std::make_unique<Simulation>(s, std::make_unique<ThrustSchedule>(off),
                                         std::make_shared<testing::HoldStill>());

@@ -43,9 +43,10 @@ ConstantGains rotorsOff() {
 SimulationSetup hangingRodDrop(double h_m) {
   SimulationSetup s;
   s.sim.ground.enabled = true;
-  s.initial.pitch_rad = 0.0;
-  s.initial.alpha_rad = 0.0;
-  s.initial.p_W_m = {0, 0, s.payload.rod_length_m + payloadCollisionRadius_m(s.payload) + h_m};
+  s.vehicles[0].initial.pitch_rad = 0.0;
+  s.vehicles[0].initial.alpha_rad = 0.0;
+  s.vehicles[0].initial.p_W_m = {
+      0, 0, s.payload.rod_length_m + payloadCollisionRadius_m(s.payload) + h_m};
   s.payload.alpha_limit_enabled = false;
   s.sim.duration_s = 1.0;
   return s;
@@ -60,10 +61,10 @@ SimulationSetup vehicleOverRestingLoad(double distance_m) {
   s.payload.kind = PayloadKind::Cable;
   s.payload.cable.length_m = 1.5;
   s.payload.bob_radius_m = 0.05;
-  s.initial.pitch_rad = 0.0;
-  s.initial.alpha_rad = 0.0;
-  s.initial.p_W_m = {0, 0, s.payload.bob_radius_m + distance_m};
-  s.initial.load_distance_m = distance_m;
+  s.vehicles[0].initial.pitch_rad = 0.0;
+  s.vehicles[0].initial.alpha_rad = 0.0;
+  s.vehicles[0].initial.p_W_m = {0, 0, s.payload.bob_radius_m + distance_m};
+  s.vehicles[0].initial.load_distance_m = distance_m;
   s.sim.duration_s = 1.0;
   return s;
 }
@@ -111,7 +112,7 @@ TEST(Impacts, AChainsLoadIsTheBodyNamedWhenItLandsFirst) {
   ChainLink link;  // 0.2 m, 10 g of line; the load (mass_kg) at the last one's end
   link.line_mass_kg = 0.01;
   s.payload.chain.assign(3, link);
-  s.initial.p_W_m.z() = 0.6 + payloadCollisionRadius_m(s.payload) + 0.5;
+  s.vehicles[0].initial.p_W_m.z() = 0.6 + payloadCollisionRadius_m(s.payload) + 0.5;
   const RunResult r = testing::runOpenLoop(s, rotorsOff()).result;
   // THEN the contact is the last link's (the load's), at sqrt(2 g h)
   ASSERT_EQ(r.status, RunStatus::Crashed) << r.message;

@@ -9,14 +9,15 @@ namespace {
 
 double maxHingeAngle(const std::vector<SimSample>& samples) {
   double peak = 0;
-  for (const SimSample& s : samples) peak = std::max(peak, std::abs(s.hinge_alpha_rad));
+  for (const SimSample& s : samples)
+    peak = std::max(peak, std::abs(s.vehicles.front().hinge_alpha_rad));
   return peak;
 }
 
 SimulationSetup fastSwing() {
   // From alpha = 0.5 rad with 6 rad/s the free swing would pass pi/4 by more than 0.1 rad.
   SimulationSetup s = testing::freeSwingSetup(0.5);
-  s.initial.alpha_rate_rad_s = 6.0;
+  s.vehicles[0].initial.alpha_rate_rad_s = 6.0;
   s.sim.duration_s = 2.0;
   return s;
 }

@@ -15,13 +15,14 @@ namespace {
 /// The swing signals the metrics are defined on.
 using Signal = double (*)(const SimSample&);
 double absAlpha(const SimSample& x) {
-  return std::abs(x.alpha_rad);
+  return std::abs(x.vehicles.front().alpha_rad);
 }
 double absBeta(const SimSample& x) {
-  return std::abs(x.beta_rad);
+  return std::abs(x.vehicles.front().beta_rad);
 }
 double swingMagnitude(const SimSample& x) {
-  return std::sqrt(x.alpha_rad * x.alpha_rad + x.beta_rad * x.beta_rad);
+  return std::sqrt(x.vehicles.front().alpha_rad * x.vehicles.front().alpha_rad +
+                   x.vehicles.front().beta_rad * x.vehicles.front().beta_rad);
 }
 
 double peakIn(const std::vector<SimSample>& s, double from, double to, double* when,
@@ -74,20 +75,20 @@ std::vector<SimSample> swingWithStops(const std::vector<double>& stops, double d
       if (s.t_s >= stop)
         a += 0.5 * std::exp(-1.2 * (s.t_s - stop)) * std::sin(6.5 * (s.t_s - stop));
     }
-    s.alpha_rad = a + noise(rng);
+    s.vehicles.front().alpha_rad = a + noise(rng);
     // A lateral swing of its own (decaying slower, another frequency), excited by the stops too.
     double b = 0.2 * std::exp(-0.3 * s.t_s) * std::sin(5.0 * s.t_s);
     for (double stop : stops) {
       if (s.t_s >= stop)
         b += 0.15 * std::exp(-0.8 * (s.t_s - stop)) * std::cos(5.5 * (s.t_s - stop));
     }
-    s.beta_rad = b + noise(rng);
-    s.body.p_vehicle_W = {std::sin(s.t_s), 0.1 * s.t_s + 0.3 * std::sin(0.7 * s.t_s),
-                          5.0 + noise(rng)};
-    s.reference.p_W = {0.0, 0.1 * s.t_s, 5.0};
-    s.command.thrust_N = 1.5 + noise(rng);
-    s.command.torque_B_Nm = {noise(rng), noise(rng), 0.0};
-    s.rotor_thrust_N = {0.4, 0.4, k % 7 == 0 ? 0.0 : 0.4, 0.4};
+    s.vehicles.front().beta_rad = b + noise(rng);
+    s.body.vehicles.front().p_W = {std::sin(s.t_s), 0.1 * s.t_s + 0.3 * std::sin(0.7 * s.t_s),
+                                   5.0 + noise(rng)};
+    s.vehicles.front().reference.p_W = {0.0, 0.1 * s.t_s, 5.0};
+    s.vehicles.front().command.thrust_N = 1.5 + noise(rng);
+    s.vehicles.front().command.torque_B_Nm = {noise(rng), noise(rng), 0.0};
+    s.vehicles.front().rotor_thrust_N = {0.4, 0.4, k % 7 == 0 ? 0.0 : 0.4, 0.4};
     out.push_back(s);
   }
   return out;
@@ -127,10 +128,11 @@ TEST(MetricsAccumulator, EqualsTheDefinitionsBitForBitAtEveryPrefix) {
     ASSERT_EQ(m.stops.size(), expected_stops);
     double sum = 0.0, thrust = 0.0, saturated = 0.0;
     for (size_t j = 0; j < prefix.size(); ++j) {
-      sum += prefix[j].alpha_rad * prefix[j].alpha_rad;
+      sum += prefix[j].vehicles.front().alpha_rad * prefix[j].vehicles.front().alpha_rad;
       if (j + 1 < prefix.size()) {
         const double dt = prefix[j + 1].t_s - prefix[j].t_s;
-        thrust += prefix[j].command.thrust_N * prefix[j].command.thrust_N * dt;
+        thrust += prefix[j].vehicles.front().command.thrust_N *
+                  prefix[j].vehicles.front().command.thrust_N * dt;
         if (j % 7 == 0) saturated += dt;
       }
     }
@@ -183,14 +185,15 @@ TEST(MetricsAccumulator, BetaSwingMagnitudeAndLateralErrorEqualTheirDefinitionsA
     }
     double sum = 0.0, max = 0.0;
     for (const SimSample& x : prefix) {
-      const double ey = std::abs(x.body.p_vehicle_W.y() - x.reference.p_W.y());
+      const double ey =
+          std::abs(x.body.vehicles.front().p_W.y() - x.vehicles.front().reference.p_W.y());
       sum += ey * ey;
       max = std::max(max, ey);
     }
     EXPECT_DOUBLE_EQ(m.lateral_error_rms_m, std::sqrt(sum / static_cast<double>(prefix.size())));
     EXPECT_EQ(m.lateral_error_max_m, max);
-    EXPECT_EQ(m.final_lateral_error_m,
-              std::abs(prefix.back().body.p_vehicle_W.y() - prefix.back().reference.p_W.y()));
+    EXPECT_EQ(m.final_lateral_error_m, std::abs(prefix.back().body.vehicles.front().p_W.y() -
+                                                prefix.back().vehicles.front().reference.p_W.y()));
   }
 }
 
@@ -198,7 +201,7 @@ TEST(MetricsAccumulator, InPlanarFlightTheSwingMagnitudeIsAlpha) {
   // GIVEN beta = 0 throughout
   const std::vector<double> stops = {2.0, 4.5, 9.0};
   std::vector<SimSample> all = swingWithStops(stops, 12.0, 3);
-  for (SimSample& s : all) s.beta_rad = 0.0;
+  for (SimSample& s : all) s.vehicles.front().beta_rad = 0.0;
   const Metrics m = computeMetrics(all, stops, 4.0);
   // THEN every swing metric equals alpha's, bit for bit, and beta's are zero
   EXPECT_EQ(m.swing_peak_rad, m.alpha_peak_rad);
@@ -226,7 +229,7 @@ TEST(MetricsAccumulator, AnEnvelopeAfterThePeakThatTheRunEndsBeforeIsAbsentNotZe
     for (int k = 0; 0.01 * k <= end_s + 1e-12; ++k) {
       SimSample x;
       x.t_s = 0.01 * k;
-      x.alpha_rad = swing(x.t_s);
+      x.vehicles.front().alpha_rad = swing(x.t_s);
       samples.push_back(x);
     }
     const Metrics m = computeMetrics(samples, stops, 4.0);

@@ -15,10 +15,10 @@ std::vector<SimSample> synthetic(double duration_s, Alpha alpha, double thrust_N
   for (int k = 0; k * 0.01 <= duration_s + 1e-9; ++k) {
     SimSample x;
     x.t_s = k * 0.01;
-    x.alpha_rad = alpha(x.t_s);
-    x.command.thrust_N = thrust_N;
-    x.command.torque_B_Nm = {0, torque_Nm, 0};
-    x.rotor_thrust_N = {1.75, 1.75, 1.75, 1.75};
+    x.vehicles.front().alpha_rad = alpha(x.t_s);
+    x.vehicles.front().command.thrust_N = thrust_N;
+    x.vehicles.front().command.torque_B_Nm = {0, torque_Nm, 0};
+    x.vehicles.front().rotor_thrust_N = {1.75, 1.75, 1.75, 1.75};
     s.push_back(x);
   }
   return s;
@@ -57,7 +57,7 @@ TEST(Metrics, ControlEffortIsTheIntegralOfTheSquaredHeldInputs) {
 TEST(Metrics, SaturationTimeCountsSamplesWithARotorAtItsLimit) {
   auto s = synthetic(2.0, [](double) { return 0.0; });
   for (SimSample& x : s) {
-    if (x.t_s >= 0.5 && x.t_s < 1.0) x.rotor_thrust_N[2] = 4.0;
+    if (x.t_s >= 0.5 && x.t_s < 1.0) x.vehicles.front().rotor_thrust_N[2] = 4.0;
   }
   EXPECT_NEAR(computeMetrics(s, {}, 4.0).thrust_saturation_time_s, 0.5, 1e-9);
 }
@@ -81,9 +81,10 @@ TEST(Metrics, EachAbruptStopGetsItsOwnSwingPeakAndSettling) {
 TEST(Metrics, TrackingErrorAndTilt) {
   auto s = synthetic(1.0, [](double) { return 0.0; });
   for (SimSample& x : s) {
-    x.body.p_vehicle_W = {1.0, 0.0, 5.0};
-    x.reference.p_W = {1.0, 0.0, 4.7};
-    x.body.R_WB = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    x.body.vehicles.front().p_W = {1.0, 0.0, 5.0};
+    x.vehicles.front().reference.p_W = {1.0, 0.0, 4.7};
+    x.body.vehicles.front().R_WB =
+        Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()).toRotationMatrix();
   }
   const Metrics m = computeMetrics(s, {}, 4.0);
   EXPECT_NEAR(m.tracking_error_rms_m, 0.3, 1e-12);
@@ -95,7 +96,7 @@ TEST(Metrics, TrackingErrorAndTilt) {
 template <class Alpha, class Beta>
 std::vector<SimSample> synthetic3d(double duration_s, Alpha alpha, Beta beta) {
   auto s = synthetic(duration_s, alpha);
-  for (SimSample& x : s) x.beta_rad = beta(x.t_s);
+  for (SimSample& x : s) x.vehicles.front().beta_rad = beta(x.t_s);
   return s;
 }
 
@@ -154,8 +155,8 @@ TEST(Metrics, PerStopSwingMagnitudeOfADecayingConicalSwing) {
 TEST(Metrics, LateralErrorIsTheYDistanceToTheReference) {
   auto s = synthetic(2.0, [](double) { return 0.0; });
   for (SimSample& x : s) {
-    x.body.p_vehicle_W = {1.0, 0.4 + x.t_s, 5.0};
-    x.reference.p_W = {0.2, x.t_s, 5.0};
+    x.body.vehicles.front().p_W = {1.0, 0.4 + x.t_s, 5.0};
+    x.vehicles.front().reference.p_W = {0.2, x.t_s, 5.0};
   }
   const Metrics m = computeMetrics(s, {}, 4.0);
   EXPECT_NEAR(m.lateral_error_rms_m, 0.4, 1e-12);

@@ -31,16 +31,16 @@ Deviation compare(const SimulationSetup& setup, const SlidingModeGains& gains,
   EXPECT_EQ(sim.run().status, RunStatus::Completed);
   // Planar RK4 run of the same manoeuvre.
   test::PlanarParams p;
-  p.vehicle_mass_kg = setup.vehicle.mass_kg;
+  p.vehicle_mass_kg = setup.vehicles[0].params.mass_kg;
   p.payload_mass_kg = setup.payload.mass_kg;
   p.rod_length_m = setup.payload.rod_length_m;
-  p.pitch_inertia_kgm2 = setup.vehicle.inertia_B_kgm2.y();
+  p.pitch_inertia_kgm2 = setup.vehicles[0].params.inertia_B_kgm2.y();
   p.gravity_m_s2 = setup.sim.gravity_m_s2;
   test::PlanarState s0;
-  s0.x_m = setup.initial.p_W_m.x();
-  s0.z_m = setup.initial.p_W_m.z();
-  s0.theta_rad = setup.initial.pitch_rad;
-  s0.alpha_rad = setup.initial.alpha_rad;
+  s0.x_m = setup.vehicles[0].initial.p_W_m.x();
+  s0.z_m = setup.vehicles[0].initial.p_W_m.z();
+  s0.theta_rad = setup.vehicles[0].initial.pitch_rad;
+  s0.alpha_rad = setup.vehicles[0].initial.alpha_rad;
   SlidingModeController planar_controller(plant, gains);
   const test::PlanarRun planar = test::simulatePlanar(
       planar_controller, *reference, p, s0, 1.0 / setup.sim.rates.physics_rate_hz,
@@ -50,10 +50,12 @@ Deviation compare(const SimulationSetup& setup, const SlidingModeGains& gains,
   for (size_t i = 0; i < std::min(planar.samples.size(), bullet.size()); ++i) {
     EXPECT_NEAR(planar.samples[i].t_s, bullet[i].t_s, 1e-9);
     const test::PlanarState& r = planar.samples[i].state;
-    d.x_m = std::max(d.x_m, std::abs(r.x_m - bullet[i].body.p_vehicle_W.x()));
-    d.z_m = std::max(d.z_m, std::abs(r.z_m - bullet[i].body.p_vehicle_W.z()));
-    d.theta_rad = std::max(d.theta_rad, std::abs(r.theta_rad - bullet[i].pitch_rad));
-    d.alpha_rad = std::max(d.alpha_rad, std::abs(r.alpha_rad - bullet[i].alpha_rad));
+    d.x_m = std::max(d.x_m, std::abs(r.x_m - bullet[i].body.vehicles.front().p_W.x()));
+    d.z_m = std::max(d.z_m, std::abs(r.z_m - bullet[i].body.vehicles.front().p_W.z()));
+    d.theta_rad =
+        std::max(d.theta_rad, std::abs(r.theta_rad - bullet[i].vehicles.front().pitch_rad));
+    d.alpha_rad =
+        std::max(d.alpha_rad, std::abs(r.alpha_rad - bullet[i].vehicles.front().alpha_rad));
   }
   std::printf(
       "max |Bullet - RK4| over %.0f s: x %.2e m, z %.2e m, theta %.2e rad, alpha %.2e rad\n",
@@ -66,11 +68,11 @@ SimulationSetup planarSetup(double physics_hz) {
   s.sim.duration_s = 10.0;
   s.sim.rates.physics_rate_hz = physics_hz;
   s.sim.rates.control_period_ticks = static_cast<int>(physics_hz / 250.0);
-  s.vehicle.rotors.max_thrust_N = 100.0;  // no upper rotor limit: the reference has none
-  s.payload.alpha_limit_enabled = false;  // nor a joint stop
-  s.initial.p_W_m = {2.5, 0.0, 4.5};
-  s.initial.pitch_rad = 0.05;
-  s.initial.alpha_rad = 0.15;
+  s.vehicles[0].params.rotors.max_thrust_N = 100.0;  // no upper rotor limit: the reference has none
+  s.payload.alpha_limit_enabled = false;             // nor a joint stop
+  s.vehicles[0].initial.p_W_m = {2.5, 0.0, 4.5};
+  s.vehicles[0].initial.pitch_rad = 0.05;
+  s.vehicles[0].initial.alpha_rad = 0.15;
   return s;
 }
 

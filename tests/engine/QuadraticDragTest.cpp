@@ -28,22 +28,23 @@ DragParams vehicleOnly(const Eigen::Vector3d& cd_area) {
 /// Rod from hinge at (0, 0, 5) at angle alpha toward +x, rigid, hinge at rest, rod rate w.
 BodyKinematics hangingRod(double alpha_rad, double length_m, double rate_rad_s = 0.0) {
   BodyKinematics b;
-  b.p_vehicle_W = b.p_hinge_W = Eigen::Vector3d(0.0, 0.0, 5.0);
+  b.vehicles.front().p_W = b.vehicles.front().p_attachment_W = Eigen::Vector3d(0.0, 0.0, 5.0);
   b.links[0].dir_W = Eigen::Vector3d(std::sin(alpha_rad), 0.0, -std::cos(alpha_rad));
   b.links[0].length_m = length_m;
-  b.links[0].p_mid_W = b.p_hinge_W + 0.5 * length_m * b.links[0].dir_W;
-  b.p_mass_W = b.p_hinge_W + length_m * b.links[0].dir_W;
+  b.links[0].p_mid_W = b.vehicles.front().p_attachment_W + 0.5 * length_m * b.links[0].dir_W;
+  b.p_mass_W = b.vehicles.front().p_attachment_W + length_m * b.links[0].dir_W;
   const Eigen::Vector3d tangent(std::cos(alpha_rad), 0.0, std::sin(alpha_rad));  // d(dir)/d(alpha)
   b.links[0].v_mid_W = rate_rad_s * 0.5 * length_m * tangent;
   b.v_mass_W = rate_rad_s * length_m * tangent;
   LinkKinematics& rod = b.links[0];
-  rod.p_top_W = b.p_hinge_W;
+  rod.p_top_W = b.vehicles.front().p_attachment_W;
   rod.p_end_W = b.p_mass_W;
   rod.v_end_W = b.v_mass_W;
   return b;
 }
 
-Eigen::Vector3d momentAbout(const ForceAccumulator& acc, const Eigen::Vector3d& point, int body) {
+Eigen::Vector3d momentAbout(const ForceAccumulator& acc, const Eigen::Vector3d& point,
+                            BodyId body) {
   Eigen::Vector3d m = Eigen::Vector3d::Zero();
   for (const auto& f : acc.forces) {
     if (f.body == body) m += (f.point_W - point).cross(f.force_W);
@@ -59,28 +60,29 @@ TEST(QuadraticDragTest, GivenStillVehicleInWind_ThenPushedDownwindByHalfRhoCdAV2
   drag.accumulate(0.0, body, acc);
   // THEN F = +1/2 rho CdA |v|^2 along +x = 0.3 N, at the CoM on the vehicle
   ASSERT_EQ(acc.forces.size(), 1u);
-  EXPECT_EQ(acc.forces[0].body, kVehicleBody);
-  EXPECT_EQ(acc.forces[0].point_W, body.p_vehicle_W);
+  EXPECT_EQ(acc.forces[0].body, vehicleBody(0));
+  EXPECT_EQ(acc.forces[0].point_W, body.vehicles.front().p_W);
   EXPECT_TRUE(acc.forces[0].force_W.isApprox(Eigen::Vector3d(0.3, 0.0, 0.0), 1e-12));
-  EXPECT_TRUE(acc.aero.drag_vehicle_W.isApprox(Eigen::Vector3d(0.3, 0.0, 0.0), 1e-12));
+  EXPECT_TRUE(acc.aero.vehicles.front().drag_W.isApprox(Eigen::Vector3d(0.3, 0.0, 0.0), 1e-12));
 }
 
 TEST(QuadraticDragTest, GivenVehicleMovingWithTheWind_ThenNoDrag) {
   QuadraticDrag drag(vehicleOnly(Eigen::Vector3d(0.01, 0.02, 0.04)), wind({3.0, -1.0, 0.5}));
   BodyKinematics body;
-  body.v_vehicle_W = Eigen::Vector3d(3.0, -1.0, 0.5);
+  body.vehicles.front().v_W = Eigen::Vector3d(3.0, -1.0, 0.5);
   ForceAccumulator acc;
   drag.accumulate(0.0, body, acc);
-  EXPECT_EQ(acc.aero.drag_vehicle_W, Eigen::Vector3d::Zero());
+  EXPECT_EQ(acc.aero.vehicles.front().drag_W, Eigen::Vector3d::Zero());
 }
 
 TEST(QuadraticDragTest, GivenVehicleMovingInStillAir_ThenDragOpposesVelocity) {
   QuadraticDrag drag(vehicleOnly(Eigen::Vector3d::Constant(0.02)), nullptr);  // null = still air
   BodyKinematics body;
-  body.v_vehicle_W = Eigen::Vector3d(3.0, -4.0, 0.0);
+  body.vehicles.front().v_W = Eigen::Vector3d(3.0, -4.0, 0.0);
   ForceAccumulator acc;
   drag.accumulate(0.0, body, acc);
-  EXPECT_TRUE(acc.aero.drag_vehicle_W.isApprox(-0.5 * kRho * 0.02 * 5.0 * body.v_vehicle_W, 1e-12));
+  EXPECT_TRUE(acc.aero.vehicles.front().drag_W.isApprox(
+      -0.5 * kRho * 0.02 * 5.0 * body.vehicles.front().v_W, 1e-12));
 }
 
 TEST(QuadraticDragTest, GivenYawedAnisotropicBody_ThenUsesCdAOfTheBodyAxisFacingTheFlow) {
@@ -104,7 +106,7 @@ TEST(QuadraticDragTest, GivenStillMassInWind_ThenSphereDragDownwindAtTheMass) {
   drag.accumulate(0.0, body, acc);
   const double area = std::numbers::pi / 4.0 * 0.05 * 0.05;
   ASSERT_EQ(acc.forces.size(), 1u);
-  EXPECT_EQ(acc.forces[0].body, payloadLinkBody(0));
+  EXPECT_EQ(acc.forces[0].body, linkBody(0));
   EXPECT_EQ(acc.forces[0].point_W, body.p_mass_W);
   EXPECT_TRUE(acc.aero.drag_mass_W.isApprox(
       Eigen::Vector3d(0.0, 0.5 * kRho * 0.47 * area * 9.0, 0.0), 1e-12));
@@ -123,7 +125,7 @@ TEST(QuadraticDragTest, GivenTiltedRodInWind_ThenMassDragMomentAboutHingeIsRCros
   const double f = 0.5 * kRho * 0.47 * std::numbers::pi / 4.0 * 0.05 * 0.05 * 36.0;
   // THEN M_hinge = r x F = (0, -l cos(alpha) F, 0): a negative y-moment, which swings the mass
   // toward +x (downwind, increasing alpha)
-  const Eigen::Vector3d m = momentAbout(acc, body.p_hinge_W, payloadLinkBody(0));
+  const Eigen::Vector3d m = momentAbout(acc, body.vehicles.front().p_attachment_W, linkBody(0));
   EXPECT_NEAR(m.y(), -l * std::cos(alpha) * f, 1e-12);
   EXPECT_NEAR(m.x(), 0.0, 1e-15);
   EXPECT_NEAR(m.z(), 0.0, 1e-15);
@@ -145,7 +147,7 @@ TEST(QuadraticDragTest, GivenObliqueFlowOnRod_ThenRodDragIsNormalOnlyAndMatchesC
   const Eigen::Vector3d v_n = -w - e.dot(-w) * e;
   EXPECT_TRUE(
       acc.aero.drag_rod_W.isApprox(-0.5 * kRho * 1.2 * 0.004 * 0.2 * v_n.norm() * v_n, 1e-12));
-  for (const auto& f : acc.forces) EXPECT_EQ(f.body, payloadLinkBody(0));
+  for (const auto& f : acc.forces) EXPECT_EQ(f.body, linkBody(0));
 }
 
 TEST(QuadraticDragTest, GivenRodSwingingInStillAir_ThenForceAndHingeMomentMatchIntegral) {
@@ -162,7 +164,7 @@ TEST(QuadraticDragTest, GivenRodSwingingInStillAir_ThenForceAndHingeMomentMatchI
   const Eigen::Vector3d tangent(std::cos(alpha), 0.0, std::sin(alpha));
   // THEN F = -k l^3/3 t, M_hinge = -k l^4/4 (e x t) (5-point Gauss is exact for s^2, s^3)
   EXPECT_TRUE(acc.aero.drag_rod_W.isApprox(-k * std::pow(l, 3) / 3.0 * tangent, 1e-12));
-  const Eigen::Vector3d m = momentAbout(acc, body.p_hinge_W, payloadLinkBody(0));
+  const Eigen::Vector3d m = momentAbout(acc, body.vehicles.front().p_attachment_W, linkBody(0));
   EXPECT_TRUE(m.isApprox(-k * std::pow(l, 4) / 4.0 * body.links[0].dir_W.cross(tangent), 1e-12));
   // a single force at the midpoint would give k l^4/8 instead: the distribution matters
   EXPECT_GT(std::abs(m.y()) - k * std::pow(l, 4) / 8.0, 0.5 * k * std::pow(l, 4) / 8.0);

@@ -14,13 +14,13 @@ namespace {
 TEST(RotorDragTest, GivenLevelVehicle_ThenForceIsMinusDiagDTimesVrel) {
   RotorDrag drag({0.1, 0.2, 0.3}, nullptr);
   BodyKinematics body;
-  body.v_vehicle_W = Eigen::Vector3d(1.0, 1.0, 1.0);
+  body.vehicles.front().v_W = Eigen::Vector3d(1.0, 1.0, 1.0);
   ForceAccumulator acc;
   drag.accumulate(0.0, body, acc);
   ASSERT_EQ(acc.forces.size(), 1u);
-  EXPECT_EQ(acc.forces[0].body, kVehicleBody);
+  EXPECT_EQ(acc.forces[0].body, vehicleBody(0));
   EXPECT_TRUE(acc.forces[0].force_W.isApprox(Eigen::Vector3d(-0.1, -0.2, -0.3), 1e-14));
-  EXPECT_TRUE(acc.aero.drag_vehicle_W.isApprox(Eigen::Vector3d(-0.1, -0.2, -0.3), 1e-14));
+  EXPECT_TRUE(acc.aero.vehicles.front().drag_W.isApprox(Eigen::Vector3d(-0.1, -0.2, -0.3), 1e-14));
 }
 
 TEST(RotorDragTest, GivenYawedVehicle_ThenBodyAxisCoefficientsRotateWithIt) {
@@ -35,7 +35,7 @@ TEST(RotorDragTest, GivenStillVehicleInWind_ThenPushedDownwind) {
   RotorDrag drag({0.1, 0.1, 0.0}, std::make_shared<ConstantWind>(Eigen::Vector3d(3.0, 0.0, 0.0)));
   ForceAccumulator acc;
   drag.accumulate(0.0, BodyKinematics{}, acc);
-  EXPECT_TRUE(acc.aero.drag_vehicle_W.isApprox(Eigen::Vector3d(0.3, 0.0, 0.0), 1e-14));
+  EXPECT_TRUE(acc.aero.vehicles.front().drag_W.isApprox(Eigen::Vector3d(0.3, 0.0, 0.0), 1e-14));
 }
 
 TEST(RotorDragTest, GivenNegativeCoefficient_ThenThrows) {

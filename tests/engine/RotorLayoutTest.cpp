@@ -100,11 +100,11 @@ TEST(RotorLayout, ACounterClockwiseRotorYawsTheBodyClockwise) {
   model.step();
   // THEN the reaction -k f about z gives r_dot = -k f / Izz over the step (the vehicle + rod
   // about z: the massless rod with a point mass on the axis adds no z inertia)
-  const double r_dot = model.kinematics().w_B.z() / 1e-3;
+  const double r_dot = model.kinematics().vehicles.front().w_B.z() / 1e-3;
   EXPECT_NEAR(r_dot, -kK * 1.0 / v.inertia_B_kgm2.z(), 1e-6);
   // and its arm at -135 deg (x = y = -d/sqrt2) rolls it right (-x torque) and pitches it up (+y)
-  EXPECT_LT(model.kinematics().w_B.x(), 0.0);
-  EXPECT_GT(model.kinematics().w_B.y(), 0.0);
+  EXPECT_LT(model.kinematics().vehicles.front().w_B.x(), 0.0);
+  EXPECT_GT(model.kinematics().vehicles.front().w_B.y(), 0.0);
 }
 
 TEST(RotorLayout, ALayoutThatCannotYawIsRejected) {

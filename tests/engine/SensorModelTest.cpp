@@ -161,7 +161,8 @@ TEST(SensorModel, SensorNoiseDoesNotChangeTheInputNoiseSamples) {
   const auto noisy = testing::runOpenLoop(setup, {}, 4);
   ASSERT_EQ(quiet.samples.size(), noisy.samples.size());
   for (size_t i = 0; i < quiet.samples.size(); ++i) {
-    EXPECT_EQ(quiet.samples[i].command.thrust_N, noisy.samples[i].command.thrust_N);
+    EXPECT_EQ(quiet.samples[i].vehicles.front().command.thrust_N,
+              noisy.samples[i].vehicles.front().command.thrust_N);
   }
 }
 
@@ -176,7 +177,8 @@ TEST(SensorModel, TimingJitterDelaysTheCommandByAtMostJTicks) {
   const auto run = testing::runOpenLoop(setup, {}, 1);
   int late = 0;
   for (size_t i = 1; i < run.samples.size(); ++i) {
-    if (run.samples[i].command.thrust_N != run.samples[i - 1].command.thrust_N) {
+    if (run.samples[i].vehicles.front().command.thrust_N !=
+        run.samples[i - 1].vehicles.front().command.thrust_N) {
       const int offset = static_cast<int>(run.samples[i].tick % 4);
       EXPECT_LE(offset, 3);
       if (offset > 0) ++late;

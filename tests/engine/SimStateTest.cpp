@@ -118,7 +118,7 @@ TEST(SimState, WithoutTheControllerSnapshotTheContinuationDiffers) {
   a_rows.stepTo(1500);
   SimState snapshot = a->state();
   const Rows expected = a_rows.stepTo(2500);
-  snapshot.controller = nullptr;  // keep the fresh controller (integrator at zero)
+  snapshot.vehicles[0].controller = nullptr;  // keep the fresh controller (integrator at zero)
   auto b = buildSimulation(sc);
   Recorder b_rows(*b);
   b->setState(snapshot);

@@ -22,10 +22,10 @@ struct RecordedRun {
 
 inline SimulationSetup freeSwingSetup(double alpha0_rad) {
   SimulationSetup s;
-  s.initial.p_W_m = {0, 0, 10};
-  s.initial.pitch_rad = 0.0;
-  s.initial.alpha_rad = alpha0_rad;
-  s.vehicle.rotors.max_thrust_N = 100.0;  // never saturate in open-loop experiments
+  s.vehicles[0].initial.p_W_m = {0, 0, 10};
+  s.vehicles[0].initial.pitch_rad = 0.0;
+  s.vehicles[0].initial.alpha_rad = alpha0_rad;
+  s.vehicles[0].params.rotors.max_thrust_N = 100.0;  // never saturate in open-loop experiments
   return s;
 }
 

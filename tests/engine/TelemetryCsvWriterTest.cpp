@@ -33,8 +33,8 @@ SimSample sampleAt(int k) {
   SimSample s;
   s.tick = k;
   s.t_s = 0.01 * k;
-  s.alpha_rad = 0.1 * std::sin(0.3 * k);
-  s.body.p_vehicle_W = {0.5 * k, -0.25 * k, 5.0};
+  s.vehicles.front().alpha_rad = 0.1 * std::sin(0.3 * k);
+  s.body.vehicles.front().p_W = {0.5 * k, -0.25 * k, 5.0};
   return s;
 }
 

@@ -28,10 +28,10 @@ constexpr double kLogRate_hz = 100.0;
 SimSample rowSample(int k) {
   SimSample s;
   s.t_s = k / kLogRate_hz;
-  s.body.p_vehicle_W = Eigen::Vector3d(1.0 + k, -0.5 * k, 2.0);
-  s.body.v_vehicle_W = Eigen::Vector3d(0.1 * k, 0.0, -0.25);
-  s.alpha_rad = 0.01 * k;
-  s.command.thrust_N = 6.9;
+  s.body.vehicles.front().p_W = Eigen::Vector3d(1.0 + k, -0.5 * k, 2.0);
+  s.body.vehicles.front().v_W = Eigen::Vector3d(0.1 * k, 0.0, -0.25);
+  s.vehicles.front().alpha_rad = 0.01 * k;
+  s.vehicles.front().command.thrust_N = 6.9;
   return s;
 }
 

@@ -31,8 +31,8 @@ TEST(Telemetry, EveryRowHasOneValuePerColumn) {
   Telemetry t;
   SimSample s;
   s.t_s = 0.25;
-  s.alpha_rad = 0.1;
-  s.body.p_vehicle_W = {1, 2, 3};
+  s.vehicles.front().alpha_rad = 0.1;
+  s.body.vehicles.front().p_W = {1, 2, 3};
   t.record(s);
   t.record(s);
   std::istringstream in(t.csv());

@@ -20,12 +20,12 @@ TEST(WindProbeTest, GivenShearedWind_ThenReportsWindAtVehicleAndAtMassSeparately
       std::make_shared<ConstantWind>(Eigen::Vector3d(-2.0, 0.0, 0.0)), shear);
   WindProbe probe(wind);
   BodyKinematics body;
-  body.p_vehicle_W = Eigen::Vector3d(0.0, 0.0, 4.0);
+  body.vehicles.front().p_W = Eigen::Vector3d(0.0, 0.0, 4.0);
   body.p_mass_W = Eigen::Vector3d(0.0, 0.0, 1.0);
   ForceAccumulator acc;
   probe.accumulate(0.0, body, acc);
   EXPECT_TRUE(acc.forces.empty());
-  EXPECT_TRUE(acc.aero.wind_vehicle_W.isApprox(Eigen::Vector3d(-2.0, 0.0, 0.0), 1e-14));
+  EXPECT_TRUE(acc.aero.vehicles.front().wind_W.isApprox(Eigen::Vector3d(-2.0, 0.0, 0.0), 1e-14));
   EXPECT_TRUE(acc.aero.wind_mass_W.isApprox(Eigen::Vector3d(-1.0, 0.0, 0.0), 1e-14));
   EXPECT_THROW(WindProbe(nullptr), std::invalid_argument);
 }

@@ -32,7 +32,7 @@ SceneInfo sawtoothLikeScene() {
 SimSample driftingSample(int k) {  // 45 s at 10 samples per second
   const double t = 0.1 * k;
   SimSample s = test::makeSample(t, {3.0 - 61.0 * t / 45.0, 0.3 * std::sin(t), 5.0}, 0.2);
-  s.body.v_vehicle_W = Eigen::Vector3d(-61.0 / 45.0, 0.0, 0.0);
+  s.body.vehicles.front().v_W = Eigen::Vector3d(-61.0 / 45.0, 0.0, 0.0);
   return s;
 }
 
@@ -47,7 +47,8 @@ TEST(CameraRigTest, FixedCameraKeepsAVehicleThatLeavesTheReferenceInFrame) {
   for (int k = 0; k <= 450; ++k) {
     const SimSample s = driftingSample(k);
     const Camera cam = rig.update(s);
-    ASSERT_TRUE(inFrame(cam, s.body.p_vehicle_W, 2.0)) << "vehicle out of frame at t = " << s.t_s;
+    ASSERT_TRUE(inFrame(cam, s.body.vehicles.front().p_W, 2.0))
+        << "vehicle out of frame at t = " << s.t_s;
     ASSERT_TRUE(inFrame(cam, s.body.p_mass_W, 2.0)) << "mass out of frame at t = " << s.t_s;
     // The start and the whole reference stay in view too.
     ASSERT_TRUE(inFrame(cam, {3.0, 0.0, 5.0}, 0.0)) << s.t_s;
@@ -66,7 +67,7 @@ TEST(CameraRigTest, FixedCameraWithTheFlightExtentKnownFramesItAllAndNeverMoves)
     const SimSample s = driftingSample(k);
     const Camera cam = rig.update(s);
     ASSERT_EQ(cam.view(), first.view()) << "moved at t = " << s.t_s;
-    ASSERT_TRUE(inFrame(cam, s.body.p_vehicle_W, 2.0)) << s.t_s;
+    ASSERT_TRUE(inFrame(cam, s.body.vehicles.front().p_W, 2.0)) << s.t_s;
   }
   // It is not framing needlessly wide: the flight spans at least half the frame's width.
   const auto a = first.project_px({-58.0, 0.0, 5.0}), b = first.project_px({62.0, 0.0, 5.0});

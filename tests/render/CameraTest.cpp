@@ -56,7 +56,7 @@ TEST(CameraRigTest, ChaseSmoothingIsDeterministicAndFollows) {
   }
   EXPECT_EQ(ca.view(), cb.view());
   // After 2 s the vehicle stays near the image centre.
-  const auto px = ca.project_px(test::flightSample(59, 30.0).body.p_vehicle_W);
+  const auto px = ca.project_px(test::flightSample(59, 30.0).body.vehicles.front().p_W);
   ASSERT_TRUE(px);
   EXPECT_NEAR(px->x(), 160.0, 40.0);
   EXPECT_NEAR(px->y(), 90.0, 60.0);

@@ -42,9 +42,9 @@ PayloadParams chainPayload(int n) {
 /// Row k of a chain of n links swinging in a bent shape (every joint off the straight line).
 SimSample chainSample(int k, int n) {
   SimSample s = test::makeSample(0.1 * k, {0.3 * k, -0.1 * k, 4.0}, 0.0);
-  s.body.p_hinge_W = s.body.p_vehicle_W;  // hinge offset 0
+  s.body.vehicles.front().p_attachment_W = s.body.vehicles.front().p_W;  // hinge offset 0
   s.body.links.resize(static_cast<std::size_t>(n));
-  Eigen::Vector3d top = s.body.p_hinge_W;
+  Eigen::Vector3d top = s.body.vehicles.front().p_attachment_W;
   for (int i = 0; i < n; ++i) {
     const double a = 0.1 * k + 0.37 * i + 1.0 / 3.0;  // not round numbers: exact digits matter
     const Eigen::Vector3d end =
@@ -91,13 +91,14 @@ TEST(FlightLogPayloadTest, AChainsLinkPositionsComeBackExactly) {
   int seen = 0;
   log.forEachSample([&](std::int64_t i, const SimSample& s) {
     const SimSample want = chainSample(static_cast<int>(i), kLinks);
-    EXPECT_EQ(s.body.p_hinge_W, want.body.p_hinge_W);
+    EXPECT_EQ(s.body.vehicles.front().p_attachment_W, want.body.vehicles.front().p_attachment_W);
     EXPECT_EQ(s.body.p_mass_W, want.body.p_mass_W);
     EXPECT_EQ(s.body.links.size(), static_cast<std::size_t>(kLinks));
     for (int k = 0; k < kLinks && k < static_cast<int>(s.body.links.size()); ++k) {
       EXPECT_EQ(s.body.links[k].p_end_W, want.body.links[k].p_end_W)
           << "row " << i << " link " << k + 1;
-      const Eigen::Vector3d top = k == 0 ? want.body.p_hinge_W : want.body.links[k - 1].p_end_W;
+      const Eigen::Vector3d top =
+          k == 0 ? want.body.vehicles.front().p_attachment_W : want.body.links[k - 1].p_end_W;
       EXPECT_EQ(s.body.links[k].p_top_W, top);
       EXPECT_NEAR(s.body.links[k].length_m, 0.5, 1e-12);
     }
@@ -124,8 +125,8 @@ TEST(FlightLogPayloadTest, ACablesTensionAndLengthComeBack) {
   appendCsvHeader(csv, columns);
   for (int k = 0; k < 4; ++k) {
     SimSample s = test::makeSample(0.1 * k, {0, 0, 3}, 0.1, k < 2 ? 1.5 : 1.2);
-    s.line_tension_N = k < 2 ? 1.0 / 3.0 + k : 0.0;
-    s.body.links[0].length_m = (s.body.p_mass_W - s.body.p_hinge_W).norm();
+    s.vehicles.front().line_tension_N = k < 2 ? 1.0 / 3.0 + k : 0.0;
+    s.body.links[0].length_m = (s.body.p_mass_W - s.body.vehicles.front().p_attachment_W).norm();
     appendCsvRow(csv, s, columns);
   }
   writeFiles(dir.path,
@@ -136,7 +137,7 @@ TEST(FlightLogPayloadTest, ACablesTensionAndLengthComeBack) {
   EXPECT_DOUBLE_EQ(log.scene().cable_length_m, 1.5);
   std::vector<std::string> hud;
   log.forEachSample([&](std::int64_t i, const SimSample& s) {
-    EXPECT_DOUBLE_EQ(s.line_tension_N, i < 2 ? 1.0 / 3.0 + i : 0.0);
+    EXPECT_DOUBLE_EQ(s.vehicles.front().line_tension_N, i < 2 ? 1.0 / 3.0 + i : 0.0);
     EXPECT_NEAR(s.body.links[0].length_m, i < 2 ? 1.5 : 1.2, 1e-12);
     hud.push_back(Hud::payloadLines(s, log.scene()).back());
     return true;
@@ -227,13 +228,13 @@ TEST(HudPayloadTest, PanelNamesTheKindAndShowsTheCablesTension) {
   scene.payload_kind = PayloadKind::Cable;
   scene.payload_links = 1;
   scene.cable_length_m = 1.5;
-  s.line_tension_N = 1.234;
+  s.vehicles.front().line_tension_N = 1.234;
   lines = Hud::panelLines(s, scene);
   ASSERT_EQ(lines.size(), 9u);
   EXPECT_EQ(lines[7], "cable x1");
   EXPECT_EQ(lines[8], "tension 1.23 N");
   scene.cable_length_m = 1.6;  // the load 10 cm closer than the cable is long
-  s.line_tension_N = 0.0;
+  s.vehicles.front().line_tension_N = 0.0;
   lines = Hud::panelLines(s, scene);
   EXPECT_NE(lines[8].find("slack"), std::string::npos) << lines[8];
   EXPECT_EQ(lines[8].find("N"), std::string::npos) << lines[8];

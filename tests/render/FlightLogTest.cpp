@@ -37,17 +37,18 @@ std::string summaryText(const std::string& status, double simulated_s) {
 SimSample rowSample(int k) {
   SimSample s;
   s.t_s = 0.1 * k;
-  s.body.p_vehicle_W = Eigen::Vector3d(1.0 + k, -0.5 * k, 2.0);
-  s.body.v_vehicle_W = Eigen::Vector3d(10.0, -5.0, 0.0);
-  s.roll_rad = 0.1;
-  s.pitch_rad = -0.2 + 0.01 * k;
-  s.yaw_rad = 0.3;
-  s.alpha_rad = 0.05 * k;
-  s.beta_rad = -0.01 * k;
-  s.body.p_mass_W = s.body.p_vehicle_W + Eigen::Vector3d(0.1, 0.0, -0.28);
-  s.rotor_thrust_N = {1.0, 2.0, 0.0, -0.5};  // a negative force is drawn as a stopped rotor
-  s.reference.p_W = Eigen::Vector3d(0.5 * k, 0.0, 2.0);
-  s.aero.wind_vehicle_W = Eigen::Vector3d(-16.0, 0.0, 0.0);
+  s.body.vehicles.front().p_W = Eigen::Vector3d(1.0 + k, -0.5 * k, 2.0);
+  s.body.vehicles.front().v_W = Eigen::Vector3d(10.0, -5.0, 0.0);
+  s.vehicles.front().roll_rad = 0.1;
+  s.vehicles.front().pitch_rad = -0.2 + 0.01 * k;
+  s.vehicles.front().yaw_rad = 0.3;
+  s.vehicles.front().alpha_rad = 0.05 * k;
+  s.vehicles.front().beta_rad = -0.01 * k;
+  s.body.p_mass_W = s.body.vehicles.front().p_W + Eigen::Vector3d(0.1, 0.0, -0.28);
+  s.vehicles.front().rotor_thrust_N = {1.0, 2.0, 0.0,
+                                       -0.5};  // a negative force is drawn as a stopped rotor
+  s.vehicles.front().reference.p_W = Eigen::Vector3d(0.5 * k, 0.0, 2.0);
+  s.aero.vehicles.front().wind_W = Eigen::Vector3d(-16.0, 0.0, 0.0);
   return s;
 }
 
@@ -80,30 +81,33 @@ TEST(FlightLogTest, RowsBecomeTheSamplesThatWereLogged) {
   log.forEachSample([&](std::int64_t i, const SimSample& s) {
     const SimSample want = rowSample(static_cast<int>(i));
     EXPECT_DOUBLE_EQ(s.t_s, want.t_s);
-    EXPECT_EQ(s.body.p_vehicle_W, want.body.p_vehicle_W);
+    EXPECT_EQ(s.body.vehicles.front().p_W, want.body.vehicles.front().p_W);
     EXPECT_EQ(s.body.p_mass_W, want.body.p_mass_W);
     // ZYX: R = Rz(yaw) Ry(pitch) Rx(roll), written out.
-    const double cr = std::cos(want.roll_rad), sr = std::sin(want.roll_rad);
-    const double cp = std::cos(want.pitch_rad), sp = std::sin(want.pitch_rad);
-    const double cy = std::cos(want.yaw_rad), sy = std::sin(want.yaw_rad);
+    const double cr = std::cos(want.vehicles.front().roll_rad),
+                 sr = std::sin(want.vehicles.front().roll_rad);
+    const double cp = std::cos(want.vehicles.front().pitch_rad),
+                 sp = std::sin(want.vehicles.front().pitch_rad);
+    const double cy = std::cos(want.vehicles.front().yaw_rad),
+                 sy = std::sin(want.vehicles.front().yaw_rad);
     Eigen::Matrix3d R;
     R << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,  //
         sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,   //
         -sp, cp * sr, cp * cr;
-    EXPECT_LT((s.q_WB.toRotationMatrix() - R).norm(), 1e-12);
+    EXPECT_LT((s.vehicles.front().q_WB.toRotationMatrix() - R).norm(), 1e-12);
     // The hinge sits hinge_offset below the CoM along body -z.
-    const Eigen::Vector3d hinge = want.body.p_vehicle_W - kHingeOffset_m * R.col(2);
-    EXPECT_LT((s.body.p_hinge_W - hinge).norm(), 1e-12);
+    const Eigen::Vector3d hinge = want.body.vehicles.front().p_W - kHingeOffset_m * R.col(2);
+    EXPECT_LT((s.body.vehicles.front().p_attachment_W - hinge).norm(), 1e-12);
     // Rotor speed = spin * sqrt(f / k); a negative force is a stopped rotor.
-    EXPECT_NEAR(s.rotor_speed_rad_s[0], -std::sqrt(1.0 / kKf), 1e-9);
-    EXPECT_NEAR(s.rotor_speed_rad_s[1], -std::sqrt(2.0 / kKf), 1e-9);
-    EXPECT_EQ(s.rotor_speed_rad_s[2], 0.0);
-    EXPECT_EQ(s.rotor_speed_rad_s[3], 0.0);
-    EXPECT_EQ(s.aero.wind_vehicle_W, want.aero.wind_vehicle_W);
-    EXPECT_EQ(s.reference.p_W, want.reference.p_W);
-    EXPECT_DOUBLE_EQ(s.reference.yaw_rad, 0.25);
-    EXPECT_DOUBLE_EQ(s.alpha_rad, want.alpha_rad);
-    EXPECT_DOUBLE_EQ(s.beta_rad, want.beta_rad);
+    EXPECT_NEAR(s.vehicles.front().rotor_speed_rad_s[0], -std::sqrt(1.0 / kKf), 1e-9);
+    EXPECT_NEAR(s.vehicles.front().rotor_speed_rad_s[1], -std::sqrt(2.0 / kKf), 1e-9);
+    EXPECT_EQ(s.vehicles.front().rotor_speed_rad_s[2], 0.0);
+    EXPECT_EQ(s.vehicles.front().rotor_speed_rad_s[3], 0.0);
+    EXPECT_EQ(s.aero.vehicles.front().wind_W, want.aero.vehicles.front().wind_W);
+    EXPECT_EQ(s.vehicles.front().reference.p_W, want.vehicles.front().reference.p_W);
+    EXPECT_DOUBLE_EQ(s.vehicles.front().reference.yaw_rad, 0.25);
+    EXPECT_DOUBLE_EQ(s.vehicles.front().alpha_rad, want.vehicles.front().alpha_rad);
+    EXPECT_DOUBLE_EQ(s.vehicles.front().beta_rad, want.vehicles.front().beta_rad);
     ++seen;
     return true;
   });
@@ -185,8 +189,8 @@ TEST(FlightLogTest, NonFiniteNumbersOfADivergedRunAreReadAndLeftOut) {
   std::string csv;
   appendCsvHeader(csv);
   SimSample s = rowSample(1);
-  s.body.p_vehicle_W.x() = NAN;
-  s.body.v_vehicle_W.x() = INFINITY;
+  s.body.vehicles.front().p_W.x() = NAN;
+  s.body.vehicles.front().v_W.x() = INFINITY;
   appendCsvRow(csv, rowSample(0));
   appendCsvRow(csv, s);
   std::ofstream(dir.path / "telemetry.csv", std::ios::binary) << csv;
@@ -209,7 +213,7 @@ TEST(FlightLogTest, NonFiniteNumbersOfADivergedRunAreReadAndLeftOut) {
   EXPECT_DOUBLE_EQ(log.nonFiniteFrom_s(), 0.1);
   int seen = 0;
   log.forEachSample([&](std::int64_t, const SimSample& sample) {
-    EXPECT_TRUE(sample.body.p_vehicle_W.allFinite());
+    EXPECT_TRUE(sample.body.vehicles.front().p_W.allFinite());
     return ++seen > 0;
   });
   EXPECT_EQ(seen, 1);

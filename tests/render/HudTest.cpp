@@ -22,7 +22,7 @@ TEST(FontAtlasTest, RasterisesAsciiAndGreekWithFreeType) {
 
 TEST(HudTest, PanelShowsAlphaAndBetaInDegreesWindAndController) {
   SimSample s = test::makeSample(12.345, {0, 0, 2.5}, 0.1);
-  s.beta_rad = -0.2;  // -11.459...°
+  s.vehicles.front().beta_rad = -0.2;  // -11.459...°
   const auto lines = Hud::panelLines(s, test::makeScene());
   ASSERT_EQ(lines.size(), 7u);
   EXPECT_NE(lines[0].find("12.35 s"), std::string::npos);
@@ -34,8 +34,8 @@ TEST(HudTest, PanelShowsAlphaAndBetaInDegreesWindAndController) {
   EXPECT_NE(lines[5].find("3.2 m/s"), std::string::npos) << lines[5];  // |(-3, 1, 0)| = 3.16
   EXPECT_NE(lines[6].find("smc"), std::string::npos) << lines[6];      // the scene's controller
   // A negative zero (or -0.00001) is shown as +0.0, not as a flickering -0.0.
-  s.alpha_rad = -0.0;
-  s.beta_rad = -1e-5;
+  s.vehicles.front().alpha_rad = -0.0;
+  s.vehicles.front().beta_rad = -1e-5;
   const auto zero = Hud::panelLines(s, test::makeScene());
   EXPECT_NE(zero[3].find("+0.0°"), std::string::npos) << zero[3];
   EXPECT_NE(zero[4].find("+0.0°"), std::string::npos) << zero[4];

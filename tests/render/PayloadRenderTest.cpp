@@ -68,14 +68,14 @@ Image renderOnce(const SceneInfo& scene, const SimSample& s, const Camera& cam) 
 /// attachment to the load (x = 0) is 0.45 m from the bow.
 SimSample bowedChain() {
   SimSample s = test::makeSample(0.0, {0.0, 0.0, 2.05}, 0.0);
-  s.q_WB = Eigen::Quaterniond::Identity();
-  s.body.R_WB.setIdentity();
-  s.aero.wind_vehicle_W.setZero();
-  s.body.p_hinge_W = {0.0, 0.0, 2.0};
+  s.vehicles.front().q_WB = Eigen::Quaterniond::Identity();
+  s.body.vehicles.front().R_WB.setIdentity();
+  s.aero.vehicles.front().wind_W.setZero();
+  s.body.vehicles.front().p_attachment_W = {0.0, 0.0, 2.0};
   const std::vector<Eigen::Vector3d> ends = {
       {0.35, 0.0, 1.75}, {0.45, 0.0, 1.4}, {0.35, 0.0, 1.05}, {0.0, 0.0, 0.8}};
   s.body.links.resize(ends.size());
-  Eigen::Vector3d top = s.body.p_hinge_W;
+  Eigen::Vector3d top = s.body.vehicles.front().p_attachment_W;
   for (std::size_t i = 0; i < ends.size(); ++i) {
     s.body.links[i].p_top_W = top;
     s.body.links[i].p_end_W = ends[i];
@@ -96,11 +96,12 @@ TEST(PayloadRenderTest, ChainIsDrawnAlongItsJointsNotAlongTheStraightRod) {
                                          Eigen::Vector3d::UnitZ(), 60.0, kW, kH);
   const Image img = renderOnce(scene, s, cam);
 
-  std::vector<Eigen::Vector3d> joints = {s.body.p_hinge_W};
+  std::vector<Eigen::Vector3d> joints = {s.body.vehicles.front().p_attachment_W};
   for (const LinkKinematics& l : s.body.links) joints.push_back(l.p_end_W);
   const std::vector<Eigen::Vector2d> line = project(cam, joints);
   ASSERT_EQ(line.size(), joints.size());
-  const std::vector<Eigen::Vector2d> rod = project(cam, {s.body.p_hinge_W, s.body.p_mass_W});
+  const std::vector<Eigen::Vector2d> rod =
+      project(cam, {s.body.vehicles.front().p_attachment_W, s.body.p_mass_W});
 
   int on_line = 0, off_line = 0, near_rod = 0;
   for (int y = 0; y < kH; ++y) {
@@ -141,7 +142,8 @@ TEST(PayloadRenderTest, TheRodIsStillTheStraightSegment) {
   SceneInfo scene = test::makeScene();
   scene.mass_radius_m = 0.03;
   const Image img = renderOnce(scene, s, cam);
-  const std::vector<Eigen::Vector2d> rod = project(cam, {s.body.p_hinge_W, s.body.p_mass_W});
+  const std::vector<Eigen::Vector2d> rod =
+      project(cam, {s.body.vehicles.front().p_attachment_W, s.body.p_mass_W});
   int on_rod = 0, off_rod = 0;
   for (int y = 0; y < kH; ++y) {
     for (int x = 0; x < kW; ++x) {
@@ -180,10 +182,10 @@ TEST(PayloadRenderTest, ContactRingsLieOnTheGroundAtItsHeightWhileABodyTouchesIt
   scene.ground_enabled = true;
   scene.ground_height_m = 0.5;
   SimSample s = test::makeSample(0.0, {0.0, 0.0, 0.55}, 0.0);
-  s.q_WB = Eigen::Quaterniond::Identity();
-  s.body.R_WB.setIdentity();
-  s.aero.wind_vehicle_W.setZero();
-  s.body.p_hinge_W = {0.0, 0.0, 0.55};
+  s.vehicles.front().q_WB = Eigen::Quaterniond::Identity();
+  s.body.vehicles.front().R_WB.setIdentity();
+  s.aero.vehicles.front().wind_W.setZero();
+  s.body.vehicles.front().p_attachment_W = {0.0, 0.0, 0.55};
   s.body.p_mass_W = {0.9, 0.0, 0.52};
   const Camera cam = Camera::perspective({0.45, -2.2, 1.9}, {0.45, 0.0, 0.5},
                                          Eigen::Vector3d::UnitZ(), 60.0, kW, kH);

@@ -91,7 +91,7 @@ TEST(PayloadShapeTest, CableIsSlackOnlyWhenShorterThanItsLengthByMoreThanAMillim
 
 TEST(PayloadShapeTest, ChainPolylineRunsThroughEveryJointToTheLoad) {
   SimSample s = test::makeSample(0.0, {0, 0, 2}, 0.0);
-  s.body.p_hinge_W = {0, 0, 1.95};
+  s.body.vehicles.front().p_attachment_W = {0, 0, 1.95};
   s.body.links.resize(3);
   s.body.links[0].p_end_W = {0.2, 0, 1.7};
   s.body.links[1].p_end_W = {0.1, 0.1, 1.4};
@@ -102,7 +102,7 @@ TEST(PayloadShapeTest, ChainPolylineRunsThroughEveryJointToTheLoad) {
   scene.payload_links = 3;
   const auto pts = payloadPolyline(s, scene);
   ASSERT_EQ(pts.size(), 4u);
-  EXPECT_EQ(pts[0], s.body.p_hinge_W);
+  EXPECT_EQ(pts[0], s.body.vehicles.front().p_attachment_W);
   EXPECT_EQ(pts[1], s.body.links[0].p_end_W);
   EXPECT_EQ(pts[2], s.body.links[1].p_end_W);
   EXPECT_EQ(pts[3], s.body.p_mass_W);
@@ -123,7 +123,7 @@ TEST(PayloadShapeTest, BodiesTouchTheGroundWithinTheirContactRadiusPlusAMillimet
   scene.ground_enabled = true;
   EXPECT_TRUE(groundTouch(s, scene).vehicle);
   EXPECT_TRUE(groundTouch(s, scene).load);
-  s.body.p_vehicle_W.z() = 1.0515;
+  s.body.vehicles.front().p_W.z() = 1.0515;
   s.body.p_mass_W.z() = 1.0215;
   EXPECT_FALSE(groundTouch(s, scene).vehicle);
   EXPECT_FALSE(groundTouch(s, scene).load);

@@ -36,19 +36,19 @@ inline SimSample makeSample(double t_s, const Eigen::Vector3d& p_W, double alpha
                             double rod_length_m = 0.2) {
   SimSample s;
   s.t_s = t_s;
-  s.body.p_vehicle_W = p_W;
-  s.body.v_vehicle_W = Eigen::Vector3d(0.8, 0.0, 0.0);
-  s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()));
-  s.body.R_WB = s.q_WB.toRotationMatrix();
-  s.body.p_hinge_W = p_W;
+  s.body.vehicles.front().p_W = p_W;
+  s.body.vehicles.front().v_W = Eigen::Vector3d(0.8, 0.0, 0.0);
+  s.vehicles.front().q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()));
+  s.body.vehicles.front().R_WB = s.vehicles.front().q_WB.toRotationMatrix();
+  s.body.vehicles.front().p_attachment_W = p_W;
   s.body.links[0].dir_W = Eigen::Vector3d(std::sin(alpha_rad), 0.0, -std::cos(alpha_rad));
   s.body.p_mass_W = p_W + rod_length_m * s.body.links[0].dir_W;
   s.body.links[0].p_mid_W = p_W + 0.5 * rod_length_m * s.body.links[0].dir_W;
   s.body.links[0].length_m = rod_length_m;
-  s.alpha_rad = alpha_rad;
-  s.rotor_speed_rad_s = {900.0, 900.0, -900.0, -900.0};
-  s.aero.wind_vehicle_W = Eigen::Vector3d(-3.0, 1.0, 0.0);
-  s.reference.p_W = Eigen::Vector3d(0.0, 0.0, 2.0);
+  s.vehicles.front().alpha_rad = alpha_rad;
+  s.vehicles.front().rotor_speed_rad_s = {900.0, 900.0, -900.0, -900.0};
+  s.aero.vehicles.front().wind_W = Eigen::Vector3d(-3.0, 1.0, 0.0);
+  s.vehicles.front().reference.p_W = Eigen::Vector3d(0.0, 0.0, 2.0);
   return s;
 }
 
@@ -57,7 +57,8 @@ inline SimSample flightSample(int k, double fps) {
   const double t = k / fps;
   SimSample s = makeSample(t, Eigen::Vector3d(3.0 - t, 0.0, 2.0 + 0.1 * std::sin(t)),
                            0.3 * std::sin(4.0 * t));
-  s.body.v_vehicle_W = Eigen::Vector3d(-1.0, 0.0, 0.1 * std::cos(t));  // d/dt of the position
+  s.body.vehicles.front().v_W =
+      Eigen::Vector3d(-1.0, 0.0, 0.1 * std::cos(t));  // d/dt of the position
   return s;
 }
 

@@ -10,7 +10,7 @@ namespace {
 
 SimSample windSample(const Eigen::Vector3d& wind_W) {
   SimSample s = test::makeSample(1.0, {0.0, 0.0, 2.0}, 0.1);
-  s.aero.wind_vehicle_W = wind_W;
+  s.aero.vehicles.front().wind_W = wind_W;
   return s;
 }
 
@@ -59,8 +59,8 @@ TEST(ScenePartsTest, SaturatedWindArrowStaysInTheChaseCamerasFrame) {
 
 TEST(ScenePartsTest, GhostSitsAtTheReferenceWithItsYawAndIsTranslucent) {
   SimSample s = test::makeSample(1.0, {0.0, 0.0, 2.0}, 0.1);
-  s.reference.p_W = Eigen::Vector3d(4.0, -1.0, 3.0);
-  s.reference.yaw_rad = 0.5;
+  s.vehicles.front().reference.p_W = Eigen::Vector3d(4.0, -1.0, 3.0);
+  s.vehicles.front().reference.yaw_rad = 0.5;
   SceneParts parts;
   addGhost(parts, s, test::makeScene());
   ASSERT_FALSE(parts.ghost_boxes.empty());
@@ -72,7 +72,8 @@ TEST(ScenePartsTest, GhostSitsAtTheReferenceWithItsYawAndIsTranslucent) {
     EXPECT_LT(m.rgba.w(), 0.5f);
   }
   mean /= 4.0;
-  EXPECT_NEAR((mean - (s.reference.p_W + Eigen::Vector3d(0, 0, 0.03))).norm(), 0.0, 1e-5);
+  EXPECT_NEAR((mean - (s.vehicles.front().reference.p_W + Eigen::Vector3d(0, 0, 0.03))).norm(), 0.0,
+              1e-5);
   // Rotor 4 sits on body +x, turned by the yaw: at reference + d (cos 0.5, sin 0.5, 0).
   const Eigen::Vector3d r4 = parts.ghost_cylinders[3].model_W.block<3, 1>(0, 3).cast<double>();
   EXPECT_NEAR(r4.x() - 4.0, 0.16 * std::cos(0.5), 1e-5);

@@ -144,7 +144,7 @@ TEST(SceneRendererAaTest, FxaaTouchesOnlyTheVehicleRegion) {
   };
   const Image plain = renderWith(Antialias::None);
   const Image fxaa = renderWith(Antialias::Fxaa);
-  const auto centre = cam.project_px(frame.sample.body.p_vehicle_W);
+  const auto centre = cam.project_px(frame.sample.body.vehicles.front().p_W);
   ASSERT_TRUE(centre);
   const double reach_px = 0.6 * h;  // the vehicle spans well under this at 1.5 m
   int near_changed = 0, far_changed = 0, far_total = 0;

@@ -24,7 +24,7 @@ DecayEstimate initialSwingDecay(const std::vector<std::string>& overrides) {
   for (const SimSample& s : out.telemetry.samples()) {
     if (!t_s.empty() && !(s.t_s > t_s.back())) continue;
     t_s.push_back(s.t_s);
-    alpha.push_back(s.alpha_rad);
+    alpha.push_back(s.vehicles.front().alpha_rad);
   }
   return DecayFit::fit(t_s, alpha);
 }

@@ -196,7 +196,7 @@ TEST(DragStudy, OnTheSweepEngineItFitsTheSameNumbersAsFromTheRunInMemory) {
   for (const SimSample& s : direct.telemetry.samples()) {
     if (!t.empty() && !(s.t_s > t.back())) continue;
     t.push_back(s.t_s);
-    a.push_back(s.alpha_rad);
+    a.push_back(s.vehicles.front().alpha_rad);
   }
   // THEN the initial-swing fit over the study's window is the same to the last bit
   DecayFitOptions fit;

@@ -33,7 +33,7 @@ inline VehicleParams heldVehicle() {
 inline void holdVehicle(VehicleModel& model, double carried_kg, double g) {
   const BodyKinematics& k = model.kinematics();
   model.applyPointForces(
-      {PointForce{kVehicleBody, k.p_vehicle_W, Eigen::Vector3d(0, 0, carried_kg * g)}});
+      {PointForce{vehicleBody(0), k.vehicles.front().p_W, Eigen::Vector3d(0, 0, carried_kg * g)}});
 }
 
 /// Writes a planar (world x-z) chain configuration into the joints of a chain model whose vehicle

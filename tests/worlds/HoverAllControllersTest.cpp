@@ -39,8 +39,8 @@ TEST_P(HoverAllControllers, GivenPaperStartWhenHovering30sThenSettlesAtSetpoint)
   const std::string controller = GetParam();
   Scenario sc = ScenarioLoader::loadFile(ScenarioLoader::resolve("hover"), {"duration_s=30"});
   sc.controller = ControllerChoice{controller, "", {}};
-  ASSERT_EQ(sc.setup.initial.p_W_m, Eigen::Vector3d(3, 0, 0));
-  ASSERT_EQ(sc.setup.initial.alpha_rad, 0.1);
+  ASSERT_EQ(sc.setup.vehicles[0].initial.p_W_m, Eigen::Vector3d(3, 0, 0));
+  ASSERT_EQ(sc.setup.vehicles[0].initial.alpha_rad, 0.1);
   // WHEN the full simulation runs for 30 s
   const RunOutput out = runScenario(sc);
   // THEN it completes, sits at (2, 0, 5) at rest and the swing is within the tolerance
@@ -49,13 +49,13 @@ TEST_P(HoverAllControllers, GivenPaperStartWhenHovering30sThenSettlesAtSetpoint)
   ASSERT_FALSE(s.empty());
   const Tolerance tol = toleranceFor(controller);
   const SimSample& last = s.back();
-  EXPECT_LT((last.body.p_vehicle_W - Eigen::Vector3d(2, 0, 5)).norm(), tol.position_m);
-  EXPECT_LT(last.body.v_vehicle_W.norm(), tol.speed_m_s);
+  EXPECT_LT((last.body.vehicles.front().p_W - Eigen::Vector3d(2, 0, 5)).norm(), tol.position_m);
+  EXPECT_LT(last.body.vehicles.front().v_W.norm(), tol.speed_m_s);
   double pitch = 0, alpha = 0;
   for (const SimSample& x : s) {
     if (x.t_s < last.t_s - 2.0) continue;
-    pitch = std::max(pitch, std::abs(x.pitch_rad));
-    alpha = std::max(alpha, std::abs(x.alpha_rad));
+    pitch = std::max(pitch, std::abs(x.vehicles.front().pitch_rad));
+    alpha = std::max(alpha, std::abs(x.vehicles.front().alpha_rad));
   }
   EXPECT_LT(pitch, tol.pitch_rad);
   EXPECT_LT(alpha, tol.alpha_rad);

@@ -21,9 +21,9 @@ using testing::contains;
 
 TEST(RotorLayoutSection, PlusIsTheDefaultAndXIsTheTurnedLayout) {
   const Scenario plus = ScenarioLoader::loadString("name: t\n", "test.yaml");
-  EXPECT_TRUE(Mixer(plus.setup.vehicle.rotors).isPlusLayout());
+  EXPECT_TRUE(Mixer(plus.setup.vehicles[0].params.rotors).isPlusLayout());
   const Scenario x = ScenarioLoader::loadString("vehicle: {rotors: {layout: x}}\n", "test.yaml");
-  const auto g = rotorGeometry(x.setup.vehicle.rotors);
+  const auto g = rotorGeometry(x.setup.vehicles[0].params.rotors);
   const double a = 0.16 / std::sqrt(2.0);
   EXPECT_LT((g[0].position_B_m - Eigen::Vector3d(-a, a, 0)).norm(), 1e-15);  // rear left
   EXPECT_LT((g[3].position_B_m - Eigen::Vector3d(a, a, 0)).norm(), 1e-15);   // front left
@@ -39,7 +39,7 @@ TEST(RotorLayoutSection, AnExplicitArmListGivesAnglesSpinsLengthsAndAxes) {
       "      - {angle_rad: 3.141592653589793, spin: ccw}\n"
       "      - {angle_deg: 0, spin: ccw, thrust_axis: [0, 0, 2]}\n",
       "test.yaml");
-  const auto g = rotorGeometry(sc.setup.vehicle.rotors);
+  const auto g = rotorGeometry(sc.setup.vehicles[0].params.rotors);
   EXPECT_EQ(g[0].position_B_m, Eigen::Vector3d(0, 0.16, 0));
   EXPECT_EQ(g[1].position_B_m, Eigen::Vector3d(0, -0.2, 0));
   EXPECT_EQ(g[2].position_B_m, Eigen::Vector3d(-0.16, 0, 0));
@@ -158,20 +158,21 @@ TEST(GroundSection, BadValuesAndAStartBelowTheGroundArePositionedErrors) {
 TEST(XFrameHover, ReachesTheSetpointOnTheXFrame) {
   // GIVEN Fig. 2's hover on the x frame, WHEN it runs 20 s
   const Scenario sc = ScenarioLoader::loadFile(ScenarioLoader::resolve("x-frame-hover"));
-  ASSERT_FALSE(Mixer(sc.setup.vehicle.rotors).isPlusLayout());
+  ASSERT_FALSE(Mixer(sc.setup.vehicles[0].params.rotors).isPlusLayout());
   const RunOutput out = runScenario(sc);
   ASSERT_EQ(out.result.status, RunStatus::Completed) << out.result.message;
   // THEN it holds (2, 0, 5) within 1 cm, level and with the swing gone (1 mrad)
   const SimSample& end = out.telemetry.samples().back();
-  EXPECT_LT((end.body.p_vehicle_W - Eigen::Vector3d(2, 0, 5)).norm(), 0.01);
-  EXPECT_LT(std::abs(end.pitch_rad), 1e-3);
-  EXPECT_LT(std::abs(end.alpha_rad), 1e-3);
+  EXPECT_LT((end.body.vehicles.front().p_W - Eigen::Vector3d(2, 0, 5)).norm(), 0.01);
+  EXPECT_LT(std::abs(end.vehicles.front().pitch_rad), 1e-3);
+  EXPECT_LT(std::abs(end.vehicles.front().alpha_rad), 1e-3);
   // and its rotors share the pitch work: during the first pitch-up all four forces differ
   // pairwise from the "+" pattern (f1 = f2 when only pitching on a "+" frame)
   bool diagonal_split = false;
   for (const SimSample& s : out.telemetry.samples()) {
     if (s.t_s > 1.0) break;
-    if (std::abs(s.rotor_thrust_N[0] - s.rotor_thrust_N[1]) > 0.1) diagonal_split = true;
+    if (std::abs(s.vehicles.front().rotor_thrust_N[0] - s.vehicles.front().rotor_thrust_N[1]) > 0.1)
+      diagonal_split = true;
   }
   EXPECT_TRUE(diagonal_split);
 }

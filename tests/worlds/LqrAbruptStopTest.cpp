@@ -33,12 +33,14 @@ TEST_P(LqrAbruptStop, GivenSawtoothStopWhenRunThenVehicleRecoversAndSwingSettles
   ASSERT_FALSE(s.empty());
   const SimSample& last = s.back();
   EXPECT_LT(out.metrics.final_tracking_error_m, 1.0);
-  EXPECT_LT((last.body.p_vehicle_W - last.reference.p_W).norm(), 1.0);
-  EXPECT_LT(std::abs(last.alpha_rad), 0.1);
+  EXPECT_LT((last.body.vehicles.front().p_W - last.vehicles.front().reference.p_W).norm(), 1.0);
+  EXPECT_LT(std::abs(last.vehicles.front().alpha_rad), 0.1);
   double alpha_tail = 0.0, tilt_after_stop = 0.0;
   for (const SimSample& x : s) {
-    if (x.t_s >= last.t_s - 2.0) alpha_tail = std::max(alpha_tail, std::abs(x.alpha_rad));
-    if (x.t_s >= 15.0) tilt_after_stop = std::max(tilt_after_stop, std::abs(x.pitch_rad));
+    if (x.t_s >= last.t_s - 2.0)
+      alpha_tail = std::max(alpha_tail, std::abs(x.vehicles.front().alpha_rad));
+    if (x.t_s >= 15.0)
+      tilt_after_stop = std::max(tilt_after_stop, std::abs(x.vehicles.front().pitch_rad));
   }
   EXPECT_LT(alpha_tail, 0.1);
   // AND the tilt stays near the configured limit (default 0.5 rad): the vehicle never tumbles
@@ -52,7 +54,8 @@ TEST_P(LqrAbruptStop, GivenSawtoothStopWhenRunThenVehicleRecoversAndSwingSettles
   const StopResponse& stop = out.metrics.stops.front();
   double hinge_peak = 0.0;
   for (const SimSample& x : s) {
-    if (x.t_s >= stop.stop_time_s) hinge_peak = std::max(hinge_peak, std::abs(x.hinge_alpha_rad));
+    if (x.t_s >= stop.stop_time_s)
+      hinge_peak = std::max(hinge_peak, std::abs(x.vehicles.front().hinge_alpha_rad));
   }
   std::printf(
       "%s: |hinge| peak %.4f rad (stop %.4f), |alpha| peak %.4f rad at %.2f s, after "

@@ -17,7 +17,8 @@ std::string world(const std::string& name) {
 double envelope(const std::vector<SimSample>& s, double from_s, double to_s) {
   double peak = 0;
   for (const SimSample& x : s) {
-    if (x.t_s >= from_s && x.t_s <= to_s) peak = std::max(peak, std::abs(x.alpha_rad));
+    if (x.t_s >= from_s && x.t_s <= to_s)
+      peak = std::max(peak, std::abs(x.vehicles.front().alpha_rad));
   }
   return peak;
 }
@@ -32,9 +33,10 @@ TEST(PaperScenario, HoverConvergesToTheSetpointWithinOneCentimetreBy20s) {
   for (const SimSample& s : out.telemetry.samples()) {
     if (s.t_s < 20.0) continue;
     ++checked;
-    EXPECT_LT((s.body.p_vehicle_W - Eigen::Vector3d(2, 0, 5)).norm(), 0.01) << "t " << s.t_s;
-    EXPECT_LT(std::abs(s.pitch_rad), 1e-3) << "t " << s.t_s;
-    EXPECT_LT(std::abs(s.alpha_rad), 1e-3) << "t " << s.t_s;
+    EXPECT_LT((s.body.vehicles.front().p_W - Eigen::Vector3d(2, 0, 5)).norm(), 0.01)
+        << "t " << s.t_s;
+    EXPECT_LT(std::abs(s.vehicles.front().pitch_rad), 1e-3) << "t " << s.t_s;
+    EXPECT_LT(std::abs(s.vehicles.front().alpha_rad), 1e-3) << "t " << s.t_s;
   }
   EXPECT_GT(checked, 400);
 }
@@ -49,10 +51,10 @@ TEST(PaperScenario, LateralAndYawLoopsBringThe3dVehicleBackToStraightFlight) {
   // THEN after 25 s y is back within 1 cm, roll and yaw within 1 mrad (the paper flies x-z only;
   // the lateral sliding-mode law and the yaw PD keep the 3-D vehicle in that plane)
   const SimSample& end = out.telemetry.samples().back();
-  EXPECT_LT(std::abs(end.body.p_vehicle_W.y()), 0.01);
-  EXPECT_LT(std::abs(end.roll_rad), 1e-3);
-  EXPECT_LT(std::abs(end.yaw_rad), 1e-3);
-  EXPECT_LT((end.body.p_vehicle_W - Eigen::Vector3d(2, 0, 5)).norm(), 0.01);
+  EXPECT_LT(std::abs(end.body.vehicles.front().p_W.y()), 0.01);
+  EXPECT_LT(std::abs(end.vehicles.front().roll_rad), 1e-3);
+  EXPECT_LT(std::abs(end.vehicles.front().yaw_rad), 1e-3);
+  EXPECT_LT((end.body.vehicles.front().p_W - Eigen::Vector3d(2, 0, 5)).norm(), 0.01);
 }
 
 Scenario swingInHover(double k_alpha) {

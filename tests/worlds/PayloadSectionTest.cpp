@@ -75,7 +75,7 @@ TEST(PayloadSection, ACableReadsItsLengthElasticityAndSlackStart) {
   EXPECT_DOUBLE_EQ(p.cable.length_m, 1.5);
   EXPECT_DOUBLE_EQ(p.cable.stiffness_EA_N, 500.0);
   EXPECT_DOUBLE_EQ(p.cable.damping_ratio, 0.1);
-  EXPECT_DOUBLE_EQ(s.setup.initial.load_distance_m, 1.2);
+  EXPECT_DOUBLE_EQ(s.setup.vehicles[0].initial.load_distance_m, 1.2);
   const auto columns = telemetryColumns(p);
   ASSERT_EQ(columns.size(), 49u);
   EXPECT_EQ(columns[47].name, "tension");
@@ -158,7 +158,7 @@ TEST(PayloadSection, AChainOrCableMayStartDeflectedInBothPlanes) {
   auto sim = buildSimulation(s);
   const Observation o = sim->trueObservation();
   EXPECT_NEAR(o.beta_rad, 0.1, 1e-12);
-  EXPECT_NEAR(o.alpha_rad, s.setup.initial.alpha_rad, 1e-12);
+  EXPECT_NEAR(o.alpha_rad, s.setup.vehicles[0].initial.alpha_rad, 1e-12);
   // Both links start along the same direction, the load at the chain's length.
   ASSERT_EQ(o.payload.link_dir_W.size(), 2u);
   EXPECT_LT((o.payload.link_dir_W[0] - o.payload.link_dir_W[1]).norm(), 1e-12);
@@ -202,8 +202,9 @@ TEST(PayloadSection, TheLiftOffSnatchesTheLoadOnceAndHangsItAtItsWeight) {
   const double weight_N = s.setup.payload.mass_kg * s.setup.sim.gravity_m_s2;
   EXPECT_GT(out.result.max_line_tension_N, 10 * weight_N);
   const SimSample& last = out.telemetry.samples().back();
-  EXPECT_NEAR(last.line_tension_N, weight_N, 0.01 * weight_N);
-  for (const SimSample& sample : out.telemetry.samples()) EXPECT_GE(sample.line_tension_N, 0.0);
+  EXPECT_NEAR(last.vehicles.front().line_tension_N, weight_N, 0.01 * weight_N);
+  for (const SimSample& sample : out.telemetry.samples())
+    EXPECT_GE(sample.vehicles.front().line_tension_N, 0.0);
 }
 
 // README (Validation, "The rod worlds are pinned"): the long rope's abrupt stop with and without
@@ -224,7 +225,7 @@ RopeSwing ropeSwing(const std::string& world) {
   EXPECT_EQ(out.metrics.stops.size(), 1u) << world;
   if (!out.metrics.stops.empty()) swing.peak_at_stop_rad = out.metrics.stops.front().peak_alpha_rad;
   for (const SimSample& x : out.telemetry.samples()) {
-    const double a = std::abs(x.alpha_rad);
+    const double a = std::abs(x.vehicles.front().alpha_rad);
     if (x.t_s >= 20.0 && x.t_s < 30.0) swing.max_20_30_rad = std::max(swing.max_20_30_rad, a);
     if (x.t_s >= 30.0) swing.max_30_40_rad = std::max(swing.max_30_40_rad, a);
   }

@@ -86,7 +86,7 @@ TEST(RunReport, ADragLimitCycleWarnsOfSaturationAndChatter) {
   ASSERT_EQ(out.result.status, RunStatus::Completed);
   // THEN the saturated time, counted here from the logged rotor forces, is what is warned about
   const auto& samples = out.telemetry.samples();
-  const double f_max = sc.setup.vehicle.rotors.max_thrust_N;
+  const double f_max = sc.setup.vehicles[0].params.rotors.max_thrust_N;
   double saturated_s = 0.0;
   std::vector<int> rehits(4, 0);
   std::vector<bool> at(4, false), left(4, false);
@@ -94,7 +94,7 @@ TEST(RunReport, ADragLimitCycleWarnsOfSaturationAndChatter) {
   for (std::size_t k = 0; k < samples.size(); ++k) {
     bool any = false;
     for (int i = 0; i < 4; ++i) {
-      const double f = samples[k].rotor_command_N[i];
+      const double f = samples[k].vehicles.front().rotor_command_N[i];
       const bool bound = f <= 1e-9 || f >= f_max * (1 - 1e-9);
       const double t = samples[k].t_s;
       if (bound && !at[i] && left[i] && t - left_t[i] <= 0.5) ++rehits[i];

@@ -24,13 +24,13 @@ using testing::errorOf;
 
 TEST(ScenarioLoader, DefaultsAreThePapersTable1) {
   const Scenario sc = ScenarioLoader::loadString("name: t\n", "test.yaml");
-  EXPECT_EQ(sc.setup.vehicle.mass_kg, 0.6);
+  EXPECT_EQ(sc.setup.vehicles[0].params.mass_kg, 0.6);
   EXPECT_EQ(sc.setup.payload.mass_kg, 0.1);
   EXPECT_EQ(sc.setup.payload.rod_length_m, 0.2);
-  EXPECT_EQ(sc.setup.vehicle.rotors.arm_length_m, 0.16);
-  EXPECT_EQ(sc.setup.initial.p_W_m, Eigen::Vector3d(3, 0, 0));
-  EXPECT_EQ(sc.setup.initial.pitch_rad, 0.1);
-  EXPECT_EQ(sc.setup.initial.alpha_rad, 0.1);
+  EXPECT_EQ(sc.setup.vehicles[0].params.rotors.arm_length_m, 0.16);
+  EXPECT_EQ(sc.setup.vehicles[0].initial.p_W_m, Eigen::Vector3d(3, 0, 0));
+  EXPECT_EQ(sc.setup.vehicles[0].initial.pitch_rad, 0.1);
+  EXPECT_EQ(sc.setup.vehicles[0].initial.alpha_rad, 0.1);
   EXPECT_EQ(sc.reference.position_W_m, Eigen::Vector3d(2, 0, 5));
   EXPECT_EQ(sc.setup.sim.rates.control_period_ticks, 4);
   EXPECT_EQ(sc.setup.sim.rates.log_period_ticks, 10);
@@ -100,7 +100,7 @@ TEST(ScenarioLoader, SetOverridesAreValidatedAndNamedInErrors) {
   const Scenario sc = ScenarioLoader::loadString(
       "payload:\n  mass_kg: 0.1\n", "t", {"payload.mass_kg=0.25", "initial.position_m=[1,2,3]"});
   EXPECT_EQ(sc.setup.payload.mass_kg, 0.25);
-  EXPECT_EQ(sc.setup.initial.p_W_m, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(sc.setup.vehicles[0].initial.p_W_m, Eigen::Vector3d(1, 2, 3));
   EXPECT_EQ(errorOf("name: t\n", {"payload.mass_kg=-1"}),
             "--set payload.mass_kg=-1: key 'payload.mass_kg': expected a number in (0, 1e+06], got "
             "\"-1\"");
@@ -438,7 +438,7 @@ TEST(ScenarioLoader, LockedBetaHingeRejectsAnInitialBeta) {
             std::string::npos);
   const Scenario sc = ScenarioLoader::loadString(
       "payload: {beta_enabled: true}\ninitial: {beta_rad: 0.1, beta_rate_rad_s: 0.5}\n", "t");
-  EXPECT_EQ(sc.setup.initial.beta_rad, 0.1);
+  EXPECT_EQ(sc.setup.vehicles[0].initial.beta_rad, 0.1);
 }
 
 TEST(ScenarioLoader, MisspeltNamesGetSuggestions) {

@@ -55,7 +55,7 @@ TEST(SceneSummaryTest, ChainCableAndGroundAreDescribed) {
   EXPECT_DOUBLE_EQ(k.at("cable_length_m").get<double>(), 1.5);
   EXPECT_DOUBLE_EQ(k.at("ground_height_m").get<double>(), 0.25);
   EXPECT_DOUBLE_EQ(k.at("vehicle_contact_radius_m").get<double>(),
-                   cable.setup.vehicle.collision_radius_m);
+                   cable.setup.vehicles[0].params.collision_radius_m);
   EXPECT_DOUBLE_EQ(k.at("load_contact_radius_m").get<double>(), 0.01) << "a point load's 1 cm";
 }
 

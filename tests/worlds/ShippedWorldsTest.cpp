@@ -63,8 +63,9 @@ TEST(ShippedWorlds, TheCrosswindHoversLateralSwingAndDriftAreInItsSummary) {
   // THEN the beta peak and the lateral error are the largest |beta| and |y - y_ref| logged
   double beta_peak = 0.0, lateral_max = 0.0;
   for (const SimSample& s : out.telemetry.samples()) {
-    beta_peak = std::max(beta_peak, std::abs(s.beta_rad));
-    lateral_max = std::max(lateral_max, std::abs(s.body.p_vehicle_W.y() - s.reference.p_W.y()));
+    beta_peak = std::max(beta_peak, std::abs(s.vehicles.front().beta_rad));
+    lateral_max = std::max(lateral_max, std::abs(s.body.vehicles.front().p_W.y() -
+                                                 s.vehicles.front().reference.p_W.y()));
   }
   EXPECT_EQ(m.at("beta_peak_rad").get<double>(), beta_peak);
   EXPECT_EQ(m.at("lateral_error_max_m").get<double>(), lateral_max);

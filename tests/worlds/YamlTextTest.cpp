@@ -78,8 +78,8 @@ TEST(YamlText, ACommaInsideFlowCollectionsAndPlainTextStaysValid) {
       {"initial.velocity_m_s=[4, 5, 6]", "description=\"y,\""});
   EXPECT_EQ(s.name, "a, b");
   EXPECT_EQ(s.description, "y,");
-  EXPECT_EQ(s.setup.initial.p_W_m, Eigen::Vector3d(1, 2, 3));
-  EXPECT_EQ(s.setup.initial.v_W_m_s, Eigen::Vector3d(4, 5, 6));
+  EXPECT_EQ(s.setup.vehicles[0].initial.p_W_m, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(s.setup.vehicles[0].initial.v_W_m_s, Eigen::Vector3d(4, 5, 6));
 }
 
 TEST(YamlText, NestingNodeCountAndSizeAreBounded) {
