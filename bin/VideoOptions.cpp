@@ -218,10 +218,10 @@ SceneInfo sceneInfoFor(const Scenario& sc) {
   const GroundParams& ground = sc.setup.sim.ground;
   info.ground_enabled = ground.enabled;
   info.ground_height_m = ground.height_m;
-  info.vehicle_contact_radius_m = sc.setup.vehicle.collision_radius_m;
+  info.vehicle_contact_radius_m = sc.setup.vehicles[0].params.collision_radius_m;
   info.load_contact_radius_m = payloadCollisionRadius_m(payload);
-  info.arm_length_m = sc.setup.vehicle.rotors.arm_length_m;
-  const auto rotors = rotorGeometry(sc.setup.vehicle.rotors);
+  info.arm_length_m = sc.setup.vehicles[0].params.rotors.arm_length_m;
+  const auto rotors = rotorGeometry(sc.setup.vehicles[0].params.rotors);
   for (int i = 0; i < 4; ++i) info.rotor_positions_B_m[i] = rotors[i].position_B_m;
   info.hinge_offset_m = sc.setup.payload.hinge_offset_m;
   info.mass_radius_m = sc.setup.payload.bob_radius_m;  // 0 = the renderer's default size

@@ -123,7 +123,7 @@ PointResult analysePoint(const Scenario& sc, const Series& series, RunStatus sta
     fit.end_s = end_s;
     // The initial swing is released from rest at t = 0: that sample is its first turning point.
     fit.start_is_extremum = std::string(excitation) == kInitialSwing && start_s == 0.0 &&
-                            sc.setup.initial.alpha_rate_rad_s == 0.0;
+                            sc.setup.vehicles[0].initial.alpha_rate_rad_s == 0.0;
     // After the stop the rod typically comes off its pi/4 stop: the first half-cycle is not a
     // free decay, so require one more peak there (two half-cycles) before quoting a rate.
     if (std::string(excitation) == kAbruptStop) {
