@@ -25,6 +25,119 @@ Eigen::Vector3d vee(const Eigen::Matrix3d& S) {
   return {S(2, 1), S(0, 2), S(1, 0)};
 }
 
+/// Position P -> velocity setpoint: the reference's feed-forward plus a correction clamped to
+/// the horizontal and vertical speed limits.
+Eigen::Vector3d velocitySetpoint(const PidCascadeGains& k, const Observation& o,
+                                 const Reference& ref) {
+  const Eigen::Vector3d e_p = ref.p_W - o.p_W;
+  Eigen::Vector3d v_corr(k.kp_pos_xy_1_s * e_p.x(), k.kp_pos_xy_1_s * e_p.y(),
+                         k.kp_pos_z_1_s * e_p.z());
+  const double v_xy = v_corr.head<2>().norm();
+  if (v_xy > k.max_vel_xy_m_s) v_corr.head<2>() *= k.max_vel_xy_m_s / v_xy;
+  v_corr.z() = std::clamp(v_corr.z(), -k.max_vel_z_m_s, k.max_vel_z_m_s);
+  return ref.v_W + v_corr;
+}
+
+/// The thrust vector with its limits, and per axis which limit it hit.
+struct ThrustDemand {
+  Eigen::Vector3d F_W_N;
+  /// +1 / -1: the demand exceeds the upper / lower limit on that axis; 0: not saturated.
+  Eigen::Vector3d saturation_sign = Eigen::Vector3d::Zero();
+  double thrust_N = 0.0;
+};
+
+/// Thrust vector F = m_tot (a_des + g e_z) with a tilt limit (vertical component kept,
+/// horizontal part shortened), a floor on its vertical part and the total thrust limit.
+ThrustDemand limitedThrust(const PidCascadeGains& k, const Eigen::Vector3d& a_des, double m_tot,
+                           double g, double thrust_max) {
+  ThrustDemand out;
+  Eigen::Vector3d& F = out.F_W_N;
+  F = m_tot * (a_des + Eigen::Vector3d(0.0, 0.0, g));
+  const double f_z_min = 0.1 * m_tot * g;  // never ask for a downward or zero vertical force
+  if (F.z() < f_z_min) {
+    F.z() = f_z_min;
+    out.saturation_sign.z() = -1.0;
+  }
+  if (F.z() > thrust_max * std::cos(k.max_tilt_rad)) {
+    F.z() = thrust_max * std::cos(k.max_tilt_rad);
+    out.saturation_sign.z() = 1.0;
+  }
+  const double f_xy = F.head<2>().norm();
+  const double f_xy_max = F.z() * std::tan(k.max_tilt_rad);
+  if (f_xy > f_xy_max) {
+    F.head<2>() *= f_xy_max / f_xy;
+    out.saturation_sign.x() = F.x() > 0.0 ? 1.0 : -1.0;
+    out.saturation_sign.y() = F.y() > 0.0 ? 1.0 : -1.0;
+  }
+  out.thrust_N = std::clamp(F.norm(), 0.0, thrust_max);
+  return out;
+}
+
+/// Conditional integration of the velocity error: freeze an axis while it is saturated and the
+/// error would push the integrator further into the saturation; always clamp.
+void integrateVelocityError(const PidCascadeGains& k, const Eigen::Vector3d& e_v,
+                            const Eigen::Vector3d& saturation_sign, double dt,
+                            Eigen::Vector3d& integral) {
+  const Eigen::Vector3d ki_v(k.ki_vel_xy_1_s2, k.ki_vel_xy_1_s2, k.ki_vel_z_1_s2);
+  for (int i = 0; i < 3; ++i) {
+    const double increment = ki_v(i) * e_v(i) * dt;
+    if (increment * saturation_sign(i) > 0.0) continue;
+    integral(i) =
+        std::clamp(integral(i) + increment, -k.max_vel_integral_m_s2, k.max_vel_integral_m_s2);
+  }
+}
+
+/// Desired attitude: body z along F, heading from the reference yaw.
+Eigen::Matrix3d desiredAttitude(const Eigen::Vector3d& F, double yaw_rad) {
+  const Eigen::Vector3d z_d = F.normalized();
+  const Eigen::Vector3d x_c(std::cos(yaw_rad), std::sin(yaw_rad), 0.0);
+  const Eigen::Vector3d y_d = z_d.cross(x_c).normalized();
+  const Eigen::Vector3d x_d = y_d.cross(z_d);
+  Eigen::Matrix3d R_d;
+  R_d.col(0) = x_d;
+  R_d.col(1) = y_d;
+  R_d.col(2) = z_d;
+  return R_d;
+}
+
+/// Attitude P on the rotation error e_R = 1/2 vee(R_d^T R - R^T R_d) (body frame) -> body-rate
+/// setpoint, clamped.
+Eigen::Vector3d rateSetpoint(const PidCascadeGains& k, const Eigen::Matrix3d& R_d,
+                             const Eigen::Quaterniond& q_WB) {
+  const Eigen::Matrix3d R = q_WB.normalized().toRotationMatrix();
+  const Eigen::Vector3d e_R = 0.5 * vee(R_d.transpose() * R - R.transpose() * R_d);
+  Eigen::Vector3d w_sp(-k.kp_att_rp_1_s * e_R.x(), -k.kp_att_rp_1_s * e_R.y(),
+                       -k.kp_att_yaw_1_s * e_R.z());
+  w_sp.x() = std::clamp(w_sp.x(), -k.max_rate_rp_rad_s, k.max_rate_rp_rad_s);
+  w_sp.y() = std::clamp(w_sp.y(), -k.max_rate_rp_rad_s, k.max_rate_rp_rad_s);
+  w_sp.z() = std::clamp(w_sp.z(), -k.max_rate_yaw_rad_s, k.max_rate_yaw_rad_s);
+  return w_sp;
+}
+
+/// Body-rate PID (derivative on the measurement, `w_dot`) -> torques clamped to
+/// +-torque_max_Nm; the integrator freezes on an axis while its torque is clamped in the
+/// direction the increment would push it.
+Eigen::Vector3d rateTorque(const PidCascadeGains& k, const Eigen::Vector3d& e_w,
+                           const Eigen::Vector3d& w_dot, double torque_max_Nm, double dt,
+                           Eigen::Vector3d& integral) {
+  const Eigen::Vector3d kp_w(k.kp_rate_rp_Nm_s_rad, k.kp_rate_rp_Nm_s_rad, k.kp_rate_yaw_Nm_s_rad);
+  const Eigen::Vector3d ki_w(k.ki_rate_rp_Nm_rad, k.ki_rate_rp_Nm_rad, k.ki_rate_yaw_Nm_rad);
+  const Eigen::Vector3d kd_w(k.kd_rate_rp_Nm_s2_rad, k.kd_rate_rp_Nm_s2_rad, 0.0);
+  const Eigen::Vector3d torque = kp_w.cwiseProduct(e_w) + integral - kd_w.cwiseProduct(w_dot);
+  Eigen::Vector3d clamped_torque;
+  for (int i = 0; i < 3; ++i) {
+    const double clamped = std::clamp(torque(i), -torque_max_Nm, torque_max_Nm);
+    const double increment = ki_w(i) * e_w(i) * dt;
+    const bool saturated = clamped != torque(i);
+    if (!(saturated && increment * torque(i) > 0.0)) {
+      integral(i) =
+          std::clamp(integral(i) + increment, -k.max_rate_integral_Nm, k.max_rate_integral_Nm);
+    }
+    clamped_torque(i) = clamped;
+  }
+  return clamped_torque;
+}
+
 }  // namespace
 
 PidCascadeController::PidCascadeController(const PlantModel& plant, const PidCascadeGains& gains)
@@ -73,105 +186,34 @@ Command PidCascadeController::update(const Observation& o, const Reference& ref)
   if (!isFinite(o) || !isFinite(ref)) return hoverFailSafe(plant_);
   const PidCascadeGains& k = gains_;
   const double dt = plant_.control_period_s;
-  const double g = plant_.gravity_m_s2;
-  const double m_tot = plant_.totalMass_kg();
   const double thrust_max = 4.0 * plant_.max_rotor_thrust_N;
 
-  // Position P -> velocity setpoint (feed-forward + clamped correction).
-  const Eigen::Vector3d e_p = ref.p_W - o.p_W;
-  Eigen::Vector3d v_corr(k.kp_pos_xy_1_s * e_p.x(), k.kp_pos_xy_1_s * e_p.y(),
-                         k.kp_pos_z_1_s * e_p.z());
-  const double v_xy = v_corr.head<2>().norm();
-  if (v_xy > k.max_vel_xy_m_s) v_corr.head<2>() *= k.max_vel_xy_m_s / v_xy;
-  v_corr.z() = std::clamp(v_corr.z(), -k.max_vel_z_m_s, k.max_vel_z_m_s);
-  const Eigen::Vector3d v_sp = ref.v_W + v_corr;
-
-  // Velocity PID -> desired acceleration.
-  const Eigen::Vector3d e_v = v_sp - o.v_W;
+  // Velocity PID -> desired acceleration -> limited thrust vector.
+  const Eigen::Vector3d e_v = velocitySetpoint(k, o, ref) - o.v_W;
   const Eigen::Vector3d kp_v(k.kp_vel_xy_1_s, k.kp_vel_xy_1_s, k.kp_vel_z_1_s);
-  const Eigen::Vector3d ki_v(k.ki_vel_xy_1_s2, k.ki_vel_xy_1_s2, k.ki_vel_z_1_s2);
   const Eigen::Vector3d kd_v(k.kd_vel_xy, k.kd_vel_xy, k.kd_vel_z);
   const Eigen::Vector3d e_v_rate =
       has_previous_ ? Eigen::Vector3d((e_v - prev_vel_error_m_s_) / dt) : Eigen::Vector3d::Zero();
   const Eigen::Vector3d a_des =
       ref.a_W + kp_v.cwiseProduct(e_v) + vel_integral_m_s2_ + kd_v.cwiseProduct(e_v_rate);
+  const ThrustDemand demand =
+      limitedThrust(k, a_des, plant_.totalMass_kg(), plant_.gravity_m_s2, thrust_max);
+  integrateVelocityError(k, e_v, demand.saturation_sign, dt, vel_integral_m_s2_);
 
-  // Thrust vector with a tilt limit (vertical component kept, horizontal part shortened).
-  Eigen::Vector3d F = m_tot * (a_des + Eigen::Vector3d(0.0, 0.0, g));
-  const double f_z_min = 0.1 * m_tot * g;  // never ask for a downward or zero vertical force
-  // Saturation direction per axis (+1 / -1: the demand exceeds the upper / lower limit).
-  Eigen::Vector3d saturation_sign = Eigen::Vector3d::Zero();
-  if (F.z() < f_z_min) {
-    F.z() = f_z_min;
-    saturation_sign.z() = -1.0;
-  }
-  if (F.z() > thrust_max * std::cos(k.max_tilt_rad)) {
-    F.z() = thrust_max * std::cos(k.max_tilt_rad);
-    saturation_sign.z() = 1.0;
-  }
-  const double f_xy = F.head<2>().norm();
-  const double f_xy_max = F.z() * std::tan(k.max_tilt_rad);
-  if (f_xy > f_xy_max) {
-    F.head<2>() *= f_xy_max / f_xy;
-    saturation_sign.x() = F.x() > 0.0 ? 1.0 : -1.0;
-    saturation_sign.y() = F.y() > 0.0 ? 1.0 : -1.0;
-  }
-  const double thrust = std::clamp(F.norm(), 0.0, thrust_max);
+  const Eigen::Matrix3d R_d = desiredAttitude(demand.F_W_N, ref.yaw_rad);
+  last_tilt_rad_ = std::acos(std::clamp(R_d(2, 2), -1.0, 1.0));
+  last_pitch_d_rad_ = std::atan2(R_d(0, 2), R_d(2, 2));
 
-  // Conditional integration: freeze an axis while it is saturated and the error would push the
-  // integrator further into the saturation; always clamp.
-  for (int i = 0; i < 3; ++i) {
-    const double increment = ki_v(i) * e_v(i) * dt;
-    if (increment * saturation_sign(i) > 0.0) continue;
-    vel_integral_m_s2_(i) = std::clamp(vel_integral_m_s2_(i) + increment, -k.max_vel_integral_m_s2,
-                                       k.max_vel_integral_m_s2);
-  }
-
-  // Desired attitude: body z along F, heading from the reference yaw.
-  const Eigen::Vector3d z_d = F.normalized();
-  const Eigen::Vector3d x_c(std::cos(ref.yaw_rad), std::sin(ref.yaw_rad), 0.0);
-  const Eigen::Vector3d y_d = z_d.cross(x_c).normalized();
-  const Eigen::Vector3d x_d = y_d.cross(z_d);
-  Eigen::Matrix3d R_d;
-  R_d.col(0) = x_d;
-  R_d.col(1) = y_d;
-  R_d.col(2) = z_d;
-  last_tilt_rad_ = std::acos(std::clamp(z_d.z(), -1.0, 1.0));
-  last_pitch_d_rad_ = std::atan2(z_d.x(), z_d.z());
-
-  // Attitude P on the rotation error e_R = 1/2 vee(R_d^T R - R^T R_d) (body frame).
-  const Eigen::Matrix3d R = o.q_WB.normalized().toRotationMatrix();
-  const Eigen::Vector3d e_R = 0.5 * vee(R_d.transpose() * R - R.transpose() * R_d);
-  Eigen::Vector3d w_sp(-k.kp_att_rp_1_s * e_R.x(), -k.kp_att_rp_1_s * e_R.y(),
-                       -k.kp_att_yaw_1_s * e_R.z());
-  w_sp.x() = std::clamp(w_sp.x(), -k.max_rate_rp_rad_s, k.max_rate_rp_rad_s);
-  w_sp.y() = std::clamp(w_sp.y(), -k.max_rate_rp_rad_s, k.max_rate_rp_rad_s);
-  w_sp.z() = std::clamp(w_sp.z(), -k.max_rate_yaw_rad_s, k.max_rate_yaw_rad_s);
-
-  // Body-rate PID (derivative on the measurement) -> torques.
-  const Eigen::Vector3d e_w = w_sp - o.w_B;
-  const Eigen::Vector3d kp_w(k.kp_rate_rp_Nm_s_rad, k.kp_rate_rp_Nm_s_rad, k.kp_rate_yaw_Nm_s_rad);
-  const Eigen::Vector3d ki_w(k.ki_rate_rp_Nm_rad, k.ki_rate_rp_Nm_rad, k.ki_rate_yaw_Nm_rad);
-  const Eigen::Vector3d kd_w(k.kd_rate_rp_Nm_s2_rad, k.kd_rate_rp_Nm_s2_rad, 0.0);
+  const Eigen::Vector3d e_w = rateSetpoint(k, R_d, o.q_WB) - o.w_B;
   const Eigen::Vector3d w_dot =
       has_previous_ ? Eigen::Vector3d((o.w_B - prev_w_B_rad_s_) / dt) : Eigen::Vector3d::Zero();
-  Eigen::Vector3d torque = kp_w.cwiseProduct(e_w) + rate_integral_Nm_ - kd_w.cwiseProduct(w_dot);
   const double torque_max_Nm = plant_.max_rotor_thrust_N * plant_.arm_length_m;
   Command cmd;
-  for (int i = 0; i < 3; ++i) {
-    const double clamped = std::clamp(torque(i), -torque_max_Nm, torque_max_Nm);
-    const double increment = ki_w(i) * e_w(i) * dt;
-    const bool saturated = clamped != torque(i);
-    if (!(saturated && increment * torque(i) > 0.0)) {
-      rate_integral_Nm_(i) = std::clamp(rate_integral_Nm_(i) + increment, -k.max_rate_integral_Nm,
-                                        k.max_rate_integral_Nm);
-    }
-    cmd.torque_B_Nm(i) = clamped;
-  }
+  cmd.torque_B_Nm = rateTorque(k, e_w, w_dot, torque_max_Nm, dt, rate_integral_Nm_);
   prev_vel_error_m_s_ = e_v;
   prev_w_B_rad_s_ = o.w_B;
   has_previous_ = true;
-  cmd.thrust_N = thrust;
+  cmd.thrust_N = demand.thrust_N;
   return cmd;
 }
 
