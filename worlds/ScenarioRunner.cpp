@@ -182,12 +182,11 @@ nlohmann::ordered_json warningsJson(const RunOutput& out) {
             {"chattering", m.chattering_rotors}}}};
 }
 
-}  // namespace
-
-std::string summaryJson(const Scenario& sc, const RunOutput& out,
-                        const std::vector<std::pair<std::string, std::string>>& labels) {
-  const auto& rates = sc.setup.sim.rates;
-  const Metrics& m = out.metrics;
+/// What the run was: the scenario, its controller, reference, seed, overrides, the build, the
+/// caller's labels (a sweep's grid values).
+nlohmann::ordered_json provenanceJson(
+    const Scenario& sc, const RunOutput& out,
+    const std::vector<std::pair<std::string, std::string>>& labels) {
   nlohmann::ordered_json j;
   j["scenario"] = sc.name;
   j["source"] = sc.source_path;
@@ -207,11 +206,19 @@ std::string summaryJson(const Scenario& sc, const RunOutput& out,
     for (const auto& [key, value] : labels) l[key] = value;
     j["labels"] = l;
   }
-  j["rates"] = {{"physics_hz", rates.physics_rate_hz},
-                {"control_hz", rates.controlRate_hz()},
-                {"log_hz", rates.logRate_hz()},
-                {"control_period_ticks", rates.control_period_ticks},
-                {"log_period_ticks", rates.log_period_ticks}};
+  return j;
+}
+
+nlohmann::ordered_json ratesJson(const RateParams& rates) {
+  return {{"physics_hz", rates.physics_rate_hz},
+          {"control_hz", rates.controlRate_hz()},
+          {"log_hz", rates.logRate_hz()},
+          {"control_period_ticks", rates.control_period_ticks},
+          {"log_period_ticks", rates.log_period_ticks}};
+}
+
+/// How the run ended and how long it took, as keys of `j`.
+void addOutcome(nlohmann::ordered_json& j, const Scenario& sc, const RunOutput& out) {
   j["status"] = std::string(toString(out.result.status));
   j["message"] = out.result.message;
   j["simulated_time_s"] = out.result.t_end_s;
@@ -219,6 +226,26 @@ std::string summaryJson(const Scenario& sc, const RunOutput& out,
   j["ticks"] = out.result.ticks;
   j["wall_time_s"] = out.result.wall_time_s;
   j["real_time_factor"] = out.result.realTimeFactor();
+}
+
+/// The swing response to each abrupt stop of the reference.
+nlohmann::ordered_json stopsJson(const std::vector<StopResponse>& stops) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const StopResponse& s : stops) {
+    out.push_back({{"stop_time_s", number(s.stop_time_s)},
+                   {"peak_alpha_rad", number(s.peak_alpha_rad)},
+                   {"peak_time_s", number(s.peak_time_s)},
+                   {"alpha_1s_after_peak_rad", number(s.alpha_after_peak_rad)},
+                   {"settling_time_s", number(s.settling_time_s)},
+                   {"peak_swing_rad", number(s.peak_swing_rad)},
+                   {"swing_peak_time_s", number(s.swing_peak_time_s)},
+                   {"swing_1s_after_peak_rad", number(s.swing_after_peak_rad)},
+                   {"swing_settling_time_s", number(s.swing_settling_time_s)}});
+  }
+  return out;
+}
+
+nlohmann::ordered_json metricsJson(const Metrics& m) {
   nlohmann::ordered_json metrics;
   metrics["final_position_m"] = vec(m.final_position_W_m);
   metrics["alpha_peak_rad"] = number(m.alpha_peak_rad);
@@ -237,49 +264,55 @@ std::string summaryJson(const Scenario& sc, const RunOutput& out,
   metrics["wind_mean_m_s"] = number(m.wind_mean_m_s);
   metrics["wind_peak_m_s"] = number(m.wind_peak_m_s);
   addSwingMetrics(metrics, m);
-  nlohmann::ordered_json stops = nlohmann::ordered_json::array();
-  for (const StopResponse& s : m.stops) {
-    stops.push_back({{"stop_time_s", number(s.stop_time_s)},
-                     {"peak_alpha_rad", number(s.peak_alpha_rad)},
-                     {"peak_time_s", number(s.peak_time_s)},
-                     {"alpha_1s_after_peak_rad", number(s.alpha_after_peak_rad)},
-                     {"settling_time_s", number(s.settling_time_s)},
-                     {"peak_swing_rad", number(s.peak_swing_rad)},
-                     {"swing_peak_time_s", number(s.swing_peak_time_s)},
-                     {"swing_1s_after_peak_rad", number(s.swing_after_peak_rad)},
-                     {"swing_settling_time_s", number(s.swing_settling_time_s)}});
+  metrics["abrupt_stops"] = stopsJson(m.stops);
+  return metrics;
+}
+
+/// Touchdowns of the vehicle and the load on the ground, with the limits they were held to.
+nlohmann::ordered_json groundJson(const Scenario& sc, const RunOutput& out) {
+  return {
+      {"height_m", sc.setup.sim.ground.height_m},
+      {"touchdowns", out.result.touchdown_count},
+      {"first_touchdown_time_s", number(out.result.first_touchdown_time_s)},
+      {"touchdown_speed_m_s", number(out.result.max_touchdown_speed_m_s)},
+      {"touchdown_speed_limit_m_s", number(sc.setup.sim.limits.max_touchdown_speed_m_s)},
+      {"load_touchdowns", out.result.load_touchdown_count},
+      {"load_touchdown_speed_m_s", number(out.result.max_load_touchdown_speed_m_s)},
+      {"load_touchdown_speed_limit_m_s", number(sc.setup.sim.limits.max_load_touchdown_speed_m_s)}};
+}
+
+/// The payload's kind and size; for a cable its tension, snatches and first taut time.
+nlohmann::ordered_json payloadJson(const PayloadParams& payload, const RunOutput& out) {
+  nlohmann::ordered_json p = {{"kind", payloadKindName(payload.kind)},
+                              {"links", payloadLinkCount(payload)},
+                              {"length_m", payloadLength_m(payload)},
+                              {"mass_kg", payloadMass_kg(payload)}};
+  if (payload.kind == PayloadKind::Cable) {
+    p["stiffness_EA_N"] = payload.cable.stiffness_EA_N;
+    p["max_tension_N"] = number(out.result.max_line_tension_N);
+    p["max_tension_time_s"] = number(out.result.max_line_tension_time_s);
+    p["snatches"] = out.result.line_snatch_count;
+    p["first_taut_time_s"] = number(out.result.first_taut_time_s);
   }
-  metrics["abrupt_stops"] = stops;
-  j["metrics"] = metrics;
+  if (!out.controller_note.empty()) p["controller_note"] = out.controller_note;
+  return p;
+}
+
+}  // namespace
+
+std::string summaryJson(const Scenario& sc, const RunOutput& out,
+                        const std::vector<std::pair<std::string, std::string>>& labels) {
+  nlohmann::ordered_json j = provenanceJson(sc, out, labels);
+  j["rates"] = ratesJson(sc.setup.sim.rates);
+  addOutcome(j, sc, out);
+  j["metrics"] = metricsJson(out.metrics);
   j["warnings"] = warningsJson(out);
   j["scene"] = sceneSummary(sc);      // for `render --from` (worlds/SceneSummary.hpp)
   if (sc.setup.sim.ground.enabled) {  // only then: worlds without a ground keep their summary
-    j["ground"] = {
-        {"height_m", sc.setup.sim.ground.height_m},
-        {"touchdowns", out.result.touchdown_count},
-        {"first_touchdown_time_s", number(out.result.first_touchdown_time_s)},
-        {"touchdown_speed_m_s", number(out.result.max_touchdown_speed_m_s)},
-        {"touchdown_speed_limit_m_s", number(sc.setup.sim.limits.max_touchdown_speed_m_s)},
-        {"load_touchdowns", out.result.load_touchdown_count},
-        {"load_touchdown_speed_m_s", number(out.result.max_load_touchdown_speed_m_s)},
-        {"load_touchdown_speed_limit_m_s",
-         number(sc.setup.sim.limits.max_load_touchdown_speed_m_s)}};
+    j["ground"] = groundJson(sc, out);
   }
-  const PayloadParams& payload = sc.setup.payload;
-  if (payload.kind != PayloadKind::Rod) {  // only then: the rod worlds keep their summary
-    nlohmann::ordered_json p = {{"kind", payloadKindName(payload.kind)},
-                                {"links", payloadLinkCount(payload)},
-                                {"length_m", payloadLength_m(payload)},
-                                {"mass_kg", payloadMass_kg(payload)}};
-    if (payload.kind == PayloadKind::Cable) {
-      p["stiffness_EA_N"] = payload.cable.stiffness_EA_N;
-      p["max_tension_N"] = number(out.result.max_line_tension_N);
-      p["max_tension_time_s"] = number(out.result.max_line_tension_time_s);
-      p["snatches"] = out.result.line_snatch_count;
-      p["first_taut_time_s"] = number(out.result.first_taut_time_s);
-    }
-    if (!out.controller_note.empty()) p["controller_note"] = out.controller_note;
-    j["payload"] = p;
+  if (sc.setup.payload.kind != PayloadKind::Rod) {  // only then: the rod worlds keep their summary
+    j["payload"] = payloadJson(sc.setup.payload, out);
   }
   return j.dump(2) + "\n";
 }
