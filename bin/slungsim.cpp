@@ -43,7 +43,7 @@ void installStopHandlers() {
 /// Test hook, inert unless the environment asks: with SLUNGSIM_TEST_SIGTERM_AT_START=1 the
 /// process sends itself SIGTERM right after installStopHandlers(), the earliest moment a signal
 /// can be handled, so a test can provoke "a signal right after start" every time instead of
-/// racing for it (tests/cli/CliTest.cpp, Cli.SignalRightAfterStartIsHandledNotFatal).
+/// racing for it (tests/cli/CliRunFolderTest.cpp, Cli.SignalRightAfterStartIsHandledNotFatal).
 void sigtermAtStartIfTestAsks() {
   const char* value = std::getenv("SLUNGSIM_TEST_SIGTERM_AT_START");
   if (value != nullptr && std::string(value) == "1") ::raise(SIGTERM);

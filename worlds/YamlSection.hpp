@@ -53,8 +53,8 @@ std::pair<std::string, std::string> distinctNumberTexts(double a, double b);
 /// Test hook: the loader's numeric keys as it reads them. While a recorder is alive, every
 /// number(), integer(), unsignedInteger() and vector3() read on its thread appends the full key
 /// path and kind, whether or not the key is present, so a test can enumerate every numeric key the
-/// loader reads for an input (tests/worlds/ScenarioLoaderTest.cpp checks each rejects .inf, NaN and
-/// 1e308). Recording changes nothing else; recorders nest (the innermost one records).
+/// loader reads for an input (tests/worlds/ScenarioLoaderNumbersTest.cpp checks each rejects .inf,
+/// NaN and 1e308). Recording changes nothing else; recorders nest (the innermost one records).
 class NumberKeyRecorder {
  public:
   enum class Kind { Number, Integer, Vector };
