@@ -9,7 +9,8 @@
 file(GLOB SLUNGSIM_FUZZ_WORLDS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/worlds/*.cpp)
 list(FILTER SLUNGSIM_FUZZ_WORLDS_SOURCES EXCLUDE REGEX "/(Reproduction[A-Za-z]*|DragStudy|DecayFit)\\.cpp$")
 # The experiment loader reads its files through the same YAML entry point (worlds/YamlText.hpp).
-list(APPEND SLUNGSIM_FUZZ_WORLDS_SOURCES ${PROJECT_SOURCE_DIR}/studies/Experiment.cpp)
+list(APPEND SLUNGSIM_FUZZ_WORLDS_SOURCES ${PROJECT_SOURCE_DIR}/studies/Experiment.cpp
+     ${PROJECT_SOURCE_DIR}/studies/ExperimentYaml.cpp)
 add_library(slungsim_fuzz_scenario STATIC ${SLUNGSIM_FUZZ_WORLDS_SOURCES})
 target_include_directories(slungsim_fuzz_scenario PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slungsim_fuzz_scenario
