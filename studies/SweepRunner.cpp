@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -143,22 +144,20 @@ std::pair<int, int> parseShard(const std::string& text,
   return {k, n};
 }
 
-SweepReport runSweep(const Experiment& e, const std::vector<SweepRun>& runs,
-                     const SweepOptions& options) {
-  if (options.jobs < 1) throw std::invalid_argument("--jobs must be >= 1");
-  const auto start = std::chrono::steady_clock::now();
-  const SweepManifest manifest = makeManifest(e, runs);
-  refuseOtherExperiment(options.out_dir, manifest.name, manifest.hash);
+namespace {
 
-  // What a resume keeps is checked before anything runs or is written: a corrupt summary's run
-  // is made again, a kept summary with a value that is not a number stops the sweep.
+/// The runs of this shard still to make. What a resume keeps is checked before anything runs or
+/// is written: a corrupt summary's run is made again, a kept summary with a value that is not a
+/// number stops the sweep. Counts the shard's runs and the kept ones in `report`.
+std::vector<const SweepRun*> runsToMake(const std::vector<SweepRun>& runs,
+                                        const SweepOptions& options, const std::string& hash,
+                                        SweepReport& report) {
   std::vector<const SweepRun*> todo;
-  SweepReport report;
   for (const SweepRun& run : runs) {
     if (static_cast<int>(run.index % options.shard_count) != options.shard_index) continue;
     ++report.in_shard;
     const RunSummary kept =
-        options.resume ? readRunSummary(options.out_dir, run, manifest.hash) : RunSummary{};
+        options.resume ? readRunSummary(options.out_dir, run, hash) : RunSummary{};
     if (kept.state == RunSummary::State::Complete) {
       checkSummaryValues(kept);
       ++report.skipped;
@@ -168,52 +167,80 @@ SweepReport runSweep(const Experiment& e, const std::vector<SweepRun>& runs,
       report.corrupt.push_back(kept.path + ": " + kept.reason);
     todo.push_back(&run);
   }
+  return todo;
+}
+
+/// Where one run of the sweep writes, what it keeps, and the labels its summary carries.
+RunOptions sweepRunOptions(const Experiment& e, const std::string& hash, const SweepRun& run,
+                           const std::string& out_dir) {
+  RunOptions ro;
+  ro.out_dir = runDir(out_dir, run).string();
+  ro.keep_samples = false;
+  ro.write_telemetry = e.keep_telemetry;
+  ro.labels = {{"experiment", e.name},
+               {"experiment_hash", hash},
+               {"run_id", run.id},
+               {"run_index", std::to_string(run.index)}};
+  return ro;
+}
+
+/// `run_one` on every run of `todo`, on `jobs` threads, one run per task.
+void runInParallel(const std::vector<const SweepRun*>& todo, int jobs,
+                   const std::function<void(const SweepRun&)>& run_one) {
+  tbb::task_arena arena(jobs);
+  arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, todo.size(), 1),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+          for (std::size_t i = r.begin(); i < r.end(); ++i) run_one(*todo[i]);
+        },
+        tbb::simple_partitioner());
+  });
+}
+
+/// The table, once this folder holds every run of the experiment.
+void writeResultsIfComplete(const std::vector<SweepRun>& runs, const SweepManifest& manifest,
+                            const std::string& out_dir, SweepReport& report) {
+  std::vector<RunSummary> summaries;
+  for (const SweepRun& run : runs) {
+    RunSummary s = readRunSummary(out_dir, run, manifest.hash);
+    if (s.state == RunSummary::State::Complete) summaries.push_back(std::move(s));
+  }
+  report.complete_in_folder = summaries.size();
+  if (summaries.size() == runs.size()) {
+    writeFileAtomically((fs::path(out_dir) / "results.csv").string(),
+                        resultsCsv(manifest, summaries));
+    report.wrote_results = true;
+  }
+}
+
+}  // namespace
+
+SweepReport runSweep(const Experiment& e, const std::vector<SweepRun>& runs,
+                     const SweepOptions& options) {
+  if (options.jobs < 1) throw std::invalid_argument("--jobs must be >= 1");
+  const auto start = std::chrono::steady_clock::now();
+  const SweepManifest manifest = makeManifest(e, runs);
+  refuseOtherExperiment(options.out_dir, manifest.name, manifest.hash);
+  SweepReport report;
+  const std::vector<const SweepRun*> todo = runsToMake(runs, options, manifest.hash, report);
   prepareFolder(options.out_dir, manifest);
   std::mutex mutex;
   std::size_t done = report.skipped;
-  auto runOne = [&](const SweepRun& run) {
+  runInParallel(todo, options.jobs, [&](const SweepRun& run) {
     if (options.stop_requested && options.stop_requested->load()) return;
     const Scenario sc = ScenarioLoader::loadFile(e.base_path, run.overrides);
-    RunOptions ro;
-    ro.out_dir = runDir(options.out_dir, run).string();
-    ro.keep_samples = false;
-    ro.write_telemetry = e.keep_telemetry;
-    ro.labels = {{"experiment", e.name},
-                 {"experiment_hash", manifest.hash},
-                 {"run_id", run.id},
-                 {"run_index", std::to_string(run.index)}};
     // No stop flag: a run in flight finishes, so every run folder is a whole run.
-    const RunOutput out = runScenario(sc, ro);
+    const RunOutput out = runScenario(sc, sweepRunOptions(e, manifest.hash, run, options.out_dir));
     const std::lock_guard<std::mutex> lock(mutex);
     ++report.ran;
     ++report.statuses[std::string(toString(out.result.status))];
     ++done;
     if (options.on_progress) options.on_progress(done, report.in_shard);
-  };
-  tbb::task_arena arena(options.jobs);
-  arena.execute([&] {
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, todo.size(), 1),
-        [&](const tbb::blocked_range<std::size_t>& r) {
-          for (std::size_t i = r.begin(); i < r.end(); ++i) runOne(*todo[i]);
-        },
-        tbb::simple_partitioner());
   });
   report.remaining = report.in_shard - report.skipped - report.ran;
   report.interrupted = report.remaining > 0;
-
-  // The table, once this folder holds every run of the experiment.
-  std::vector<RunSummary> summaries;
-  for (const SweepRun& run : runs) {
-    RunSummary s = readRunSummary(options.out_dir, run, manifest.hash);
-    if (s.state == RunSummary::State::Complete) summaries.push_back(std::move(s));
-  }
-  report.complete_in_folder = summaries.size();
-  if (summaries.size() == runs.size()) {
-    writeFileAtomically((fs::path(options.out_dir) / "results.csv").string(),
-                        resultsCsv(manifest, summaries));
-    report.wrote_results = true;
-  }
+  writeResultsIfComplete(runs, manifest, options.out_dir, report);
   report.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
