@@ -114,11 +114,47 @@ py::array_t<double> rows(const std::vector<Eigen::Vector3d>& vectors) {
   return a;
 }
 
-void bindPlainTypes(py::module_& m) {
-  py::class_<Observation>(m, "Observation",
-                          "What a controller measures at a control tick (after the sensor "
-                          "model). World W: x forward, y left, z up; body B: FLU.")
-      .def(py::init<>())
+namespace {
+
+/// The payload block of an Observation (read-only): each link's direction, the attachment
+/// direction, the load's state, the cable's tension.
+void addPayloadBlock(py::class_<Observation>& cls) {
+  cls.def_property_readonly(
+         "link_dir_W", [](const Observation& o) { return rows(o.payload.link_dir_W); },
+         "payload block: each link's unit direction top -> end, world (N x 3; the rod and the "
+         "cable are one link)")
+      .def_property_readonly(
+          "link_dir_rate_W_1_s",
+          [](const Observation& o) { return rows(o.payload.link_dir_rate_W); },
+          "d/dt of each link's direction (N x 3) [1/s]")
+      .def_property_readonly(
+          "attachment_dir_W", [](const Observation& o) { return vec(o.payload.attachment_dir_W); },
+          "unit direction of the payload at the attachment (alpha and beta are its angles)")
+      .def_property_readonly(
+          "attachment_dir_rate_W_1_s",
+          [](const Observation& o) { return vec(o.payload.attachment_dir_rate_W); },
+          "d/dt of the attachment direction [1/s]")
+      .def_property_readonly(
+          "load_p_W_m", [](const Observation& o) { return vec(o.payload.load_p_W); },
+          "the load's centre, world [m]")
+      .def_property_readonly(
+          "load_v_W_m_s", [](const Observation& o) { return vec(o.payload.load_v_W); },
+          "the load's velocity, world [m/s]")
+      .def_property_readonly(
+          "line_tension_N", [](const Observation& o) { return o.payload.line_tension_N; },
+          "kind cable: the line's pull at the attachment (0 slack; 0 for the other kinds) [N]")
+      .def_property_readonly(
+          "line_taut", [](const Observation& o) { return o.payload.line_taut; },
+          "kind cable: the line is at its length (always True for the other kinds)");
+}
+
+/// Observation: the vehicle's state (read-write, for tests and Python controllers) and the
+/// payload block.
+void bindObservation(py::module_& m) {
+  py::class_<Observation> cls(m, "Observation",
+                              "What a controller measures at a control tick (after the sensor "
+                              "model). World W: x forward, y left, z up; body B: FLU.");
+  cls.def(py::init<>())
       .def_readwrite("t_s", &Observation::t_s, "simulated time [s]")
       .def_property(
           "p_W_m", [](const Observation& o) { return vec(o.p_W); },
@@ -159,40 +195,16 @@ void bindPlainTypes(py::module_& m) {
       .def_readwrite("alpha_rate_rad_s", &Observation::alpha_rate_rad_s, "d(alpha)/dt [rad/s]")
       .def_readwrite("beta_rad", &Observation::beta_rad,
                      "rod angle from the down-vertical in world y-z, + toward +y [rad]")
-      .def_readwrite("beta_rate_rad_s", &Observation::beta_rate_rad_s, "d(beta)/dt [rad/s]")
-      .def_property_readonly(
-          "link_dir_W", [](const Observation& o) { return rows(o.payload.link_dir_W); },
-          "payload block: each link's unit direction top -> end, world (N x 3; the rod and the "
-          "cable are one link)")
-      .def_property_readonly(
-          "link_dir_rate_W_1_s",
-          [](const Observation& o) { return rows(o.payload.link_dir_rate_W); },
-          "d/dt of each link's direction (N x 3) [1/s]")
-      .def_property_readonly(
-          "attachment_dir_W", [](const Observation& o) { return vec(o.payload.attachment_dir_W); },
-          "unit direction of the payload at the attachment (alpha and beta are its angles)")
-      .def_property_readonly(
-          "attachment_dir_rate_W_1_s",
-          [](const Observation& o) { return vec(o.payload.attachment_dir_rate_W); },
-          "d/dt of the attachment direction [1/s]")
-      .def_property_readonly(
-          "load_p_W_m", [](const Observation& o) { return vec(o.payload.load_p_W); },
-          "the load's centre, world [m]")
-      .def_property_readonly(
-          "load_v_W_m_s", [](const Observation& o) { return vec(o.payload.load_v_W); },
-          "the load's velocity, world [m/s]")
-      .def_property_readonly(
-          "line_tension_N", [](const Observation& o) { return o.payload.line_tension_N; },
-          "kind cable: the line's pull at the attachment (0 slack; 0 for the other kinds) [N]")
-      .def_property_readonly(
-          "line_taut", [](const Observation& o) { return o.payload.line_taut; },
-          "kind cable: the line is at its length (always True for the other kinds)")
-      .def("__repr__", [](const Observation& o) {
-        return "Observation(t_s=" + std::to_string(o.t_s) + ", p_W_m=(" +
-               std::to_string(o.p_W.x()) + ", " + std::to_string(o.p_W.y()) + ", " +
-               std::to_string(o.p_W.z()) + "), alpha_rad=" + std::to_string(o.alpha_rad) + ")";
-      });
+      .def_readwrite("beta_rate_rad_s", &Observation::beta_rate_rad_s, "d(beta)/dt [rad/s]");
+  addPayloadBlock(cls);
+  cls.def("__repr__", [](const Observation& o) {
+    return "Observation(t_s=" + std::to_string(o.t_s) + ", p_W_m=(" + std::to_string(o.p_W.x()) +
+           ", " + std::to_string(o.p_W.y()) + ", " + std::to_string(o.p_W.z()) +
+           "), alpha_rad=" + std::to_string(o.alpha_rad) + ")";
+  });
+}
 
+void bindReference(py::module_& m) {
   py::class_<Reference>(m, "Reference", "The desired trajectory at a time (before alpha feedback).")
       .def(py::init<>())
       .def_property(
@@ -210,7 +222,9 @@ void bindPlainTypes(py::module_& m) {
         return "Reference(p_W_m=(" + std::to_string(r.p_W.x()) + ", " + std::to_string(r.p_W.y()) +
                ", " + std::to_string(r.p_W.z()) + "))";
       });
+}
 
+void bindCommand(py::module_& m) {
   py::class_<Command>(m, "Command", "Collective thrust along +z_B and body torques.")
       .def(py::init([](double thrust_N, py::handle torque_B_Nm) {
              Command c;
@@ -232,7 +246,9 @@ void bindPlainTypes(py::module_& m) {
                std::to_string(c.torque_B_Nm.x()) + ", " + std::to_string(c.torque_B_Nm.y()) + ", " +
                std::to_string(c.torque_B_Nm.z()) + "))";
       });
+}
 
+void bindPlantModel(py::module_& m) {
   py::class_<PlantModel>(m, "PlantModel",
                          "What a controller may know about the plant (nominal values, SI).")
       .def_readonly("vehicle_mass_kg", &PlantModel::vehicle_mass_kg)
@@ -245,6 +261,15 @@ void bindPlainTypes(py::module_& m) {
       .def_readonly("max_rotor_thrust_N", &PlantModel::max_rotor_thrust_N)
       .def_readonly("control_period_s", &PlantModel::control_period_s)
       .def_property_readonly("total_mass_kg", &PlantModel::totalMass_kg);
+}
+
+}  // namespace
+
+void bindPlainTypes(py::module_& m) {
+  bindObservation(m);
+  bindReference(m);
+  bindCommand(m);
+  bindPlantModel(m);
 }
 
 }  // namespace slungsim::python
