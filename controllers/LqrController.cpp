@@ -188,6 +188,83 @@ Command LqrController::update(const Observation& o, const Reference& ref) {
   return cmd;
 }
 
+namespace {
+
+/// The gain table of "lqr" (use_alpha) or "lqr-no-alpha", with the defaults of `d`.
+std::vector<GainSpec> lqrGainTable(const LqrGains& d, bool use_alpha) {
+  std::vector<GainSpec> gains = {
+      {"q_ex_1_m2", d.q_ex_1_m2, "Q weight on position error (x, y)"},
+      {"q_ez_1_m2", d.q_ez_1_m2, "Q weight on altitude error"},
+      {"q_theta_1_rad2", d.q_theta_1_rad2, "Q weight on pitch (roll)"},
+      {"q_vx_s2_m2", d.q_vx_s2_m2, "Q weight on horizontal velocity error"},
+      {"q_vz_s2_m2", d.q_vz_s2_m2, "Q weight on vertical velocity error"},
+      {"q_theta_rate_s2_rad2", d.q_theta_rate_s2_rad2, "Q weight on pitch (roll) rate"},
+      {"r_thrust_1_N2", d.r_thrust_1_N2, "R weight on thrust deviation"},
+      {"r_torque_1_N2m2", d.r_torque_1_N2m2, "R weight on pitch (roll) torque"},
+      {"max_position_error_m", d.max_position_error_m, "position error clamp"},
+      {"kp_yaw_Nm_rad", d.kp_yaw_Nm_rad, "yaw hold proportional gain"},
+      {"kd_yaw_Nm_s_rad", d.kd_yaw_Nm_s_rad, "yaw hold rate gain"},
+      {"max_velocity_error_m_s", d.max_velocity_error_m_s, "velocity error clamp"},
+      {"max_tilt_rad", d.max_tilt_rad,
+       "limit of the attitude the LQR drives toward (and of the thrust tilt compensation)"},
+      {"max_attitude_error_rad", d.max_attitude_error_rad,
+       "clamp on the attitude error of the torque law"},
+  };
+  if (use_alpha) {
+    gains.push_back({"q_alpha_1_rad2", d.q_alpha_1_rad2, "Q weight on alpha (beta)"});
+    gains.push_back(
+        {"q_alpha_rate_s2_rad2", d.q_alpha_rate_s2_rad2, "Q weight on alpha (beta) rate"});
+    gains.push_back({"max_alpha_rad", d.max_alpha_rad, "clamp on the alpha (beta) the LQR sees"});
+    gains.push_back({"max_alpha_rate_rad_s", d.max_alpha_rate_rad_s,
+                     "clamp on the alpha (beta) rate the LQR sees"});
+  }
+  return gains;
+}
+
+/// The gains a scenario gave (every key of the table is in `v`).
+LqrGains lqrGainsFrom(const GainValues& v, bool use_alpha) {
+  LqrGains g;
+  g.use_alpha = use_alpha;
+  g.q_ex_1_m2 = v.at("q_ex_1_m2");
+  g.q_ez_1_m2 = v.at("q_ez_1_m2");
+  g.q_theta_1_rad2 = v.at("q_theta_1_rad2");
+  g.q_vx_s2_m2 = v.at("q_vx_s2_m2");
+  g.q_vz_s2_m2 = v.at("q_vz_s2_m2");
+  g.q_theta_rate_s2_rad2 = v.at("q_theta_rate_s2_rad2");
+  g.r_thrust_1_N2 = v.at("r_thrust_1_N2");
+  g.r_torque_1_N2m2 = v.at("r_torque_1_N2m2");
+  g.max_position_error_m = v.at("max_position_error_m");
+  g.kp_yaw_Nm_rad = v.at("kp_yaw_Nm_rad");
+  g.kd_yaw_Nm_s_rad = v.at("kd_yaw_Nm_s_rad");
+  g.max_velocity_error_m_s = v.at("max_velocity_error_m_s");
+  g.max_tilt_rad = v.at("max_tilt_rad");
+  g.max_attitude_error_rad = v.at("max_attitude_error_rad");
+  if (use_alpha) {
+    g.q_alpha_1_rad2 = v.at("q_alpha_1_rad2");
+    g.q_alpha_rate_s2_rad2 = v.at("q_alpha_rate_s2_rad2");
+    g.max_alpha_rad = v.at("max_alpha_rad");
+    g.max_alpha_rate_rad_s = v.at("max_alpha_rate_rad_s");
+  }
+  return g;
+}
+
+/// Q weights >= 0; R weights and clamps > 0; the tilt limit in (0, pi/2).
+void restrictLqrGains(ControllerEntry& entry, bool use_alpha) {
+  entry.restrict({"q_ex_1_m2", "q_ez_1_m2", "q_theta_1_rad2", "q_vx_s2_m2", "q_vz_s2_m2",
+                  "q_theta_rate_s2_rad2"},
+                 GainDomain::nonNegative());
+  entry.restrict({"r_thrust_1_N2", "r_torque_1_N2m2", "max_position_error_m",
+                  "max_velocity_error_m_s", "max_attitude_error_rad"},
+                 GainDomain::positive());
+  entry.restrict({"max_tilt_rad"}, GainDomain::open(0.0, M_PI / 2));
+  if (use_alpha) {
+    entry.restrict({"q_alpha_1_rad2", "q_alpha_rate_s2_rad2"}, GainDomain::nonNegative());
+    entry.restrict({"max_alpha_rad", "max_alpha_rate_rad_s"}, GainDomain::positive());
+  }
+}
+
+}  // namespace
+
 void registerLqrController(ControllerRegistry& registry) {
   for (const bool use_alpha : {true, false}) {
     LqrGains d;
@@ -203,70 +280,12 @@ void registerLqrController(ControllerRegistry& registry) {
                     "slung-load model, alpha fed back"
                   : "discrete LQR on the vehicle with the payload lumped at the CoM (alpha "
                     "ignored)";
-    entry.gains = {
-        {"q_ex_1_m2", d.q_ex_1_m2, "Q weight on position error (x, y)"},
-        {"q_ez_1_m2", d.q_ez_1_m2, "Q weight on altitude error"},
-        {"q_theta_1_rad2", d.q_theta_1_rad2, "Q weight on pitch (roll)"},
-        {"q_vx_s2_m2", d.q_vx_s2_m2, "Q weight on horizontal velocity error"},
-        {"q_vz_s2_m2", d.q_vz_s2_m2, "Q weight on vertical velocity error"},
-        {"q_theta_rate_s2_rad2", d.q_theta_rate_s2_rad2, "Q weight on pitch (roll) rate"},
-        {"r_thrust_1_N2", d.r_thrust_1_N2, "R weight on thrust deviation"},
-        {"r_torque_1_N2m2", d.r_torque_1_N2m2, "R weight on pitch (roll) torque"},
-        {"max_position_error_m", d.max_position_error_m, "position error clamp"},
-        {"kp_yaw_Nm_rad", d.kp_yaw_Nm_rad, "yaw hold proportional gain"},
-        {"kd_yaw_Nm_s_rad", d.kd_yaw_Nm_s_rad, "yaw hold rate gain"},
-        {"max_velocity_error_m_s", d.max_velocity_error_m_s, "velocity error clamp"},
-        {"max_tilt_rad", d.max_tilt_rad,
-         "limit of the attitude the LQR drives toward (and of the thrust tilt compensation)"},
-        {"max_attitude_error_rad", d.max_attitude_error_rad,
-         "clamp on the attitude error of the torque law"},
-    };
-    if (use_alpha) {
-      entry.gains.push_back({"q_alpha_1_rad2", d.q_alpha_1_rad2, "Q weight on alpha (beta)"});
-      entry.gains.push_back(
-          {"q_alpha_rate_s2_rad2", d.q_alpha_rate_s2_rad2, "Q weight on alpha (beta) rate"});
-      entry.gains.push_back(
-          {"max_alpha_rad", d.max_alpha_rad, "clamp on the alpha (beta) the LQR sees"});
-      entry.gains.push_back({"max_alpha_rate_rad_s", d.max_alpha_rate_rad_s,
-                             "clamp on the alpha (beta) rate the LQR sees"});
-    }
+    entry.gains = lqrGainTable(d, use_alpha);
     entry.make = [use_alpha](const PlantModel& plant,
                              const GainValues& v) -> std::unique_ptr<Controller> {
-      LqrGains g;
-      g.use_alpha = use_alpha;
-      g.q_ex_1_m2 = v.at("q_ex_1_m2");
-      g.q_ez_1_m2 = v.at("q_ez_1_m2");
-      g.q_theta_1_rad2 = v.at("q_theta_1_rad2");
-      g.q_vx_s2_m2 = v.at("q_vx_s2_m2");
-      g.q_vz_s2_m2 = v.at("q_vz_s2_m2");
-      g.q_theta_rate_s2_rad2 = v.at("q_theta_rate_s2_rad2");
-      g.r_thrust_1_N2 = v.at("r_thrust_1_N2");
-      g.r_torque_1_N2m2 = v.at("r_torque_1_N2m2");
-      g.max_position_error_m = v.at("max_position_error_m");
-      g.kp_yaw_Nm_rad = v.at("kp_yaw_Nm_rad");
-      g.kd_yaw_Nm_s_rad = v.at("kd_yaw_Nm_s_rad");
-      g.max_velocity_error_m_s = v.at("max_velocity_error_m_s");
-      g.max_tilt_rad = v.at("max_tilt_rad");
-      g.max_attitude_error_rad = v.at("max_attitude_error_rad");
-      if (use_alpha) {
-        g.q_alpha_1_rad2 = v.at("q_alpha_1_rad2");
-        g.q_alpha_rate_s2_rad2 = v.at("q_alpha_rate_s2_rad2");
-        g.max_alpha_rad = v.at("max_alpha_rad");
-        g.max_alpha_rate_rad_s = v.at("max_alpha_rate_rad_s");
-      }
-      return std::make_unique<LqrController>(plant, g);
+      return std::make_unique<LqrController>(plant, lqrGainsFrom(v, use_alpha));
     };
-    entry.restrict({"q_ex_1_m2", "q_ez_1_m2", "q_theta_1_rad2", "q_vx_s2_m2", "q_vz_s2_m2",
-                    "q_theta_rate_s2_rad2"},
-                   GainDomain::nonNegative());
-    entry.restrict({"r_thrust_1_N2", "r_torque_1_N2m2", "max_position_error_m",
-                    "max_velocity_error_m_s", "max_attitude_error_rad"},
-                   GainDomain::positive());
-    entry.restrict({"max_tilt_rad"}, GainDomain::open(0.0, M_PI / 2));
-    if (use_alpha) {
-      entry.restrict({"q_alpha_1_rad2", "q_alpha_rate_s2_rad2"}, GainDomain::nonNegative());
-      entry.restrict({"max_alpha_rad", "max_alpha_rate_rad_s"}, GainDomain::positive());
-    }
+    restrictLqrGains(entry, use_alpha);
     registry.add(std::move(entry));
   }
 }
