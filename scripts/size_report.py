@@ -111,6 +111,8 @@ def function_name(header):
     # A constructor's initialiser list: cut at the ':' that follows the parameter list.
     m = re.search(r"\)\s*(noexcept\s*)?:(?!:)", h)
     if m:
+        if not h.rstrip().endswith((")", "}")):
+            return None  # a member's braced initialiser `b_{y}` inside the list, not the body
         h = h[: m.start() + 1]
     h = h.rstrip()
     if not h.endswith(")"):

@@ -29,3 +29,13 @@ foreach(area cli studies figures)
     add_dependencies(test_${area} slungsim slungsim-render)
   endif()
 endforeach()
+
+# scripts/size_report.py (issue 18 item 7: functions over 60 logic lines, files over 400 lines)
+# counts by its stated rule; pytest with the system python3, as python/ runs its tests.
+find_program(SLUNGSIM_SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(SLUNGSIM_SYSTEM_PYTHON3)
+  add_test(NAME scripts.size_report
+           COMMAND ${SLUNGSIM_SYSTEM_PYTHON3} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_size_report.py)
+  set_tests_properties(scripts.size_report PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+endif()
