@@ -140,17 +140,37 @@ PointResult analysePoint(const Scenario& sc, const Series& series, RunStatus sta
   return result;
 }
 
-/// A new empty folder of this call's own under the temporary folder (mkdtemp: two studies at
-/// once, or a folder left by a process whose pid came back, never share it).
-std::filesystem::path scratchFolder() {
-  std::string name =
-      (std::filesystem::temp_directory_path() / "slungsim-drag-study-XXXXXX").string();
-  if (::mkdtemp(name.data()) == nullptr) {
-    throw std::runtime_error("cannot create a temporary folder " + name + ": " +
-                             std::strerror(errno));
+/// Where the study's sweep runs: DIR/sweep, or without a DIR a new empty folder of this call's
+/// own under the temporary folder (mkdtemp: two studies at once, or a folder left by a process
+/// whose pid came back, never share it), removed again when the study ends.
+class SweepFolder {
+ public:
+  explicit SweepFolder(const std::string& out_dir) {
+    if (!out_dir.empty()) {
+      path_ = std::filesystem::path(out_dir) / "sweep";
+      return;
+    }
+    std::string name =
+        (std::filesystem::temp_directory_path() / "slungsim-drag-study-XXXXXX").string();
+    if (::mkdtemp(name.data()) == nullptr) {
+      throw std::runtime_error("cannot create a temporary folder " + name + ": " +
+                               std::strerror(errno));
+    }
+    path_ = name;
+    scratch_ = true;
   }
-  return name;
-}
+  ~SweepFolder() {
+    std::error_code ec;
+    if (scratch_) std::filesystem::remove_all(path_, ec);
+  }
+  SweepFolder(const SweepFolder&) = delete;
+  SweepFolder& operator=(const SweepFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+  bool scratch_ = false;
+};
 
 /// Each grid point's cases, fitted from its run's telemetry in the sweep folder; a run that did
 /// not complete (interrupted) gives none.
@@ -175,6 +195,35 @@ std::vector<PointResult> analyseSweep(const Experiment& e, const std::vector<Swe
                      summary.at("simulated_time_s").get<double>(), mass_cd, grid[i], options);
   }
   return results;
+}
+
+void checkOptions(const DragStudyOptions& options) {
+  requireFiniteNonNegative(options.cd_area_m2, "drag study C_d*A values");
+  requireFiniteNonNegative(options.wind_speeds_m_s, "drag study wind speeds");
+  requireFiniteNonNegative(options.gains_m_s_rad, "drag study gains");
+  if (options.threads < 1) throw std::invalid_argument("drag study threads must be >= 1");
+}
+
+/// The base scenario's drag coefficient of the mass, which maps C_d*A to a diameter.
+double massCdOf(const Scenario& base, const DragStudyOptions& options) {
+  const double mass_cd = base.setup.aero.drag.mass_cd;
+  const bool any_drag = std::any_of(options.cd_area_m2.begin(), options.cd_area_m2.end(),
+                                    [](double v) { return v > 0.0; });
+  if (any_drag && !(mass_cd > 0.0)) {
+    throw std::invalid_argument("drag study: drag.mass_cd of the base scenario must be > 0");
+  }
+  return mass_cd;
+}
+
+/// The grid points in the sweep's order: C_d*A, then wind speed, then gain (fastest).
+std::vector<GridPoint> gridOf(const DragStudyOptions& options) {
+  std::vector<GridPoint> grid;
+  for (double cda : options.cd_area_m2) {
+    for (double v : options.wind_speeds_m_s) {
+      for (double k : options.gains_m_s_rad) grid.push_back({cda, v, k});
+    }
+  }
+  return grid;
 }
 
 }  // namespace
@@ -211,64 +260,37 @@ Experiment DragStudy::experiment(const DragStudyOptions& options, double mass_cd
 }
 
 DragStudyResult DragStudy::run(const DragStudyOptions& options) {
-  requireFiniteNonNegative(options.cd_area_m2, "drag study C_d*A values");
-  requireFiniteNonNegative(options.wind_speeds_m_s, "drag study wind speeds");
-  requireFiniteNonNegative(options.gains_m_s_rad, "drag study gains");
-  if (options.threads < 1) throw std::invalid_argument("drag study threads must be >= 1");
+  checkOptions(options);
   const std::string path = options.scenario_path.empty()
                                ? defaultScenarioPath()
                                : ScenarioLoader::resolve(options.scenario_path);
   // Loading the base once validates the file and the user's overrides before any run.
   const Scenario base = ScenarioLoader::loadFile(path, options.overrides);
-  const double mass_cd = base.setup.aero.drag.mass_cd;
-  const bool any_drag = std::any_of(options.cd_area_m2.begin(), options.cd_area_m2.end(),
-                                    [](double v) { return v > 0.0; });
-  if (any_drag && !(mass_cd > 0.0)) {
-    throw std::invalid_argument("drag study: drag.mass_cd of the base scenario must be > 0");
-  }
-
-  std::vector<GridPoint> grid;
-  for (double cda : options.cd_area_m2) {
-    for (double v : options.wind_speeds_m_s) {
-      for (double k : options.gains_m_s_rad) grid.push_back({cda, v, k});
-    }
-  }
+  const double mass_cd = massCdOf(base, options);
+  const std::vector<GridPoint> grid = gridOf(options);
   // The runs are a sweep (studies/SweepRunner.hpp) in DIR/sweep: one run per grid point, in the
   // grid's order, each keeping its telemetry for the fit. Without a DIR, a temporary folder.
   const Experiment e = experiment(options, mass_cd);
   const std::vector<SweepRun> runs = expandRuns(e);
   validateRuns(e, runs);
-  const bool scratch = options.out_dir.empty();
-  const std::filesystem::path sweep_dir =
-      scratch ? scratchFolder() : std::filesystem::path(options.out_dir) / "sweep";
-  struct RemoveScratch {
-    std::filesystem::path dir;
-    ~RemoveScratch() {
-      std::error_code ec;
-      if (!dir.empty()) std::filesystem::remove_all(dir, ec);
-    }
-  } remove_scratch{scratch ? sweep_dir : std::filesystem::path()};
+  const SweepFolder sweep_dir(options.out_dir);
   SweepOptions sweep;
-  sweep.out_dir = sweep_dir.string();
+  sweep.out_dir = sweep_dir.path().string();
   sweep.jobs = options.threads;
   sweep.stop_requested = options.stop_requested;
   (void)runSweep(e, runs, sweep);
 
-  const std::vector<PointResult> results =
-      analyseSweep(e, runs, sweep_dir, path, grid, mass_cd, options);
-
   DragStudyResult out;
-  for (const PointResult& r : results) {
+  for (const PointResult& r :
+       analyseSweep(e, runs, sweep_dir.path(), path, grid, mass_cd, options)) {
     out.interrupted = out.interrupted || r.interrupted;
     for (const DragStudyCase& c : r.cases) out.cases.push_back(c);
   }
+  const double mass_kg = base.setup.payload.mass_kg;
+  const double rho_kg_m3 = base.setup.aero.drag.air_density_kg_m3;
   out.csv = drag_study::csvText(out.cases);
-  out.markdown = drag_study::markdownText(options, path, out.cases, base.setup.payload.mass_kg,
-                                          base.setup.aero.drag.air_density_kg_m3);
-  if (!options.out_dir.empty()) {
-    drag_study::writeOutputs(options, out, base.setup.payload.mass_kg,
-                             base.setup.aero.drag.air_density_kg_m3);
-  }
+  out.markdown = drag_study::markdownText(options, path, out.cases, mass_kg, rho_kg_m3);
+  if (!options.out_dir.empty()) drag_study::writeOutputs(options, out, mass_kg, rho_kg_m3);
   return out;
 }
 
