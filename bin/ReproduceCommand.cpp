@@ -6,8 +6,8 @@
 
 #include "Command.hpp"
 #include "ExitCodes.hpp"
+#include "studies/Reproduction.hpp"
 #include "worlds/InputText.hpp"
-#include "worlds/Reproduction.hpp"
 #include "worlds/ScenarioError.hpp"
 
 namespace slungsim::cli {

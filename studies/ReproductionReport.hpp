@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "worlds/Reproduction.hpp"
+#include "studies/Reproduction.hpp"
 
 namespace slungsim {
 

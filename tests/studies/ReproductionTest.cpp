@@ -2,7 +2,7 @@
 // report writes valid PNG figures, and its numbers come from the runs (a changed parameter changes
 // the reported number).
 
-#include "worlds/Reproduction.hpp"
+#include "studies/Reproduction.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "worlds/Reproduction.hpp"
+#include "studies/Reproduction.hpp"
 
 namespace slungsim {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "worlds/ReproductionSupport.hpp"
+#include "studies/ReproductionSupport.hpp"
 
 namespace slungsim::reproduction {
 

@@ -1,10 +1,10 @@
-#include "worlds/ReproductionReport.hpp"
+#include "studies/ReproductionReport.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
-#include "worlds/ReproductionSupport.hpp"
+#include "studies/ReproductionSupport.hpp"
 
 namespace slungsim {
 namespace {

@@ -1,4 +1,4 @@
-#include "worlds/Reproduction.hpp"
+#include "studies/Reproduction.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,9 +13,9 @@
 
 #include "engine/Telemetry.hpp"
 #include "figures/GnuplotFigure.hpp"
-#include "worlds/ReproductionClaims.hpp"
-#include "worlds/ReproductionReport.hpp"
-#include "worlds/ReproductionSupport.hpp"
+#include "studies/ReproductionClaims.hpp"
+#include "studies/ReproductionReport.hpp"
+#include "studies/ReproductionSupport.hpp"
 #include "worlds/ScenarioLoader.hpp"
 #include "worlds/ScenarioRunner.hpp"
 

@@ -1,7 +1,7 @@
 // The claims' verdict rules on hand-made case outcomes (no simulation): the words follow the rule
 // the report states.
 
-#include "worlds/ReproductionClaims.hpp"
+#include "studies/ReproductionClaims.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
-#include "worlds/ReproductionClaims.hpp"
+#include "studies/ReproductionClaims.hpp"
 
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include "worlds/ReproductionSupport.hpp"
+#include "studies/ReproductionSupport.hpp"
 
 namespace slungsim {
 namespace {
@@ -133,7 +133,7 @@ ClaimOutcome fig5Comparison37(ClaimOutcome c, const ReproductionResult& r) {
     c.numbers = {{"stop_peak_alpha_rad", s->peak_alpha_rad},
                  {"alpha_final_envelope_rad", c37->alpha_final_envelope_rad},
                  {"hinge_peak_rad", c37->hinge_peak_rad},
-                 {"failed", c37->status == "completed" ? 0.0 : 1.0}};
+                 {"failed", c37->status == toString(RunStatus::Completed) ? 0.0 : 1.0}};
     auto describe = [&](const CaseOutcome& k, const StopResponse& st) {
       return k.controller + ": " + (lostControl(k) ? lostText(k) : k.status) + ", swing peak " +
              rad(st.peak_alpha_rad) + (hitRodStop(k) ? " (rod at its stop)" : "") +
@@ -211,7 +211,8 @@ ClaimOutcome hoverAllControllers(ClaimOutcome c, const ReproductionResult& r) {
     const CaseOutcome* k = r.caseById(id);
     if (!k || !k->ran) continue;
     ++total;
-    const bool pos = k->status == "completed" && k->final_position_error_m <= kHoldPosition_m;
+    const bool pos =
+        k->status == toString(RunStatus::Completed) && k->final_position_error_m <= kHoldPosition_m;
     const bool still = k->alpha_final_envelope_rad <= kAlmostZero_rad;
     held += pos;
     if (!still) swinging += (swinging.empty() ? "" : ", ") + k->controller;

@@ -7,7 +7,8 @@
 #include <optional>
 #include <string>
 
-#include "worlds/Reproduction.hpp"
+#include "engine/RunResult.hpp"
+#include "studies/Reproduction.hpp"
 
 namespace slungsim::reproduction {
 
@@ -57,12 +58,13 @@ inline const StopResponse* firstStop(const CaseOutcome* c) {
 
 /// The run ended, or the vehicle ended far from its reference, or the mass went over the top.
 inline bool lostControl(const CaseOutcome& c) {
-  return c.status != "completed" || c.final_position_error_m > kLost_m ||
+  return c.status != toString(RunStatus::Completed) || c.final_position_error_m > kLost_m ||
          c.alpha_final_envelope_rad >= M_PI / 2;
 }
 
 inline std::string lostText(const CaseOutcome& c) {
-  if (c.status != "completed") return c.status + " at " + num(c.t_end_s, 2) + " s";
+  if (c.status != toString(RunStatus::Completed))
+    return c.status + " at " + num(c.t_end_s, 2) + " s";
   return "lost control (final position error " + num(c.final_position_error_m, 1) + " m, end |α| " +
          num(c.alpha_final_envelope_rad, 2) + " rad)";
 }
