@@ -6,7 +6,11 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <vector>
+
+#include "engine/EnumNames.hpp"
 
 namespace slungsim {
 
@@ -84,6 +88,13 @@ struct CableParams {
   double damping_ratio = 0.0;   ///< of the elastic line's axial mode (elastic only)
 };
 
+/// The reduced mass of the elastic cable's axial mode, load against vehicle [kg]:
+/// m_load m_vehicle / (m_load + m_vehicle). The engine's damping c = 2 zeta sqrt(k m_reduced)
+/// and the loader's explicit-stability check sqrt(k / m_reduced) dt both take it from here.
+inline double cableReducedMass_kg(double load_mass_kg, double vehicle_mass_kg) {
+  return load_mass_kg * vehicle_mass_kg / (load_mass_kg + vehicle_mass_kg);
+}
+
 struct PayloadParams {
   PayloadKind kind = PayloadKind::Rod;
   double mass_kg = 0.1;             ///< m: the slung point mass, the load (paper Table 1)
@@ -121,9 +132,20 @@ inline double payloadMass_kg(const PayloadParams& p) {
   for (const ChainLink& link : p.chain) total += link.end_mass_kg + link.line_mass_kg;
   return total;
 }
-/// "rod", "chain" or "cable".
+/// The payload kinds' names (YAML `payload.kind`, summary.json `scene.payload_kind`), in the order
+/// messages list them: the one place they are spelled (engine/EnumNames.hpp).
+inline constexpr EnumNames<PayloadKind, 3> kPayloadKindNames = {{
+    {PayloadKind::Rod, "rod"},
+    {PayloadKind::Chain, "chain"},
+    {PayloadKind::Cable, "cable"},
+}};
+/// "rod", "chain" or "cable" (a NUL-terminated view into kPayloadKindNames).
 inline const char* payloadKindName(PayloadKind kind) {
-  return kind == PayloadKind::Rod ? "rod" : kind == PayloadKind::Chain ? "chain" : "cable";
+  return nameOf(kPayloadKindNames, kind).data();
+}
+/// The kind named `name` ("rod", "chain", "cable"), if there is one.
+inline std::optional<PayloadKind> payloadKindNamed(std::string_view name) {
+  return valueNamed(kPayloadKindNames, name);
 }
 
 /// Rates are integers of physics ticks: nothing is scheduled by adding floats.

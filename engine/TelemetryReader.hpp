@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "engine/Params.hpp"
+#include "engine/RunResult.hpp"
 
 namespace slungsim {
 
@@ -46,7 +47,7 @@ struct TelemetryRunFacts {
   double log_rate_hz = 0.0;
   PayloadKind payload_kind = PayloadKind::Rod;  ///< scene.payload_kind (a rod without it)
   int payload_links = 1;                        ///< scene.payload_links (1 without it)
-  bool diverged() const { return status == "diverged"; }
+  bool diverged() const { return status == toString(RunStatus::Diverged); }
 };
 
 /// A summary.json is a few kB; more is not a run's summary.

@@ -138,15 +138,13 @@ TelemetryRunFacts readRunFacts(const std::string& summary_path) {
   const Json& s = j["scene"];
   if (s.is_object() && s.contains("payload_kind")) {
     const Json& k = s["payload_kind"];
-    const std::string kind = k.is_string() ? k.get<std::string>() : "";
-    if (kind != "rod" && kind != "chain" && kind != "cable") {
-      throw TelemetryFileError(file +
-                               ": key 'scene.payload_kind': expected \"rod\", \"chain\" or " +
-                               "\"cable\", got " + echoText(k.dump()));
+    const std::optional<PayloadKind> kind =
+        payloadKindNamed(k.is_string() ? k.get<std::string>() : "");
+    if (!kind) {
+      throw TelemetryFileError(file + ": key 'scene.payload_kind': expected " +
+                               quotedNames(kPayloadKindNames) + ", got " + echoText(k.dump()));
     }
-    f.payload_kind = kind == "chain"   ? PayloadKind::Chain
-                     : kind == "cable" ? PayloadKind::Cable
-                                       : PayloadKind::Rod;
+    f.payload_kind = *kind;
   }
   if (f.payload_kind == PayloadKind::Chain) {
     const double n = finiteNumber(s, "scene.payload_links", file);

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/RunResult.hpp"
+
 namespace slungsim {
 namespace {
 
@@ -32,7 +34,7 @@ UsableRows usableRows(const ResultsTable& t, const std::string& metric) {
   const std::optional<std::size_t> status_col = t.find("status");
   UsableRows u;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    if (status_col && t.rows[r][*status_col] != "completed") {
+    if (status_col && t.rows[r][*status_col] != toString(RunStatus::Completed)) {
       ++u.skipped.not_completed;
       ++u.skipped.statuses[t.rows[r][*status_col]];
       continue;
