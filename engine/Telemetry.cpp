@@ -1,110 +1,175 @@
 #include "engine/Telemetry.hpp"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace slungsim {
 
 namespace {
 
-// The one table of telemetry columns: the CSV header, the CSV rows and every other reader
-// (Python's telemetry(), plots) come from it, in this order.
+using Reader = double (*)(const SimSample& sample, int index);
+
+// How each base column (engine/TelemetrySchema.hpp, same order) is read from a sample. The
+// vehicle block's readers take the vehicle index; today's SimSample holds one vehicle (index 0).
+constexpr std::array<Reader, kBaseTelemetryColumns.size()> kBaseReaders = {
+    [](const SimSample& s, int) { return s.t_s; },
+    [](const SimSample& s, int) { return s.body.p_vehicle_W.x(); },
+    [](const SimSample& s, int) { return s.body.p_vehicle_W.y(); },
+    [](const SimSample& s, int) { return s.body.p_vehicle_W.z(); },
+    [](const SimSample& s, int) { return s.body.v_vehicle_W.x(); },
+    [](const SimSample& s, int) { return s.body.v_vehicle_W.y(); },
+    [](const SimSample& s, int) { return s.body.v_vehicle_W.z(); },
+    [](const SimSample& s, int) { return s.roll_rad; },
+    [](const SimSample& s, int) { return s.pitch_rad; },
+    [](const SimSample& s, int) { return s.yaw_rad; },
+    [](const SimSample& s, int) { return s.body.w_B.x(); },
+    [](const SimSample& s, int) { return s.body.w_B.y(); },
+    [](const SimSample& s, int) { return s.body.w_B.z(); },
+    [](const SimSample& s, int) { return s.alpha_rad; },
+    [](const SimSample& s, int) { return s.alpha_rate_rad_s; },
+    [](const SimSample& s, int) { return s.beta_rad; },
+    [](const SimSample& s, int) { return s.beta_rate_rad_s; },
+    [](const SimSample& s, int) { return s.hinge_alpha_rad; },
+    [](const SimSample& s, int) { return s.command.thrust_N; },
+    [](const SimSample& s, int) { return s.command.torque_B_Nm.x(); },
+    [](const SimSample& s, int) { return s.command.torque_B_Nm.y(); },
+    [](const SimSample& s, int) { return s.command.torque_B_Nm.z(); },
+    [](const SimSample& s, int) { return s.rotor_thrust_N[0]; },
+    [](const SimSample& s, int) { return s.rotor_thrust_N[1]; },
+    [](const SimSample& s, int) { return s.rotor_thrust_N[2]; },
+    [](const SimSample& s, int) { return s.rotor_thrust_N[3]; },
+    [](const SimSample& s, int) { return s.reference.p_W.x(); },
+    [](const SimSample& s, int) { return s.reference.p_W.y(); },
+    [](const SimSample& s, int) { return s.reference.p_W.z(); },
+    [](const SimSample& s, int) { return s.reference.v_W.x(); },
+    [](const SimSample& s, int) { return s.reference.v_W.y(); },
+    [](const SimSample& s, int) { return s.reference.v_W.z(); },
+    [](const SimSample& s, int) { return s.body.p_mass_W.x(); },
+    [](const SimSample& s, int) { return s.body.p_mass_W.y(); },
+    [](const SimSample& s, int) { return s.body.p_mass_W.z(); },
+    [](const SimSample& s, int) { return s.aero.wind_vehicle_W.x(); },
+    [](const SimSample& s, int) { return s.aero.wind_vehicle_W.y(); },
+    [](const SimSample& s, int) { return s.aero.wind_vehicle_W.z(); },
+    [](const SimSample& s, int) { return s.aero.wind_mass_W.x(); },
+    [](const SimSample& s, int) { return s.aero.wind_mass_W.y(); },
+    [](const SimSample& s, int) { return s.aero.wind_mass_W.z(); },
+    [](const SimSample& s, int) { return s.aero.drag_vehicle_W.x(); },
+    [](const SimSample& s, int) { return s.aero.drag_vehicle_W.y(); },
+    [](const SimSample& s, int) { return s.aero.drag_vehicle_W.z(); },
+    [](const SimSample& s, int) { return s.aero.drag_mass_W.x(); },
+    [](const SimSample& s, int) { return s.aero.drag_mass_W.y(); },
+    [](const SimSample& s, int) { return s.aero.drag_mass_W.z(); },
+};
+
+static_assert(std::all_of(kBaseReaders.begin(), kBaseReaders.end(),
+                          [](Reader r) { return r != nullptr; }),
+              "one reader per column of kBaseTelemetryColumns");
+
+constexpr std::array<Reader, kCableTelemetryColumns.size()> kCableReaders = {
+    [](const SimSample& s, int) { return s.line_tension_N; },
+    [](const SimSample& s, int) { return s.body.links[0].length_m; },
+};
+
+constexpr std::array<Reader, 3> kLinkReaders = {
+    [](const SimSample& s, int k) { return s.body.links[k].p_end_W.x(); },
+    [](const SimSample& s, int k) { return s.body.links[k].p_end_W.y(); },
+    [](const SimSample& s, int k) { return s.body.links[k].p_end_W.z(); },
+};
+
+TelemetryColumn columnOf(const TelemetryColumnSpec& spec, std::string name, Reader reader,
+                         int index) {
+  return {std::move(name), std::string(spec.unit), std::string(spec.meaning), reader, index,
+          spec.group};
+}
+
+/// The base columns with the vehicle block expanded for `vehicle_count` vehicles.
+std::vector<TelemetryColumn> baseColumns(int vehicle_count) {
+  std::vector<TelemetryColumn> columns;
+  for (std::size_t i = 0; i < kBaseTelemetryColumns.size(); ++i) {
+    const TelemetryColumnSpec& spec = kBaseTelemetryColumns[i];
+    if (!spec.per_vehicle) {
+      columns.push_back(columnOf(spec, std::string(spec.name), kBaseReaders[i], 0));
+      continue;
+    }
+    for (int v = 0; v < vehicle_count; ++v) {
+      columns.push_back(
+          columnOf(spec, vehicleColumnName(spec.name, v, vehicle_count), kBaseReaders[i], v));
+    }
+  }
+  return columns;
+}
+
 const std::vector<TelemetryColumn>& table() {
-  static const std::vector<TelemetryColumn> columns = {
-      {"t", "s", "time", [](const SimSample& s, int) { return s.t_s; }},
-      {"x", "m", "vehicle CoM position, world",
-       [](const SimSample& s, int) { return s.body.p_vehicle_W.x(); }},
-      {"y", "m", "", [](const SimSample& s, int) { return s.body.p_vehicle_W.y(); }},
-      {"z", "m", "", [](const SimSample& s, int) { return s.body.p_vehicle_W.z(); }},
-      {"vx", "m/s", "vehicle CoM velocity, world",
-       [](const SimSample& s, int) { return s.body.v_vehicle_W.x(); }},
-      {"vy", "m/s", "", [](const SimSample& s, int) { return s.body.v_vehicle_W.y(); }},
-      {"vz", "m/s", "", [](const SimSample& s, int) { return s.body.v_vehicle_W.z(); }},
-      {"roll", "rad", "ZYX Euler angles", [](const SimSample& s, int) { return s.roll_rad; }},
-      {"pitch", "rad", "", [](const SimSample& s, int) { return s.pitch_rad; }},
-      {"yaw", "rad", "", [](const SimSample& s, int) { return s.yaw_rad; }},
-      {"p", "rad/s", "body rates", [](const SimSample& s, int) { return s.body.w_B.x(); }},
-      {"q", "rad/s", "", [](const SimSample& s, int) { return s.body.w_B.y(); }},
-      {"r", "rad/s", "", [](const SimSample& s, int) { return s.body.w_B.z(); }},
-      {"alpha", "rad", "rod angle from the down-vertical in world x-z, + toward +x",
-       [](const SimSample& s, int) { return s.alpha_rad; }},
-      {"alpha_dot", "rad/s", "", [](const SimSample& s, int) { return s.alpha_rate_rad_s; }},
-      {"beta", "rad", "rod angle from the down-vertical in world y-z, + toward +y",
-       [](const SimSample& s, int) { return s.beta_rad; }},
-      {"beta_dot", "rad/s", "", [](const SimSample& s, int) { return s.beta_rate_rad_s; }},
-      {"hinge_alpha", "rad", "hinge joint angle relative to the body",
-       [](const SimSample& s, int) { return s.hinge_alpha_rad; }},
-      {"thrust", "N", "held command (after input noise)",
-       [](const SimSample& s, int) { return s.command.thrust_N; }},
-      {"tau_roll", "N m", "", [](const SimSample& s, int) { return s.command.torque_B_Nm.x(); }},
-      {"tau_pitch", "N m", "", [](const SimSample& s, int) { return s.command.torque_B_Nm.y(); }},
-      {"tau_yaw", "N m", "", [](const SimSample& s, int) { return s.command.torque_B_Nm.z(); }},
-      {"f1", "N", "actual rotor forces (after limits and motor lag)",
-       [](const SimSample& s, int) { return s.rotor_thrust_N[0]; }},
-      {"f2", "N", "", [](const SimSample& s, int) { return s.rotor_thrust_N[1]; }},
-      {"f3", "N", "", [](const SimSample& s, int) { return s.rotor_thrust_N[2]; }},
-      {"f4", "N", "", [](const SimSample& s, int) { return s.rotor_thrust_N[3]; }},
-      {"x_ref", "m", "reference position",
-       [](const SimSample& s, int) { return s.reference.p_W.x(); }},
-      {"y_ref", "m", "", [](const SimSample& s, int) { return s.reference.p_W.y(); }},
-      {"z_ref", "m", "", [](const SimSample& s, int) { return s.reference.p_W.z(); }},
-      {"vx_ref", "m/s", "reference velocity",
-       [](const SimSample& s, int) { return s.reference.v_W.x(); }},
-      {"vy_ref", "m/s", "", [](const SimSample& s, int) { return s.reference.v_W.y(); }},
-      {"vz_ref", "m/s", "", [](const SimSample& s, int) { return s.reference.v_W.z(); }},
-      {"mass_x", "m", "slung-mass position",
-       [](const SimSample& s, int) { return s.body.p_mass_W.x(); }},
-      {"mass_y", "m", "", [](const SimSample& s, int) { return s.body.p_mass_W.y(); }},
-      {"mass_z", "m", "", [](const SimSample& s, int) { return s.body.p_mass_W.z(); }},
-      {"wind_x", "m/s", "air velocity at the vehicle",
-       [](const SimSample& s, int) { return s.aero.wind_vehicle_W.x(); }},
-      {"wind_y", "m/s", "", [](const SimSample& s, int) { return s.aero.wind_vehicle_W.y(); }},
-      {"wind_z", "m/s", "", [](const SimSample& s, int) { return s.aero.wind_vehicle_W.z(); }},
-      {"wind_mass_x", "m/s", "air velocity at the mass",
-       [](const SimSample& s, int) { return s.aero.wind_mass_W.x(); }},
-      {"wind_mass_y", "m/s", "", [](const SimSample& s, int) { return s.aero.wind_mass_W.y(); }},
-      {"wind_mass_z", "m/s", "", [](const SimSample& s, int) { return s.aero.wind_mass_W.z(); }},
-      {"drag_vehicle_x", "N", "aerodynamic force on the vehicle",
-       [](const SimSample& s, int) { return s.aero.drag_vehicle_W.x(); }},
-      {"drag_vehicle_y", "N", "",
-       [](const SimSample& s, int) { return s.aero.drag_vehicle_W.y(); }},
-      {"drag_vehicle_z", "N", "",
-       [](const SimSample& s, int) { return s.aero.drag_vehicle_W.z(); }},
-      {"drag_mass_x", "N", "aerodynamic force on the mass",
-       [](const SimSample& s, int) { return s.aero.drag_mass_W.x(); }},
-      {"drag_mass_y", "N", "", [](const SimSample& s, int) { return s.aero.drag_mass_W.y(); }},
-      {"drag_mass_z", "N", "", [](const SimSample& s, int) { return s.aero.drag_mass_W.z(); }},
-  };
+  static const std::vector<TelemetryColumn> columns = baseColumns(1);
   return columns;
 }
 
 }  // namespace
 
+const TelemetryColumnSpec* findTelemetryColumn(std::string_view name) {
+  for (const TelemetryColumnSpec& c : kBaseTelemetryColumns) {
+    if (c.name == name) return &c;
+  }
+  for (const TelemetryColumnSpec& c : kCableTelemetryColumns) {
+    if (c.name == name) return &c;
+  }
+  return nullptr;
+}
+
+std::string linkColumnName(int link, int axis) {
+  return std::string(kLinkColumnPrefix) + std::to_string(link) +
+         std::string(kLinkColumnAxes.at(static_cast<std::size_t>(axis)));
+}
+
+int linkColumnIndex(std::string_view name) {
+  const std::size_t prefix = kLinkColumnPrefix.size();
+  if (name.size() < prefix + 3 || name.substr(0, prefix) != kLinkColumnPrefix) return 0;
+  const std::string_view tail = name.substr(name.size() - 2);
+  if (std::find(kLinkColumnAxes.begin(), kLinkColumnAxes.end(), tail) == kLinkColumnAxes.end()) {
+    return 0;
+  }
+  int i = 0;
+  const char* first = name.data() + prefix;
+  const char* last = name.data() + name.size() - 2;
+  const auto [ptr, ec] = std::from_chars(first, last, i);
+  return ec == std::errc() && ptr == last && *first != '0' ? i : 0;
+}
+
+std::string vehicleColumnName(std::string_view name, int vehicle, int vehicle_count) {
+  if (vehicle_count == 1) return std::string(name);
+  return "vehicle" + std::to_string(vehicle + 1) + "_" + std::string(name);
+}
+
 const std::vector<TelemetryColumn>& telemetryColumns() {
   return table();
 }
 
-std::vector<TelemetryColumn> telemetryColumns(const PayloadParams& payload) {
-  std::vector<TelemetryColumn> columns = table();
+std::vector<TelemetryColumn> telemetryColumns(const PayloadParams& payload, int vehicle_count) {
+  if (vehicle_count != 1) {
+    // The readers read today's one-vehicle SimSample; the names are ready for more.
+    throw std::invalid_argument("telemetryColumns: vehicle_count must be 1, got " +
+                                std::to_string(vehicle_count));
+  }
+  std::vector<TelemetryColumn> columns = baseColumns(vehicle_count);
   if (payload.kind == PayloadKind::Chain) {
+    const std::string meaning = " (top to bottom; the last is the load), world";
     for (int i = 0; i < payloadLinkCount(payload); ++i) {
-      const std::string link = "link" + std::to_string(i + 1);
-      columns.push_back({link + "_x", "m",
-                         "lower end of link " + std::to_string(i + 1) +
-                             " (top to bottom; the last is the load), world",
-                         [](const SimSample& s, int k) { return s.body.links[k].p_end_W.x(); }, i});
-      columns.push_back({link + "_y", "m", "",
-                         [](const SimSample& s, int k) { return s.body.links[k].p_end_W.y(); }, i});
-      columns.push_back({link + "_z", "m", "",
-                         [](const SimSample& s, int k) { return s.body.links[k].p_end_W.z(); }, i});
+      for (int axis = 0; axis < 3; ++axis) {
+        columns.push_back({linkColumnName(i + 1, axis), std::string(kLinkColumnUnit),
+                           axis == 0 ? "lower end of link " + std::to_string(i + 1) + meaning : "",
+                           kLinkReaders[static_cast<std::size_t>(axis)], i, TelemetryGroup::Links});
+      }
     }
   }
   if (payload.kind == PayloadKind::Cable) {
-    columns.push_back({"tension", "N", "the cable's pull at the attachment (0 when slack)",
-                       [](const SimSample& s, int) { return s.line_tension_N; }});
-    columns.push_back({"cable_distance", "m", "attachment to load (the length when taut)",
-                       [](const SimSample& s, int) { return s.body.links[0].length_m; }});
+    for (std::size_t i = 0; i < kCableTelemetryColumns.size(); ++i) {
+      const TelemetryColumnSpec& spec = kCableTelemetryColumns[i];
+      columns.push_back(columnOf(spec, std::string(spec.name), kCableReaders[i], 0));
+    }
   }
   return columns;
 }

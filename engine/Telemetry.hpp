@@ -1,9 +1,9 @@
 #pragma once
 // Telemetry: an in-memory recorder of logged SimSamples and the CSV row format. A run that must
 // keep bounded memory streams rows through TelemetryCsvWriter instead of keeping them.
-// Columns (SI units, radians, MODEL.md conventions) are listed in telemetryColumns() and in the
-// README; numbers are written in the shortest form that reads back to the same double, so a
-// file is bit-for-bit reproducible.
+// Columns (SI units, radians, MODEL.md conventions) are defined once in engine/TelemetrySchema.hpp
+// (listed in the README); numbers are written in the shortest form that reads back to the same
+// double, so a file is bit-for-bit reproducible.
 
 #include <string>
 #include <vector>
@@ -11,27 +11,32 @@
 #include "engine/OutputFiles.hpp"
 #include "engine/Params.hpp"
 #include "engine/SimSample.hpp"
+#include "engine/TelemetrySchema.hpp"
 
 namespace slungsim {
 
-/// One telemetry column: its name in the CSV header, its unit, a one-line meaning (empty for the
-/// later components of a vector) and how to read it from a sample (`index`: which link, for the
-/// generated per-link columns).
+/// One telemetry column of a run: its name in the CSV header, unit, one-line meaning (empty for
+/// the later components of a vector) and group, as the schema states them
+/// (engine/TelemetrySchema.hpp), and how to read it from a sample (`index`: which link for the
+/// generated per-link columns, which vehicle for the vehicle block).
 struct TelemetryColumn {
   std::string name;
   std::string unit;
   std::string meaning;
   double (*reader)(const SimSample& sample, int index);
   int index = 0;
+  TelemetryGroup group = TelemetryGroup::Time;
   double value(const SimSample& sample) const { return reader(sample, index); }
 };
 
 /// The columns every run has, in file order: the rod's 47 (the paper's worlds log these only).
 const std::vector<TelemetryColumn>& telemetryColumns();
 /// The columns of a run with this payload, in file order (the CSV and Python's telemetry() both
-/// use them): the 47, then, for a chain, each link's lower end link<i>_x/_y/_z (i = 1..N, the
-/// last is the load), and, for a cable, its tension and the attachment-to-load distance.
-std::vector<TelemetryColumn> telemetryColumns(const PayloadParams& payload);
+/// use them): the 47 (the vehicle block expanded per vehicle, vehicleColumnName), then, for a
+/// chain, each link's lower end link<i>_x/_y/_z (i = 1..N, the last is the load), and, for a
+/// cable, its tension and the attachment-to-load distance. `vehicle_count` must be 1 until
+/// SimSample holds a list of vehicles (throws std::invalid_argument otherwise).
+std::vector<TelemetryColumn> telemetryColumns(const PayloadParams& payload, int vehicle_count = 1);
 
 class Telemetry {
  public:

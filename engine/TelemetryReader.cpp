@@ -42,18 +42,6 @@ std::string listNames(const std::string& what, const std::vector<std::string>& n
   return out + (names.size() > kMaxListed + 1 ? ", …)" : ")");
 }
 
-/// The chain link index of "link<i>_x|_y|_z", or 0.
-int linkIndex(const std::string& name) {
-  if (name.size() < 7 || name.compare(0, 4, "link") != 0) return 0;
-  const std::string tail = name.substr(name.size() - 2);
-  if (tail != "_x" && tail != "_y" && tail != "_z") return 0;
-  int i = 0;
-  const char* first = name.data() + 4;
-  const char* last = name.data() + name.size() - 2;
-  const auto [ptr, ec] = std::from_chars(first, last, i);
-  return ec == std::errc() && ptr == last && *first != '0' ? i : 0;
-}
-
 }  // namespace
 
 TelemetryReader::TelemetryReader(std::string csv_path, std::optional<TelemetryRunFacts> facts)
@@ -134,12 +122,14 @@ void TelemetryReader::checkHeader() {
     if (payload.kind == PayloadKind::Chain) payload.chain.resize(facts_->payload_links);
   } else {  // no summary: the payload the header's own columns show
     int links = 0;
-    for (const std::string& h : header_) links = std::max(links, linkIndex(h));
+    for (const std::string& h : header_) links = std::max(links, linkColumnIndex(h));
     if (links > 0 && links <= SlungPayload::kMaxChainLinks) {
       payload.kind = PayloadKind::Chain;
       payload.chain.resize(links);
-    } else if (std::count(header_.begin(), header_.end(), "tension") ||
-               std::count(header_.begin(), header_.end(), "cable_distance")) {
+    } else if (std::any_of(header_.begin(), header_.end(), [](const std::string& h) {
+                 const TelemetryColumnSpec* spec = findTelemetryColumn(h);
+                 return spec && spec->group == TelemetryGroup::Cable;
+               })) {
       payload.kind = PayloadKind::Cable;
     }
   }
@@ -165,7 +155,7 @@ void TelemetryReader::checkHeader() {
     if (!seen.count(c.name)) missing.push_back(c.name);
   }
   if (twice.empty() && unknown.empty() && missing.empty()) {
-    t_index_ = seen.at("t") - 1;
+    t_index_ = seen.at(std::string(telemetryColumnName("t"))) - 1;
     return;
   }
   std::string what = "header: ";

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/TelemetrySchema.hpp"
 #include "figures/GnuplotRunner.hpp"
 #include "figures/TelemetryColumns.hpp"
 
@@ -88,15 +89,16 @@ std::vector<GnuplotFigure::RunData> GnuplotFigure::loadRuns() const {
       throw std::invalid_argument("telemetry file " + run.csv_path + " has no samples in [" +
                                   number(from_s_) + ", " + number(to_s_) + "] s");
     }
+    const std::string t_column(telemetryColumnName("t"));
     auto pick = [&](const std::string& name, double scale, bool unwrap) {
-      const std::vector<double>& raw = name == "t" ? columns.t() : columns.column(name);
+      const std::vector<double>& raw = name == t_column ? columns.t() : columns.column(name);
       const std::vector<double> all = unwrap ? unwrapAngles(raw) : raw;
       std::vector<double> v;
       for (std::size_t i : rows) v.push_back(all[i] * scale);
       return v;
     };
     RunData d;
-    d.t = pick("t", 1.0, false);
+    d.t = pick(t_column, 1.0, false);
     for (const FigurePanel& p : panels_) {
       d.value.push_back(pick(p.column, p.scale, p.unwrap));
       d.ref.push_back(p.ref_column.empty() ? std::vector<double>()

@@ -1,10 +1,13 @@
 #include "figures/PlotPanels.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <string_view>
 
+#include "engine/TelemetrySchema.hpp"
 #include "text/Suggestions.hpp"
 
 namespace slungsim {
@@ -13,64 +16,72 @@ namespace {
 constexpr double kHingeStop_rad = M_PI / 4;  // the paper's mechanical bound
 constexpr const char* kHingeStopLabel = "hinge stop ±π/4 (relative to the body)";
 
-struct KnownColumn {
-  const char* ylabel;
-  const char* ref;
-  bool angle;
-  bool hinge_stop;
-};
+/// A column name, checked against the schema at compile time (engine/TelemetrySchema.hpp).
+consteval std::string_view col(std::string_view name) {
+  return telemetryColumnName(name);
+}
 
-const std::map<std::string, KnownColumn>& knownColumns() {
-  static const std::map<std::string, KnownColumn> known = {
-      {"x", {"x [m]", "x_ref", false, false}},
-      {"y", {"y [m]", "y_ref", false, false}},
-      {"z", {"z [m]", "z_ref", false, false}},
-      {"vx", {"v_x [m/s]", "vx_ref", false, false}},
-      {"vy", {"v_y [m/s]", "vy_ref", false, false}},
-      {"vz", {"v_z [m/s]", "vz_ref", false, false}},
-      {"roll", {"φ [rad]", "", true, false}},
-      {"pitch", {"θ [rad]", "", true, false}},
-      {"yaw", {"ψ [rad]", "", true, false}},
-      {"p", {"p [rad/s]", "", false, false}},
-      {"q", {"q [rad/s]", "", false, false}},
-      {"r", {"r [rad/s]", "", false, false}},
-      {"alpha", {"α [rad]", "", true, true}},
-      {"alpha_dot", {"dα/dt [rad/s]", "", false, false}},
-      {"beta", {"β [rad]", "", true, false}},
-      {"beta_dot", {"dβ/dt [rad/s]", "", false, false}},
-      {"hinge_alpha", {"hinge α [rad]", "", true, true}},
-      {"thrust", {"u [N]", "", false, false}},
-      {"tau_roll", {"τ_φ [N·m]", "", false, false}},
-      {"tau_pitch", {"τ_θ [N·m]", "", false, false}},
-      {"tau_yaw", {"τ_ψ [N·m]", "", false, false}},
-      {"f1", {"f1 [N]", "", false, false}},
-      {"f2", {"f2 [N]", "", false, false}},
-      {"f3", {"f3 [N]", "", false, false}},
-      {"f4", {"f4 [N]", "", false, false}},
-      {"x_ref", {"x_ref [m]", "", false, false}},
-      {"y_ref", {"y_ref [m]", "", false, false}},
-      {"z_ref", {"z_ref [m]", "", false, false}},
-      {"vx_ref", {"v_x,ref [m/s]", "", false, false}},
-      {"vy_ref", {"v_y,ref [m/s]", "", false, false}},
-      {"vz_ref", {"v_z,ref [m/s]", "", false, false}},
-      {"mass_x", {"mass x [m]", "", false, false}},
-      {"mass_y", {"mass y [m]", "", false, false}},
-      {"mass_z", {"mass z [m]", "", false, false}},
-      {"wind_x", {"wind x [m/s]", "", false, false}},
-      {"wind_y", {"wind y [m/s]", "", false, false}},
-      {"wind_z", {"wind z [m/s]", "", false, false}},
-      {"wind_mass_x", {"wind at mass x [m/s]", "", false, false}},
-      {"wind_mass_y", {"wind at mass y [m/s]", "", false, false}},
-      {"wind_mass_z", {"wind at mass z [m/s]", "", false, false}},
-      {"drag_vehicle_x", {"drag vehicle x [N]", "", false, false}},
-      {"drag_vehicle_y", {"drag vehicle y [N]", "", false, false}},
-      {"drag_vehicle_z", {"drag vehicle z [N]", "", false, false}},
-      {"drag_mass_x", {"drag mass x [N]", "", false, false}},
-      {"drag_mass_y", {"drag mass y [N]", "", false, false}},
-      {"drag_mass_z", {"drag mass z [N]", "", false, false}},
+/// The symbols the panels label columns with (the unit comes from the schema); a column without
+/// one is labelled with its name.
+const std::map<std::string_view, std::string_view>& symbols() {
+  static const std::map<std::string_view, std::string_view> known = {
+      {col("vx"), "v_x"},
+      {col("vy"), "v_y"},
+      {col("vz"), "v_z"},
+      {col("roll"), "φ"},
+      {col("pitch"), "θ"},
+      {col("yaw"), "ψ"},
+      {col("alpha"), "α"},
+      {col("alpha_dot"), "dα/dt"},
+      {col("beta"), "β"},
+      {col("beta_dot"), "dβ/dt"},
+      {col("hinge_alpha"), "hinge α"},
+      {col("thrust"), "u"},
+      {col("tau_roll"), "τ_φ"},
+      {col("tau_pitch"), "τ_θ"},
+      {col("tau_yaw"), "τ_ψ"},
+      {col("vx_ref"), "v_x,ref"},
+      {col("vy_ref"), "v_y,ref"},
+      {col("vz_ref"), "v_z,ref"},
+      {col("mass_x"), "mass x"},
+      {col("mass_y"), "mass y"},
+      {col("mass_z"), "mass z"},
+      {col("wind_x"), "wind x"},
+      {col("wind_y"), "wind y"},
+      {col("wind_z"), "wind z"},
+      {col("wind_mass_x"), "wind at mass x"},
+      {col("wind_mass_y"), "wind at mass y"},
+      {col("wind_mass_z"), "wind at mass z"},
+      {col("drag_vehicle_x"), "drag vehicle x"},
+      {col("drag_vehicle_y"), "drag vehicle y"},
+      {col("drag_vehicle_z"), "drag vehicle z"},
+      {col("drag_mass_x"), "drag mass x"},
+      {col("drag_mass_y"), "drag mass y"},
+      {col("drag_mass_z"), "drag mass z"},
   };
   return known;
 }
+
+/// The unit as a label writes it.
+std::string labelUnit(std::string_view unit) {
+  return unit == "N m" ? "N·m" : std::string(unit);
+}
+
+/// The columns of one schema group, in file order (the one-vehicle names).
+std::vector<std::string> groupColumns(TelemetryGroup group) {
+  std::vector<std::string> out;
+  for (const TelemetryColumnSpec& c : kBaseTelemetryColumns) {
+    if (c.group == group) out.emplace_back(c.name);
+  }
+  return out;
+}
+
+/// The paper's panels, in its order.
+constexpr std::array<std::string_view, 5> kPaperColumns = {col("z"), col("x"), col("pitch"),
+                                                           col("alpha"), col("thrust")};
+/// The wind at the vehicle, whose non-zero components get a default panel.
+constexpr std::array<std::string_view, 3> kWindColumns = {col("wind_x"), col("wind_y"),
+                                                          col("wind_z")};
 
 bool contains(const std::vector<std::string>& list, const std::string& name) {
   return std::find(list.begin(), list.end(), name) != list.end();
@@ -78,49 +89,57 @@ bool contains(const std::vector<std::string>& list, const std::string& name) {
 
 /// The paper's symbols for two columns (its panels are z, x, theta, alpha, u).
 const std::map<std::string, std::string>& columnAliases() {
-  static const std::map<std::string, std::string> aliases = {{"theta", "pitch"}, {"u", "thrust"}};
+  static const std::map<std::string, std::string> aliases = {{"theta", std::string(col("pitch"))},
+                                                             {"u", std::string(col("thrust"))}};
   return aliases;
 }
 
 }  // namespace
 
 const std::vector<PanelGroup>& panelGroups() {
-  static const std::vector<PanelGroup> groups = {
-      {"position", "x, y, z (references dashed)", {"x", "y", "z"}},
-      {"velocity", "vx, vy, vz (references dashed)", {"vx", "vy", "vz"}},
-      {"attitude", "roll, pitch, yaw", {"roll", "pitch", "yaw"}},
-      {"rates", "body rates p, q, r", {"p", "q", "r"}},
-      {"swing", "alpha and beta (hinge stop on alpha)", {"alpha", "beta"}},
-      {"wind", "air velocity at the vehicle", {"wind_x", "wind_y", "wind_z"}},
-      {"drag",
-       "aerodynamic force on the vehicle and on the mass",
-       {"drag_vehicle_x", "drag_vehicle_y", "drag_vehicle_z", "drag_mass_x", "drag_mass_y",
-        "drag_mass_z"}},
-      {"rotors", "rotor forces f1..f4", {"f1", "f2", "f3", "f4"}},
-      {"command", "thrust and torques", {"thrust", "tau_roll", "tau_pitch", "tau_yaw"}},
-      {"reference",
-       "reference position and velocity",
-       {"x_ref", "y_ref", "z_ref", "vx_ref", "vy_ref", "vz_ref"}},
-      {"paper",
-       "z, x, theta, alpha, u (the paper's figures)",
-       {"z", "x", "pitch", "alpha", "thrust"}},
-  };
+  using G = TelemetryGroup;
+  static const std::vector<PanelGroup> groups = [] {
+    // Each group but "paper" is a schema group: its columns come from the column table.
+    std::vector<PanelGroup> out = {
+        {"position", "x, y, z (references dashed)", groupColumns(G::Position)},
+        {"velocity", "vx, vy, vz (references dashed)", groupColumns(G::Velocity)},
+        {"attitude", "roll, pitch, yaw", groupColumns(G::Attitude)},
+        {"rates", "body rates p, q, r", groupColumns(G::Rates)},
+        {"swing", "alpha and beta (hinge stop on alpha)", groupColumns(G::Swing)},
+        {"wind", "air velocity at the vehicle", groupColumns(G::Wind)},
+        {"drag", "aerodynamic force on the vehicle and on the mass", groupColumns(G::Drag)},
+        {"rotors", "rotor forces f1..f4", groupColumns(G::Rotors)},
+        {"command", "thrust and torques", groupColumns(G::Command)},
+        {"reference", "reference position and velocity", groupColumns(G::Reference)},
+        {"paper", "z, x, theta, alpha, u (the paper's figures)", {}},
+    };
+    for (std::string_view c : kPaperColumns) out.back().columns.emplace_back(c);
+    return out;
+  }();
   return groups;
 }
 
 std::vector<FigurePanel> GnuplotFigure::paperPanels() {
   std::vector<FigurePanel> panels;
-  for (const char* c : {"z", "x", "pitch", "alpha", "thrust"}) panels.push_back(panelForColumn(c));
+  for (std::string_view c : kPaperColumns) panels.push_back(panelForColumn(std::string(c)));
   return panels;
 }
 
 FigurePanel panelForColumn(const std::string& column) {
-  const auto it = knownColumns().find(column);
-  if (it == knownColumns().end()) return {column, column, ""};
-  const KnownColumn& k = it->second;
-  FigurePanel p{column, k.ylabel, k.ref};
-  p.unwrap = k.angle;
-  if (k.hinge_stop) {
+  const TelemetryColumnSpec* spec = findTelemetryColumn(column);
+  if (!spec || spec->group == TelemetryGroup::Time || spec->group == TelemetryGroup::Cable) {
+    return {column, column, ""};
+  }
+  const auto symbol = symbols().find(column);
+  const std::string shown = symbol != symbols().end() ? std::string(symbol->second) : column;
+  // The dashed reference of a column is its "_ref" column, where the schema has one.
+  const std::string ref = column + "_ref";
+  const TelemetryColumnSpec* ref_spec = findTelemetryColumn(ref);
+  const bool has_ref = ref_spec && ref_spec->group == TelemetryGroup::Reference;
+  FigurePanel p{column, shown + " [" + labelUnit(spec->unit) + "]", has_ref ? ref : ""};
+  p.unwrap = spec->group == TelemetryGroup::Attitude || spec->group == TelemetryGroup::Swing ||
+             spec->group == TelemetryGroup::Hinge;
+  if (column == col("alpha") || column == col("hinge_alpha")) {
     p.limit = kHingeStop_rad;
     p.limit_label = kHingeStopLabel;
   }
@@ -163,8 +182,9 @@ std::vector<FigurePanel> selectPanels(const std::vector<std::string>& names,
 
 std::vector<std::string> featureColumns(const std::vector<std::string>& header) {
   std::vector<std::string> out;
-  for (const char* c : {"beta", "y", "y_ref", "wind_x", "wind_y", "wind_z"}) {
-    if (contains(header, c)) out.push_back(c);
+  for (std::string_view c :
+       {col("beta"), col("y"), col("y_ref"), col("wind_x"), col("wind_y"), col("wind_z")}) {
+    if (contains(header, std::string(c))) out.emplace_back(c);
   }
   return out;
 }
@@ -172,23 +192,27 @@ std::vector<std::string> featureColumns(const std::vector<std::string>& header) 
 std::vector<FigurePanel> defaultPanels(const std::vector<TelemetryColumns>& runs) {
   // Below these the lateral motion is numerical crumbs of a planar flight, not worth a panel.
   constexpr double kStill_rad = 0.01, kStill_m = 0.05, kCalm_m_s = 1e-9;
+  const std::string beta(col("beta")), y(col("y")), y_ref(col("y_ref"));
   bool three_d = false;
   std::vector<std::string> wind;
   for (const TelemetryColumns& r : runs) {
-    three_d = three_d || (r.has("beta") && r.maxAbs("beta") > kStill_rad) ||
-              (r.has("y") && r.maxExcursion("y") > kStill_m) ||
-              (r.has("y_ref") && r.maxExcursion("y_ref") > kStill_m);
-    for (const char* c : {"wind_x", "wind_y", "wind_z"}) {
+    three_d = three_d || (r.has(beta) && r.maxAbs(beta) > kStill_rad) ||
+              (r.has(y) && r.maxExcursion(y) > kStill_m) ||
+              (r.has(y_ref) && r.maxExcursion(y_ref) > kStill_m);
+    for (std::string_view v : kWindColumns) {
+      const std::string c(v);
       if (r.has(c) && r.maxAbs(c) > kCalm_m_s && !contains(wind, c)) wind.push_back(c);
     }
   }
-  std::vector<std::string> columns = {"z", "x"};
-  if (three_d) columns.push_back("y");
-  columns.insert(columns.end(), {"pitch", "alpha"});
-  if (three_d) columns.push_back("beta");
-  columns.push_back("thrust");
-  for (const char* c : {"wind_x", "wind_y", "wind_z"}) {
-    if (contains(wind, c)) columns.push_back(c);
+  // The paper's panels, with y after x and beta after alpha in 3-D, then the wind.
+  std::vector<std::string> columns;
+  for (std::string_view c : kPaperColumns) {
+    if (c == col("thrust") && three_d) columns.push_back(beta);
+    if (c == col("pitch") && three_d) columns.push_back(y);
+    columns.emplace_back(c);
+  }
+  for (std::string_view v : kWindColumns) {
+    if (contains(wind, std::string(v))) columns.emplace_back(v);
   }
   std::vector<FigurePanel> panels;
   for (const std::string& c : columns) panels.push_back(panelForColumn(c));

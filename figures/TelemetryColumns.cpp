@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "engine/TelemetryReader.hpp"
+#include "engine/TelemetrySchema.hpp"
 
 namespace slungsim {
 
@@ -28,7 +29,8 @@ TelemetryColumns TelemetryColumns::read(const std::string& csv_path,
                                         const std::vector<std::string>& names) {
   TelemetryReader reader(csv_path, runFactsBeside(csv_path));
   const std::vector<std::string>& head = reader.header();
-  const std::size_t t_index = static_cast<std::size_t>(columnNumber(head, "t", csv_path) - 1);
+  const std::size_t t_index = static_cast<std::size_t>(
+      columnNumber(head, std::string(telemetryColumnName("t")), csv_path) - 1);
   std::vector<std::pair<std::size_t, std::vector<double>*>> wanted;
   TelemetryColumns out;
   for (const std::string& n : names) {
