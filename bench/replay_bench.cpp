@@ -13,10 +13,10 @@
 #include "render/FlightLog.hpp"
 #include "render/FlightRecorder.hpp"
 #include "render/FlightReplay.hpp"
+#include "render/scenario/ScenarioScene.hpp"
 #include "worlds/Scenario.hpp"
 #include "worlds/ScenarioLoader.hpp"
 #include "worlds/ScenarioRunner.hpp"
-#include "worlds/SceneSummary.hpp"
 
 namespace {
 
@@ -35,22 +35,6 @@ double processCpu_s() {
 /// 4.8 s of crosswind-hover (wind arrow, drift): 121 frames at 25 fps.
 Scenario scenario() {
   return ScenarioLoader::loadFile(ScenarioLoader::resolve("crosswind-hover"), {"duration_s=4.8"});
-}
-
-SceneInfo liveScene(const Scenario& sc) {
-  SceneInfo info;
-  info.scenario_name = sc.name;
-  info.controller_name = controllerLabel(sc);
-  info.rod_length_m = sc.setup.payload.rod_length_m;
-  info.arm_length_m = sc.setup.vehicle.rotors.arm_length_m;
-  info.hinge_offset_m = sc.setup.payload.hinge_offset_m;
-  info.mass_radius_m = sc.setup.payload.bob_radius_m;
-  const auto reference = makeReference(sc.reference);
-  const int n = static_cast<int>(sc.setup.sim.duration_s * 20.0);
-  for (int i = 0; i <= n; ++i) {
-    info.reference_path_W.push_back(reference->at(sc.setup.sim.duration_s * i / n).p_W);
-  }
-  return info;
 }
 
 RenderConfig config(bool encode) {
@@ -74,7 +58,7 @@ void live(benchmark::State& state, bool encode) {
   double cpu_s = 0.0;
   for (auto _ : state) {
     const double cpu0 = processCpu_s();
-    FlightRecorder rec(config(encode), liveScene(sc));
+    FlightRecorder rec(config(encode), sceneInfoFor(sc));  // as `slungsim render` does
     double last_t = -1.0;
     RunOptions o;
     o.out_dir = kRunDir.string();  // the telemetry the replay cases read

@@ -20,7 +20,8 @@ target_link_libraries(slungsim PRIVATE slungsim_cli_common)
 
 add_executable(slungsim-render ${SLUNGSIM_CLI_VARIANT_SOURCES} ${SLUNGSIM_CLI_RENDER_SOURCES})
 target_compile_definitions(slungsim-render PRIVATE SLUNGSIM_WITH_RENDER=1)
-target_link_libraries(slungsim-render PRIVATE slungsim_cli_common slungsim_render)
+target_link_libraries(slungsim-render PRIVATE slungsim_cli_common slungsim_render_scenario
+                      slungsim_render)
 
 set_target_properties(slungsim slungsim-render PROPERTIES
                       RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

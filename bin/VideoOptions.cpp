@@ -1,36 +1,11 @@
 #include "VideoOptions.hpp"
 
-#include "engine/Mixer.hpp"
-#include "engine/VehicleModel.hpp"  // payloadCollisionRadius_m
-
-#include <algorithm>
-#include <climits>
-#include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <iostream>
-#include <sstream>
-#include <stdexcept>
-
-#include "render/FlightRecorder.hpp"
-#include "render/ProgressBar.hpp"
-#include "render/RenderContext.hpp"
-#include "worlds/SceneSummary.hpp"
+#include <string>
+#include <vector>
 
 namespace slungsim::cli {
 
 namespace {
-
-const std::vector<std::string> kCameras = {"chase", "side", "side-ortho", "fixed"};
-const std::vector<std::string> kAntialias = {"none", "fxaa", "msaa"};
-constexpr int kMinSize_px = 16;
-constexpr int kMaxSize_px = 8192;
-constexpr double kMaxFps = 1000.0;
-
-[[noreturn]] void badOption(const std::string& option, const std::string& rule,
-                            const std::string& value) {
-  throw std::invalid_argument(option + ": expected " + rule + ", got " + value);
-}
 
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
@@ -38,67 +13,7 @@ std::string joined(const std::vector<std::string>& names) {
   return out;
 }
 
-void requireMember(const std::string& option, const std::string& value,
-                   const std::vector<std::string>& allowed) {
-  if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
-    badOption(option, "one of " + joined(allowed), "'" + value + "'");
-  }
-}
-
-void requireSize(const std::string& option, int value_px, bool even) {
-  if (value_px < kMinSize_px || value_px > kMaxSize_px) {
-    badOption(
-        option,
-        "a size in " + std::to_string(kMinSize_px) + ".." + std::to_string(kMaxSize_px) + " px",
-        std::to_string(value_px));
-  }
-  if (even && value_px % 2 != 0) {
-    badOption(option, "an even number of pixels (H.264 yuv420p video)", std::to_string(value_px));
-  }
-}
-
-std::string numberText(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 }  // namespace
-
-const std::vector<std::string>& x264Presets() {
-  static const std::vector<std::string> presets = {"ultrafast", "superfast", "veryfast", "faster",
-                                                   "fast",      "medium",    "slow",     "slower",
-                                                   "veryslow",  "placebo"};
-  return presets;
-}
-
-void validateVideoOptions(const Scenario& scenario, const VideoOptions& opts, bool writes_video) {
-  validateVideoOptions(physicsClock(scenario), opts, writes_video);
-}
-
-void validateVideoOptions(const FrameClock& clock, const VideoOptions& opts, bool writes_video) {
-  requireSize("--width", opts.width_px, writes_video);
-  requireSize("--height", opts.height_px, writes_video);
-  requireMember("--camera", opts.camera, kCameras);
-  requireMember("--aa", opts.antialias, kAntialias);
-  requireMember("--x264-preset", opts.preset, x264Presets());
-  (void)resolveGlBackend(opts);
-  if (opts.fps != 0.0 && !(opts.fps > 0.0 && opts.fps <= kMaxFps)) {
-    badOption("--fps", "0 (auto) or a number in (0, 1000]", numberText(opts.fps));
-  }
-  (void)renderPeriod(clock, resolveFps(clock, opts.fps));
-}
-
-FrameClock physicsClock(const Scenario& scenario) {
-  return {scenario.setup.sim.rates.physics_rate_hz, "physics ticks", "physics rate"};
-}
-
-std::string resolveGlBackend(const VideoOptions& opts) {
-  if (!opts.gl.empty()) return glBackendName(parseGlBackend(opts.gl, "--gl"));
-  const char* env = std::getenv("SLUNGSIM_GL");
-  if (env && *env) return glBackendName(parseGlBackend(env, "SLUNGSIM_GL"));
-  return "auto";
-}
 
 void addVideoOptions(CLI::App& cmd, VideoOptions& opts, bool with_video) {
   CLI::Option* video = nullptr;
@@ -108,20 +23,20 @@ void addVideoOptions(CLI::App& cmd, VideoOptions& opts, bool with_video) {
   }
   std::vector<CLI::Option*> options;
   options.push_back(cmd.add_option("--width", opts.width_px, "video width [px] (even, 16..8192)")
-                        ->check(CLI::Range(kMinSize_px, kMaxSize_px))
+                        ->check(CLI::Range(kMinVideoSize_px, kMaxVideoSize_px))
                         ->capture_default_str());
   options.push_back(cmd.add_option("--height", opts.height_px, "video height [px] (even, 16..8192)")
-                        ->check(CLI::Range(kMinSize_px, kMaxSize_px))
+                        ->check(CLI::Range(kMinVideoSize_px, kMaxVideoSize_px))
                         ->capture_default_str());
   options.push_back(cmd.add_option(
       "--fps", opts.fps,
       "frames per simulated second, at most 1000; must divide the physics rate (at 1000 Hz: 20, "
       "25, 40, 50, ...). Default: the whole rate nearest 30 that does (1000 Hz: 25)"));
-  options.push_back(cmd.add_option("--camera", opts.camera, joined(kCameras))
-                        ->check(CLI::IsMember(kCameras))
+  options.push_back(cmd.add_option("--camera", opts.camera, joined(videoCameras()))
+                        ->check(CLI::IsMember(videoCameras()))
                         ->capture_default_str());
   options.push_back(cmd.add_option("--aa", opts.antialias, "antialiasing: none | fxaa | msaa (4x)")
-                        ->check(CLI::IsMember(kAntialias))
+                        ->check(CLI::IsMember(videoAntialiasModes()))
                         ->capture_default_str());
   options.push_back(
       cmd.add_option("--x264-preset", opts.preset, "libx264 preset: " + joined(x264Presets()))
@@ -137,176 +52,6 @@ void addVideoOptions(CLI::App& cmd, VideoOptions& opts, bool with_video) {
   if (video != nullptr) {
     for (CLI::Option* option : options) option->needs(video);
   }
-}
-
-double resolveFps(const Scenario& scenario, double fps) {
-  return resolveFps(physicsClock(scenario), fps);
-}
-
-double resolveFps(const FrameClock& clock, double fps) {
-  if (fps != 0.0) return fps;
-  const double base_hz = clock.rate_hz;
-  double best = 0.0;
-  for (int f = 1; f <= 240; ++f) {
-    const double ratio = base_hz / f;
-    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) continue;
-    if (best == 0.0 || std::abs(f - 30.0) < std::abs(best - 30.0)) best = f;
-  }
-  if (best == 0.0) {
-    throw std::invalid_argument(std::string("--fps: no whole frame rate divides the ") +
-                                clock.rate + " " + numberText(base_hz) +
-                                " Hz; give --fps explicitly");
-  }
-  return best;
-}
-
-int renderPeriodTicks(const Scenario& scenario, double fps) {
-  return renderPeriod(physicsClock(scenario), fps);
-}
-
-int renderPeriod(const FrameClock& clock, double fps) {
-  const double base_hz = clock.rate_hz;
-  if (!(fps > 0.0 && fps <= kMaxFps)) {
-    badOption("--fps", "a number in (0, 1000]", numberText(fps));
-  }
-  const double ratio = base_hz / fps;
-  const double whole = std::round(ratio);
-  // A tiny fps makes the ratio overflow an int (1e-300 fps: inf ticks): no whole period either.
-  const bool fits = std::isfinite(ratio) && whole >= 1 && whole <= INT_MAX;
-  if (!fits || std::abs(ratio - whole) > 1e-9 * ratio) {
-    std::ostringstream msg;
-    msg << "--fps " << fps << ": the frame period must be a whole number of " << clock.steps
-        << ", but the " << clock.rate << " " << base_hz << " Hz / " << fps << " fps = " << ratio
-        << " " << clock.steps << "; choose an fps that divides " << base_hz << " Hz";
-    // Suggest the nearest valid rates.
-    std::vector<double> near;
-    for (int k = 1; k <= 100000 && near.size() < 64; ++k) {
-      const double f = base_hz / k;
-      if (f < 1.0) break;
-      if (std::abs(f - std::round(f)) < 1e-9 && f <= 240.0) near.push_back(std::round(f));
-    }
-    std::sort(near.begin(), near.end(),
-              [fps](double a, double b) { return std::abs(a - fps) < std::abs(b - fps); });
-    if (!near.empty()) {
-      msg << " (e.g. ";
-      for (std::size_t i = 0; i < std::min<std::size_t>(3, near.size()); ++i) {
-        msg << (i ? ", " : "") << near[i];
-      }
-      msg << ")";
-    }
-    throw std::invalid_argument(msg.str());
-  }
-  return static_cast<int>(whole);
-}
-
-std::int64_t expectedFrames(const Scenario& scenario, int period_ticks) {
-  const auto total = static_cast<std::int64_t>(
-      std::llround(scenario.setup.sim.duration_s * scenario.setup.sim.rates.physics_rate_hz));
-  return (total + period_ticks - 1) / period_ticks + 1;
-}
-
-SceneInfo sceneInfoFor(const Scenario& sc) {
-  SceneInfo info;
-  info.scenario_name = sc.name;
-  info.controller_name = controllerLabel(sc);
-  info.reference_yaw_rad = sc.reference.yaw_rad;
-  const PayloadParams& payload = sc.setup.payload;
-  info.rod_length_m = payloadLength_m(payload);  // the rod's length for a rod
-  info.payload_kind = payload.kind;
-  info.payload_links = payloadLinkCount(payload);
-  if (payload.kind == PayloadKind::Cable) info.cable_length_m = payload.cable.length_m;
-  const GroundParams& ground = sc.setup.sim.ground;
-  info.ground_enabled = ground.enabled;
-  info.ground_height_m = ground.height_m;
-  info.vehicle_contact_radius_m = sc.setup.vehicle.collision_radius_m;
-  info.load_contact_radius_m = payloadCollisionRadius_m(payload);
-  info.arm_length_m = sc.setup.vehicle.rotors.arm_length_m;
-  const auto rotors = rotorGeometry(sc.setup.vehicle.rotors);
-  for (int i = 0; i < 4; ++i) info.rotor_positions_B_m[i] = rotors[i].position_B_m;
-  info.hinge_offset_m = sc.setup.payload.hinge_offset_m;
-  info.mass_radius_m = sc.setup.payload.bob_radius_m;  // 0 = the renderer's default size
-  const auto reference = makeReference(sc.reference);
-  const double duration = sc.setup.sim.duration_s;
-  const int n = static_cast<int>(std::clamp(duration * 20.0, 2.0, 4000.0));
-  info.reference_path_W.reserve(static_cast<std::size_t>(n) + 1);
-  for (int i = 0; i <= n; ++i) {
-    const Eigen::Vector3d p = reference->at(duration * i / n).p_W;
-    if (p.allFinite()) info.reference_path_W.push_back(p);
-  }
-  return info;
-}
-
-RenderConfig renderConfigFor(const VideoOptions& o, const std::string& video_path,
-                             const std::string& frames_dir) {
-  RenderConfig c;
-  c.width_px = o.width_px;
-  c.height_px = o.height_px;
-  c.fps = o.fps;
-  c.camera = o.camera;
-  c.antialias = o.antialias != "none";
-  c.msaa_samples = o.antialias == "msaa" ? 4 : 0;
-  c.hud = o.hud;
-  c.video_preset = o.preset;
-  c.video_path = video_path;
-  c.frames_dir = frames_dir;
-  c.gl = resolveGlBackend(o);
-  c.ghost = o.ghost;
-  return c;
-}
-
-VideoRecording::VideoRecording(const Scenario& scenario, const VideoOptions& opts,
-                               std::string video_path, std::string frames_dir)
-    : fps_(resolveFps(scenario, opts.fps)),
-      period_ticks_(renderPeriodTicks(scenario, fps_)),
-      width_px_(opts.width_px),
-      height_px_(opts.height_px),
-      expected_frames_(expectedFrames(scenario, period_ticks_)),
-      video_path_(std::move(video_path)),
-      frames_dir_(std::move(frames_dir)) {
-  validateVideoOptions(scenario, opts, !video_path_.empty());
-  if (!video_path_.empty()) {
-    const std::filesystem::path parent = std::filesystem::path(video_path_).parent_path();
-    if (!parent.empty()) std::filesystem::create_directories(parent);
-  }
-  VideoOptions resolved = opts;
-  resolved.fps = fps_;
-  recorder_ = std::make_unique<FlightRecorder>(renderConfigFor(resolved, video_path_, frames_dir_),
-                                               sceneInfoFor(scenario));
-  progress_ = std::make_unique<ProgressBar>("render", expected_frames_);
-}
-
-VideoRecording::~VideoRecording() = default;
-
-std::string VideoRecording::glDescription() const {
-  std::string d = std::string(recorder_->backendName()) + " (" + recorder_->contextDescription();
-  if (!recorder_->fallbackReason().empty()) d += "; EGL not used: " + recorder_->fallbackReason();
-  return d + ")";
-}
-
-std::pair<int, Simulation::Observer> VideoRecording::observer() {
-  return {period_ticks_, [this](const SimSample& s) {
-            // The final sample of a run that ends on the render grid is not a new frame.
-            if (s.t_s <= last_t_s_) return;
-            last_t_s_ = s.t_s;
-            recorder_->addSample(s);
-            progress_->update(recorder_->framesRendered());
-          }};
-}
-
-int VideoRecording::finish() {
-  recorder_->finish();
-  progress_->update(recorder_->framesWritten());
-  progress_->finish();
-  const int frames = recorder_->framesWritten();
-  if (!video_path_.empty()) {
-    std::cerr << "wrote " << video_path_ << " (" << frames << " frames, " << width_px_ << "x"
-              << height_px_ << ", " << fps_ << " fps = every " << period_ticks_
-              << " physics ticks)\n";
-  }
-  if (!frames_dir_.empty()) {
-    std::cerr << "wrote " << frames << " PNG frames to " << frames_dir_ << "/\n";
-  }
-  return frames;
 }
 
 }  // namespace slungsim::cli

@@ -7,15 +7,13 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/TelemetryReader.hpp"
+#include "engine/TelemetrySchema.hpp"
 
 namespace slungsim {
 
 namespace {
 
-using Json = nlohmann::json;
-
-void readRotorPositions(const Json& scene, const std::string& file, SceneInfo& out);
-void readPayloadAndGround(const Json& summary, const std::string& file, SceneInfo& out);
+using Json = nlohmann::ordered_json;
 
 const Json& key(const Json& j, const std::string& path, const std::string& name,
                 const std::string& file) {
@@ -42,6 +40,11 @@ std::string text(const Json& j, const std::string& name, const std::string& file
   return v.get<std::string>();
 }
 
+/// A column name, checked against the schema at compile time (engine/TelemetrySchema.hpp).
+consteval std::string_view col(std::string_view name) {
+  return telemetryColumnName(name);
+}
+
 /// The columns a sample is built from, by index (the reader has checked that the header is the
 /// column table of the summary's payload, so every one is there).
 struct Columns {
@@ -52,51 +55,52 @@ struct Columns {
   std::optional<std::size_t> tension, cable_distance;
 
   Columns(const TelemetryReader& rows, const SceneInfo& scene) {
-    auto need = [&](const std::string& name) {
+    auto need = [&](std::string_view view) {
+      const std::string name(view);
       if (const auto i = rows.find(name)) return *i;
       throw FlightLogError(rows.path() + ": missing column '" + name + "'");
     };
-    t = need("t");
-    x = need("x");
-    y = need("y");
-    z = need("z");
-    vx = need("vx");
-    vy = need("vy");
-    vz = need("vz");
-    roll = need("roll");
-    pitch = need("pitch");
-    yaw = need("yaw");
-    p = need("p");
-    q = need("q");
-    r = need("r");
-    alpha = need("alpha");
-    alpha_dot = need("alpha_dot");
-    beta = need("beta");
-    beta_dot = need("beta_dot");
-    thrust = need("thrust");
-    const char* names[4] = {"f1", "f2", "f3", "f4"};
+    t = need(col("t"));
+    x = need(col("x"));
+    y = need(col("y"));
+    z = need(col("z"));
+    vx = need(col("vx"));
+    vy = need(col("vy"));
+    vz = need(col("vz"));
+    roll = need(col("roll"));
+    pitch = need(col("pitch"));
+    yaw = need(col("yaw"));
+    p = need(col("p"));
+    q = need(col("q"));
+    r = need(col("r"));
+    alpha = need(col("alpha"));
+    alpha_dot = need(col("alpha_dot"));
+    beta = need(col("beta"));
+    beta_dot = need(col("beta_dot"));
+    thrust = need(col("thrust"));
+    constexpr std::string_view names[4] = {col("f1"), col("f2"), col("f3"), col("f4")};
     for (int i = 0; i < 4; ++i) f[i] = need(names[i]);
-    x_ref = need("x_ref");
-    y_ref = need("y_ref");
-    z_ref = need("z_ref");
-    vx_ref = need("vx_ref");
-    vy_ref = need("vy_ref");
-    vz_ref = need("vz_ref");
-    mass_x = need("mass_x");
-    mass_y = need("mass_y");
-    mass_z = need("mass_z");
-    wind_x = need("wind_x");
-    wind_y = need("wind_y");
-    wind_z = need("wind_z");
+    x_ref = need(col("x_ref"));
+    y_ref = need(col("y_ref"));
+    z_ref = need(col("z_ref"));
+    vx_ref = need(col("vx_ref"));
+    vy_ref = need(col("vy_ref"));
+    vz_ref = need(col("vz_ref"));
+    mass_x = need(col("mass_x"));
+    mass_y = need(col("mass_y"));
+    mass_z = need(col("mass_z"));
+    wind_x = need(col("wind_x"));
+    wind_y = need(col("wind_y"));
+    wind_z = need(col("wind_z"));
     if (scene.payload_kind == PayloadKind::Chain) {
       for (int i = 1; i <= scene.payload_links; ++i) {
-        const std::string link = "link" + std::to_string(i);
-        links.push_back({need(link + "_x"), need(link + "_y"), need(link + "_z")});
+        links.push_back(
+            {need(linkColumnName(i, 0)), need(linkColumnName(i, 1)), need(linkColumnName(i, 2))});
       }
     }
     if (scene.payload_kind == PayloadKind::Cable) {
-      tension = need("tension");
-      cable_distance = need("cable_distance");
+      tension = need(col("tension"));
+      cable_distance = need(col("cable_distance"));
     }
   }
 
@@ -131,113 +135,16 @@ void FlightLog::readSummary() {
   } catch (const Json::exception& e) {
     throw FlightLogError(file + ": not valid JSON (" + e.what() + ")");
   }
-  scene_.scenario_name = text(j, "scenario", file);
+  (void)text(j, "scenario", file);  // named first when missing, as before the scene is read
   status_ = text(j, "status", file);
   log_rate_hz_ = number(key(j, "", "rates", file), "rates.", "log_hz", file);
   if (!(log_rate_hz_ > 0.0)) throw FlightLogError(file + ": key 'rates.log_hz': expected > 0");
   duration_s_ = number(j, "", "duration_requested_s", file);
-  const Json& s = key(j, "", "scene", file);
-  scene_.rod_length_m = number(s, "scene.", "rod_length_m", file);
-  scene_.arm_length_m = number(s, "scene.", "arm_length_m", file);
-  scene_.hinge_offset_m = number(s, "scene.", "hinge_offset_m", file);
-  scene_.mass_radius_m = number(s, "scene.", "bob_radius_m", file);
-  scene_.reference_yaw_rad = number(s, "scene.", "reference_yaw_rad", file);
-  thrust_coefficient_N_s2_ = number(s, "scene.", "thrust_coefficient_N_s2", file);
-  const Json& spins = key(s, "scene.", "rotor_spin_directions", file);
-  if (!spins.is_array() || spins.size() != 4) {
-    throw FlightLogError(file + ": key 'scene.rotor_spin_directions': expected 4 numbers");
-  }
-  for (int i = 0; i < 4; ++i) spin_[i] = spins[i].is_number() ? spins[i].get<int>() : 0;
-  readRotorPositions(s, file, scene_);
-  const Json& label = key(s, "scene.", "controller_label", file);
-  scene_.controller_name = label.is_string() ? label.get<std::string>() : "";
-  if (!(scene_.rod_length_m > 0.0) || !(scene_.arm_length_m > 0.0)) {
-    throw FlightLogError(file + ": keys 'scene.rod_length_m' and 'scene.arm_length_m' must be > 0");
-  }
-  readPayloadAndGround(j, file, scene_);
+  SceneBlock block = sceneFromSummary(j, file);  // render/SceneBlock.hpp: the one builder
+  scene_ = std::move(block.scene);
+  thrust_coefficient_N_s2_ = block.thrust_coefficient_N_s2;
+  spin_ = block.spin;
 }
-
-namespace {
-
-/// scene.rotor_positions_B_m, or the "+" layout of scene.arm_length_m for a summary written
-/// before rotor layouts were data.
-void readRotorPositions(const Json& scene, const std::string& file, SceneInfo& out) {
-  const double d = out.arm_length_m;
-  out.rotor_positions_B_m = {Eigen::Vector3d(0, d, 0), Eigen::Vector3d(0, -d, 0),
-                             Eigen::Vector3d(-d, 0, 0), Eigen::Vector3d(d, 0, 0)};
-  if (!scene.contains("rotor_positions_B_m")) return;  // a summary from before rotor layouts
-  const Json& hubs = scene["rotor_positions_B_m"];
-  auto vector3 = [](const Json& v) {
-    return v.is_array() && v.size() == 3 && v[0].is_number() && v[1].is_number() &&
-           v[2].is_number();
-  };
-  if (!hubs.is_array() || hubs.size() != 4 || !std::all_of(hubs.begin(), hubs.end(), vector3)) {
-    throw FlightLogError(file +
-                         ": key 'scene.rotor_positions_B_m': expected 4 positions [x, y, z] [m]");
-  }
-  for (int i = 0; i < 4; ++i) {
-    out.rotor_positions_B_m[i] = {hubs[i][0].get<double>(), hubs[i][1].get<double>(),
-                                  hubs[i][2].get<double>()};
-  }
-}
-
-/// scene.payload_kind, payload_links, payload_length_m, cable_length_m and the ground
-/// (scene.ground_height_m, or the "ground" block of a summary from before it) with its contact
-/// radii. A summary without payload_kind is from before payloads were data: a rod.
-void readPayloadAndGround(const Json& summary, const std::string& file, SceneInfo& out) {
-  const Json& s = summary.at("scene");
-  if (s.contains("payload_kind")) {
-    const Json& k = s["payload_kind"];
-    const std::string kind = k.is_string() ? k.get<std::string>() : "";
-    if (kind != "rod" && kind != "chain" && kind != "cable") {
-      throw FlightLogError(file + ": key 'scene.payload_kind': expected \"rod\", \"chain\" or " +
-                           "\"cable\", got " + k.dump());
-    }
-    out.payload_kind = kind == "chain"   ? PayloadKind::Chain
-                       : kind == "cable" ? PayloadKind::Cable
-                                         : PayloadKind::Rod;
-  }
-  const bool chain = out.payload_kind == PayloadKind::Chain;
-  if (chain || s.contains("payload_links")) {
-    const double n = number(s, "scene.", "payload_links", file);
-    if (!(n >= 1.0 && n <= 100000.0 && n == std::floor(n)) || (!chain && n != 1.0)) {
-      throw FlightLogError(file + ": key 'scene.payload_links': expected " +
-                           (chain
-                                ? "a whole number >= 1"
-                                : "1 for kind " + std::string(payloadKindName(out.payload_kind))) +
-                           ", got " + s["payload_links"].dump());
-    }
-    out.payload_links = static_cast<int>(n);
-  }
-  if (out.payload_kind == PayloadKind::Cable) {
-    out.cable_length_m = number(s, "scene.", "cable_length_m", file);
-    if (!(out.cable_length_m > 0.0)) {
-      throw FlightLogError(file + ": key 'scene.cable_length_m': expected > 0");
-    }
-  }
-  if (s.contains("payload_length_m")) {
-    out.rod_length_m = number(s, "scene.", "payload_length_m", file);
-    if (!(out.rod_length_m > 0.0)) {
-      throw FlightLogError(file + ": key 'scene.payload_length_m': expected > 0");
-    }
-  }
-  if (s.contains("ground_height_m")) {
-    out.ground_enabled = true;
-    out.ground_height_m = number(s, "scene.", "ground_height_m", file);
-  } else if (summary.contains("ground")) {  // written before scene.ground_height_m
-    out.ground_enabled = true;
-    out.ground_height_m = number(summary["ground"], "ground.", "height_m", file);
-  }
-  out.load_contact_radius_m = out.mass_radius_m > 0.0 ? out.mass_radius_m : 0.01;
-  if (s.contains("vehicle_contact_radius_m")) {
-    out.vehicle_contact_radius_m = number(s, "scene.", "vehicle_contact_radius_m", file);
-  }
-  if (s.contains("load_contact_radius_m")) {
-    out.load_contact_radius_m = number(s, "scene.", "load_contact_radius_m", file);
-  }
-}
-
-}  // namespace
 
 void FlightLog::scanTelemetry() {
   TelemetryReader rows(telemetry_path_, facts_);

@@ -20,17 +20,10 @@
 
 #include "engine/SimSample.hpp"
 #include "engine/TelemetryReader.hpp"
+#include "render/SceneBlock.hpp"  // FlightLogError
 #include "render/SceneInfo.hpp"
 
 namespace slungsim {
-
-/// A run folder that cannot be replayed: missing folder or file, a JSON error, a missing key or
-/// column, a bad number, a truncated row, rows that disagree with the summary. The message names
-/// the file (and line and column).
-class FlightLogError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
 
 class FlightLog {
  public:

@@ -21,9 +21,22 @@ slungsim_add_test_area(controllers slungsim_controllers)
 slungsim_add_test_area(engine slungsim_worlds slungsim_engine slungsim_controllers)
 slungsim_add_test_area(worlds slungsim_worlds)
 slungsim_add_test_area(studies slungsim_studies nlohmann_json::nlohmann_json)
-slungsim_add_test_area(render slungsim_render slungsim_engine)
+slungsim_add_test_area(render slungsim_render_scenario slungsim_render slungsim_engine)
 slungsim_add_test_area(figures slungsim_figures)
 slungsim_add_test_area(cli slungsim_worlds slungsim_render nlohmann_json::nlohmann_json)
+# A telemetry column name looked up through telemetryColumnName() is checked at compile time:
+# the correct spelling compiles, a misspelt one must not (engine/TelemetrySchema.hpp).
+foreach(case IN ITEMS "pitch;SpeltRight;FALSE" "pich;MisspeltNameDoesNotCompile;TRUE")
+  list(GET case 0 column)
+  list(GET case 1 name)
+  list(GET case 2 will_fail)
+  add_test(NAME engine.TelemetrySchema${name}
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}
+                   "-DSLUNGSIM_COLUMN=\"${column}\""
+                   ${CMAKE_CURRENT_SOURCE_DIR}/engine/TelemetrySchemaMisspelt.cxx)
+  set_tests_properties(engine.TelemetrySchema${name} PROPERTIES WILL_FAIL ${will_fail})
+endforeach()
+
 foreach(area cli studies figures)
   if(TARGET test_${area})
     add_dependencies(test_${area} slungsim slungsim-render)
