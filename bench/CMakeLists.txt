@@ -1,9 +1,19 @@
+# Google Benchmark programs. Each links only the libraries it includes (the engine's Bullet stays
+# a private dependency of slungsim_engine; the render stack only where frames are drawn).
 find_package(benchmark REQUIRED)
+set(SLUNGSIM_BENCH_LIBS_aero_bench slungsim_worlds)
+set(SLUNGSIM_BENCH_LIBS_chain_bench slungsim_worlds slungsim_engine)
+set(SLUNGSIM_BENCH_LIBS_loop_bench slungsim_worlds slungsim_engine slungsim_controllers)
+set(SLUNGSIM_BENCH_LIBS_render_bench slungsim_render)
+set(SLUNGSIM_BENCH_LIBS_replay_bench slungsim_render_scenario slungsim_render slungsim_worlds)
+set(SLUNGSIM_BENCH_LIBS_sweep_bench slungsim_studies slungsim_worlds)
 file(GLOB SLUNGSIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(src ${SLUNGSIM_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
+  if(NOT DEFINED SLUNGSIM_BENCH_LIBS_${name})
+    message(FATAL_ERROR "bench/${name}.cpp: list the libraries it uses in bench/CMakeLists.txt")
+  endif()
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE slungsim_studies slungsim_worlds slungsim_engine slungsim_controllers
-                        slungsim_render benchmark::benchmark bullet_f64)
+  target_link_libraries(${name} PRIVATE ${SLUNGSIM_BENCH_LIBS_${name}} benchmark::benchmark)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()
