@@ -1,5 +1,5 @@
-// The explicit SimState (DESIGN.md, "State is explicit"): a snapshot taken at any tick and
-// restored into a fresh Simulation of the same setup (or into the same one, rewound) continues
+// The explicit SimState (docs/ARCHITECTURE.md, "State is explicit"): a snapshot taken at any tick
+// and restored into a fresh Simulation of the same setup (or into the same one, rewound) continues
 // bit-for-bit, with every random stream, the sensor pipeline, the jittered command, the
 // turbulence and a stateful controller in play. Also: a controller that throws ends the run with
 // ControllerError and the telemetry up to then.

@@ -227,6 +227,30 @@ TEST(Experiment, TextGoesThroughTheScenarioLoadersHardenedEntryPoint) {
             std::string::npos);
 }
 
+TEST(Experiment, AFileWithABomInsideOrANulIsRefusedAtItsPosition) {
+  // Through loadFile, as `slungsim sweep` reads it: the bytes reach worlds/YamlText.hpp intact
+  // (a NUL byte made yaml-cpp 0.7 loop), and the message names file:line:col.
+  const testing::TempDir dir("experiment-bytes");
+  const std::string bom = (dir.path / "bom.yaml").string();
+  const std::string nul = (dir.path / "nul.yaml").string();
+  std::ofstream(bom, std::ios::binary) << "base: hover\nseeds: [1]\nname: a\xEF\xBB\xBF\n";
+  const char kNul[] = "base: hover\n# a\0b\n";
+  std::ofstream(nul, std::ios::binary) << std::string(kNul, sizeof kNul - 1);
+  auto errorOfFile = [](const std::string& path) {
+    try {
+      ExperimentLoader::loadFile(path);
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(errorOfFile(bom), bom +
+                                  ":3:8: byte-order mark (U+FEFF) inside the file; only the "
+                                  "first character may be one");
+  const std::string nul_error = errorOfFile(nul);
+  EXPECT_EQ(nul_error.rfind(nul + ":2:4: ", 0), 0u) << nul_error;
+}
+
 TEST(Experiment, ACommaAfterTheTopLevelNodeIsRejectedAtOnce) {
   // yaml-cpp 0.7 alone allocates until the process dies on this JSON with a trailing comma; in a
   // child under hard limits (512 MB, 5 s of CPU) so that a regression fails instead.
