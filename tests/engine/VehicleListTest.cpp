@@ -10,6 +10,7 @@
 #include "controllers/ConstantController.hpp"
 #include "engine/Mixer.hpp"
 #include "engine/Simulation.hpp"
+#include "engine/Telemetry.hpp"
 #include "engine/VehicleModel.hpp"
 
 namespace slungsim {
@@ -132,6 +133,45 @@ TEST(BodyTable, AStateFromAnotherVehicleCountIsRefused) {
   SimState state = sim.state();
   state.vehicles.push_back(state.vehicles.front());
   EXPECT_THROW(sim.setState(state), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace slungsim
+
+namespace slungsim {
+namespace {
+
+// The vehicle block repeats per index, as link<i>_* does: one vehicle keeps today's bare names
+// (the pinned files), two give vehicle1_*, vehicle2_*, each read from its own SimSample entry.
+TEST(VehicleList, TelemetryRepeatsTheVehicleBlockPerIndex) {
+  const PayloadParams payload;
+  const std::vector<TelemetryColumn> one = telemetryColumns(payload, 1);
+  const std::vector<TelemetryColumn> two = telemetryColumns(payload, 2);
+  ASSERT_EQ(one.size(), 47u);
+  ASSERT_EQ(two.size(), 47u + 37u);  // 37 of the 47 columns describe one vehicle
+  SimSample s;
+  s.vehicles.resize(2);
+  s.body.vehicles.resize(2);
+  s.aero.vehicles.resize(2);
+  s.body.vehicles[0].p_W = {1, 2, 3};
+  s.body.vehicles[1].p_W = {4, 5, 6};
+  s.vehicles[0].alpha_rad = 0.1;
+  s.vehicles[1].alpha_rad = 0.2;
+  s.vehicles[1].rotor_thrust_N = {7, 8, 9, 10};
+  auto value = [&](const std::string& name) {
+    for (const TelemetryColumn& c : two) {
+      if (c.name == name) return c.value(s);
+    }
+    ADD_FAILURE() << "no column " << name;
+    return 0.0;
+  };
+  EXPECT_EQ(value("vehicle1_x"), 1.0);
+  EXPECT_EQ(value("vehicle2_z"), 6.0);
+  EXPECT_EQ(value("vehicle1_alpha"), 0.1);
+  EXPECT_EQ(value("vehicle2_alpha"), 0.2);
+  EXPECT_EQ(value("vehicle2_f4"), 10.0);
+  EXPECT_EQ(one[1].name, "x");
+  EXPECT_THROW(telemetryColumns(payload, 0), std::invalid_argument);
 }
 
 }  // namespace
