@@ -55,7 +55,6 @@ TEST(TelemetrySchema, TheVehicleBlockIsAFunctionOfTheVehicleIndex) {
   EXPECT_EQ(vehicleColumnName("x", 0, 1), "x");  // one vehicle: today's bare names
   EXPECT_EQ(vehicleColumnName("x", 0, 3), "vehicle1_x");
   EXPECT_EQ(vehicleColumnName("drag_vehicle_z", 2, 3), "vehicle3_drag_vehicle_z");
-  // The readers read today's one-vehicle sample: more vehicles are refused, not misread.
   EXPECT_THROW(telemetryColumns(PayloadParams{}, 0), std::invalid_argument);  // no vehicle
   const std::vector<TelemetryColumn> one = telemetryColumns(PayloadParams{}, 1);
   ASSERT_EQ(one.size(), telemetryColumns().size());
