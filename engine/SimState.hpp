@@ -1,9 +1,9 @@
 #pragma once
-// The complete mutable state of a Simulation at a tick boundary (DESIGN.md, "State is explicit";
-// as MuJoCo's mjData next to mjModel): the multibody state, the held and pending commands, the
-// motor state, every random stream, the sensor pipeline, the wind/turbulence state, the
-// controller's own state and the run's progress. The parameters (SimulationSetup) live apart and
-// never change. Simulation::setState(simulation.state()) followed by stepping continues
+// The complete mutable state of a Simulation at a tick boundary (docs/ARCHITECTURE.md, "Parameters
+// and state"; as MuJoCo's mjData next to mjModel): the multibody state, the held and pending
+// commands, the motor state, every random stream, the sensor pipeline, the wind/turbulence state,
+// the controller's own state and the run's progress. The parameters (SimulationSetup) live apart
+// and never change. Simulation::setState(simulation.state()) followed by stepping continues
 // bit-for-bit as the original would have; a SimState may be copied freely (branching rollouts,
 // resets, reinforcement learning) and applied to any Simulation built from the same setup.
 

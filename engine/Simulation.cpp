@@ -27,15 +27,6 @@ void validateRates(const RateParams& r) {
   }
 }
 
-/// The largest angular rate of a payload link [rad/s] (their turning, not spin about their axis).
-double fastestLink_rad_s(const BodyKinematics& k) {
-  double fastest = 0.0;
-  for (const LinkKinematics& l : k.links) {
-    fastest = std::max(fastest, l.w_W.cross(l.dir_W).norm());
-  }
-  return fastest;
-}
-
 /// The stream of vehicle `index` for `consumer`: the run's own name for vehicle 0 (so a
 /// one-vehicle run draws what it always drew), suffixed "/vehicle<i>" for the others.
 std::mt19937_64 vehicleStream(const SimulationSetup& run, std::size_t index,
@@ -170,39 +161,6 @@ void Simulation::addObserver(int period_ticks, Observer callback) {
   observers_.push_back({period_ticks, std::move(callback)});
 }
 
-Observation Simulation::trueObservation(std::size_t vehicle) const {
-  if (vehicle >= vehicles_.size()) throw std::out_of_range("no vehicle " + std::to_string(vehicle));
-  Observation o;
-  fillTrueObservation(vehicle, o);
-  return o;
-}
-
-// Every field assigned (whatever `o` held before), the payload's vectors resized in place: the
-// loop refills one Observation every control tick without allocating.
-void Simulation::fillTrueObservation(std::size_t vehicle, Observation& o) const {
-  o.t_s = time_s();
-  const BodyKinematics& k = model_->kinematics();
-  const VehicleKinematics& v = k.vehicles[vehicle];
-  o.p_W = v.p_W;
-  o.v_W = v.v_W;
-  o.q_WB = model_->attitude_WB();
-  o.w_B = v.w_B;
-  model_->rodAngles(o.alpha_rad, o.alpha_rate_rad_s, o.beta_rad, o.beta_rate_rad_s);
-  PayloadObservation& payload = o.payload;
-  payload.link_dir_W.resize(k.links.size());
-  payload.link_dir_rate_W.resize(k.links.size());
-  for (std::size_t i = 0; i < k.links.size(); ++i) {
-    payload.link_dir_W[i] = k.links[i].dir_W;
-    payload.link_dir_rate_W[i] = k.links[i].w_W.cross(k.links[i].dir_W);
-  }
-  payload.attachment_dir_W = payload.link_dir_W.front();
-  payload.attachment_dir_rate_W = payload.link_dir_rate_W.front();
-  payload.load_p_W = k.p_mass_W;
-  payload.load_v_W = k.v_mass_W;
-  payload.line_tension_N = model_->lineTension_N();
-  payload.line_taut = model_->lineTaut();
-}
-
 void Simulation::controlUpdate(std::size_t vehicle) {
   VehicleRuntime& v = vehicles_[vehicle];
   const double t = time_s();
@@ -242,43 +200,6 @@ void Simulation::applyCommand(VehicleRuntime& v, const Command& c) {
   }
 }
 
-SimSample Simulation::sample() const {
-  SimSample s;
-  fillSample(s);
-  return s;
-}
-
-// Every field assigned; the vectors keep their storage (the observers' sample is refilled every
-// logged tick without allocating).
-void Simulation::fillSample(SimSample& s) const {
-  s.tick = tick_;
-  s.t_s = time_s();
-  s.body = model_->kinematics();
-  s.vehicles.resize(vehicles_.size());
-  for (std::size_t i = 0; i < vehicles_.size(); ++i) {
-    const VehicleRuntime& v = vehicles_[i];
-    VehicleSample& out = s.vehicles[i];
-    out.q_WB = model_->attitude_WB();
-    const EulerZYX e = eulerZYX(out.q_WB);
-    out.roll_rad = e.roll_rad;
-    out.pitch_rad = e.pitch_rad;
-    out.yaw_rad = e.yaw_rad;
-    model_->rodAngles(out.alpha_rad, out.alpha_rate_rad_s, out.beta_rad, out.beta_rate_rad_s);
-    out.hinge_alpha_rad = model_->hinges().alpha_q_rad;
-    out.line_tension_N = model_->lineTension_N();
-    out.command = v.actuators.held_command;
-    out.rotor_command_N = v.actuators.rotor_command_N;
-    out.rotor_thrust_N = v.actuators.rotor_force_N;
-    const double kf = setup_.vehicles[i].params.rotors.thrust_coefficient_N_s2;
-    for (int r = 0; r < kRotorCount; ++r) {
-      const double f = std::max(0.0, v.actuators.rotor_force_N[r]);
-      out.rotor_speed_rad_s[r] = v.mixer.rotors()[r].spin * (kf > 0 ? std::sqrt(f / kf) : 0);
-    }
-    out.reference = reference_->at(s.t_s);  // the reference at this sample's time, not the held
-  }
-  s.aero = accumulator_.aero;
-}
-
 void Simulation::notifyObservers(bool final_sample) {
   bool any = false;
   for (const ObserverEntry& o : observers_) {
@@ -291,43 +212,6 @@ void Simulation::notifyObservers(bool final_sample) {
   }
 }
 
-bool Simulation::checkDivergence(std::string& why) const {
-  const BodyKinematics& k = model_->kinematics();
-  const VehicleKinematics& vehicle = k.vehicles.front();
-  const HingeState h = model_->hinges();
-  const DivergenceLimits& limits = setup_.sim.limits;
-  const bool not_finite = !vehicle.p_W.allFinite() || !vehicle.v_W.allFinite() ||
-                          !vehicle.w_B.allFinite() || !vehicle.R_WB.allFinite() ||
-                          !std::isfinite(h.alpha_q_rad) || !std::isfinite(h.alpha_qd_rad_s) ||
-                          !std::isfinite(h.beta_q_rad) || !std::isfinite(h.beta_qd_rad_s) ||
-                          !std::isfinite(k.p_mass_W.squaredNorm() + k.v_mass_W.squaredNorm());
-  const bool too_far = !not_finite && vehicle.p_W.norm() > limits.max_distance_m;
-  const bool too_fast = !not_finite && !too_far && vehicle.v_W.norm() > limits.max_speed_m_s;
-  const bool turning_too_fast = !not_finite && !too_far && !too_fast &&
-                                (vehicle.w_B.norm() > limits.max_body_rate_rad_s ||
-                                 std::abs(h.alpha_qd_rad_s) > limits.max_body_rate_rad_s ||
-                                 (setup_.payload.kind != PayloadKind::Rod &&
-                                  fastestLink_rad_s(k) > limits.max_body_rate_rad_s));
-  if (!not_finite && !too_far && !too_fast && !turning_too_fast) return false;
-  // The message stream only on the way out: constructing one every tick (its locale) cost 2 % of
-  // a 10-link chain's whole loop.
-  std::ostringstream msg;
-  if (not_finite) {
-    msg << "state became NaN/Inf";
-  } else if (too_far) {
-    msg << "vehicle " << vehicle.p_W.norm()
-        << " m from the origin (limits.max_distance_m = " << limits.max_distance_m << ")";
-  } else if (too_fast) {
-    msg << "vehicle speed " << vehicle.v_W.norm()
-        << " m/s (limits.max_speed_m_s = " << limits.max_speed_m_s << ")";
-  } else {
-    msg << "angular rate above limits.max_body_rate_rad_s = " << limits.max_body_rate_rad_s
-        << " rad/s";
-  }
-  why = msg.str();
-  return true;
-}
-
 bool Simulation::step() {
   if (finished_) return false;
   if (tick_ >= total_ticks_) {
@@ -337,23 +221,37 @@ bool Simulation::step() {
     return false;
   }
   const double t = time_s();
-  if (tick_ % setup_.sim.rates.control_period_ticks == 0) {
-    try {
-      for (std::size_t i = 0; i < vehicles_.size(); ++i) controlUpdate(i);
-    } catch (const std::exception& e) {
-      // A failing control law is a result, not a crash: the run ends here, its telemetry kept.
-      notifyObservers(true);
-      finish(RunStatus::ControllerError,
-             "controller error at t = " + std::to_string(t) + " s: " + e.what());
-      return false;
-    }
+  if (tick_ % setup_.sim.rates.control_period_ticks == 0 && !updateControllers(t)) return false;
+  applyDueCommands();
+  accumulateFields(t);
+  notifyObservers(false);
+  advanceBodies();
+  return !endedByTheStep();
+}
+
+bool Simulation::updateControllers(double t) {
+  try {
+    for (std::size_t i = 0; i < vehicles_.size(); ++i) controlUpdate(i);
+    return true;
+  } catch (const std::exception& e) {
+    // A failing control law is a result, not a crash: the run ends here, its telemetry kept.
+    notifyObservers(true);
+    finish(RunStatus::ControllerError,
+           "controller error at t = " + std::to_string(t) + " s: " + e.what());
+    return false;
   }
+}
+
+void Simulation::applyDueCommands() {
   for (VehicleRuntime& v : vehicles_) {
     if (v.actuators.command_pending && tick_ >= v.actuators.pending_apply_tick) {
       applyCommand(v, v.actuators.pending_command);
       v.actuators.command_pending = false;
     }
   }
+}
+
+void Simulation::accumulateFields(double t) {
   aero_.advanceTo(t);
   accumulator_.clear();
   if (!aero_.fields.empty() || !fields_.empty()) {
@@ -361,7 +259,9 @@ bool Simulation::step() {
     aero_.accumulate(t, k, accumulator_);
     for (const auto& field : fields_) field->accumulate(t, k, accumulator_);
   }
-  notifyObservers(false);
+}
+
+void Simulation::advanceBodies() {
   for (std::size_t i = 0; i < vehicles_.size(); ++i) {
     // Motor lag: exact discretisation of tau f' = f_cmd - f over one tick.
     const double tau = setup_.vehicles[i].params.rotors.motor_time_constant_s;
@@ -376,59 +276,20 @@ bool Simulation::step() {
   impacts_.beforeStep(model_->kinematics());  // the closing speeds, before any solver acts
   model_->step();
   ++tick_;
+}
 
+bool Simulation::endedByTheStep() {
   std::string why;
   if (checkDivergence(why)) {
     std::ostringstream msg;
     msg << "diverged at t = " << time_s() << " s: " << why;
     finish(RunStatus::Diverged, msg.str());
-    return false;
+    return true;
   }
   if (setup_.payload.kind == PayloadKind::Cable) trackLine();
-  if (checkImpacts()) return false;
-  if (setup_.payload.kind == PayloadKind::Rod && setup_.payload.alpha_limit_enabled &&
-      setup_.payload.alpha_limit_fatal && checkRodLimit()) {
-    return false;
-  }
-  return true;
-}
-
-bool Simulation::checkRodLimit() {
-  const HingeState h = model_->hinges();
-  const double margin = 1e-3;
-  const bool at_stop = std::abs(h.alpha_q_rad) >= setup_.payload.alpha_limit_rad - margin ||
-                       std::abs(h.beta_q_rad) >= setup_.payload.alpha_limit_rad - margin;
-  if (!at_stop) return false;
-  notifyObservers(true);
-  std::ostringstream msg;
-  msg << "rod reached its mechanical stop (" << setup_.payload.alpha_limit_rad
-      << " rad) at t = " << time_s() << " s";
-  finish(RunStatus::RodLimitHit, msg.str());
-  return true;
-}
-
-void Simulation::trackLine() {
-  const double tension = model_->lineTension_N();
-  const bool taut = model_->lineTaut();
-  if (tension > result_.max_line_tension_N) {
-    result_.max_line_tension_N = tension;
-    result_.max_line_tension_time_s = time_s();
-  }
-  if (taut && std::isnan(result_.first_taut_time_s)) result_.first_taut_time_s = time_s();
-  if (taut && !line_taut_) ++result_.line_snatch_count;
-  line_taut_ = taut;
-}
-
-bool Simulation::checkImpacts() {
-  model_->groundContact(ground_seen_);
-  Impact impact;
-  if (!impacts_.afterStep(ground_seen_, time_s(), contacts_, result_, impact)) {
-    return false;
-  }
-  notifyObservers(true);
-  finish(RunStatus::Crashed,
-         crashMessage(impact, setup_.payload.kind, model_->kinematics().links.size()));
-  return true;
+  if (checkImpacts()) return true;
+  return setup_.payload.kind == PayloadKind::Rod && setup_.payload.alpha_limit_enabled &&
+         setup_.payload.alpha_limit_fatal && checkRodLimit();
 }
 
 void Simulation::finish(RunStatus status, std::string message) {
@@ -461,59 +322,6 @@ RunResult Simulation::run(const std::atomic<bool>* stop_requested) {
   result_.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result();
-}
-
-SimState Simulation::state() const {
-  SimState s;
-  s.tick = tick_;
-  s.bodies = model_->state();
-  s.vehicles.reserve(vehicles_.size());
-  for (const VehicleRuntime& v : vehicles_) {
-    s.vehicles.push_back(
-        {v.actuators, v.input_noise_rng, v.jitter_rng, v.sensors.state(), v.controller->clone()});
-  }
-  if (aero_.turbulence) s.turbulence = aero_.turbulence->state();
-  s.aero = accumulator_.aero;
-  s.progress = result_;
-  s.finished = finished_;
-  s.contacts = contacts_;
-  s.line_taut = line_taut_;
-  return s;
-}
-
-void Simulation::setState(const SimState& s) {
-  if (s.tick < 0 || s.tick > total_ticks_) {
-    throw std::invalid_argument("state tick " + std::to_string(s.tick) +
-                                " is outside this run (0.." + std::to_string(total_ticks_) + ")");
-  }
-  if (s.turbulence.has_value() != (aero_.turbulence != nullptr)) {
-    throw std::invalid_argument(
-        "state and simulation disagree on turbulence: the state comes from another setup");
-  }
-  if (s.vehicles.size() != vehicles_.size() ||
-      s.aero.vehicles.size() != accumulator_.aero.vehicles.size()) {
-    throw std::invalid_argument("the state has " + std::to_string(s.vehicles.size()) +
-                                " vehicles, this simulation " + std::to_string(vehicles_.size()) +
-                                ": the state comes from another setup");
-  }
-  model_->setState(s.bodies);
-  tick_ = s.tick;
-  for (std::size_t i = 0; i < vehicles_.size(); ++i) {
-    VehicleRuntime& v = vehicles_[i];
-    const VehicleState& from = s.vehicles[i];
-    v.actuators = from.actuators;
-    v.input_noise_rng = from.input_noise_rng;
-    v.jitter_rng = from.jitter_rng;
-    v.sensors.setState(from.sensors);
-    if (from.controller) v.controller = from.controller->clone();
-  }
-  if (aero_.turbulence) aero_.turbulence->setState(*s.turbulence);
-  accumulator_.clear();
-  accumulator_.aero = s.aero;
-  result_ = s.progress;
-  finished_ = s.finished;
-  contacts_ = s.contacts;
-  line_taut_ = s.line_taut;
 }
 
 std::unique_ptr<Simulation> makeSimulation(const SimulationSetup& setup,

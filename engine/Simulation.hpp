@@ -1,5 +1,5 @@
 #pragma once
-// The one fixed-step loop (DESIGN.md). Tick k, at t_k = k dt:
+// The one fixed-step loop (docs/ARCHITECTURE.md, "The loop"). Tick k, at t_k = k dt:
 //   1. every control_period_ticks: Observation -> Controller::update -> Command (+ input noise),
 //      mixed into rotor-force commands and held until the next control tick (zero-order hold);
 //   2. the wind advanced once, then the force fields evaluated on the current state;
@@ -121,6 +121,12 @@ class Simulation {
     Observation truth;  ///< controlUpdate's true observation, refilled (not state: scratch)
   };
   void validateSetup() const;
+  // The steps of one tick, in order (step()).
+  bool updateControllers(double t);  ///< false when a controller threw (the run has ended)
+  void applyDueCommands();           ///< the jittered commands whose tick has come
+  void accumulateFields(double t);
+  void advanceBodies();   ///< motor lag, every force, one physics step
+  bool endedByTheStep();  ///< divergence, a crash or a fatal stop ended the run
   void controlUpdate(std::size_t vehicle);
   void fillTrueObservation(std::size_t vehicle, Observation& o) const;
   void fillSample(SimSample& s) const;

@@ -258,7 +258,7 @@ void VehicleModel::step() {
     // sqrt(k/m) dt < 2; the loader checks it).
     const double k = cable.stiffness_EA_N / cable.length_m;
     const double m_load = link_props_.front().link_mass_kg;
-    const double m_reduced = m_load * vehicle_.mass_kg / (m_load + vehicle_.mass_kg);
+    const double m_reduced = cableReducedMass_kg(m_load, vehicle_.mass_kg);
     const double c = 2.0 * cable.damping_ratio * std::sqrt(k * m_reduced);
     const double stretch = b.body->getJointPos(1) - cable.length_m;
     b.line_tension_N = std::max(0.0, k * stretch + c * b.body->getJointVel(1));
