@@ -112,6 +112,10 @@ class VehicleModel {
  private:
   struct Bullet;
   std::unique_ptr<Bullet> buildBullet() const;
+  void setInitialHinges(const InitialState& s, const Eigen::Matrix3d& R_WB,
+                        const Eigen::Vector3d& w_W);
+  void setInitialLine(const InitialState& s, const Eigen::Matrix3d& R_WB,
+                      const Eigen::Vector3d& w_W);
   VehicleParams vehicle_;
   PayloadParams payload_;
   GroundParams ground_;

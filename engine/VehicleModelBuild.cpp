@@ -160,44 +160,53 @@ void VehicleModel::Bullet::addColliders(const VehicleParams& vehicle, const Payl
     link_shape = std::make_unique<btSphereShape>(g.enabled ? payloadCollisionRadius_m(payload)
                                                            : kIslandColliderRadius_m);
   }
-  auto add_collider = [&](int link, btCollisionShape* shape, int group, int mask) {
-    auto collider = std::make_unique<btMultiBodyLinkCollider>(body.get(), link);
-    collider->setCollisionShape(shape);
-    collider->setFriction(1.0);  // Bullet multiplies the two bodies' coefficients
-    collider->setRestitution(1.0);
-    world->addCollisionObject(collider.get(), group, mask);
-    if (link < 0) {
-      body->setBaseCollider(collider.get());
-    } else {
-      body->getLink(link).m_collider = collider.get();
-    }
-    colliders.push_back(std::move(collider));
-  };
-  add_collider(-1, base_shape.get(), bodies, touches);
+  addCollider(-1, base_shape.get(), bodies, touches);
   if (kind == PayloadKind::Chain) {
-    // Every link touches the ground with a sphere at its lower end (the last: the load's).
-    for (int i = 0; i < static_cast<int>(link_props.size()); ++i) {
-      const PayloadMassProperties& p = link_props[i];
-      const bool last = i == rod_link;
-      const double radius =
-          g.enabled ? (last ? payloadCollisionRadius_m(payload) : kIslandColliderRadius_m)
-                    : kIslandColliderRadius_m;
-      auto sphere = std::make_unique<btSphereShape>(radius);
-      auto compound = std::make_unique<btCompoundShape>();
-      compound->addChildShape(btTransform(btQuaternion::getIdentity(),
-                                          btVector3(0, 0, -(p.length_m - p.com_distance_m))),
-                              sphere.get());
-      add_collider(i, compound.get(), bodies, touches);
-      link_shapes.push_back(std::move(sphere));
-      link_shapes.push_back(std::move(compound));
-    }
+    addChainColliders(payload, g.enabled);
   } else {
     if (has_beta || kind == PayloadKind::Cable) {
-      add_collider(alpha_link, gimbal_shape.get(), 0, 0);
+      addCollider(alpha_link, gimbal_shape.get(), 0, 0);
     }
-    add_collider(rod_link, link_shape.get(), bodies, touches);
+    addCollider(rod_link, link_shape.get(), bodies, touches);
   }
-  if (!g.enabled) return;
+  if (g.enabled) addGround(g);
+}
+
+void VehicleModel::Bullet::addCollider(int link, btCollisionShape* shape, int group, int mask) {
+  auto collider = std::make_unique<btMultiBodyLinkCollider>(body.get(), link);
+  collider->setCollisionShape(shape);
+  collider->setFriction(1.0);  // Bullet multiplies the two bodies' coefficients
+  collider->setRestitution(1.0);
+  world->addCollisionObject(collider.get(), group, mask);
+  if (link < 0) {
+    body->setBaseCollider(collider.get());
+  } else {
+    body->getLink(link).m_collider = collider.get();
+  }
+  colliders.push_back(std::move(collider));
+}
+
+// Every link touches the ground with a sphere at its lower end (the last: the load's).
+void VehicleModel::Bullet::addChainColliders(const PayloadParams& payload, bool ground_enabled) {
+  const int bodies = ground_enabled ? kGroupBodies : 0;
+  const int touches = ground_enabled ? kGroupGround : 0;
+  for (int i = 0; i < static_cast<int>(link_props.size()); ++i) {
+    const PayloadMassProperties& p = link_props[i];
+    const bool last = i == rod_link;
+    const double radius =
+        ground_enabled && last ? payloadCollisionRadius_m(payload) : kIslandColliderRadius_m;
+    auto sphere = std::make_unique<btSphereShape>(radius);
+    auto compound = std::make_unique<btCompoundShape>();
+    compound->addChildShape(
+        btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -(p.length_m - p.com_distance_m))),
+        sphere.get());
+    addCollider(i, compound.get(), bodies, touches);
+    link_shapes.push_back(std::move(sphere));
+    link_shapes.push_back(std::move(compound));
+  }
+}
+
+void VehicleModel::Bullet::addGround(const GroundParams& g) {
   ground_shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), g.height_m);
   ground = std::make_unique<btCollisionObject>();
   ground->setCollisionShape(ground_shape.get());

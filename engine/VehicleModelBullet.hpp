@@ -145,6 +145,9 @@ struct VehicleModel::Bullet {
     btAlignedObjectArray<btVector3> origins;
     body->updateCollisionObjectWorldTransforms(rotations, origins);
   }
+  void addCollider(int link, btCollisionShape* shape, int group, int mask);
+  void addChainColliders(const PayloadParams& payload, bool ground_enabled);
+  void addGround(const GroundParams& g);
   void addColliders(const VehicleParams& vehicle, const PayloadParams& payload,
                     const GroundParams& ground);
   void stepDirect(double dt);
