@@ -51,6 +51,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 # libfyaml checks every YAML text before yaml-cpp sees it (worlds/YamlText.hpp).
 pkg_check_modules(LIBFYAML REQUIRED IMPORTED_TARGET libfyaml>=0.7)
+# SHA-256 of a run's scenario.yaml (worlds/Sha256.hpp): Nettle, already among slungsim-render's
+# dependencies (libav, GnuTLS), small and without dependencies of its own.
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 
 # Bullet in double precision: Debian's libbullet-dev ships BulletConfig-float64.cmake whose
 # paths are relative to its root; turn it into an imported target.

@@ -25,6 +25,7 @@ void addPlotSweepCommand(CLI::App& app, CommandList& commands);  ///< plot-sweep
 void addReproduceCommand(CLI::App& app, CommandList& commands);  ///< reproduce
 void addStudyCommand(CLI::App& app, CommandList& commands);      ///< study drag
 void addRenderCommand(CLI::App& app, CommandList& commands);
-void addSweepCommand(CLI::App& app, CommandList& commands);  ///< sweep, sweep merge, sweep slurm
+void addSweepCommand(CLI::App& app, CommandList& commands);   ///< sweep, sweep merge, sweep slurm
+void addSchemaCommand(CLI::App& app, CommandList& commands);  ///< schema
 
 }  // namespace slungsim::cli

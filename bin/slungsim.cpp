@@ -80,6 +80,7 @@ int main(int argc, char** argv) {
       ->allow_extras();
 #endif
   cli::addSweepCommand(app, commands);
+  cli::addSchemaCommand(app, commands);
   // Further subcommands register here, one line each.
 
   try {

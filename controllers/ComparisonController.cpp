@@ -118,9 +118,9 @@ void registerComparisonController(ControllerRegistry& registry) {
     g.max_tilt_rad = v.at("max_tilt_rad");
     return std::make_unique<ComparisonController>(plant, g);
   };
-  entry.restrict({"lambda_a_1_s", "k_a_1_s"}, GainDomain::positive());
-  entry.restrict({"max_tilt_rad"}, GainDomain::open(0.0, M_PI / 2));
-  entry.restrict({"inertia_scaled", "vertical_rate_scaled_by_mass"}, GainDomain::zeroOrOne());
+  entry.restrict({"lambda_a_1_s", "k_a_1_s"}, NumberRule::positive());
+  entry.restrict({"max_tilt_rad"}, NumberRule::open(0.0, M_PI / 2));
+  entry.restrict({"inertia_scaled", "vertical_rate_scaled_by_mass"}, NumberRule::zeroOrOne());
   registry.add(std::move(entry));
 }
 

@@ -6,27 +6,6 @@
 #include <stdexcept>
 
 namespace slungsim {
-namespace {
-
-std::string formatGain(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", v);
-  return buffer;
-}
-
-}  // namespace
-
-bool GainDomain::accepts(double v) const {
-  if (!std::isfinite(v)) return false;
-  if (flag) return v == 0.0 || v == 1.0;
-  return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-}
-
-std::string GainDomain::expectation() const {
-  if (flag) return "0 or 1";
-  return "a number in " + std::string(lo_open ? "(" : "[") + formatGain(lo) + ", " +
-         formatGain(hi) + (hi_open ? ")" : "]");
-}
 
 const GainSpec* ControllerEntry::gain(const std::string& gain_name) const {
   auto it = std::find_if(gains.begin(), gains.end(),
@@ -34,7 +13,7 @@ const GainSpec* ControllerEntry::gain(const std::string& gain_name) const {
   return it == gains.end() ? nullptr : &*it;
 }
 
-void ControllerEntry::restrict(const std::vector<std::string>& names, const GainDomain& domain) {
+void ControllerEntry::restrict(const std::vector<std::string>& names, const NumberRule& domain) {
   for (const std::string& n : names) {
     auto it =
         std::find_if(gains.begin(), gains.end(), [&](const GainSpec& g) { return g.name == n; });
@@ -63,7 +42,7 @@ GainValues ControllerEntry::resolveGains(const std::string& preset,
       if (!spec->domain.accepts(value)) {
         throw std::invalid_argument("controller '" + name + "' gain '" + key + "' (" + origin +
                                     "): expected " + spec->domain.expectation() + ", got " +
-                                    formatGain(value));
+                                    numberText(value));
       }
       values[key] = value;
     }

@@ -10,36 +10,17 @@
 #include <vector>
 
 #include "controllers/Controller.hpp"
+#include "controllers/NumberRule.hpp"
 
 namespace slungsim {
-
-/// The values a gain may take: an interval (open or closed at each end), or a 0/1 flag. Every
-/// gain is finite and, unless narrowed, within +-kMaxMagnitude. The scenario loader checks these
-/// at the gain's key; resolveGains() checks them again for presets and code.
-struct GainDomain {
-  static constexpr double kMaxMagnitude = 1e6;
-  double lo = -kMaxMagnitude;
-  double hi = kMaxMagnitude;
-  bool lo_open = false;
-  bool hi_open = false;
-  bool flag = false;  ///< exactly 0 or 1
-
-  bool accepts(double v) const;
-  /// "a number in (0, 1.5708)" / "0 or 1".
-  std::string expectation() const;
-
-  static GainDomain any() { return {}; }
-  static GainDomain positive() { return {0.0, kMaxMagnitude, true, false}; }
-  static GainDomain nonNegative() { return {0.0, kMaxMagnitude}; }
-  static GainDomain open(double lo, double hi) { return {lo, hi, true, true}; }
-  static GainDomain zeroOrOne() { return {0.0, 1.0, false, false, true}; }
-};
 
 struct GainSpec {
   std::string name;         ///< key under `controller.gains`, with its unit suffix
   double default_value;     ///< value used when the scenario does not set it
   std::string description;  ///< one line, shown by `slungsim list`
-  GainDomain domain = GainDomain::any();
+  /// The values it may take, checked by the loader at the gain's key and by resolveGains() for
+  /// presets and code.
+  NumberRule domain = NumberRule::any();
 };
 
 using GainValues = std::map<std::string, double>;
@@ -60,7 +41,7 @@ struct ControllerEntry {
   /// The gain called `name`, or nullptr.
   const GainSpec* gain(const std::string& name) const;
   /// Narrows the domain of the named gains (registration helper).
-  void restrict(const std::vector<std::string>& names, const GainDomain& domain);
+  void restrict(const std::vector<std::string>& names, const NumberRule& domain);
 };
 
 class ControllerRegistry {

@@ -258,14 +258,14 @@ void registerLqrController(ControllerRegistry& registry) {
     };
     entry.restrict({"q_ex_1_m2", "q_ez_1_m2", "q_theta_1_rad2", "q_vx_s2_m2", "q_vz_s2_m2",
                     "q_theta_rate_s2_rad2"},
-                   GainDomain::nonNegative());
+                   NumberRule::nonNegative());
     entry.restrict({"r_thrust_1_N2", "r_torque_1_N2m2", "max_position_error_m",
                     "max_velocity_error_m_s", "max_attitude_error_rad"},
-                   GainDomain::positive());
-    entry.restrict({"max_tilt_rad"}, GainDomain::open(0.0, M_PI / 2));
+                   NumberRule::positive());
+    entry.restrict({"max_tilt_rad"}, NumberRule::open(0.0, M_PI / 2));
     if (use_alpha) {
-      entry.restrict({"q_alpha_1_rad2", "q_alpha_rate_s2_rad2"}, GainDomain::nonNegative());
-      entry.restrict({"max_alpha_rad", "max_alpha_rate_rad_s"}, GainDomain::positive());
+      entry.restrict({"q_alpha_1_rad2", "q_alpha_rate_s2_rad2"}, NumberRule::nonNegative());
+      entry.restrict({"max_alpha_rad", "max_alpha_rate_rad_s"}, NumberRule::positive());
     }
     registry.add(std::move(entry));
   }

@@ -236,12 +236,12 @@ void registerPidCascadeController(ControllerRegistry& registry) {
       {"kp_pos_xy_1_s", "kp_pos_z_1_s", "max_vel_xy_m_s", "max_vel_z_m_s", "kp_vel_xy_1_s",
        "kp_vel_z_1_s", "kp_att_rp_1_s", "kp_att_yaw_1_s", "max_rate_rp_rad_s", "max_rate_yaw_rad_s",
        "kp_rate_rp_Nm_s_rad", "kp_rate_yaw_Nm_s_rad"},
-      GainDomain::positive());
+      NumberRule::positive());
   entry.restrict(
       {"ki_vel_xy_1_s2", "kd_vel_xy", "ki_vel_z_1_s2", "kd_vel_z", "max_vel_integral_m_s2",
        "ki_rate_rp_Nm_rad", "kd_rate_rp_Nm_s2_rad", "ki_rate_yaw_Nm_rad", "max_rate_integral_Nm"},
-      GainDomain::nonNegative());
-  entry.restrict({"max_tilt_rad"}, GainDomain::open(0.0, M_PI / 2));
+      NumberRule::nonNegative());
+  entry.restrict({"max_tilt_rad"}, NumberRule::open(0.0, M_PI / 2));
   registry.add(std::move(entry));
 }
 

@@ -155,10 +155,10 @@ void registerSlidingModeController(ControllerRegistry& registry) {
     g.max_tilt_rad = v.at("max_tilt_rad");
     return std::make_unique<SlidingModeController>(plant, g);
   };
-  entry.restrict({"max_tilt_rad"}, GainDomain::open(0.0, M_PI / 2));
-  entry.restrict({"vertical_rate_scaled_by_mass"}, GainDomain::zeroOrOne());
-  entry.restrict({"k_i_x_1_s3", "k_i_y_1_s3"}, GainDomain::nonNegative());
-  entry.restrict({"integral_limit_m_s2"}, GainDomain::positive());
+  entry.restrict({"max_tilt_rad"}, NumberRule::open(0.0, M_PI / 2));
+  entry.restrict({"vertical_rate_scaled_by_mass"}, NumberRule::zeroOrOne());
+  entry.restrict({"k_i_x_1_s3", "k_i_y_1_s3"}, NumberRule::nonNegative());
+  entry.restrict({"integral_limit_m_s2"}, NumberRule::positive());
   registry.add(std::move(entry));
 }
 

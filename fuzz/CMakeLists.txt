@@ -14,7 +14,7 @@ add_library(slungsim_fuzz_scenario STATIC ${SLUNGSIM_FUZZ_WORLDS_SOURCES})
 target_include_directories(slungsim_fuzz_scenario PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slungsim_fuzz_scenario
   PUBLIC slungsim_engine slungsim_controllers slungsim_text nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp PkgConfig::LIBFYAML)
+  PRIVATE yaml-cpp PkgConfig::LIBFYAML PkgConfig::NETTLE)
 target_compile_definitions(slungsim_fuzz_scenario PUBLIC
                            SLUNGSIM_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 

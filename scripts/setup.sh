@@ -17,6 +17,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache clang-format
   libbullet-dev libeigen3-dev libyaml-cpp-dev libfyaml-dev libcli11-dev nlohmann-json3-dev libtbb-dev
   libgtest-dev libbenchmark-dev
+  nettle-dev  # SHA-256 of each run's scenario.yaml (worlds/Sha256.hpp)
   libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   # surfaceless EGL: libEGL + headers (GLVND), Mesa's EGL vendor with EGL_PLATFORM_SURFACELESS_MESA
   # (libEGL_mesa.so.0), and the llvmpipe driver it loads at run time (swrast_dri.so)

@@ -3,6 +3,6 @@ file(GLOB SLUNGSIM_WORLDS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(slungsim_worlds STATIC ${SLUNGSIM_WORLDS_SOURCES})
 target_include_directories(slungsim_worlds PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slungsim_worlds PUBLIC slungsim_engine slungsim_controllers slungsim_text nlohmann_json::nlohmann_json
-                      PRIVATE slungsim_figures yaml-cpp PkgConfig::LIBFYAML)
+                      PRIVATE slungsim_figures yaml-cpp PkgConfig::LIBFYAML PkgConfig::NETTLE)
 target_compile_definitions(slungsim_worlds PUBLIC
                            SLUNGSIM_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -11,7 +11,9 @@
 #include "engine/MetricsAccumulator.hpp"
 #include "engine/OutputFiles.hpp"
 #include "engine/TelemetryCsvWriter.hpp"
+#include "worlds/ScenarioSchema.hpp"
 #include "worlds/SceneSummary.hpp"
+#include "worlds/Sha256.hpp"
 
 namespace slungsim {
 namespace {
@@ -67,24 +69,26 @@ class RunOutputFiles {
   /// Null when the run keeps no telemetry file.
   TelemetryCsvWriter* telemetry() { return telemetry_.get(); }
 
-  /// Telemetry and summary as one set.
-  void commit(const std::string& summary_json) {
-    const std::string summary_path = dir_ + "/summary.json";
-    const std::string summary_tmp = temporaryPathFor(summary_path);
-    if (!telemetry_) {
-      writeFileAtomically(summary_path, summary_json);
-      return;
-    }
-    telemetry_->finish();
+  /// Telemetry, the resolved scenario and the summary as one set.
+  void commit(const std::string& scenario_yaml, const std::string& summary_json) {
+    std::vector<std::pair<std::string, std::string>> files;  // (temporary, final)
     try {
-      writeTemporaryFile(summary_tmp, summary_json);
+      for (const auto& [name, contents] :
+           {std::pair{kScenarioFile, &scenario_yaml}, std::pair{"summary.json", &summary_json}}) {
+        const std::string path = dir_ + "/" + name;
+        files.emplace_back(temporaryPathFor(path), path);
+        writeTemporaryFile(files.back().first, *contents);
+      }
     } catch (...) {
-      ::unlink(summary_tmp.c_str());
+      for (const auto& [temporary, unused] : files) ::unlink(temporary.c_str());
       throw;  // the telemetry temporary is removed by its writer
     }
-    const std::string telemetry_tmp = telemetry_->temporaryPath();
-    telemetry_->releaseTemporary();  // commitTogether renames it, or removes it on failure
-    commitTogether(dir_, {{telemetry_tmp, telemetry_->path()}, {summary_tmp, summary_path}});
+    if (telemetry_) {
+      telemetry_->finish();
+      files.insert(files.begin(), {telemetry_->temporaryPath(), telemetry_->path()});
+      telemetry_->releaseTemporary();  // commitTogether renames it, or removes it on failure
+    }
+    commitTogether(dir_, files);
   }
 
   /// After a failure mid-run: the complete rows so far, without a summary. Never throws.
@@ -136,7 +140,11 @@ RunOutput runScenario(const Scenario& scenario, const RunOptions& options) {
     throw;
   }
   out.metrics = metrics.result();
-  if (files) files->commit(summaryJson(scenario, out, options.labels));
+  if (files) {
+    const std::string scenario_yaml = resolvedScenarioYaml(scenario);
+    out.scenario_sha256 = sha256Hex(scenario_yaml);
+    files->commit(scenario_yaml, summaryJson(scenario, out, options.labels));
+  }
   return out;
 }
 
@@ -196,6 +204,7 @@ std::string summaryJson(const Scenario& sc, const RunOutput& out,
   j["reference"] = std::string(toString(sc.reference.kind));
   j["seed"] = sc.setup.sim.seed;
   j["overrides"] = sc.overrides;
+  if (!out.scenario_sha256.empty()) j["scenario_sha256"] = out.scenario_sha256;
   j["build"] = {{"slungsim_version", slungsimVersion()},
                 {"git_revision", gitRevision()},
                 {"build_type", buildType()},

@@ -1,8 +1,9 @@
 #pragma once
 // Builds a Simulation from a Scenario, runs it with telemetry, computes the metrics and writes
-// DIR/telemetry.csv and DIR/summary.json. Used by the CLI, studies and reproduce. Telemetry is
+// DIR/telemetry.csv, DIR/scenario.yaml (the fully resolved scenario) and DIR/summary.json (with
+// the SHA-256 of scenario.yaml). Used by the CLI, studies and reproduce. Telemetry is
 // streamed to a temporary while the run goes and the metrics are accumulated sample by sample,
-// so with keep_samples = false memory stays bounded for any duration; the two files are renamed
+// so with keep_samples = false memory stays bounded for any duration; the files are renamed
 // into DIR together under a lock on DIR (a complete, consistent set; engine/OutputFiles.hpp).
 
 #include <atomic>
@@ -42,7 +43,13 @@ struct RunOutput {
   /// For a payload other than the rod: what the controller assumes of it (ControllerEntry::
   /// payload_model_note), empty when nothing.
   std::string controller_note;
+  /// SHA-256 of the run folder's scenario.yaml (empty when the run wrote no folder).
+  std::string scenario_sha256;
 };
+
+/// The resolved scenario's file in a run folder (ScenarioSchema.hpp: resolvedScenarioYaml):
+/// `slungsim run DIR/scenario.yaml` runs the same run again, byte for byte.
+inline constexpr const char* kScenarioFile = "scenario.yaml";
 
 /// The pieces of a run, built but not yet run (for callers that need to attach things).
 std::unique_ptr<Simulation> buildSimulation(const Scenario& scenario);

@@ -8,8 +8,10 @@ namespace slungsim {
 
 /// Reads `vehicle` from the scenario root; throws ScenarioError.
 void readVehicleSection(YamlSection& root, VehicleParams& vehicle);
-/// Reads `ground` from the scenario root; throws ScenarioError.
-void readGroundSection(YamlSection& root, GroundParams& ground);
+/// Reads `vehicle.rotors` (the layout, or its arms, and the rotor constants).
+void readRotors(YamlSection& vehicle, RotorParams& rotors);
+/// Reads the list `key` of `vehicle.rotors` (instead of the layout), if present.
+void readRotorArms(YamlSection& rotors, RotorParams& p, const std::string& key);
 /// With the ground enabled, neither the vehicle's nor the load's contact sphere may start below
 /// it (resting on it is allowed); throws ScenarioError at initial.position_m or ground.height_m.
 void checkGroundClearance(YamlSection& root, const SimulationSetup& setup);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "worlds/InputText.hpp"
+#include "worlds/ScenarioSchema.hpp"
 
 namespace slungsim {
 namespace {
@@ -52,6 +53,12 @@ std::optional<T> parseWhole(const std::string& s, bool& out_of_range) {
 
 thread_local NumberKeyRecorder* active_recorder = nullptr;
 
+/// "; did you mean 'x'?" for the known key `key` most likely stands for (ScenarioSchema.hpp).
+std::string suggestion(const std::string& key, const std::vector<std::string>& known) {
+  const std::string match = suggestKey(key, known);
+  return match.empty() ? "" : "; did you mean '" + match + "'?";
+}
+
 }  // namespace
 
 NumberKeyRecorder::NumberKeyRecorder() : previous_(active_recorder) {
@@ -66,16 +73,6 @@ void NumberKeyRecorder::record(const std::string& path, Kind kind) {
   if (active_recorder != nullptr) active_recorder->keys_.push_back({path, kind});
 }
 
-std::string numberText(double v) {
-  return numberText(v, 6);
-}
-
-std::string numberText(double v, int significant_digits) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.*g", significant_digits, v);
-  return buffer;
-}
-
 std::pair<std::string, std::string> distinctNumberTexts(double a, double b) {
   // 17 significant digits tell any two doubles apart; stop at the first precision that does.
   for (int digits = 6; digits < 17; ++digits) {
@@ -83,18 +80,6 @@ std::pair<std::string, std::string> distinctNumberTexts(double a, double b) {
     if (ta != tb || a == b) return {ta, tb};
   }
   return {numberText(a, 17), numberText(b, 17)};
-}
-
-bool NumberRule::accepts(double v) const {
-  if (std::isnan(v)) return false;
-  if (std::isinf(v)) return allow_infinity && v > 0;
-  return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-}
-
-std::string NumberRule::expectation() const {
-  std::string words = "a number in " + std::string(lo_open ? "(" : "[") + numberText(lo) + ", " +
-                      numberText(hi) + (hi_open ? ")" : "]");
-  return allow_infinity ? words + " or .inf" : words;
 }
 
 YamlSection::YamlSection(YAML::Node node, std::string path, std::shared_ptr<const YamlDocument> doc)
@@ -330,7 +315,7 @@ void YamlSection::finish() const {
     if (!used_.contains(key)) {
       throw ScenarioError(
           location(kv.first, keyPath(key)), keyPath(printable(key)),
-          "unknown key (see worlds/README.md for the schema)" + didYouMean(key, known));
+          "unknown key (see worlds/README.md for the schema)" + suggestion(key, known));
     }
   }
 }

@@ -17,35 +17,11 @@
 #include <utility>
 #include <vector>
 
+#include "controllers/NumberRule.hpp"
 #include "worlds/ScenarioError.hpp"
 
 namespace slungsim {
 
-/// The domain of a number: a closed or open interval, finite unless allow_infinity. Every key has
-/// one; with no explicit bound a number must lie within +-kMaxMagnitude (SI units), so that no
-/// input can ask for absurd work or overflow the physics.
-struct NumberRule {
-  static constexpr double kMaxMagnitude = 1e6;
-  double lo = -kMaxMagnitude;
-  double hi = kMaxMagnitude;
-  bool lo_open = false;
-  bool hi_open = false;
-  bool allow_infinity = false;  ///< +inf accepted (written .inf), e.g. "no end"
-
-  bool accepts(double v) const;
-  /// "a number in (0, 1e+06]".
-  std::string expectation() const;
-
-  static NumberRule any(double max_abs = kMaxMagnitude) { return {-max_abs, max_abs}; }
-  static NumberRule positive(double hi = kMaxMagnitude) { return {0.0, hi, true, false}; }
-  static NumberRule nonNegative(double hi = kMaxMagnitude) { return {0.0, hi}; }
-  static NumberRule between(double lo, double hi) { return {lo, hi}; }
-  static NumberRule open(double lo, double hi) { return {lo, hi, true, true}; }
-};
-
-/// A number for messages: "0.2", "1e+06", "3.14159" (six significant digits).
-std::string numberText(double v);
-std::string numberText(double v, int significant_digits);
 /// Two numbers for one message (a value beside its bound), with as many digits as it takes to
 /// tell them apart: (1.5000001, 1.5) -> "1.5000001", "1.5", never "1.5" twice.
 std::pair<std::string, std::string> distinctNumberTexts(double a, double b);

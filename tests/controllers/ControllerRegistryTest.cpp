@@ -39,7 +39,7 @@ TEST(ControllerRegistry, ValuesOutsideTheDomainAreRejected) {
   EXPECT_THROW((void)sm->resolveGains("", {{"vertical_rate_scaled_by_mass", 0.5}}),
                std::invalid_argument);
   EXPECT_NO_THROW((void)sm->resolveGains("", {{"vertical_rate_scaled_by_mass", 1.0}}));
-  EXPECT_EQ(GainDomain::zeroOrOne().expectation(), "0 or 1");
+  EXPECT_EQ(NumberRule::zeroOrOne().expectation(), "0 or 1");
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Each bad input gives its documented message (file:line:col, key path, what was expected).
 
 #include "worlds/ScenarioLoader.hpp"
+#include "worlds/ScenarioSchema.hpp"
 
 #include <gtest/gtest.h>
 
@@ -281,35 +282,33 @@ std::vector<RecordedKey> numericKeysTheLoaderReads() {
   return out;
 }
 
-/// The key names the loader's sources read with a literal name (`.number("mass_kg"`, ...).
-std::set<std::string> literalNumericKeysInTheLoaderSources() {
-  const std::regex read(R"re(\.(number|integer|unsignedInteger|vector3)\(\s*"([A-Za-z0-9_]+)")re");
-  std::set<std::string> names;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(std::string(SLUNGSIM_SOURCE_DIR) + "/worlds")) {
-    if (entry.path().extension() != ".cpp") continue;
-    std::ifstream in(entry.path());
-    std::ostringstream text;
-    text << in.rdbuf();
-    const std::string source = text.str();
-    for (auto it = std::sregex_iterator(source.begin(), source.end(), read);
-         it != std::sregex_iterator(); ++it) {
-      names.insert((*it)[2]);
-    }
+/// Every numeric key of the schema (worlds/ScenarioSchema.hpp) but the gains, a list's elements
+/// written "[]" ("wind.gusts[].onset_s").
+std::set<std::string> numericSchemaKeys() {
+  std::set<std::string> paths;
+  for (const KeyInfo& info : scenarioSchema()) {
+    const bool numeric = info.type == KeyType::Number || info.type == KeyType::Integer ||
+                         info.type == KeyType::Unsigned || info.type == KeyType::Vector3;
+    if (numeric && info.path.find(".gains.") == std::string::npos) paths.insert(info.path);
   }
-  return names;
+  return paths;
+}
+
+/// "wind.gusts.0.onset_s" -> "wind.gusts[].onset_s".
+std::string schemaPath(const std::string& recorded) {
+  return std::regex_replace(recorded, std::regex(R"(\.[0-9]+(\.|$))"), "[]$1");
 }
 
 TEST(ScenarioLoader, EveryNumberKeyRejectsNonFiniteAndHugeValues) {
   const std::vector<RecordedKey> keys = numericKeysTheLoaderReads();
-  // The inputs reach every read site: each name the loader's sources read as a number is among
-  // the recorded keys (a key added in a branch no input takes fails here, naming it).
-  std::set<std::string> leaves;
-  for (const RecordedKey& k : keys) leaves.insert(k.key.path.substr(k.key.path.rfind('.') + 1));
-  const std::set<std::string> literal = literalNumericKeysInTheLoaderSources();
-  EXPECT_GT(literal.size(), 60u);  // the scan itself works
-  for (const std::string& name : literal) {
-    EXPECT_TRUE(leaves.contains(name)) << "no input makes the loader read '" << name << "'";
+  // The inputs reach every read site: each numeric key of the schema is among the recorded keys
+  // (a key added in a branch no input takes fails here, naming it).
+  std::set<std::string> recorded;
+  for (const RecordedKey& k : keys) recorded.insert(schemaPath(k.key.path));
+  const std::set<std::string> schema = numericSchemaKeys();
+  EXPECT_GT(schema.size(), 90u);  // the schema lists the keys
+  for (const std::string& path : schema) {
+    EXPECT_TRUE(recorded.contains(path)) << "no input makes the loader read '" << path << "'";
   }
   // The keys where .inf means something ("never"): a constant-velocity reference that never
   // stops, a ground that never crashes the vehicle or the load. Every other key rejects it.
@@ -336,9 +335,8 @@ TEST(ScenarioLoader, EveryNumberKeyRejectsNonFiniteAndHugeValues) {
       return k.key.path == key;
     })) << key;
   }
-  std::printf(
-      "%zu numeric keys read by the loader (%zu names in its sources), %d values rejected\n",
-      keys.size(), literal.size(), checked);
+  std::printf("%zu numeric keys read by the loader (%zu keys in the schema), %d values rejected\n",
+              keys.size(), schema.size(), checked);
   // ... and the previously missed parts are among them
   for (const std::string key : {"payload.links", "payload.length_m", "payload.links.0.line_mass_kg",
                                 "payload.elastic.stiffness_EA_N", "initial.load_distance_m",
