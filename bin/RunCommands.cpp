@@ -29,7 +29,8 @@ namespace {
 void printRunSummary(const Scenario& sc, const RunOutput& out, const std::string& out_dir) {
   std::cerr << runReportText(sc, out);
   if (!out_dir.empty()) {
-    std::cerr << "wrote " << out_dir << "/telemetry.csv and " << out_dir << "/summary.json\n";
+    std::cerr << "wrote " << out_dir << "/telemetry.csv, " << out_dir << "/" << kScenarioFile
+              << " and " << out_dir << "/summary.json\n";
   }
 }
 
@@ -121,8 +122,8 @@ void addRunCommands(CLI::App& app, CommandList& commands) {
     VideoOptions video;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* run =
-      app.add_subcommand("run", "simulate a scenario; write telemetry.csv, summary.json");
+  CLI::App* run = app.add_subcommand(
+      "run", "simulate a scenario; write telemetry.csv, scenario.yaml (resolved), summary.json");
   run->add_option("scenario", args->scenario, "scenario file, or the name of a shipped world")
       ->required();
   run->add_option("--set", args->sets, "override a scenario key: key.path=value (repeatable)");

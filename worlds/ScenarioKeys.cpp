@@ -191,12 +191,14 @@ const KeyTable<RotorParams>& rotorKeys() {
           "reaction torque per newton of rotor force"},
          {"thrust_coefficient_N_s2", &RotorParams::thrust_coefficient_N_s2, kPositive,
           "f = k w^2, used only to report rotor speed (video)"}}};
-    Key<RotorParams> layout{"layout",
-                            {},
-                            kAny,
-                            "`plus`: the paper's \"+\" (rotor 1 at +y, 2 at -y, 3 at -x, 4 at +x; "
-                            "1 and 2 clockwise seen from above); `x`: the same turned 45 degrees "
-                            "counter-clockwise, each rotor keeping its spin"};
+    Key<RotorParams> layout{
+        "layout",
+        {},
+        kAny,
+        "`plus`: the paper's \"+\", rotor 1 at +y, 2 at −y, 3 at −x, 4 at +x, rotors 1 and 2 "
+        "clockwise seen from above, 3 and 4 counter-clockwise; `x`: the same turned 45° "
+        "counter-clockwise, 1 at 135° (rear left), 2 at −45° (front right), 3 at −135° (rear "
+        "right), 4 at 45° (front left), each keeping its spin"};
     layout.type = KeyType::Text;
     layout.choices = {"plus", "x"};
     layout.read = [](YamlSection& s, RotorParams& p, const KeyView& k) {
@@ -220,8 +222,9 @@ const KeyTable<RotorParams>& rotorKeys() {
           return list;
         });
     arms.doc =
-        "instead of `layout` (not both): exactly 4 rotors in rotor order (keys below); the layout "
-        "must produce thrust, roll, pitch and yaw independently";
+        "instead of `layout` (not both): exactly 4 rotors in rotor order (keys `arms[].*`). The "
+        "layout must produce thrust, roll, pitch and yaw independently (its effectiveness matrix "
+        "must be invertible: e.g. four rotors of one spin are rejected at `rotors.arms`)";
     r.keys.push_back(arms);
     return r;
   }();
@@ -366,7 +369,7 @@ const KeyTable<UniformChain>& uniformChainKeys() {
         {{"links",
           &UniformChain::links,
           {1, static_cast<double>(SlungPayload::kMaxChainLinks)},
-          "a count N of equal links, or a list of links top to bottom (payload.links[] below); "
+          "a count N of equal links, or a list of links top to bottom (keys `links[].*`); "
           "every link but the last needs mass",
           {"chain"}},
          {"length_m",

@@ -160,7 +160,11 @@ void bindSimulation(py::module_& m) {
       .def("telemetry", &PySimulation::telemetry,
            "dict column -> NumPy array, exactly telemetry.csv's columns.")
       .def("_result", &runResultDict)
-      .def("_summary_json", &PySimulation::summaryJson);
+      .def("_summary_json", &PySimulation::summaryJson)
+      .def("scenario_yaml", &PySimulation::scenarioYaml,
+           "The fully resolved scenario (every key, defaults filled in, overrides applied), as a "
+           "run folder's scenario.yaml: `slungsim run` of it runs the scenario again. A Python "
+           "law is not in it (the scenario's own controller is).");
 }
 
 }  // namespace

@@ -10,6 +10,8 @@
 #include "engine/Telemetry.hpp"
 #include "python/src/PythonController.hpp"
 #include "worlds/ScenarioRunner.hpp"
+#include "worlds/ScenarioSchema.hpp"
+#include "worlds/Sha256.hpp"
 
 namespace py = pybind11;
 
@@ -152,7 +154,12 @@ std::string PySimulation::summaryJson() const {
   out.result = result();
   out.metrics = metrics.result();
   out.controller_name = controller_name_;
+  out.scenario_sha256 = sha256Hex(scenarioYaml());  // as a run folder's summary records it
   return slungsim::summaryJson(scenario_, out);
+}
+
+std::string PySimulation::scenarioYaml() const {
+  return resolvedScenarioYaml(scenario_);
 }
 
 }  // namespace slungsim::python

@@ -70,6 +70,9 @@ class PySimulation {
   pybind11::dict telemetry() const;
   /// summary.json text of the run so far.
   std::string summaryJson() const;
+  /// The fully resolved scenario as a run folder's scenario.yaml holds it (worlds/
+  /// ScenarioSchema.hpp); a Python law is not in it (the scenario's own controller is).
+  std::string scenarioYaml() const;
 
  private:
   void advance(std::int64_t ticks);

@@ -131,3 +131,22 @@ def test_a_trailing_comma_in_an_override_is_rejected_at_once_with_its_column(key
     column = value.rindex(",") + 1
     assert message.endswith(f"(at 1:{column} of the value)"), message
     assert "value is not valid YAML" in message
+
+
+def test_a_run_gives_its_resolved_scenario_which_runs_it_again(tmp_path):
+    # GIVEN a run with overrides, WHEN its resolved scenario (scenario.yaml of a run folder) is
+    # written and run again, THEN the telemetry is the same bits, and the summary names its
+    # SHA-256 (checked with hashlib, an independent implementation).
+    import hashlib
+
+    import numpy
+
+    first = slungsim.run_scenario("outdoor-sawtooth", {"duration_s": 1, "payload.mass_kg": 0.15})
+    text = first.scenario_yaml()
+    path = tmp_path / "scenario.yaml"
+    path.write_text(text)
+    again = slungsim.run_scenario(path)
+    for column, values in first.telemetry().items():
+        assert numpy.array_equal(values, again.telemetry()[column]), column
+    assert first.summary()["scenario_sha256"] == hashlib.sha256(text.encode()).hexdigest()
+    assert again.scenario_yaml() == text
