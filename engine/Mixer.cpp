@@ -17,14 +17,14 @@ double snapped(double v) {
 }
 
 void validate(const RotorParams& r) {
-  if (!(r.arm_length_m > 0)) throw std::invalid_argument("vehicle.rotors.arm_length_m must be > 0");
-  if (!(r.max_thrust_N > 0)) throw std::invalid_argument("vehicle.rotors.max_thrust_N must be > 0");
+  if (!(r.arm_length_m > 0)) throw std::invalid_argument("RotorParams::arm_length_m must be > 0");
+  if (!(r.max_thrust_N > 0)) throw std::invalid_argument("RotorParams::max_thrust_N must be > 0");
   if (!(r.yaw_moment_per_thrust_m > 0)) {
-    throw std::invalid_argument("vehicle.rotors.yaw_moment_per_thrust_m must be > 0");
+    throw std::invalid_argument("RotorParams::yaw_moment_per_thrust_m must be > 0");
   }
   for (std::size_t i = 0; i < r.arms.size(); ++i) {
     const RotorArm& a = r.arms[i];
-    const std::string key = "vehicle.rotors.arms." + std::to_string(i);
+    const std::string key = "RotorParams::arms[" + std::to_string(i) + "]";
     if (!std::isfinite(a.angle_rad)) throw std::invalid_argument(key + ".angle must be finite");
     if (!(a.length_m >= 0) || !std::isfinite(a.length_m)) {
       throw std::invalid_argument(key + ".length_m must be >= 0 (0 = arm_length_m)");
@@ -81,7 +81,7 @@ Mixer::Mixer(const RotorParams& rotors) : rotors_(rotors) {
   const auto& sigma = svd.singularValues();
   if (!(sigma(3) > 1e-9 * sigma(0))) {
     throw std::invalid_argument(
-        "vehicle.rotors.arms: the layout cannot produce thrust, roll, pitch and yaw "
+        "the rotor layout (RotorParams::arms) cannot produce thrust, roll, pitch and yaw "
         "independently (its effectiveness matrix is singular)");
   }
   allocation_ = effectiveness_.inverse();

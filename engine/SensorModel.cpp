@@ -19,7 +19,7 @@ std::string str(double v) {
 
 void SensorParams::validateLatency(int latency_control_periods) {
   if (latency_control_periods < 0 || latency_control_periods > kMaxLatencyControlPeriods) {
-    throw std::invalid_argument("sensors.latency_control_periods must be in [0, " +
+    throw std::invalid_argument("SensorParams::latency_control_periods must be in [0, " +
                                 std::to_string(kMaxLatencyControlPeriods) + "], got " +
                                 std::to_string(latency_control_periods));
   }
@@ -28,13 +28,13 @@ void SensorParams::validateLatency(int latency_control_periods) {
 void SensorParams::validate(int control_period_ticks) const {
   auto sigma = [](double v, const char* name) {
     if (!(v >= 0) || !std::isfinite(v)) {
-      throw std::invalid_argument(std::string("sensors.") + name +
+      throw std::invalid_argument(std::string("SensorParams::") + name +
                                   " must be finite and >= 0, got " + str(v));
     }
   };
   auto bias = [](double v, const char* name) {
     if (!std::isfinite(v)) {
-      throw std::invalid_argument(std::string("sensors.") + name + " must be finite, got " +
+      throw std::invalid_argument(std::string("SensorParams::") + name + " must be finite, got " +
                                   str(v));
     }
   };
@@ -49,7 +49,7 @@ void SensorParams::validate(int control_period_ticks) const {
   validateLatency(latency_control_periods);
   if (jitter_max_ticks < 0 || jitter_max_ticks >= control_period_ticks) {
     throw std::invalid_argument(
-        "sensors.jitter_max_ticks must be >= 0 and smaller than the control period (" +
+        "SensorParams::jitter_max_ticks must be >= 0 and smaller than the control period (" +
         std::to_string(control_period_ticks) + " ticks), got " + std::to_string(jitter_max_ticks));
   }
 }

@@ -11,8 +11,8 @@
 
 namespace slungsim {
 
-/// Largest accepted sensors.latency_control_periods (4 s at the default 250 Hz control rate).
-/// The scenario schema uses the same bound.
+/// Largest accepted latency_control_periods (4 s at the default 250 Hz control rate). The
+/// scenario schema (worlds/ScenarioKeys.cpp) takes its bound from here.
 inline constexpr int kMaxLatencyControlPeriods = 1000;
 
 struct SensorParams {
@@ -31,7 +31,7 @@ struct SensorParams {
            alpha_rate_bias_rad_s != 0 || position_noise_m > 0 || velocity_noise_m_s > 0 ||
            attitude_noise_rad > 0 || body_rate_noise_rad_s > 0;
   }
-  /// Throws std::invalid_argument naming the field (`sensors.<name>`), its allowed range and
+  /// Throws std::invalid_argument naming the field (`SensorParams::<name>`), its allowed range and
   /// the value: sigmas finite and >= 0, biases finite, latency in [0, kMaxLatencyControlPeriods],
   /// jitter in [0, control_period_ticks).
   void validate(int control_period_ticks) const;

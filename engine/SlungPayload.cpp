@@ -7,26 +7,28 @@
 namespace slungsim {
 
 void SlungPayload::validate(const PayloadParams& p) {
-  if (!(p.mass_kg > 0)) throw std::invalid_argument("payload.mass_kg must be > 0");
-  if (!(p.rod_length_m > 0)) throw std::invalid_argument("payload.rod_length_m must be > 0");
-  if (!(p.rod_mass_kg >= 0)) throw std::invalid_argument("payload.rod_mass_kg must be >= 0");
-  if (!(p.bob_radius_m >= 0)) throw std::invalid_argument("payload.bob_radius_m must be >= 0");
-  if (!(p.hinge_offset_m >= 0)) throw std::invalid_argument("payload.hinge_offset_m must be >= 0");
+  if (!(p.mass_kg > 0)) throw std::invalid_argument("PayloadParams::mass_kg must be > 0");
+  if (!(p.rod_length_m > 0)) throw std::invalid_argument("PayloadParams::rod_length_m must be > 0");
+  if (!(p.rod_mass_kg >= 0)) throw std::invalid_argument("PayloadParams::rod_mass_kg must be >= 0");
+  if (!(p.bob_radius_m >= 0))
+    throw std::invalid_argument("PayloadParams::bob_radius_m must be >= 0");
+  if (!(p.hinge_offset_m >= 0))
+    throw std::invalid_argument("PayloadParams::hinge_offset_m must be >= 0");
   if (!(p.alpha_limit_rad > 0 && p.alpha_limit_rad <= M_PI)) {
-    throw std::invalid_argument("payload.alpha_limit.angle_rad must be in (0, pi]");
+    throw std::invalid_argument("PayloadParams::alpha_limit_rad must be in (0, pi]");
   }
   if (!(p.bearing_friction_Nm_s >= 0)) {
-    throw std::invalid_argument("payload.bearing_friction_Nm_s must be >= 0");
+    throw std::invalid_argument("PayloadParams::bearing_friction_Nm_s must be >= 0");
   }
   if (p.kind == PayloadKind::Chain) {
     if (p.chain.empty() || static_cast<int>(p.chain.size()) > kMaxChainLinks) {
-      throw std::invalid_argument("payload.links: a chain needs 1.." +
+      throw std::invalid_argument("PayloadParams::chain: a chain needs 1.." +
                                   std::to_string(kMaxChainLinks) + " links, got " +
                                   std::to_string(p.chain.size()));
     }
     for (std::size_t i = 0; i < p.chain.size(); ++i) {
       const ChainLink& l = p.chain[i];
-      const std::string at = "payload.links." + std::to_string(i);
+      const std::string at = "PayloadParams::chain[" + std::to_string(i) + "]";
       if (!(l.length_m > 0) || !std::isfinite(l.length_m)) {
         throw std::invalid_argument(at + ".length_m must be > 0");
       }
@@ -44,13 +46,13 @@ void SlungPayload::validate(const PayloadParams& p) {
   if (p.kind == PayloadKind::Cable) {
     const CableParams& c = p.cable;
     if (!(c.length_m > 0) || !std::isfinite(c.length_m)) {
-      throw std::invalid_argument("payload.length_m must be > 0");
+      throw std::invalid_argument("CableParams::length_m must be > 0");
     }
     if (!(c.stiffness_EA_N >= 0) || !std::isfinite(c.stiffness_EA_N)) {
-      throw std::invalid_argument("payload.elastic.stiffness_EA_N must be >= 0");
+      throw std::invalid_argument("CableParams::stiffness_EA_N must be >= 0");
     }
     if (!(c.damping_ratio >= 0) || !std::isfinite(c.damping_ratio)) {
-      throw std::invalid_argument("payload.elastic.damping_ratio must be >= 0");
+      throw std::invalid_argument("CableParams::damping_ratio must be >= 0");
     }
   }
 }
