@@ -122,6 +122,23 @@ bool sameArms(const std::array<RotorArm, 4>& a, const std::array<RotorArm, 4>& b
 
 }  // namespace
 
+YamlSection vehicleScope(YamlSection& root) {
+  if (!vehiclesAsList(root)) return root;
+  return root.sections(kVehiclesKey).front();
+}
+
+KeyInfo vehiclesListInfo() {
+  KeyInfo info;
+  info.path = kVehiclesKey;
+  info.type = KeyType::List;
+  info.default_text = "[]";
+  info.domain = "a list of one mapping (several vehicles are not built yet)";
+  info.doc =
+      "instead of `vehicle`, `initial` and `controller`: the vehicles as a list, each "
+      "element holding the vehicle keys plus its own `initial` and `controller`";
+  return info;
+}
+
 std::string sectionName(const std::string& table_path) {
   std::string name = table_path.substr(table_path.rfind('.') + 1);
   if (name.size() > 2 && name.ends_with("[]")) name.resize(name.size() - 2);
@@ -833,6 +850,41 @@ void readSensors(YamlSection& root, Scenario& sc) {
   readSection(root, sc.setup.sensors, table);
 }
 
+/// The `vehicles:` list: each element holds the vehicle keys plus its own `initial:` and
+/// `controller:`. One element is the same vehicle as `vehicle:` with top-level `initial:` and
+/// `controller:`; the two forms do not mix.
+void readVehicles(YamlSection& root, Scenario& sc) {
+  VehicleSetup& v = sc.setup.vehicles[0];
+  if (!vehiclesAsList(root)) {
+    readVehicleSection(root, v.params);
+    return;
+  }
+  const std::string& list = kVehiclesKey;
+  for (const std::string& single :
+       {vehicleKeys().path, initialKeys().path, controllerKeys().path}) {
+    if (root.has(single)) {
+      root.fail(list, "give either '" + list + "' (each element with its own '" +
+                          initialKeys().path + "' and '" + controllerKeys().path + "') or '" +
+                          vehicleKeys().path + "' with top-level '" + initialKeys().path +
+                          "' and '" + controllerKeys().path + "', not both (found '" + single +
+                          "' too)");
+    }
+  }
+  std::vector<YamlSection> elements = root.sections(list);
+  if (elements.size() > 1) {
+    root.fail(list,
+              "several vehicles need a payload that several lines can carry (not built "
+              "yet); give one element, got " +
+                  std::to_string(elements.size()));
+  }
+  if (elements.empty()) root.fail(list, "expected a list of one vehicle, got an empty list");
+  YamlSection& e = elements[0];
+  readKeys(e, v.params, vehicleKeys());
+  readSection(e, v.initial, initialKeys());
+  readController(e, sc);
+  e.finish();
+}
+
 template <class S>
 void writeSection(YAML::Node root, const S& part, const KeyTable<S>& table,
                   const std::string& kind = "") {
@@ -857,12 +909,14 @@ const std::vector<ScenarioSection>& scenarioSections() {
        [] { return joined(listed(scenarioTextKeys()), listed(simulationKeys())); }},
       plainSection<RateParams>(rateKeys,
                                [](Scenario& sc) -> RateParams& { return sc.setup.sim.rates; }),
-      {"vehicle",
-       [](YamlSection& root, Scenario& sc) { readVehicleSection(root, sc.setup.vehicle); },
-       [](YAML::Node root, const Scenario& sc) {
-         writeSection(root, sc.setup.vehicle, vehicleKeys());
+      {"vehicle", readVehicles,
+       [](YAML::Node root, const Scenario& sc) {  // the one-vehicle form
+         writeSection(root, sc.setup.vehicles[0].params, vehicleKeys());
        },
-       [] { return joined(listed(vehicleKeys()), listed(rotorKeys()), listed(armKeys())); }},
+       [] {
+         return joined(listed(vehicleKeys()), listed(rotorKeys()), listed(armKeys()),
+                       std::vector<KeyInfo>{vehiclesListInfo()});
+       }},
       {"payload",
        [](YamlSection& root, Scenario& sc) { readPayloadSection(root, sc.setup.payload); },
        [](YAML::Node root, const Scenario& sc) {
@@ -877,9 +931,18 @@ const std::vector<ScenarioSection>& scenarioSections() {
          return joined(listed(payloadKeys()), listed(alphaLimitKeys()), listed(uniformChainKeys()),
                        listed(chainLinkKeys()), listed(cableKeys()), listed(elasticKeys()));
        }},
-      plainSection<InitialState>(initialKeys,
-                                 [](Scenario& sc) -> InitialState& { return sc.setup.initial; }),
-      {"controller", readController,
+      {"initial",
+       [](YamlSection& root, Scenario& sc) {
+         if (!vehiclesAsList(root)) readSection(root, sc.setup.vehicles[0].initial, initialKeys());
+       },
+       [](YAML::Node root, const Scenario& sc) {
+         writeSection(root, sc.setup.vehicles[0].initial, initialKeys());
+       },
+       [] { return listed(initialKeys()); }},
+      {"controller",
+       [](YamlSection& root, Scenario& sc) {
+         if (!vehiclesAsList(root)) readController(root, sc);
+       },
        [](YAML::Node root, const Scenario& sc) {
          writeSection(root, sc.controller, controllerKeys());
        },

@@ -53,6 +53,19 @@ const KeyTable<ShearParams>& shearKeys();            // wind.shear
 const KeyTable<DragParams>& dragKeys();              // drag
 const KeyTable<GroundParams>& groundKeys();          // ground
 
+/// The list form of the vehicles (`vehicles: [{<vehicle keys>, initial: ..., controller: ...}]`).
+inline const std::string kVehiclesKey = "vehicles";
+/// The scenario gives its vehicles as the `vehicles:` list (not `vehicle:` with top-level
+/// `initial:` and `controller:`).
+inline bool vehiclesAsList(const YamlSection& root) {
+  return root.has(kVehiclesKey);
+}
+/// The mapping that holds vehicle 0's `initial:` and `controller:`: the root, or the list's
+/// first element (for the checks that name a key of them).
+YamlSection vehicleScope(YamlSection& root);
+/// The `vehicles` row of `slungsim schema`.
+KeyInfo vehiclesListInfo();
+
 /// One top-level section of the scenario (or the top level itself): how the loader reads it, how
 /// scenario.yaml writes it, and its rows for `slungsim schema`. The loader, the writer and the
 /// schema walk the one list scenarioSections() returns, in document order.

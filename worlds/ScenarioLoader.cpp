@@ -48,7 +48,7 @@ void checkRunLength(YamlSection& root, const SimulationParams& sim) {
 /// A slack cable's start lies between the closest the load may come and the cable's length.
 void checkLoadDistance(YamlSection& initial, const SimulationSetup& setup) {
   const PayloadParams& p = setup.payload;
-  const InitialState& i = setup.initial;
+  const InitialState& i = setup.vehicles[0].initial;
   const std::string& key = nameOf(initialKeys(), &InitialState::load_distance_m);
   if (!initial.has(key)) return;
   if (p.kind != PayloadKind::Cable) {
@@ -71,9 +71,9 @@ void checkLoadDistance(YamlSection& initial, const SimulationSetup& setup) {
 /// The start must lie inside the hinge stop, and a locked beta hinge cannot start deflected.
 void checkInitialAngles(YamlSection& root, const SimulationSetup& setup) {
   const PayloadParams& p = setup.payload;
-  const InitialState& i = setup.initial;
+  const InitialState& i = setup.vehicles[0].initial;
   const KeyTable<InitialState>& keys = initialKeys();
-  YamlSection initial = root.section(keys.path);
+  YamlSection initial = vehicleScope(root).section(keys.path);
   const double relative_rad = i.alpha_rad + i.pitch_rad;
   const std::string& alpha = nameOf(keys, &InitialState::alpha_rad);
   const std::string& pitch = nameOf(keys, &InitialState::pitch_rad);

@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <set>
@@ -12,6 +16,7 @@
 
 #include "support/LoaderErrors.hpp"
 #include "worlds/ScenarioLoader.hpp"
+#include "worlds/ScenarioRunner.hpp"
 
 namespace slungsim {
 namespace {
@@ -108,11 +113,11 @@ TEST(ResolvedScenario, LoadingItGivesTheSameScenarioBack) {
     // ... including those only the engine reads, not the writer's own view of them.
     EXPECT_EQ(again.setup.payload.chain.size(), first.setup.payload.chain.size()) << name;
     for (std::size_t i = 0; i < 4; ++i) {
-      EXPECT_EQ(again.setup.vehicle.rotors.arms[i].thrust_axis_B,
-                first.setup.vehicle.rotors.arms[i].thrust_axis_B)
+      EXPECT_EQ(again.setup.vehicles[0].params.rotors.arms[i].thrust_axis_B,
+                first.setup.vehicles[0].params.rotors.arms[i].thrust_axis_B)
           << name;
-      EXPECT_EQ(again.setup.vehicle.rotors.arms[i].angle_rad,
-                first.setup.vehicle.rotors.arms[i].angle_rad)
+      EXPECT_EQ(again.setup.vehicles[0].params.rotors.arms[i].angle_rad,
+                first.setup.vehicles[0].params.rotors.arms[i].angle_rad)
           << name;
     }
   }
@@ -152,6 +157,73 @@ TEST(SchemaDocuments, TheFuzzDictionaryHasEveryKey) {
     EXPECT_TRUE(contains(dict, "\"" + name + ":\""))
         << "fuzz/scenario.dict misses \"" << name << ":\"";
   }
+}
+
+}  // namespace
+}  // namespace slungsim
+
+namespace slungsim {
+namespace {
+
+/// `yaml` with its `vehicle:`, `initial:` and `controller:` moved into a one-element `vehicles:`.
+std::string asVehiclesList(const std::string& yaml) {
+  YAML::Node root = YAML::Load(yaml);
+  YAML::Node element =
+      root["vehicle"] ? YAML::Clone(root["vehicle"]) : YAML::Node(YAML::NodeType::Map);
+  for (const char* key : {"initial", "controller"}) {
+    if (root[key]) element[key] = YAML::Clone(root[key]);
+  }
+  for (const char* key : {"vehicle", "initial", "controller"}) root.remove(key);
+  root["vehicles"].push_back(element);
+  YAML::Emitter out;
+  out << root;
+  return out.c_str();
+}
+
+std::string telemetryOf(const Scenario& scenario, const std::string& dir) {
+  RunOptions options;
+  options.out_dir = dir;
+  options.keep_samples = false;
+  runScenario(scenario, options);
+  std::ifstream in(dir + "/telemetry.csv", std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(VehiclesList, OneElementIsTheVehicleWithItsInitialAndController) {
+  // GIVEN abrupt-stop (its own vehicle, initial and controller gains) and a short horizon,
+  // written once with `vehicle:` + top-level `initial:`/`controller:` and once as `vehicles:`,
+  // THEN both load to the same resolved scenario and fly the same telemetry bytes.
+  const std::string dir = ::testing::TempDir() + "vehicles-list-" + std::to_string(::getpid());
+  const Scenario single =
+      ScenarioLoader::loadFile(ScenarioLoader::resolve("abrupt-stop"), {"duration_s=2"});
+  const std::string one_form = resolvedScenarioYaml(single);
+  const std::string list_form = asVehiclesList(one_form);
+  ASSERT_NE(list_form.find("vehicles:"), std::string::npos) << list_form;
+  const Scenario listed = ScenarioLoader::loadString(list_form, "list.yaml");
+  EXPECT_EQ(resolvedScenarioYaml(listed), one_form);
+  EXPECT_EQ(telemetryOf(listed, dir + "/list"), telemetryOf(single, dir + "/single"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(VehiclesList, MixingTheFormsAndSeveralVehiclesAreErrorsAtTheList) {
+  // GIVEN both forms, THEN the error is at `vehicles` and names both keys.
+  const std::string mixed = errorOf("vehicles:\n  - {mass_kg: 0.7}\ninitial: {pitch_rad: 0}\n");
+  EXPECT_TRUE(contains(mixed, "test.yaml:2:3: key 'vehicles': give either 'vehicles'")) << mixed;
+  EXPECT_TRUE(contains(mixed, "found 'initial' too")) << mixed;
+  // GIVEN two vehicles, THEN the error is at the list's line and says why.
+  const std::string two = errorOf("name: two\nvehicles:\n  - {mass_kg: 0.7}\n  - {mass_kg: 0.8}\n");
+  EXPECT_TRUE(contains(two,
+                       "test.yaml:3:3: key 'vehicles': several vehicles need a payload that "
+                       "several lines can carry (not built yet)"))
+      << two;
+  // ... and a key of an element is checked where it is written.
+  const std::string bad = errorOf("vehicles:\n  - {mass_kg: -1, initial: {pitch_rad: 0}}\n");
+  EXPECT_TRUE(contains(bad,
+                       "test.yaml:2:15: key 'vehicles.0.mass_kg': expected a number in "
+                       "(0, 1e+06]"))
+      << bad;
 }
 
 }  // namespace
