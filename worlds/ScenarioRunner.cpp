@@ -71,6 +71,7 @@ class RunOutputFiles {
 
   /// Telemetry, the resolved scenario and the summary as one set.
   void commit(const std::string& scenario_yaml, const std::string& summary_json) {
+    if (telemetry_) telemetry_->finish();  // on failure its writer removes its temporary
     std::vector<std::pair<std::string, std::string>> files;  // (temporary, final)
     try {
       for (const auto& [name, contents] :
@@ -84,7 +85,6 @@ class RunOutputFiles {
       throw;  // the telemetry temporary is removed by its writer
     }
     if (telemetry_) {
-      telemetry_->finish();
       files.insert(files.begin(), {telemetry_->temporaryPath(), telemetry_->path()});
       telemetry_->releaseTemporary();  // commitTogether renames it, or removes it on failure
     }

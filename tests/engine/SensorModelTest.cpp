@@ -83,7 +83,8 @@ TEST(SensorModel, RejectsJitterLongerThanAControlPeriod) {
 
 TEST(SensorModel, RejectsLatencyOutsideItsRangeNamingTheKeyAndTheRange) {
   // GIVEN latencies outside [0, 1000] (INT_MAX used to overflow latency + 1 and then read the
-  // front of an empty pipeline), THEN both the model and validate() throw, naming key and range.
+  // front of an empty pipeline), THEN both the model and validate() throw, naming the field and
+  // range.
   for (const int latency : {std::numeric_limits<int>::max(), kMaxLatencyControlPeriods + 1, -1,
                             std::numeric_limits<int>::min()}) {
     SensorParams p;
@@ -92,7 +93,8 @@ TEST(SensorModel, RejectsLatencyOutsideItsRangeNamingTheKeyAndTheRange) {
       SensorModel sensors(p, RandomStreams(1).stream("sensor_noise"));
       ADD_FAILURE() << "accepted latency " << latency;
     } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("sensors.latency_control_periods"), std::string::npos);
+      EXPECT_NE(std::string(e.what()).find("SensorParams::latency_control_periods"),
+                std::string::npos);
       EXPECT_NE(std::string(e.what()).find("[0, 1000]"), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find(std::to_string(latency)), std::string::npos);
     }

@@ -63,7 +63,7 @@ TEST(RotorLayoutSection, BadLayoutsNameTheirPositionKeyAndRule) {
       << three;
   const std::string four_same = "[" + arm + ", " + arm + ", " + arm + ", " + arm + "]";
   EXPECT_TRUE(contains(errorOf("vehicle: {rotors: {arms: " + four_same + "}}\n"),
-                       "key 'vehicle.rotors.arms': vehicle.rotors.arms: the layout cannot "
+                       "key 'vehicle.rotors.arms': the rotor layout (RotorParams::arms) cannot "
                        "produce thrust, roll, pitch and yaw independently"));
   const std::string no_spin =
       errorOf("vehicle:\n  rotors:\n    arms:\n      - {angle_deg: 0}\n      - " + arm +
