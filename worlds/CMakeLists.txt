@@ -6,6 +6,6 @@ target_include_directories(slungsim_worlds PUBLIC ${PROJECT_SOURCE_DIR})
 # YAML::Node, so whoever includes them compiles and links against it.
 target_link_libraries(slungsim_worlds PUBLIC slungsim_engine slungsim_controllers slungsim_text
                       nlohmann_json::nlohmann_json yaml-cpp
-                      PRIVATE PkgConfig::LIBFYAML)
+                      PRIVATE PkgConfig::LIBFYAML PkgConfig::NETTLE)
 target_compile_definitions(slungsim_worlds PUBLIC
                            SLUNGSIM_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

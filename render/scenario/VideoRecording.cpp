@@ -52,12 +52,6 @@ void requireSize(const std::string& option, int value_px, bool even) {
   }
 }
 
-std::string numberText(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 }  // namespace
 
 const std::vector<std::string>& videoCameras() {

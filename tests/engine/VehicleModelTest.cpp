@@ -176,7 +176,7 @@ TEST(VehicleModel, RodStatesThatCannotBeRealisedAreRejectedNamingTheFields) {
   expectRejected(nan, {"initial.beta_rate_rad_s"});
   nan = rodRequest(true);
   nan.vehicles[0].initial.roll_rad = INFINITY;
-  expectRejected(nan, {"initial.roll_rad"});
+  expectRejected(nan, {"initial state: roll_rad"});  // a field of InitialState, not a key
 }
 
 }  // namespace
