@@ -178,30 +178,59 @@ std::optional<std::size_t> TelemetryReader::find(const std::string& name) const 
   return static_cast<std::size_t>(it - header_.begin());
 }
 
+/// One cell of the current row: its 0-based field, its 1-based byte column and its text.
+struct TelemetryReader::Cell {
+  std::size_t field, col;
+  const char* first;
+  const char* last;
+};
+
+/// What parsing a row found beyond its numbers.
+struct TelemetryReader::RowScan {
+  bool non_finite = false;  ///< a cell holds a NaN/Inf
+  std::size_t t_col = 1;    ///< 1-based byte column of the time cell
+};
+
 bool TelemetryReader::next(std::vector<double>& values) {
   bool terminated = false;
   if (!readLine(terminated)) {
-    if (rows_ == 0) fail(0, 0, "no rows after the header");
-    if (!facts_) return false;
-    const double end_s = facts_->simulated_time_s, period_s = 1.0 / facts_->log_rate_hz;
-    const std::string says = ", but " + facts_->summary_path + " says the run (" + facts_->status +
-                             ") ended at simulated_time_s = " + fmt(end_s);
-    if (last_t_s_ > end_s + kTimeSlack_s) {
-      fail(line_, 0, "the rows go on to t = " + fmt(last_t_s_) + says + ": from another run?");
-    }
-    if (last_t_s_ < end_s - period_s - kTimeSlack_s) {
-      fail(line_, 0,
-           "the rows stop at t = " + fmt(last_t_s_) + says + ", more than one log period (" +
-               fmt(period_s) + " s) later: the file was cut short (or is from another run)");
-    }
+    checkEnd();
     return false;
   }
   if (!terminated)
     fail(line_, 0, "truncated: the last row has no line end (the file was cut short)");
+  const RowScan row = parseRow(values);
+  const double t = values[t_index_];
+  checkRowOrder(t, row);
+  if (row.non_finite && first_non_finite_line_ == 0) first_non_finite_line_ = line_;
+  if (first_non_finite_line_ == 0) ++finite_rows_;
+  row_finite_ = !row.non_finite;
+  last_t_s_ = t;
+  ++rows_;
+  return true;
+}
+
+void TelemetryReader::checkEnd() const {
+  if (rows_ == 0) fail(0, 0, "no rows after the header");
+  if (!facts_) return;
+  const double end_s = facts_->simulated_time_s, period_s = 1.0 / facts_->log_rate_hz;
+  const std::string says = ", but " + facts_->summary_path + " says the run (" + facts_->status +
+                           ") ended at simulated_time_s = " + fmt(end_s);
+  if (last_t_s_ > end_s + kTimeSlack_s) {
+    fail(line_, 0, "the rows go on to t = " + fmt(last_t_s_) + says + ": from another run?");
+  }
+  if (last_t_s_ < end_s - period_s - kTimeSlack_s) {
+    fail(line_, 0,
+         "the rows stop at t = " + fmt(last_t_s_) + says + ", more than one log period (" +
+             fmt(period_s) + " s) later: the file was cut short (or is from another run)");
+  }
+}
+
+TelemetryReader::RowScan TelemetryReader::parseRow(std::vector<double>& values) const {
   const std::size_t n = header_.size();
   values.assign(n, 0.0);
-  bool non_finite = false;
-  std::size_t field = 0, start = 0, t_col = 1;
+  RowScan row;
+  std::size_t field = 0, start = 0;
   while (true) {
     const std::size_t comma = std::min(text_.find(',', start), text_.size());
     if (field >= n) {
@@ -209,41 +238,10 @@ bool TelemetryReader::next(std::vector<double>& values) {
       fail(line_, start + 1,
            std::to_string(fields) + " fields, the header has " + std::to_string(n));
     }
-    const char* first = text_.data() + start;
-    const char* last = text_.data() + comma;
-    // Messages are built only on the way out: this loop runs for every cell of the file.
-    auto bad = [&](const char* before, const char* after) {
-      std::string what = "column '";
-      what += header_[field];
-      what += "': ";
-      what += before;
-      if (first != last) {
-        what += '\'';
-        what += echoText(std::string(first, last));
-        what += '\'';
-      }
-      what += after;
-      fail(line_, start + 1, what);
-    };
-    if (first == last) bad("expected a number, got an empty cell", "");
-    double& v = values[field];
-    const auto [ptr, ec] = std::from_chars(first, last, v);
-    if (ec == std::errc::result_out_of_range) bad("", " is out of the range of a double");
-    if (ec != std::errc() || ptr != last) bad("expected a number, got ", "");
-    if (field == t_index_) t_col = start + 1;
-    if (!std::isfinite(v)) {
-      if (field == t_index_) bad("time must be finite, got ", "");
-      if (!facts_ || !facts_->diverged()) {
-        const std::string why =
-            " is not finite: NaN/Inf are accepted only in the last rows of a run whose "
-            "summary.json says \"diverged\" (" +
-            (facts_ ? facts_->summary_path + " says \"" + echoText(facts_->status) + "\""
-                    : std::string("there is no summary.json beside the file")) +
-            ")";
-        bad("", why.c_str());
-      }
-      non_finite = true;
-    }
+    const Cell cell{field, start + 1, text_.data() + start, text_.data() + comma};
+    values[field] = parseCell(cell);
+    if (field == t_index_) row.t_col = cell.col;
+    if (!std::isfinite(values[field])) row.non_finite = true;
     ++field;
     if (comma == text_.size()) break;
     start = comma + 1;
@@ -253,24 +251,57 @@ bool TelemetryReader::next(std::vector<double>& values) {
          "truncated row: " + std::to_string(field) + " of " + std::to_string(n) +
              " fields (column '" + header_[field] + "' is missing)");
   }
-  const double t = values[t_index_];
+  return row;
+}
+
+double TelemetryReader::parseCell(const Cell& cell) const {
+  if (cell.first == cell.last) failCell(cell, "expected a number, got an empty cell", "");
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(cell.first, cell.last, v);
+  if (ec == std::errc::result_out_of_range) failCell(cell, "", " is out of the range of a double");
+  if (ec != std::errc() || ptr != cell.last) failCell(cell, "expected a number, got ", "");
+  if (!std::isfinite(v)) {
+    if (cell.field == t_index_) failCell(cell, "time must be finite, got ", "");
+    if (!facts_ || !facts_->diverged()) {
+      const std::string why =
+          " is not finite: NaN/Inf are accepted only in the last rows of a run whose "
+          "summary.json says \"diverged\" (" +
+          (facts_ ? facts_->summary_path + " says \"" + echoText(facts_->status) + "\""
+                  : std::string("there is no summary.json beside the file")) +
+          ")";
+      failCell(cell, "", why.c_str());
+    }
+  }
+  return v;
+}
+
+void TelemetryReader::failCell(const Cell& cell, const char* before, const char* after) const {
+  // Messages are built only on the way out: parseCell runs for every cell of the file.
+  std::string what = "column '";
+  what += header_[cell.field];
+  what += "': ";
+  what += before;
+  if (cell.first != cell.last) {
+    what += '\'';
+    what += echoText(std::string(cell.first, cell.last));
+    what += '\'';
+  }
+  what += after;
+  fail(line_, cell.col, what);
+}
+
+void TelemetryReader::checkRowOrder(double t, const RowScan& row) const {
   if (rows_ > 0 && !(t > last_t_s_)) {
-    fail(line_, t_col,
+    fail(line_, row.t_col,
          "column 't': " + fmt(t) + " does not come after the previous row's " + fmt(last_t_s_) +
              " (time must strictly increase)");
   }
-  if (!non_finite && first_non_finite_line_ > 0) {
+  if (!row.non_finite && first_non_finite_line_ > 0) {
     fail(line_, 0,
          "every value finite after the NaN/Inf of line " + std::to_string(first_non_finite_line_) +
              ": a diverged run's non-finite values are its last rows (a diverged state never "
              "comes back)");
   }
-  if (non_finite && first_non_finite_line_ == 0) first_non_finite_line_ = line_;
-  if (first_non_finite_line_ == 0) ++finite_rows_;
-  row_finite_ = !non_finite;
-  last_t_s_ = t;
-  ++rows_;
-  return true;
 }
 
 }  // namespace slungsim

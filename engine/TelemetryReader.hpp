@@ -103,8 +103,20 @@ class TelemetryReader {
   std::int64_t rows() const { return rows_; }
 
  private:
+  struct Cell;
+  struct RowScan;
+
   bool readLine(bool& terminated);
   void checkHeader();
+  /// At the end of the file: rows there at all, the last t against the summary's end time.
+  void checkEnd() const;
+  /// The current line's cells into `values`, exactly the header's count of them.
+  RowScan parseRow(std::vector<double>& values) const;
+  /// One cell's number, in full; NaN/Inf only where a diverged run allows it, never in t.
+  double parseCell(const Cell& cell) const;
+  [[noreturn]] void failCell(const Cell& cell, const char* before, const char* after) const;
+  /// t strictly increases, and no finite row follows a non-finite one.
+  void checkRowOrder(double t, const RowScan& row) const;
   [[noreturn]] void fail(std::int64_t line, std::size_t col, const std::string& what) const;
 
   std::string path_;
