@@ -42,6 +42,98 @@ std::string listNames(const std::string& what, const std::vector<std::string>& n
   return out + (names.size() > kMaxListed + 1 ? ", …)" : ")");
 }
 
+/// The comma-separated names of `text` appended to `names`; the 1-based byte column of each.
+std::vector<std::size_t> splitNames(const std::string& text, std::vector<std::string>& names) {
+  std::vector<std::size_t> cols;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    names.push_back(text.substr(start, comma - start));
+    cols.push_back(start + 1);
+    if (comma == text.size()) break;
+    start = comma + 1;
+  }
+  return cols;
+}
+
+/// The payload a run's summary names.
+PayloadParams payloadOfFacts(const TelemetryRunFacts& facts) {
+  PayloadParams payload;
+  payload.kind = facts.payload_kind;
+  if (payload.kind == PayloadKind::Chain) payload.chain.resize(facts.payload_links);
+  return payload;
+}
+
+/// Without a summary: the payload a header's own columns show (link columns: a chain of that
+/// many links; cable columns: a cable; neither: a rod).
+PayloadParams payloadOfHeader(const std::vector<std::string>& header) {
+  PayloadParams payload;
+  int links = 0;
+  for (const std::string& h : header) links = std::max(links, linkColumnIndex(h));
+  if (links > 0 && links <= SlungPayload::kMaxChainLinks) {
+    payload.kind = PayloadKind::Chain;
+    payload.chain.resize(links);
+  } else if (std::any_of(header.begin(), header.end(), [](const std::string& h) {
+               const TelemetryColumnSpec* spec = findTelemetryColumn(h);
+               return spec && spec->group == TelemetryGroup::Cable;
+             })) {
+    payload.kind = PayloadKind::Cable;
+  }
+  return payload;
+}
+
+/// How a header differs from its column table.
+struct HeaderProblems {
+  std::vector<std::string> twice;  ///< one message per repeated name
+  std::vector<std::string> unknown, missing;
+  std::size_t first_col = 0;  ///< 1-based byte column of the first repeated or unknown name
+  bool none() const { return twice.empty() && unknown.empty() && missing.empty(); }
+};
+
+HeaderProblems compareHeader(const std::vector<std::string>& header,
+                             const std::vector<std::size_t>& cols,
+                             const std::vector<TelemetryColumn>& table) {
+  std::map<std::string, std::size_t> expected, seen;  // name -> 1-based field number
+  for (std::size_t i = 0; i < table.size(); ++i) expected.emplace(table[i].name, i + 1);
+  HeaderProblems problems;
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    const std::string& h = header[i];
+    const auto [it, fresh] = seen.emplace(h, i + 1);
+    if (!fresh) {
+      problems.twice.push_back("column '" + echoText(h) + "' twice (fields " +
+                               std::to_string(it->second) + " and " + std::to_string(i + 1) + ")");
+    } else if (!expected.count(h)) {
+      problems.unknown.push_back(h);
+    } else {
+      continue;
+    }
+    if (!problems.first_col) problems.first_col = cols[i];
+  }
+  for (const TelemetryColumn& c : table) {
+    if (!seen.count(c.name)) problems.missing.push_back(c.name);
+  }
+  return problems;
+}
+
+/// "header: PROBLEM; PROBLEM (the telemetry of a RUN has N columns, each once[: SUMMARY says
+/// so])".
+std::string headerMessage(const HeaderProblems& problems, const PayloadParams& payload,
+                          std::size_t columns, const std::optional<TelemetryRunFacts>& facts) {
+  std::string what = "header: ";
+  auto part = [&](const std::string& text) { what += (what.size() > 8 ? "; " : "") + text; };
+  for (std::size_t i = 0; i < problems.twice.size() && i < kMaxListed; ++i) {
+    part(problems.twice[i]);
+  }
+  if (!problems.unknown.empty()) part(listNames("unknown", problems.unknown));
+  if (!problems.missing.empty()) part(listNames("missing", problems.missing));
+  const std::string payload_text =
+      payload.kind == PayloadKind::Chain
+          ? "chain run with " + std::to_string(payload.chain.size()) + " links"
+          : std::string(payloadKindName(payload.kind)) + " run";
+  what += " (the telemetry of a " + payload_text + " has " + std::to_string(columns) +
+          " columns, each once" + (facts ? ": " + facts->summary_path + " says so" : "") + ")";
+  return what;
+}
+
 }  // namespace
 
 TelemetryReader::TelemetryReader(std::string csv_path, std::optional<TelemetryRunFacts> facts)
@@ -108,68 +200,16 @@ bool TelemetryReader::readLine(bool& terminated) {
 }
 
 void TelemetryReader::checkHeader() {
-  std::vector<std::size_t> cols;  // 1-based byte column of each name
-  for (std::size_t start = 0;;) {
-    const std::size_t comma = std::min(text_.find(',', start), text_.size());
-    header_.push_back(text_.substr(start, comma - start));
-    cols.push_back(start + 1);
-    if (comma == text_.size()) break;
-    start = comma + 1;
-  }
-  PayloadParams payload;
-  if (facts_) {
-    payload.kind = facts_->payload_kind;
-    if (payload.kind == PayloadKind::Chain) payload.chain.resize(facts_->payload_links);
-  } else {  // no summary: the payload the header's own columns show
-    int links = 0;
-    for (const std::string& h : header_) links = std::max(links, linkColumnIndex(h));
-    if (links > 0 && links <= SlungPayload::kMaxChainLinks) {
-      payload.kind = PayloadKind::Chain;
-      payload.chain.resize(links);
-    } else if (std::any_of(header_.begin(), header_.end(), [](const std::string& h) {
-                 const TelemetryColumnSpec* spec = findTelemetryColumn(h);
-                 return spec && spec->group == TelemetryGroup::Cable;
-               })) {
-      payload.kind = PayloadKind::Cable;
-    }
-  }
+  const std::vector<std::size_t> cols = splitNames(text_, header_);
+  const PayloadParams payload = facts_ ? payloadOfFacts(*facts_) : payloadOfHeader(header_);
   const std::vector<TelemetryColumn> table = telemetryColumns(payload);
-  std::map<std::string, std::size_t> expected, seen;  // name -> 1-based field number
-  for (std::size_t i = 0; i < table.size(); ++i) expected.emplace(table[i].name, i + 1);
-  std::vector<std::string> twice, unknown, missing;
-  std::size_t first_bad = 0;
-  for (std::size_t i = 0; i < header_.size(); ++i) {
-    const std::string& h = header_[i];
-    const auto [it, fresh] = seen.emplace(h, i + 1);
-    if (!fresh) {
-      twice.push_back("column '" + echoText(h) + "' twice (fields " + std::to_string(it->second) +
-                      " and " + std::to_string(i + 1) + ")");
-    } else if (!expected.count(h)) {
-      unknown.push_back(h);
-    } else {
-      continue;
-    }
-    if (!first_bad) first_bad = cols[i];
-  }
-  for (const TelemetryColumn& c : table) {
-    if (!seen.count(c.name)) missing.push_back(c.name);
-  }
-  if (twice.empty() && unknown.empty() && missing.empty()) {
-    t_index_ = seen.at(std::string(telemetryColumnName("t"))) - 1;
+  const HeaderProblems problems = compareHeader(header_, cols, table);
+  if (problems.none()) {
+    t_index_ = *find(std::string(telemetryColumnName("t")));
     return;
   }
-  std::string what = "header: ";
-  auto part = [&](const std::string& text) { what += (what.size() > 8 ? "; " : "") + text; };
-  for (std::size_t i = 0; i < twice.size() && i < kMaxListed; ++i) part(twice[i]);
-  if (!unknown.empty()) part(listNames("unknown", unknown));
-  if (!missing.empty()) part(listNames("missing", missing));
-  const std::string payload_text =
-      payload.kind == PayloadKind::Chain
-          ? "chain run with " + std::to_string(payload.chain.size()) + " links"
-          : std::string(payloadKindName(payload.kind)) + " run";
-  what += " (the telemetry of a " + payload_text + " has " + std::to_string(table.size()) +
-          " columns, each once" + (facts_ ? ": " + facts_->summary_path + " says so" : "") + ")";
-  fail(1, first_bad ? first_bad : 1, what);
+  fail(1, problems.first_col ? problems.first_col : 1,
+       headerMessage(problems, payload, table.size(), facts_));
 }
 
 std::optional<std::size_t> TelemetryReader::find(const std::string& name) const {
