@@ -43,6 +43,19 @@ struct TempFileGuard {
     std::filesystem::remove(path, ec);
   }
 };
+/// Even positive dimensions (yuv420p halves both), a frame rate in (0, 1000], a path.
+void checkArguments(const std::string& path, int width_px, int height_px, double fps) {
+  if (width_px <= 0 || height_px <= 0 || width_px % 2 || height_px % 2) {
+    throw std::invalid_argument(
+        "VideoEncoder: width_px and height_px must be positive and even "
+        "(yuv420p), got " +
+        std::to_string(width_px) + "x" + std::to_string(height_px));
+  }
+  if (!(fps > 0.0 && fps <= 1000.0)) {
+    throw std::invalid_argument("VideoEncoder: fps must be in (0, 1000]");
+  }
+  if (path.empty()) throw std::invalid_argument("VideoEncoder: empty video path");
+}
 }  // namespace
 
 struct VideoEncoder::Impl {
@@ -78,81 +91,96 @@ struct VideoEncoder::Impl {
                                "): " + av::errorText(err));
     }
   }
+
+  /// The MP4 muxer context for the temporary file (nothing is opened yet).
+  void openContainer() {
+    AVFormatContext* raw_fmt = nullptr;
+    check(avformat_alloc_output_context2(&raw_fmt, nullptr, "mp4", tmp_path.c_str()),
+          "avformat_alloc_output_context2");
+    fmt.reset(raw_fmt);
+  }
+
+  /// The container's one H.264 stream and its encoder, opened (libx264 if present).
+  void openCodec(double fps, const VideoEncoder::Options& options) {
+    const AVCodec* enc = avcodec_find_encoder_by_name("libx264");
+    if (!enc) enc = avcodec_find_encoder(AV_CODEC_ID_H264);
+    if (!enc) throw std::runtime_error("VideoEncoder: no H.264 encoder in this libavcodec");
+    stream = avformat_new_stream(fmt.get(), nullptr);
+    if (!stream) throw std::runtime_error("VideoEncoder: avformat_new_stream failed");
+    codec.reset(avcodec_alloc_context3(enc));
+    if (!codec) throw std::runtime_error("VideoEncoder: avcodec_alloc_context3 failed");
+    AVCodecContext* c = codec.get();
+    const AVRational rate = av_d2q(fps, 100000);
+    configureCodec(c, rate, fps, options.threads);
+    if (fmt->oformat->flags & AVFMT_GLOBALHEADER) c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+    if (std::string(enc->name) == "libx264") {
+      av_opt_set(c->priv_data, "preset", options.preset.c_str(), 0);
+      av_opt_set(c->priv_data, "crf", std::to_string(options.crf).c_str(), 0);
+    }
+    check(avcodec_open2(c, enc, nullptr), "avcodec_open2 (H.264)");
+    check(avcodec_parameters_from_context(stream->codecpar, c), "avcodec_parameters_from_context");
+    stream->time_base = c->time_base;
+    stream->avg_frame_rate = rate;
+  }
+
+  /// yuv420p at `rate`, a key frame every 2 s; the colour tags of what the converter writes
+  /// (limited range, BT.601 matrix) and of sRGB (BT.709 primaries and transfer).
+  void configureCodec(AVCodecContext* c, AVRational rate, double fps, int threads) const {
+    c->width = width;
+    c->height = height;
+    c->time_base = av_inv_q(rate);
+    c->framerate = rate;
+    c->pix_fmt = AV_PIX_FMT_YUV420P;
+    c->gop_size = std::max(1, static_cast<int>(2.0 * fps));
+    c->thread_count = threads;
+    c->color_range = AVCOL_RANGE_MPEG;
+    c->colorspace = AVCOL_SPC_SMPTE170M;
+    c->color_primaries = AVCOL_PRI_BT709;
+    c->color_trc = AVCOL_TRC_BT709;
+  }
+
+  /// Opens the temporary file and writes the MP4 header (+faststart: the moov goes to the front
+  /// at the trailer).
+  void writeHeader() {
+    check(avio_open(&fmt->pb, tmp_path.c_str(), AVIO_FLAG_WRITE),
+          ("avio_open '" + tmp_path + "'").c_str());
+    AVDictionary* opts = nullptr;
+    av_dict_set(&opts, "movflags", "+faststart", 0);
+    const int hr = avformat_write_header(fmt.get(), &opts);
+    av_dict_free(&opts);
+    checkWrite("avformat_write_header", hr);
+  }
+
+  /// The reusable yuv420p frame and packet, and the RGBA -> yuv420p converter.
+  void allocateFrame() {
+    frame.reset(av_frame_alloc());
+    packet.reset(av_packet_alloc());
+    if (!frame || !packet) throw std::runtime_error("VideoEncoder: out of memory");
+    frame->format = AV_PIX_FMT_YUV420P;
+    frame->width = width;
+    frame->height = height;
+    check(av_frame_get_buffer(frame.get(), 0), "av_frame_get_buffer");
+    sws.reset(sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, AV_PIX_FMT_YUV420P,
+                             SWS_BILINEAR, nullptr, nullptr, nullptr));
+    if (!sws) throw std::runtime_error("VideoEncoder: sws_getContext failed");
+  }
 };
 
 VideoEncoder::VideoEncoder(std::string path, int width_px, int height_px, double fps,
                            const Options& options)
     : impl_(std::make_unique<Impl>()) {
+  checkArguments(path, width_px, height_px, fps);
   Impl& m = *impl_;
-  if (width_px <= 0 || height_px <= 0 || width_px % 2 || height_px % 2) {
-    throw std::invalid_argument(
-        "VideoEncoder: width_px and height_px must be positive and even "
-        "(yuv420p), got " +
-        std::to_string(width_px) + "x" + std::to_string(height_px));
-  }
-  if (!(fps > 0.0 && fps <= 1000.0)) {
-    throw std::invalid_argument("VideoEncoder: fps must be in (0, 1000]");
-  }
-  if (path.empty()) throw std::invalid_argument("VideoEncoder: empty video path");
   m.path = std::move(path);
   m.tmp_path = m.path + ".tmp" + std::to_string(::getpid());  // unique per process
   m.tmp_guard.path = m.tmp_path;
   m.width = width_px;
   m.height = height_px;
   av_log_set_level(AV_LOG_ERROR);
-
-  AVFormatContext* raw_fmt = nullptr;
-  check(avformat_alloc_output_context2(&raw_fmt, nullptr, "mp4", m.tmp_path.c_str()),
-        "avformat_alloc_output_context2");
-  m.fmt.reset(raw_fmt);
-  const AVCodec* enc = avcodec_find_encoder_by_name("libx264");
-  if (!enc) enc = avcodec_find_encoder(AV_CODEC_ID_H264);
-  if (!enc) throw std::runtime_error("VideoEncoder: no H.264 encoder in this libavcodec");
-  m.stream = avformat_new_stream(m.fmt.get(), nullptr);
-  if (!m.stream) throw std::runtime_error("VideoEncoder: avformat_new_stream failed");
-  m.codec.reset(avcodec_alloc_context3(enc));
-  if (!m.codec) throw std::runtime_error("VideoEncoder: avcodec_alloc_context3 failed");
-  AVCodecContext* c = m.codec.get();
-  const AVRational rate = av_d2q(fps, 100000);
-  c->width = width_px;
-  c->height = height_px;
-  c->time_base = av_inv_q(rate);
-  c->framerate = rate;
-  c->pix_fmt = AV_PIX_FMT_YUV420P;
-  c->gop_size = std::max(1, static_cast<int>(2.0 * fps));
-  c->thread_count = options.threads;
-  c->color_range = AVCOL_RANGE_MPEG;
-  c->colorspace = AVCOL_SPC_SMPTE170M;
-  c->color_primaries = AVCOL_PRI_BT709;
-  c->color_trc = AVCOL_TRC_BT709;
-  if (m.fmt->oformat->flags & AVFMT_GLOBALHEADER) c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-  if (std::string(enc->name) == "libx264") {
-    av_opt_set(c->priv_data, "preset", options.preset.c_str(), 0);
-    av_opt_set(c->priv_data, "crf", std::to_string(options.crf).c_str(), 0);
-  }
-  check(avcodec_open2(c, enc, nullptr), "avcodec_open2 (H.264)");
-  check(avcodec_parameters_from_context(m.stream->codecpar, c), "avcodec_parameters_from_context");
-  m.stream->time_base = c->time_base;
-  m.stream->avg_frame_rate = rate;
-
-  check(avio_open(&m.fmt->pb, m.tmp_path.c_str(), AVIO_FLAG_WRITE),
-        ("avio_open '" + m.tmp_path + "'").c_str());
-  AVDictionary* opts = nullptr;
-  av_dict_set(&opts, "movflags", "+faststart", 0);
-  const int hr = avformat_write_header(m.fmt.get(), &opts);
-  av_dict_free(&opts);
-  m.checkWrite("avformat_write_header", hr);
-
-  m.frame.reset(av_frame_alloc());
-  m.packet.reset(av_packet_alloc());
-  if (!m.frame || !m.packet) throw std::runtime_error("VideoEncoder: out of memory");
-  m.frame->format = AV_PIX_FMT_YUV420P;
-  m.frame->width = width_px;
-  m.frame->height = height_px;
-  check(av_frame_get_buffer(m.frame.get(), 0), "av_frame_get_buffer");
-  m.sws.reset(sws_getContext(width_px, height_px, AV_PIX_FMT_RGBA, width_px, height_px,
-                             AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr));
-  if (!m.sws) throw std::runtime_error("VideoEncoder: sws_getContext failed");
+  m.openContainer();
+  m.openCodec(fps, options);
+  m.writeHeader();
+  m.allocateFrame();
 }
 
 VideoEncoder::~VideoEncoder() = default;  // Impl closes the file, then its guard removes it
