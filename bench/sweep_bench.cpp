@@ -52,70 +52,100 @@ double childPeakRssMb(const std::vector<std::string>& args, const fs::path& scra
   return kb / 1024.0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+struct BenchArgs {
   int runs = 200, rss_runs = 1000;
   double long_s = 10000;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--runs")) runs = std::atoi(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--rss-runs")) rss_runs = std::atoi(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--long-s")) long_s = std::atof(argv[i + 1]);
-  }
-  const fs::path scratch =
-      fs::temp_directory_path() / ("slungsim-sweep-bench-" + std::to_string(getpid()));
-  fs::create_directories(scratch);
-  const std::string file = (scratch / "bench.yaml").string();
-  std::ofstream(file) << experimentYaml(runs);
-  const Experiment e = ExperimentLoader::loadFile(file);
-  const std::vector<SweepRun> list = expandRuns(e);
+};
 
-  // Baseline: the same scenarios simulated back to back, loaded once, nothing written.
+BenchArgs parseArgs(int argc, char** argv) {
+  BenchArgs a;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--runs")) a.runs = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--rss-runs")) a.rss_runs = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--long-s")) a.long_s = std::atof(argv[i + 1]);
+  }
+  return a;
+}
+
+/// Baseline: the same scenarios simulated back to back, loaded once (outside the clock),
+/// nothing written. Wall seconds.
+double backToBackSeconds(const Experiment& e, const std::vector<SweepRun>& list) {
   std::vector<Scenario> scenarios;
   for (const SweepRun& r : list)
     scenarios.push_back(ScenarioLoader::loadFile(e.base_path, r.overrides));
   RunOptions quiet;
   quiet.keep_samples = false;
-  auto t0 = Clock::now();
+  const auto t0 = Clock::now();
   for (const Scenario& sc : scenarios) (void)runScenario(sc, quiet);
-  const double simulate_s = secondsSince(t0);
+  return secondsSince(t0);
+}
 
-  double wall_s[3] = {0, 0, 0};
-  for (int jobs : {1, 2}) {
-    SweepOptions o;
-    o.out_dir = (scratch / ("jobs" + std::to_string(jobs))).string();
-    o.jobs = jobs;
-    t0 = Clock::now();
-    validateRuns(e, list);
-    (void)runSweep(e, list, o);
-    wall_s[jobs] = secondsSince(t0);
-  }
-  const double overhead_ms = (wall_s[1] - simulate_s) / runs * 1e3;
+/// Wall seconds of the sweep as `slungsim sweep` runs it (validate, run, write, table).
+double sweepSeconds(const Experiment& e, const std::vector<SweepRun>& list, const fs::path& scratch,
+                    int jobs) {
+  SweepOptions o;
+  o.out_dir = (scratch / ("jobs" + std::to_string(jobs))).string();
+  o.jobs = jobs;
+  const auto t0 = Clock::now();
+  validateRuns(e, list);
+  (void)runSweep(e, list, o);
+  return secondsSince(t0);
+}
+
+void printThroughput(int runs, double simulate_s, double jobs1_s, double jobs2_s) {
+  const double overhead_ms = (jobs1_s - simulate_s) / runs * 1e3;
   std::printf("sweep of %d runs x 10 s simulated (hover, noisy inputs, summaries only)\n", runs);
   std::printf("  baseline: simulate back to back, nothing written  %8.2f s  (%.1f ms/run)\n",
               simulate_s, simulate_s / runs * 1e3);
-  std::printf("  sweep --jobs 1 (validate + run + write + table)     %8.2f s\n", wall_s[1]);
+  std::printf("  sweep --jobs 1 (validate + run + write + table)     %8.2f s\n", jobs1_s);
   std::printf(
       "  sweep --jobs 2                                      %8.2f s  (%.3f x jobs 1, "
       "efficiency %.2f)\n",
-      wall_s[2], wall_s[2] / wall_s[1], wall_s[1] / (2 * wall_s[2]));
+      jobs2_s, jobs2_s / jobs1_s, jobs1_s / (2 * jobs2_s));
   std::printf("  per-run overhead of the sweep (jobs 1 - baseline)   %8.2f ms/run\n", overhead_ms);
+}
 
-  const std::string cli = (fs::path(argv[0]).parent_path().parent_path() / "slungsim").string();
+/// Peak RSS of the CLI `cli` on its own, in a long run and in a sweep of 1 s runs (the
+/// experiment rewritten into `file`), printed.
+void measureRss(const std::string& cli, const std::string& file, const fs::path& scratch,
+                const BenchArgs& a) {
   const double baseline_rss = childPeakRssMb({cli, "--version"}, scratch);
   const double long_rss =
-      childPeakRssMb({cli, "run", "hover", "--set", "duration_s=" + std::to_string(long_s), "--out",
-                      (scratch / "long").string()},
+      childPeakRssMb({cli, "run", "hover", "--set", "duration_s=" + std::to_string(a.long_s),
+                      "--out", (scratch / "long").string()},
                      scratch);
-  std::ofstream(file) << experimentYaml(rss_runs).replace(
-      experimentYaml(rss_runs).find("duration_s: 10"), 14, "duration_s: 1");
+  std::ofstream(file) << experimentYaml(a.rss_runs)
+                             .replace(experimentYaml(a.rss_runs).find("duration_s: 10"), 14,
+                                      "duration_s: 1");
   const double sweep_rss = childPeakRssMb(
       {cli, "sweep", file, "--jobs", "2", "--out", (scratch / "rss").string()}, scratch);
   std::printf("peak RSS (child processes)\n");
   std::printf("  slungsim --version (program and libraries only)     %8.1f MB\n", baseline_rss);
-  std::printf("  run hover, %.0f s with telemetry at 100 Hz          %8.1f MB\n", long_s, long_rss);
-  std::printf("  sweep of %d runs (1 s each), --jobs 2              %8.1f MB\n", rss_runs,
+  std::printf("  run hover, %.0f s with telemetry at 100 Hz          %8.1f MB\n", a.long_s,
+              long_rss);
+  std::printf("  sweep of %d runs (1 s each), --jobs 2              %8.1f MB\n", a.rss_runs,
               sweep_rss);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const BenchArgs a = parseArgs(argc, argv);
+  const fs::path scratch =
+      fs::temp_directory_path() / ("slungsim-sweep-bench-" + std::to_string(getpid()));
+  fs::create_directories(scratch);
+  const std::string file = (scratch / "bench.yaml").string();
+  std::ofstream(file) << experimentYaml(a.runs);
+  const Experiment e = ExperimentLoader::loadFile(file);
+  const std::vector<SweepRun> list = expandRuns(e);
+
+  const double simulate_s = backToBackSeconds(e, list);
+  const double jobs1_s = sweepSeconds(e, list, scratch, 1);
+  const double jobs2_s = sweepSeconds(e, list, scratch, 2);
+  printThroughput(a.runs, simulate_s, jobs1_s, jobs2_s);
+
+  const std::string cli = (fs::path(argv[0]).parent_path().parent_path() / "slungsim").string();
+  measureRss(cli, file, scratch, a);
   fs::remove_all(scratch);
   return 0;
 }
