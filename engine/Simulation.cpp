@@ -17,13 +17,13 @@ constexpr double kMaxTicks = 9007199254740992.0;  // 2^53: every tick count exac
 
 void validateRates(const RateParams& r) {
   if (!(r.physics_rate_hz > 0) || !std::isfinite(r.physics_rate_hz)) {
-    throw std::invalid_argument("rates.physics_hz must be > 0");
+    throw std::invalid_argument("RateParams::physics_rate_hz must be finite and > 0");
   }
   if (r.control_period_ticks < 1) {
-    throw std::invalid_argument("rates.control_hz must divide rates.physics_hz (>= 1 tick)");
+    throw std::invalid_argument("RateParams::control_period_ticks must be >= 1");
   }
   if (r.log_period_ticks < 1) {
-    throw std::invalid_argument("rates.log_hz must divide rates.physics_hz (>= 1 tick)");
+    throw std::invalid_argument("RateParams::log_period_ticks must be >= 1");
   }
 }
 
@@ -72,7 +72,7 @@ Simulation::VehicleRuntime::VehicleRuntime(const VehicleSetup& setup, const Simu
       jitter_rng(vehicleStream(run, index, "timing_jitter")) {
   if (!controller) throw std::invalid_argument("a controller is required");
   if (setup.params.rotors.motor_time_constant_s < 0) {
-    throw std::invalid_argument("vehicle.rotors.motor_time_constant_s must be >= 0");
+    throw std::invalid_argument("RotorParams::motor_time_constant_s must be >= 0");
   }
 }
 
@@ -129,20 +129,20 @@ void Simulation::validateSetup() const {
   const double ticks = setup.sim.duration_s * setup.sim.rates.physics_rate_hz;
   if (!(setup.sim.duration_s > 0) || !(ticks <= kMaxTicks)) {
     std::ostringstream msg;
-    msg << "duration_s must be > 0 and at most 2^53 physics ticks, got " << setup.sim.duration_s
-        << " s at rates.physics_hz = " << setup.sim.rates.physics_rate_hz << " (" << ticks
-        << " ticks)";
+    msg << "SimulationParams::duration_s must be > 0 and at most 2^53 physics ticks, got "
+        << setup.sim.duration_s << " s at a physics rate of " << setup.sim.rates.physics_rate_hz
+        << " Hz (" << ticks << " ticks)";
     throw std::invalid_argument(msg.str());
   }
   if (!(setup.sim.limits.max_touchdown_speed_m_s >= 0)) {
-    throw std::invalid_argument("limits.max_touchdown_speed_m_s must be >= 0");
+    throw std::invalid_argument("DivergenceLimits::max_touchdown_speed_m_s must be >= 0");
   }
   if (!(setup.sim.limits.max_load_touchdown_speed_m_s >= 0)) {
-    throw std::invalid_argument("limits.max_load_touchdown_speed_m_s must be >= 0");
+    throw std::invalid_argument("DivergenceLimits::max_load_touchdown_speed_m_s must be >= 0");
   }
   if (setup.sim.input_noise.thrust_variance_N2 < 0 ||
       setup.sim.input_noise.torque_variance_Nm2 < 0) {
-    throw std::invalid_argument("noise variances must be >= 0");
+    throw std::invalid_argument("InputNoiseParams: the variances must be >= 0");
   }
 }
 

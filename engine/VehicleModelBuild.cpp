@@ -255,12 +255,12 @@ VehicleModel::VehicleModel(const VehicleParams& vehicle, const PayloadParams& pa
     p.inertia_axial_kgm2 = std::max(p.inertia_axial_kgm2, floor);
     if (payload.kind == PayloadKind::Cable) p.inertia_perp_kgm2 = p.inertia_axial_kgm2;
   }
-  if (!(vehicle.mass_kg > 0)) throw std::invalid_argument("vehicle.mass_kg must be > 0");
+  if (!(vehicle.mass_kg > 0)) throw std::invalid_argument("VehicleParams::mass_kg must be > 0");
   if (!((vehicle.inertia_B_kgm2.array() > 0).all())) {
-    throw std::invalid_argument("vehicle.inertia_kgm2 must be > 0 on every axis");
+    throw std::invalid_argument("VehicleParams::inertia_B_kgm2 must be > 0 on every axis");
   }
   if (!(vehicle.collision_radius_m > 0)) {
-    throw std::invalid_argument("vehicle.collision_radius_m must be > 0");
+    throw std::invalid_argument("VehicleParams::collision_radius_m must be > 0");
   }
   if (ground.enabled && (!std::isfinite(ground.height_m) || !(ground.friction >= 0) ||
                          !(ground.restitution >= 0 && ground.restitution <= 1))) {

@@ -33,7 +33,7 @@ TEST(Simulation, RejectsADurationWhoseTickCountIsNotAnExactInteger) {
     // THEN construction throws, naming duration_s and the rate
     const std::string error = constructionError(setup);
     EXPECT_NE(error.find("duration_s"), std::string::npos) << duration_s << ": " << error;
-    EXPECT_NE(error.find("rates.physics_hz"), std::string::npos) << error;
+    EXPECT_NE(error.find("physics rate of"), std::string::npos) << error;
   }
   // AND a huge but exact tick count (2^52) is accepted (nothing is allocated for it up front)
   SimulationSetup setup = testing::freeSwingSetup(0.0);
