@@ -15,27 +15,8 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-const Json& key(const Json& j, const std::string& path, const std::string& name,
-                const std::string& file) {
-  if (!j.is_object() || !j.contains(name)) {
-    throw FlightLogError(file + ": missing key '" + path + name +
-                         "' (summary.json written by an older slungsim? run the scenario again)");
-  }
-  return j.at(name);
-}
-
-double number(const Json& j, const std::string& path, const std::string& name,
-              const std::string& file) {
-  const Json& v = key(j, path, name, file);
-  if (!v.is_number() || !std::isfinite(v.get<double>())) {
-    throw FlightLogError(file + ": key '" + path + name + "': expected a finite number, got " +
-                         v.dump());
-  }
-  return v.get<double>();
-}
-
 std::string text(const Json& j, const std::string& name, const std::string& file) {
-  const Json& v = key(j, "", name, file);
+  const Json& v = summaryKey(j, "", name, file);
   if (!v.is_string()) throw FlightLogError(file + ": key '" + name + "': expected a string");
   return v.get<std::string>();
 }
@@ -137,9 +118,9 @@ void FlightLog::readSummary() {
   }
   (void)text(j, "scenario", file);  // named first when missing, as before the scene is read
   status_ = text(j, "status", file);
-  log_rate_hz_ = number(key(j, "", "rates", file), "rates.", "log_hz", file);
+  log_rate_hz_ = summaryNumber(summaryKey(j, "", "rates", file), "rates.", "log_hz", file);
   if (!(log_rate_hz_ > 0.0)) throw FlightLogError(file + ": key 'rates.log_hz': expected > 0");
-  duration_s_ = number(j, "", "duration_requested_s", file);
+  duration_s_ = summaryNumber(j, "", "duration_requested_s", file);
   SceneBlock block = sceneFromSummary(j, file);  // render/SceneBlock.hpp: the one builder
   scene_ = std::move(block.scene);
   thrust_coefficient_N_s2_ = block.thrust_coefficient_N_s2;

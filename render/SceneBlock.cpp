@@ -9,25 +9,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-const Json& key(const Json& j, const std::string& path, const std::string& name,
-                const std::string& file) {
-  if (!j.is_object() || !j.contains(name)) {
-    throw FlightLogError(file + ": missing key '" + path + name +
-                         "' (summary.json written by an older slungsim? run the scenario again)");
-  }
-  return j.at(name);
-}
-
-double number(const Json& j, const std::string& path, const std::string& name,
-              const std::string& file) {
-  const Json& v = key(j, path, name, file);
-  if (!v.is_number() || !std::isfinite(v.get<double>())) {
-    throw FlightLogError(file + ": key '" + path + name + "': expected a finite number, got " +
-                         v.dump());
-  }
-  return v.get<double>();
-}
-
 /// scene.rotor_positions_B_m, or the "+" layout of scene.arm_length_m for a summary written
 /// before rotor layouts were data.
 void readRotorPositions(const Json& scene, const std::string& file, SceneInfo& out) {
@@ -67,7 +48,7 @@ void readPayloadAndGround(const Json& summary, const std::string& file, SceneInf
   }
   const bool chain = out.payload_kind == PayloadKind::Chain;
   if (chain || s.contains("payload_links")) {
-    const double n = number(s, "scene.", "payload_links", file);
+    const double n = summaryNumber(s, "scene.", "payload_links", file);
     if (!(n >= 1.0 && n <= 100000.0 && n == std::floor(n)) || (!chain && n != 1.0)) {
       throw FlightLogError(file + ": key 'scene.payload_links': expected " +
                            (chain
@@ -78,55 +59,74 @@ void readPayloadAndGround(const Json& summary, const std::string& file, SceneInf
     out.payload_links = static_cast<int>(n);
   }
   if (out.payload_kind == PayloadKind::Cable) {
-    out.cable_length_m = number(s, "scene.", "cable_length_m", file);
+    out.cable_length_m = summaryNumber(s, "scene.", "cable_length_m", file);
     if (!(out.cable_length_m > 0.0)) {
       throw FlightLogError(file + ": key 'scene.cable_length_m': expected > 0");
     }
   }
   if (s.contains("payload_length_m")) {
-    out.rod_length_m = number(s, "scene.", "payload_length_m", file);
+    out.rod_length_m = summaryNumber(s, "scene.", "payload_length_m", file);
     if (!(out.rod_length_m > 0.0)) {
       throw FlightLogError(file + ": key 'scene.payload_length_m': expected > 0");
     }
   }
   if (s.contains("ground_height_m")) {
     out.ground_enabled = true;
-    out.ground_height_m = number(s, "scene.", "ground_height_m", file);
+    out.ground_height_m = summaryNumber(s, "scene.", "ground_height_m", file);
   } else if (summary.contains("ground")) {  // written before scene.ground_height_m
     out.ground_enabled = true;
-    out.ground_height_m = number(summary["ground"], "ground.", "height_m", file);
+    out.ground_height_m = summaryNumber(summary["ground"], "ground.", "height_m", file);
   }
   out.load_contact_radius_m = out.mass_radius_m > 0.0 ? out.mass_radius_m : 0.01;
   if (s.contains("vehicle_contact_radius_m")) {
-    out.vehicle_contact_radius_m = number(s, "scene.", "vehicle_contact_radius_m", file);
+    out.vehicle_contact_radius_m = summaryNumber(s, "scene.", "vehicle_contact_radius_m", file);
   }
   if (s.contains("load_contact_radius_m")) {
-    out.load_contact_radius_m = number(s, "scene.", "load_contact_radius_m", file);
+    out.load_contact_radius_m = summaryNumber(s, "scene.", "load_contact_radius_m", file);
   }
 }
 
 }  // namespace
 
+const nlohmann::ordered_json& summaryKey(const nlohmann::ordered_json& j, const std::string& path,
+                                         const std::string& name, const std::string& file) {
+  if (!j.is_object() || !j.contains(name)) {
+    throw FlightLogError(file + ": missing key '" + path + name +
+                         "' (summary.json written by an older slungsim? run the scenario again)");
+  }
+  return j.at(name);
+}
+
+double summaryNumber(const nlohmann::ordered_json& j, const std::string& path,
+                     const std::string& name, const std::string& file) {
+  const nlohmann::ordered_json& v = summaryKey(j, path, name, file);
+  if (!v.is_number() || !std::isfinite(v.get<double>())) {
+    throw FlightLogError(file + ": key '" + path + name + "': expected a finite number, got " +
+                         v.dump());
+  }
+  return v.get<double>();
+}
+
 SceneBlock sceneFromSummary(const nlohmann::ordered_json& summary, const std::string& file) {
   SceneBlock block;
   SceneInfo& scene = block.scene;
-  const Json& name = key(summary, "", "scenario", file);
+  const Json& name = summaryKey(summary, "", "scenario", file);
   if (!name.is_string()) throw FlightLogError(file + ": key 'scenario': expected a string");
   scene.scenario_name = name.get<std::string>();
-  const Json& s = key(summary, "", "scene", file);
-  scene.rod_length_m = number(s, "scene.", "rod_length_m", file);
-  scene.arm_length_m = number(s, "scene.", "arm_length_m", file);
-  scene.hinge_offset_m = number(s, "scene.", "hinge_offset_m", file);
-  scene.mass_radius_m = number(s, "scene.", "bob_radius_m", file);
-  scene.reference_yaw_rad = number(s, "scene.", "reference_yaw_rad", file);
-  block.thrust_coefficient_N_s2 = number(s, "scene.", "thrust_coefficient_N_s2", file);
-  const Json& spins = key(s, "scene.", "rotor_spin_directions", file);
+  const Json& s = summaryKey(summary, "", "scene", file);
+  scene.rod_length_m = summaryNumber(s, "scene.", "rod_length_m", file);
+  scene.arm_length_m = summaryNumber(s, "scene.", "arm_length_m", file);
+  scene.hinge_offset_m = summaryNumber(s, "scene.", "hinge_offset_m", file);
+  scene.mass_radius_m = summaryNumber(s, "scene.", "bob_radius_m", file);
+  scene.reference_yaw_rad = summaryNumber(s, "scene.", "reference_yaw_rad", file);
+  block.thrust_coefficient_N_s2 = summaryNumber(s, "scene.", "thrust_coefficient_N_s2", file);
+  const Json& spins = summaryKey(s, "scene.", "rotor_spin_directions", file);
   if (!spins.is_array() || spins.size() != 4) {
     throw FlightLogError(file + ": key 'scene.rotor_spin_directions': expected 4 numbers");
   }
   for (int i = 0; i < 4; ++i) block.spin[i] = spins[i].is_number() ? spins[i].get<int>() : 0;
   readRotorPositions(s, file, scene);
-  const Json& label = key(s, "scene.", "controller_label", file);
+  const Json& label = summaryKey(s, "scene.", "controller_label", file);
   scene.controller_name = label.is_string() ? label.get<std::string>() : "";
   if (!(scene.rod_length_m > 0.0) || !(scene.arm_length_m > 0.0)) {
     throw FlightLogError(file + ": keys 'scene.rod_length_m' and 'scene.arm_length_m' must be > 0");

@@ -29,6 +29,13 @@ struct SceneBlock {
   std::array<int, 4> spin{};  ///< rotor spin directions (+1 / -1)
 };
 
+/// summary[name], or a FlightLogError naming `file` and the key `path` + `name`.
+const nlohmann::ordered_json& summaryKey(const nlohmann::ordered_json& j, const std::string& path,
+                                         const std::string& name, const std::string& file);
+/// summary[name] as a finite number, or a FlightLogError naming the file and the key.
+double summaryNumber(const nlohmann::ordered_json& j, const std::string& path,
+                     const std::string& name, const std::string& file);
+
 /// Reads "scenario" and the "scene" block (and the legacy "ground" block) of `summary`; `file`
 /// names it in messages. Throws FlightLogError naming the file and the key.
 SceneBlock sceneFromSummary(const nlohmann::ordered_json& summary, const std::string& file);

@@ -157,6 +157,15 @@ def is_block_brace(code, index):
     return False
 
 
+
+def end_of_block(code, i):
+    """The index just past the brace that closes the one at code[i]."""
+    depth, j = 1, i + 1
+    while j < len(code) and depth:
+        depth += {"{": 1, "}": -1}.get(code[j], 0)
+        j += 1
+    return j
+
 def scan(path):
     """(functions, line count): each function as (name, first line, logic lines, span), the span
     being the physical lines from its opening brace to its closing one."""
@@ -190,11 +199,7 @@ def scan(path):
         if name is None:
             # a constructor's member initialiser `b_{y}` inside a header that is a function
             if re.search(r"\)\s*(noexcept\s*)?:(?!:)", header) and re.search(r"\w\s*$", header):
-                depth, j = 1, i + 1
-                while j < n and depth:
-                    depth += {"{": 1, "}": -1}.get(code[j], 0)
-                    j += 1
-                i = j
+                i = end_of_block(code, i)
                 continue
             is_scope = re.match(r"^\s*(namespace|extern)\b", header) or (
                 re.search(r"\b(class|struct|union)\b", header) and "=" not in header
@@ -205,11 +210,7 @@ def scan(path):
                 i += 1
                 continue
             # data at namespace/class scope (an initialiser, an enum): skip it whole
-            depth, j = 1, i + 1
-            while j < n and depth:
-                depth += {"{": 1, "}": -1}.get(code[j], 0)
-                j += 1
-            i = j
+            i = end_of_block(code, i)
             continue
         # A function body: walk it, marking the lines that hold code at block level.
         first_line = line_of[i]
