@@ -125,8 +125,7 @@ void checkCableStiffness(YamlSection& root, const SimulationSetup& setup) {
   const PayloadParams& p = setup.payload;
   if (p.kind != PayloadKind::Cable || !(p.cable.stiffness_EA_N > 0)) return;
   const double k = p.cable.stiffness_EA_N / p.cable.length_m;
-  const double m_reduced =
-      p.mass_kg * setup.vehicles[0].params.mass_kg / (p.mass_kg + setup.vehicles[0].params.mass_kg);
+  const double m_reduced = cableReducedMass_kg(p.mass_kg, setup.vehicles[0].params.mass_kg);
   const double omega_dt = std::sqrt(k / m_reduced) * setup.sim.rates.physicsPeriod_s();
   if (omega_dt <= 1.0) return;
   const std::string& stiffness = nameOf(elasticKeys(), &CableParams::stiffness_EA_N);
