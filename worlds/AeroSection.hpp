@@ -1,5 +1,5 @@
 #pragma once
-// The `wind:` and `drag:` sections of a scenario (keys in worlds/ScenarioKeys.cpp).
+// The `wind:` and `drag:` sections of a scenario (keys in worlds/ScenarioAeroKeys.cpp).
 
 #include "engine/AeroParams.hpp"
 #include "worlds/YamlSection.hpp"

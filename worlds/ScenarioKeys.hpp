@@ -1,8 +1,11 @@
 #pragma once
 // The scenario's key tables, one per YAML section (worlds/KeyTable.hpp says what a row holds).
 // Internal to worlds/: the section readers read through them, ScenarioSchema lists and writes
-// them. Adding a key is adding a row here (and its field in the Params struct, whose default is
-// the key's default).
+// them. Adding a key is adding a row to its table (and its field in the Params struct, whose
+// default is the key's default). The tables are in worlds/ScenarioRunKeys.cpp (top level, rates,
+// reference, input_noise, limits, sensors, ground), ScenarioVehicleKeys.cpp (vehicle, initial,
+// controller), ScenarioPayloadKeys.cpp and ScenarioAeroKeys.cpp (wind, drag); ScenarioKeys.cpp
+// holds the sections.
 
 #include "engine/AeroParams.hpp"
 #include "engine/SensorModel.hpp"

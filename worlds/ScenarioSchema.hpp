@@ -1,5 +1,5 @@
 #pragma once
-// Every scenario key as data (the tables are in worlds/ScenarioKeys.cpp, read through
+// Every scenario key as data (the tables are in worlds/Scenario*Keys.cpp, read through
 // worlds/KeyTable.hpp): what `slungsim schema` prints, what the key tables of worlds/README.md
 // and fuzz/scenario.dict are checked against, what "did you mean" offers, and how a run's
 // fully resolved scenario.yaml is written.
