@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <utility>
 
 #include "worlds/InputText.hpp"
 #include "worlds/ScenarioError.hpp"
@@ -117,80 +118,120 @@ void discard(fy_diag*, void*, const char*, size_t) {}  // errors are collected, 
   fail(origin, 0, 0, origin.isValue() ? "value is not valid YAML" : "YAML syntax error");
 }
 
-/// Runs libfyaml over the whole text (checks 3 of the header); returns the document count and
-/// where the second document starts.
-YamlText scan(std::string_view text, const YamlOrigin& origin) {
+/// A diagnostics sink that collects libfyaml's errors instead of printing them.
+std::unique_ptr<fy_diag, DiagDeleter> collectingDiag() {
   fy_diag_cfg diag_cfg;
   fy_diag_cfg_default(&diag_cfg);
   diag_cfg.fp = nullptr;
   diag_cfg.output_fn = discard;
   diag_cfg.colorize = false;
-  const std::unique_ptr<fy_diag, DiagDeleter> diag(fy_diag_create(&diag_cfg));
+  std::unique_ptr<fy_diag, DiagDeleter> diag(fy_diag_create(&diag_cfg));
   if (!diag) throw std::bad_alloc();
   fy_diag_set_collect_errors(diag.get(), true);
+  return diag;
+}
+
+/// A quiet parser over `text` that reports to `diag`.
+std::unique_ptr<fy_parser, ParserDeleter> parserOver(std::string_view text, fy_diag* diag) {
   fy_parse_cfg cfg{};
   // Sloppy flow indentation: a flow list continued on a line indented no deeper than its key
   // ("position_m: [1\n  , 2, 3]") is outside YAML 1.2 but yaml-cpp took it, and so do we.
   cfg.flags = static_cast<fy_parse_cfg_flags>(FYPCF_QUIET | FYPCF_COLLECT_DIAG |
                                               FYPCF_SLOPPY_FLOW_INDENTATION);
-  cfg.diag = diag.get();
-  const std::unique_ptr<fy_parser, ParserDeleter> parser(fy_parser_create(&cfg));
+  cfg.diag = diag;
+  std::unique_ptr<fy_parser, ParserDeleter> parser(fy_parser_create(&cfg));
   if (!parser || fy_parser_set_string(parser.get(), text.data(), text.size()) != 0) {
     throw std::bad_alloc();
   }
-  YamlText result;
-  int depth = 0;
-  std::size_t nodes = 0;
-  bool awaiting_second_root = false;
-  while (fy_event* raw = fy_parser_parse(parser.get())) {
-    const Event event{parser.get(), raw};
+  return parser;
+}
+
+/// Counts documents, nesting and nodes over the event stream, refusing what is too deep, too
+/// big or tagged, and notes where the second document's root starts.
+class EventCounter {
+ public:
+  explicit EventCounter(const YamlOrigin& origin) : origin_(origin) {}
+
+  void onEvent(fy_event* raw) {
     const fy_mark* mark = fy_event_start_mark(raw);
     const std::size_t line0 = mark ? static_cast<std::size_t>(mark->line) : 0;
     const std::size_t column0 = mark ? static_cast<std::size_t>(mark->column) : 0;
-    switch (raw->type) {
+    if (!startsNode(raw->type, line0, column0)) return;
+    onNode(raw, mark, line0, column0);
+  }
+  /// What the events showed; call once, after the last event.
+  YamlText take() { return std::move(result_); }
+
+ private:
+  /// Tracks documents and depth; whether the event is a node (a collection's start, a scalar
+  /// or an alias).
+  bool startsNode(fy_event_type type, std::size_t line0, std::size_t column0) {
+    switch (type) {
       case FYET_DOCUMENT_START:
-        if (++result.documents == 2) {
-          result.second_line0 = static_cast<int>(line0);
-          result.second_column0 = static_cast<int>(column0);
-          awaiting_second_root = true;
+        if (++result_.documents == 2) {
+          result_.second_line0 = static_cast<int>(line0);
+          result_.second_column0 = static_cast<int>(column0);
+          awaiting_second_root_ = true;
         }
-        continue;
+        return false;
       case FYET_MAPPING_START:
       case FYET_SEQUENCE_START:
-        if (++depth > YamlText::kMaxDepth) {
-          fail(origin, line0, column0,
+        if (++depth_ > YamlText::kMaxDepth) {
+          fail(origin_, line0, column0,
                "lists and mappings nested deeper than " + std::to_string(YamlText::kMaxDepth) +
                    " levels");
         }
-        break;
+        return true;
       case FYET_MAPPING_END:
       case FYET_SEQUENCE_END:
-        --depth;
-        continue;
+        --depth_;
+        return false;
       case FYET_SCALAR:
       case FYET_ALIAS:
-        break;
+        return true;
       default:
-        continue;
+        return false;
     }
+  }
+
+  /// A node: no tag, not one too many; the second document's root, if awaited.
+  void onNode(fy_event* raw, const fy_mark* mark, std::size_t line0, std::size_t column0) {
     if (fy_token* tag = fy_event_get_tag_token(raw)) {
       const fy_mark* at = fy_token_start_mark(tag);
-      fail(origin, at ? at->line : line0, at ? at->column : column0,
-           "YAML tags ('!') are not used in " + origin.kinds);
+      fail(origin_, at ? at->line : line0, at ? at->column : column0,
+           "YAML tags ('!') are not used in " + origin_.kinds);
     }
-    if (++nodes > YamlText::kMaxNodes) {
-      fail(origin, line0, column0,
-           "more than " + std::to_string(YamlText::kMaxNodes) + " YAML nodes; " + origin.kinds +
+    if (++nodes_ > YamlText::kMaxNodes) {
+      fail(origin_, line0, column0,
+           "more than " + std::to_string(YamlText::kMaxNodes) + " YAML nodes; " + origin_.kinds +
                " are smaller");
     }
-    if (awaiting_second_root && mark) {
-      result.second_line0 = mark->line;
-      result.second_column0 = mark->column;
+    if (awaiting_second_root_ && mark) {
+      result_.second_line0 = mark->line;
+      result_.second_column0 = mark->column;
     }
-    awaiting_second_root = false;
+    awaiting_second_root_ = false;
+  }
+
+  const YamlOrigin& origin_;
+  YamlText result_;
+  int depth_ = 0;
+  std::size_t nodes_ = 0;
+  bool awaiting_second_root_ = false;
+};
+
+/// Runs libfyaml over the whole text (checks 3 of the header); returns the document count and
+/// where the second document starts.
+YamlText scan(std::string_view text, const YamlOrigin& origin) {
+  const std::unique_ptr<fy_diag, DiagDeleter> diag = collectingDiag();
+  const std::unique_ptr<fy_parser, ParserDeleter> parser = parserOver(text, diag.get());
+  EventCounter counter(origin);
+  while (fy_event* raw = fy_parser_parse(parser.get())) {
+    const Event event{parser.get(), raw};
+    counter.onEvent(raw);
   }
   if (fy_parser_get_stream_error(parser.get())) failSyntax(text, diag.get(), origin);
-  return result;
+  return counter.take();
 }
 
 }  // namespace
