@@ -12,7 +12,7 @@
 namespace slungsim {
 
 /// Largest accepted latency_control_periods (4 s at the default 250 Hz control rate). The
-/// scenario schema (worlds/ScenarioKeys.cpp) takes its bound from here.
+/// scenario schema (worlds/ScenarioRunKeys.cpp) takes its bound from here.
 inline constexpr int kMaxLatencyControlPeriods = 1000;
 
 struct SensorParams {

@@ -51,4 +51,10 @@ if(SLUNGSIM_SYSTEM_PYTHON3)
            COMMAND ${SLUNGSIM_SYSTEM_PYTHON3} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_size_report.py)
   set_tests_properties(scripts.size_report PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+  # ... and the repository keeps the limits: a function over 60 logic lines or a file over 400
+  # lines fails here, named.
+  add_test(NAME scripts.size_limits
+           COMMAND ${SLUNGSIM_SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/size_report.py --check
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scripts.size_limits PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 endif()
