@@ -38,6 +38,16 @@ void RawBulletStep(benchmark::State& state) {
 }
 BENCHMARK(RawBulletStep)->MinTime(1.0);
 
+/// What one stored SimSample costs: the struct and the blocks it holds on the heap (one vehicle,
+/// one rod link).
+double bytesPerStoredSample() {
+  SimSample s;
+  return static_cast<double>(sizeof(SimSample) + s.vehicles.capacity() * sizeof(VehicleSample) +
+                             s.body.vehicles.capacity() * sizeof(VehicleKinematics) +
+                             s.body.links.capacity() * sizeof(LinkKinematics) +
+                             s.aero.vehicles.capacity() * sizeof(VehicleAero));
+}
+
 void FullLoop(benchmark::State& state) {
   // The abrupt-stop world (30 s, sliding-mode, 250 Hz control, 100 Hz telemetry), repeated.
   const Scenario sc = abruptStop();
@@ -49,7 +59,7 @@ void FullLoop(benchmark::State& state) {
   }
   state.counters["ticks_per_s"] =
       benchmark::Counter(static_cast<double>(ticks), benchmark::Counter::kIsRate);
-  state.counters["bytes_per_logged_sample"] = sizeof(SimSample);
+  state.counters["bytes_per_logged_sample"] = bytesPerStoredSample();
 }
 BENCHMARK(FullLoop)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
