@@ -61,22 +61,12 @@ std::optional<GustShape> gustShapeFromString(std::string_view text) {
 }
 
 std::string_view toString(ShearKind kind) {
-  switch (kind) {
-    case ShearKind::None:
-      return "none";
-    case ShearKind::PowerLaw:
-      return "power_law";
-    case ShearKind::Logarithmic:
-      return "logarithmic";
-  }
-  return "?";
+  const std::string_view name = nameOf(kShearKindNames, kind);
+  return name.empty() ? "?" : name;
 }
 
 std::optional<ShearKind> shearKindFromString(std::string_view text) {
-  if (text == "none") return ShearKind::None;
-  if (text == "power_law") return ShearKind::PowerLaw;
-  if (text == "logarithmic") return ShearKind::Logarithmic;
-  return std::nullopt;
+  return valueNamed(kShearKindNames, text);
 }
 
 double GustParams::resolvedDuration_s() const {

@@ -17,6 +17,8 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/EnumNames.hpp"
+
 namespace slungsim {
 
 /// Mean (steady) wind: either a full vector or a horizontal speed plus the direction it blows
@@ -74,6 +76,12 @@ enum class ShearKind {
   PowerLaw,     ///< "power_law": (z / z_ref)^exponent
   Logarithmic,  ///< "logarithmic": ln(z / z0) / ln(z_ref / z0)
 };
+/// The shear kinds' names (wind.shear.kind), one table for the loader, the writer and toString.
+inline constexpr EnumNames<ShearKind, 3> kShearKindNames = {{
+    {ShearKind::None, "none"},
+    {ShearKind::PowerLaw, "power_law"},
+    {ShearKind::Logarithmic, "logarithmic"},
+}};
 std::string_view toString(ShearKind kind);
 std::optional<ShearKind> shearKindFromString(std::string_view text);  ///< nullopt if unknown
 

@@ -9,6 +9,7 @@
 
 #include "controllers/ControllerRegistry.hpp"
 #include "engine/AeroParams.hpp"
+#include "engine/EnumNames.hpp"
 #include "engine/Simulation.hpp"
 
 namespace slungsim {
@@ -46,6 +47,12 @@ struct Scenario {
   ReferenceSpec reference;
 };
 
+/// The reference kinds' names (reference.kind), one table for the loader, the writer and toString.
+inline constexpr EnumNames<ReferenceSpec::Kind, 3> kReferenceKindNames = {{
+    {ReferenceSpec::Kind::Setpoint, "setpoint"},
+    {ReferenceSpec::Kind::ConstantVelocity, "constant-velocity"},
+    {ReferenceSpec::Kind::SawtoothVelocity, "sawtooth-velocity"},
+}};
 std::string_view toString(ReferenceSpec::Kind kind);
 std::shared_ptr<const ReferenceTrajectory> makeReference(const ReferenceSpec& spec);
 

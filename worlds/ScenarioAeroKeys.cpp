@@ -70,10 +70,8 @@ const KeyTable<DrydenParams>& turbulenceKeys() {
 const KeyTable<ShearParams>& shearKeys() {
   static const KeyTable<ShearParams> t{
       "wind.shear",
-      {enumKey<ShearParams, ShearKind>(
-           "kind", &ShearParams::kind, {"none", "power_law", "logarithmic"},
-           {ShearKind::None, ShearKind::PowerLaw, ShearKind::Logarithmic},
-           "height profile of the mean wind"),
+      {enumKey<ShearParams>("kind", &ShearParams::kind, kShearKindNames,
+                            "height profile of the mean wind"),
        {"exponent", &ShearParams::exponent, NumberRule::nonNegative(10), "power law"},
        {"reference_height_m", &ShearParams::reference_height_m, kPositive,
         "where the mean wind is as given"},

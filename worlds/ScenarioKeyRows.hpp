@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/EnumNames.hpp"
 #include "worlds/KeyTable.hpp"
 
 namespace slungsim {
@@ -45,6 +46,15 @@ Key<S> enumKey(const std::string& name, E S::*member, std::vector<std::string> n
     return std::nullopt;
   };
   return k;
+}
+
+/// The same from the enum's one name table (engine/EnumNames.hpp): names and values together.
+template <class S, class E, std::size_t N>
+Key<S> enumKey(const std::string& name, E S::*member, const EnumNames<E, N>& table,
+               const std::string& doc) {
+  std::vector<E> values;
+  for (const EnumName<E>& e : table) values.push_back(e.value);
+  return enumKey<S, E>(name, member, namesOf(table), values, doc);
 }
 
 /// A key whose default is not a value of S (it depends on the file).

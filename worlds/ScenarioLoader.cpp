@@ -175,15 +175,7 @@ std::string ScenarioLoader::resolve(const std::string& argument) {
 }
 
 std::string_view toString(ReferenceSpec::Kind kind) {
-  switch (kind) {
-    case ReferenceSpec::Kind::Setpoint:
-      return "setpoint";
-    case ReferenceSpec::Kind::ConstantVelocity:
-      return "constant-velocity";
-    case ReferenceSpec::Kind::SawtoothVelocity:
-      return "sawtooth-velocity";
-  }
-  return "?";
+  return nameOf(kReferenceKindNames, kind);
 }
 
 std::shared_ptr<const ReferenceTrajectory> makeReference(const ReferenceSpec& r) {

@@ -12,9 +12,8 @@ using namespace scenario_keys;  // the private helpers of Scenario*Keys.cpp
 const KeyTable<PayloadParams>& payloadKeys() {
   static const KeyTable<PayloadParams> t{
       "payload",
-      {enumKey<PayloadParams, PayloadKind>(
-           "kind", &PayloadParams::kind, {"rod", "chain", "cable"},
-           {PayloadKind::Rod, PayloadKind::Chain, PayloadKind::Cable},
+      {enumKey<PayloadParams>(
+           "kind", &PayloadParams::kind, kPayloadKindNames,
            "what hangs under the vehicle: the paper's rigid rod on a hinge, rigid links on ball "
            "joints, or a massless line that can go slack"),
        {"mass_kg", &PayloadParams::mass_kg, kPositive,

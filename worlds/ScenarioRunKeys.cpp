@@ -73,14 +73,12 @@ const KeyTable<RateParams>& rateKeys() {
 }
 
 const KeyTable<ReferenceSpec>& referenceKeys() {
-  using Kind = ReferenceSpec::Kind;
   const std::vector<std::string> moving = {"constant-velocity", "sawtooth-velocity"};
   static const KeyTable<ReferenceSpec> t = [&] {
     KeyTable<ReferenceSpec> r{
         "reference",
-        {enumKey<ReferenceSpec, Kind>(
-             "kind", &ReferenceSpec::kind, {"setpoint", "constant-velocity", "sawtooth-velocity"},
-             {Kind::Setpoint, Kind::ConstantVelocity, Kind::SawtoothVelocity},
+        {enumKey<ReferenceSpec>(
+             "kind", &ReferenceSpec::kind, kReferenceKindNames,
              "every kind's keys are read whatever the kind, so `--set reference.kind=...` can "
              "switch"),
          {"position_m", &ReferenceSpec::position_W_m, kAny,
