@@ -68,7 +68,11 @@ void VehicleModel::setState(const MultibodyState& s) {
 
 void VehicleModel::applyRotorForces(const RotorValues& f) {
   Bullet& b = *bullet_;
-  const Eigen::Matrix3d& R_WB = kinematics().vehicles.front().R_WB;
+  // The attitude alone (the same expression as the kinematics' R_WB, so the same bits): the
+  // whole kinematics are computed only for those who ask (controls, samples, fields, impacts).
+  const Eigen::Matrix3d R_WB = kinematics_valid_
+                                   ? kinematics_.vehicles.front().R_WB
+                                   : Eigen::Matrix3d(attitude_WB().toRotationMatrix());
   Eigen::Vector3d force_W = Eigen::Vector3d::Zero(), torque_W = Eigen::Vector3d::Zero();
   for (int i = 0; i < kRotorCount; ++i) {
     const RotorGeometry& r = rotors_[i];
@@ -230,6 +234,24 @@ bool VehicleModel::lineTaut() const {
 Eigen::Quaterniond VehicleModel::attitude_WB() const {
   const btQuaternion q_BW = bullet_->body->getWorldToBaseRot();
   return Eigen::Quaterniond(q_BW.w(), q_BW.x(), q_BW.y(), q_BW.z()).conjugate().normalized();
+}
+
+VehicleModel::BaseMotion VehicleModel::baseMotion() const {
+  const btMultiBody& body = *bullet_->body;
+  BaseMotion m;
+  m.p_W = toEigen(body.getBasePos());
+  m.v_W = toEigen(body.getBaseVel());
+  m.w_W = toEigen(body.getBaseOmega());
+  const btQuaternion& q = body.getWorldToBaseRot();
+  double sum = q.x() + q.y() + q.z() + q.w();  // any NaN or Inf makes the sum non-finite
+  const btScalar* rates = body.getVelocityVector();
+  for (int i = 0; i < 6 + body.getNumDofs(); ++i) sum += rates[i];
+  for (int link = 0; link < body.getNumLinks(); ++link) {
+    const btScalar* q_link = body.getJointPosMultiDof(link);
+    for (int j = 0; j < body.getLink(link).m_posVarCount; ++j) sum += q_link[j];
+  }
+  m.finite = std::isfinite(sum) && m.p_W.allFinite();
+  return m;
 }
 
 HingeState VehicleModel::hinges() const {

@@ -48,10 +48,23 @@ inline double payloadCollisionRadius_m(const PayloadParams& payload) {
   return payload.bob_radius_m > 0 ? payload.bob_radius_m : 0.01;
 }
 
+/// How the rod's hinge stop (PayloadParams::alpha_limit_*) is solved.
+enum class HingeStopModel {
+  /// Speculatively: each step ends at the stop at the latest and the next stops the relative
+  /// motion, a perfectly inelastic impact without overshoot (engine/VehicleModelStop.cpp).
+  /// Stepped directly without a ground, by the world's solver with one.
+  Speculative,
+  /// Bullet's own joint limit on the world path, the model before the speculative stop: a row
+  /// only once the stop is passed, the overshoot pushed back at 0.2 of it per step. Kept for the
+  /// comparison (tests/engine/HingeStopTest.cpp, bench/mujoco_peer_bench.cpp).
+  BulletJointLimit,
+};
+
 class VehicleModel {
  public:
   VehicleModel(const VehicleParams& vehicle, const PayloadParams& payload, double gravity_m_s2,
-               double dt_s, const GroundParams& ground = {});
+               double dt_s, const GroundParams& ground = {},
+               HingeStopModel stop_model = HingeStopModel::Speculative);
   ~VehicleModel();
   VehicleModel(const VehicleModel&) = delete;
   VehicleModel& operator=(const VehicleModel&) = delete;
@@ -87,6 +100,14 @@ class VehicleModel {
   /// (the loop, the force fields and the telemetry all ask for it every tick).
   const BodyKinematics& kinematics() const;
   HingeState hinges() const;
+  /// The vehicle's position, velocity and angular velocity (world frame) read straight from the
+  /// coordinates, and whether every coordinate and rate is finite: what the loop's divergence
+  /// check needs every tick, without computing the kinematics.
+  struct BaseMotion {
+    Eigen::Vector3d p_W, v_W, w_W;
+    bool finite = true;
+  };
+  BaseMotion baseMotion() const;
   /// Contact with the ground during the last step.
   GroundContact groundContact() const;
   /// The same into `contact`, reusing its storage (the loop asks every tick).
@@ -119,6 +140,7 @@ class VehicleModel {
   VehicleParams vehicle_;
   PayloadParams payload_;
   GroundParams ground_;
+  HingeStopModel stop_model_;
   double gravity_m_s2_;
   double dt_s_;
   std::array<RotorGeometry, kRotorCount> rotors_;

@@ -1,5 +1,5 @@
 // Builds VehicleModel's Bullet world from the parameters: the multibody by payload kind, its
-// colliders and the ground, the limits; and the direct step of a body without constraints.
+// colliders and the ground, the limits; and the direct step of a body without the world.
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -13,8 +13,8 @@ namespace slungsim {
 using namespace vehicle_bullet;  // the private helpers of VehicleModel*.cpp
 
 // What btMultiBodyDynamicsWorld::stepSimulation(dt, 0, dt) does to an awake multibody without
-// colliders and constraints, call for call, less the parts whose results nothing reads
-// (Bullet 3.24, btMultiBodyDynamicsWorld.cpp):
+// colliders and constraints (but the rod's stops), call for call, less the parts whose results
+// nothing reads (Bullet 3.24, btMultiBodyDynamicsWorld.cpp):
 //  - predictUnconstraintMotion: predictPositionsMultiDof fills the *_interpolate coordinates,
 //    read only by the colliders' interpolation transforms (for continuous collision);
 //  - collision detection and islands: no collision objects;
@@ -23,8 +23,9 @@ using namespace vehicle_bullet;  // the private helpers of VehicleModel*.cpp
 //    ours reads (kinematics() works from the coordinates); then, kept: the constraint forces
 //    cleared, gravity added to the accumulated forces (base, then each link, after ours),
 //    computeAccelerationsArticulatedBodyAlgorithmMultiDof (velocities), the forces cleared;
-//  - solveInternalConstraints: no constraint to solve; kept: processDeltaVeeMultiDof2 (the
-//    solver's accumulated delta-v, zero);
+//  - solveInternalConstraints: no constraint but the rod's stops, which solveStops solves (and
+//    leaves alone while the free motion stays within them); kept: processDeltaVeeMultiDof2 (the
+//    solver's accumulated delta-v: the stops' impulses, else zero);
 //  - integrateMultiBodyTransforms: kept: addSplitV, stepPositionsMultiDof, substractSplitV (split
 //    velocities, zero); the colliders' transforms: none.
 // The calls that only add zeros are kept, so that even the sign of a zero velocity is the world's.
@@ -40,6 +41,7 @@ void VehicleModel::Bullet::stepDirect(double dt) {
       dt, scratch_r, scratch_v, scratch_m, /*isConstraintPass=*/false,
       info.m_jointFeedbackInWorldSpace, info.m_jointFeedbackInJointFrame);
   bod.clearForcesAndTorques();
+  if (!stops.empty()) solveStops(dt);
   bod.processDeltaVeeMultiDof2();
   bod.addSplitV();
   bod.stepPositionsMultiDof(dt);
@@ -116,22 +118,34 @@ void VehicleModel::Bullet::addMultiBody(const VehicleParams& vehicle,
   body->setUseGyroTerm(true);
   body->setHasSelfCollision(false);  // the vehicle never collides with its own payload
   world->addMultiBody(body.get());
-  if (kind == PayloadKind::Rod && payload.alpha_limit_enabled) {
-    for (int i = 0; i < n_links; ++i) {
-      auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(
-          body.get(), i, -payload.alpha_limit_rad, payload.alpha_limit_rad);
-      world->addMultiBodyConstraint(limit.get());
-      limits.push_back(std::move(limit));
-    }
-  }
+  if (kind == PayloadKind::Rod && payload.alpha_limit_enabled) addRodStops(payload, n_links);
   if (kind == PayloadKind::Cable) {
     // The inextensible line: kCableMinDistance L <= distance <= L, both unilateral. The elastic
     // line keeps only the lower bound (its upper one is far beyond any stretch).
     const double L = payload.cable.length_m;
     const double upper = payload.cable.stiffness_EA_N > 0 ? 1e6 * L : L;
     auto limit =
-        std::make_unique<CableLimitConstraint>(body.get(), 1, kCableMinDistance * L, upper);
+        std::make_unique<SpeculativeJointLimit>(body.get(), 1, kCableMinDistance * L, upper);
     cable_limit = limit.get();
+    world->addMultiBodyConstraint(limit.get());
+    limits.push_back(std::move(limit));
+  }
+}
+
+// The stop on each hinge (alpha, and beta when enabled): solved by the direct step, or by the
+// world's solver as the same speculative rows when a ground needs the world (or as Bullet's
+// own joint limit, HingeStopModel::BulletJointLimit).
+void VehicleModel::Bullet::addRodStops(const PayloadParams& payload, int n_links) {
+  for (int i = 0; i < n_links; ++i) {
+    const double lower = -payload.alpha_limit_rad, upper = payload.alpha_limit_rad;
+    if (direct) {
+      stops.push_back({i, lower, upper});
+      continue;
+    }
+    std::unique_ptr<btMultiBodyJointLimitConstraint> limit =
+        bullet_stop_limit
+            ? std::make_unique<btMultiBodyJointLimitConstraint>(body.get(), i, lower, upper)
+            : std::make_unique<SpeculativeJointLimit>(body.get(), i, lower, upper);
     world->addMultiBodyConstraint(limit.get());
     limits.push_back(std::move(limit));
   }
@@ -232,17 +246,22 @@ std::unique_ptr<VehicleModel::Bullet> VehicleModel::buildBullet() const {
   b->world = std::make_unique<btMultiBodyDynamicsWorld>(&b->dispatcher, &b->broadphase, &b->solver,
                                                         &b->collision_config);
   b->world->setGravity(btVector3(0, 0, -gravity_m_s2_));
+  const bool bullet_limit = stop_model_ == HingeStopModel::BulletJointLimit &&
+                            payload_.kind == PayloadKind::Rod && payload_.alpha_limit_enabled;
+  b->direct = !ground_.enabled && payload_.kind != PayloadKind::Cable && !bullet_limit;
+  b->bullet_stop_limit = bullet_limit;
   b->addMultiBody(vehicle_, payload_);
-  b->direct = !ground_.enabled && b->limits.empty();
   if (!b->direct) b->addColliders(vehicle_, payload_, ground_);
   return b;
 }
 
 VehicleModel::VehicleModel(const VehicleParams& vehicle, const PayloadParams& payload,
-                           double gravity_m_s2, double dt_s, const GroundParams& ground)
+                           double gravity_m_s2, double dt_s, const GroundParams& ground,
+                           HingeStopModel stop_model)
     : vehicle_(vehicle),
       payload_(payload),
       ground_(ground),
+      stop_model_(stop_model),
       gravity_m_s2_(gravity_m_s2),
       dt_s_(dt_s),
       rotors_(rotorGeometry(vehicle.rotors)),

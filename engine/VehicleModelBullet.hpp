@@ -46,47 +46,29 @@ constexpr double kSpeculativeGap_m = 1e-4;   // contacts solved from this gap on
 constexpr double kAxialInertiaFloor = 1e-6;  // x m l^2, for links without an axial inertia
 constexpr double kCableMinDistance = SlungPayload::kCableMinDistanceFraction;  // x length
 
-/// The inextensible cable's limits, kCableMinDistance L <= distance <= L, solved speculatively.
+/// A joint's limits lower <= q <= upper, solved speculatively: the inextensible cable's
+/// (kCableMinDistance L <= distance <= L) and, on the world path, the rod's hinge stop.
 /// Bullet's joint limit adds a row only once the limit is passed and then pushes the overshoot
 /// (up to the approach speed times dt) back out with its error reduction (m_erp = 0.2): a line
 /// jerking taut stretched past its length and rebounded at 0.2 overshoot / dt, a restitution of 0
 /// to 0.2 depending on where in the step the line tightened (measured: a 1.5 m/s jerk came back
 /// at 0.1 m/s, 0.4 % of the collision's energy returned). Here each row is always present and
 /// asks that the step end no further than the limit: approach speed <= gap / dt (the impulse
-/// stays >= 0, so a slack line still does nothing). The step then ends exactly at the length
-/// and the next one stops the relative motion: a perfectly inelastic jerk, without stretch.
-class CableLimitConstraint final : public btMultiBodyJointLimitConstraint {
+/// stays >= 0, so a slack line or a free hinge still does nothing). The step then ends exactly at
+/// the limit and the next one stops the relative motion: a perfectly inelastic stop, without
+/// overshoot. The direct step solves the same rows itself (VehicleModel::Bullet::solveStops).
+class SpeculativeJointLimit final : public btMultiBodyJointLimitConstraint {
  public:
   using btMultiBodyJointLimitConstraint::btMultiBodyJointLimitConstraint;
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
-                            const btContactSolverInfo& info) override {
-    if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
-    const btScalar q = m_bodyA->getJointPos(m_linkA);
-    setPosition(0, q - m_lowerBound);
-    setPosition(1, m_upperBound - q);
-    const btMultibodyLink& link = m_bodyA->getLink(m_linkA);
-    const btVector3 zero(0, 0, 0);
-    for (int row = 0; row < getNumRows(); ++row) {
-      btMultiBodySolverConstraint& c = rows.expandNonInitializing();
-      c.m_orgConstraint = this;
-      c.m_orgDofIndex = row;
-      c.m_multiBodyA = m_bodyA;
-      c.m_multiBodyB = m_bodyB;
-      const btScalar rel_vel =
-          fillMultiBodyConstraint(c, data, jacobianA(row), jacobianB(row), zero, zero, zero, zero,
-                                  0, info, 0, m_maxAppliedImpulse);
-      const btVector3 axis =
-          (row ? -1.0 : 1.0) *
-          quatRotate(link.m_cachedWorldTransform.getRotation(), link.m_axes[0].m_bottomVec);
-      c.m_contactNormal1 = axis;
-      c.m_contactNormal2 = -axis;
-      c.m_relpos1CrossNormal.setZero();
-      c.m_relpos2CrossNormal.setZero();
-      // rel_vel is the rate toward the free side; end the step at the limit at the latest.
-      c.m_rhs = (-getPosition(row) / info.m_timeStep - rel_vel) * c.m_jacDiagABInv;
-      c.m_rhsPenetration = 0;
-    }
-  }
+                            const btContactSolverInfo& info) override;
+};
+
+/// One revolute joint's stop on the direct path: lower_rad <= q <= upper_rad, the rows of
+/// SpeculativeJointLimit solved without the world (VehicleModel::Bullet::solveStops).
+struct JointStop {
+  int link = 0;
+  double lower_rad = 0.0, upper_rad = 0.0;
 };
 
 }  // namespace vehicle_bullet
@@ -112,15 +94,20 @@ struct VehicleModel::Bullet {
   PayloadMassProperties mass_props;
   std::vector<PayloadMassProperties> link_props;
   btMultiBodyJointLimitConstraint* cable_limit = nullptr;  ///< inextensible cable (in limits)
-  double line_tension_N = 0.0;                             ///< cable, over the last step
-  /// No ground and no constraint (a chain, a rod without its stop): the world's collision
-  /// detection, islands and solver would have nothing to do, so step() steps the multibody
-  /// itself (stepDirect) and the body gets no colliders (they existed only to form the island of
-  /// the joint limits and to touch the ground).
+  std::vector<vehicle_bullet::JointStop>
+      stops;                    ///< the rod's hinge stops on the direct path (else in limits)
+  double line_tension_N = 0.0;  ///< cable, over the last step
+  /// No ground and no cable (a chain, a rod with or without its stop): the world's collision
+  /// detection and islands would have nothing to do and its solver at most the rod's stops, so
+  /// step() steps the multibody itself (stepDirect, solving the stops in solveStops) and the
+  /// body gets no colliders (they existed only to form the island of the joint limits and to
+  /// touch the ground).
   bool direct = false;
+  bool bullet_stop_limit = false;            ///< HingeStopModel::BulletJointLimit (world path)
   btAlignedObjectArray<btScalar> scratch_r;  ///< stepDirect's articulated-body scratch
   btAlignedObjectArray<btVector3> scratch_v;
   btAlignedObjectArray<btMatrix3x3> scratch_m;
+  std::vector<btScalar> stop_unit, stop_response;  ///< solveStops: per stop, 6 + dofs each
 
   ~Bullet() {
     for (auto& limit : limits) world->removeMultiBodyConstraint(limit.get());
@@ -131,6 +118,7 @@ struct VehicleModel::Bullet {
   void addMultiBody(const VehicleParams& vehicle, const PayloadParams& payload);
   void setupChain(const btVector3& hinge_from_com_B);
   void setupCable(const btVector3& hinge_from_com_B);
+  void addRodStops(const PayloadParams& payload, int n_links);
   /// Frees every contact manifold (and its collision algorithm) of the ground's pairs.
   void clearContacts() {
     btOverlappingPairCache* pairs = world->getBroadphase()->getOverlappingPairCache();
@@ -151,6 +139,9 @@ struct VehicleModel::Bullet {
   void addColliders(const VehicleParams& vehicle, const PayloadParams& payload,
                     const GroundParams& ground);
   void stepDirect(double dt);
+  /// The speculative stop rows of every JointStop on the velocities after the forces: each
+  /// step ends within its limits, a stop that is not reached costs nothing and changes nothing.
+  void solveStops(double dt);
 };
 
 }  // namespace slungsim

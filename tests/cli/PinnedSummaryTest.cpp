@@ -16,6 +16,15 @@
 // hover-paper-literal: alpha_, beta_, swing_1s_after_peak_rad) by 0.0 gives back the 2daaa67
 // hashes 4540fd08... and 813f9df6... (checked with Python's json.dumps(sort_keys=True,
 // separators=(',', ':')), which reproduces every other pin): nothing else changed.
+// The speculative hinge stop (engine/VehicleModelStop.cpp, issue "speed where users wait")
+// changed the worlds whose rod reaches its stop, and only those: abrupt-stop (and its noisy
+// variant), abrupt-stop-no-feedback, drag-study (and its 3-D variant), outdoor-sawtooth and
+// outdoor-sawtooth-no-feedback. Bullet's joint limit let the rod pass pi/4 (by up to 0.0095 rad
+// in outdoor-sawtooth) and rebound with a restitution of up to 0.2; the stop now ends the step
+// on pi/4 and locks inelastically (tests/engine/HingeStopTest.cpp). Each file's first changed
+// row is the log row of the first tick the old model passed pi/4; every world whose rod never
+// reaches the stop (hover, hover-paper-literal, forward, free-swing, crosswind-hover,
+// x-frame-hover) kept its bytes.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -33,11 +42,11 @@ namespace {
 /// World name -> SHA-256 of its summary's metrics block (see the file comment).
 const std::map<std::string, std::string>& pinnedMetrics() {
   static const std::map<std::string, std::string> pins = {
-      {"abrupt-stop", "f18e88e31dd12e689cde9d65b8c6d1f0255b45c74e7457fa38fbe7b3799f9cd8"},
+      {"abrupt-stop", "31a78d12fb0d598fa5514767310fce604418678511502690dc9afe41d6246b3b"},
       {"abrupt-stop-no-feedback",
-       "36c3c17080576c0766c06415dd9560fe0cb7fd5b9b5aa4b2093b61d7e1f2d227"},
+       "be99819d449a231dec82d758630681579edf266a19af2836c9919521fbf73690"},
       {"crosswind-hover", "fbdb98fdc7cd467c8f432669fa156828be36fa5c42767e0668f1c65a5ff9f126"},
-      {"drag-study", "14df25c1dc5a4f2f6bb34c63ad2514c13ac4e531ce419c39767a92c140575ca9"},
+      {"drag-study", "cdbc3e8dcc09f03ec44d86e3ce2ff77318fd1a9cf2407dfc4e9897b1d37e6fc7"},
       {"forward", "3bf64cdc160179ba96c7489a30f25219d30c6cab48080971ffe764043f6c9a23"},
       {"free-swing", "8a260e60763cadf8c5d6348324827379b60cd008bc657cd28cd90f1dd4f88ef3"},
       {"hover", "dab0d2a46e29a2e324d14cd0b96b20c00e32af2669174669d698f13c37d85dae"},
@@ -46,9 +55,9 @@ const std::map<std::string, std::string>& pinnedMetrics() {
        "b4cd845f7ec6f3d4e737cb6f8f35dacbe40e83591846875498cb5a553a6a5f6d"},
       {"long-cable-abrupt-stop-no-feedback",
        "34faed38338c92bf35ff4f40aab617058f99c703b28ae5939d6ab760c061e022"},
-      {"outdoor-sawtooth", "93ed2d0f475b8ff55ccff791c32e754801725efbaf0afd0ac882c5c326d1373c"},
+      {"outdoor-sawtooth", "8d0632e574f3854bf9aa8090a9aaa2fe56f7e6d89e52173af1b85f62756f617b"},
       {"outdoor-sawtooth-no-feedback",
-       "f9788d5832d77dd6ba4f987b683327e81937e541dd0d0c09ff1ec5d6c0f54014"},
+       "a0d57ed8ea5dcc5a4e3813d0a555dc2a38b05170fe8107174aa0a425e9003250"},
       {"slack-cable-liftoff", "75ccee44cbcf7be77a1722e38626d27272f588a66dde8e4931f8e06101a993d8"},
       {"x-frame-hover", "f2d4b69b96c2598edd27166a7f00d71f9ad10f1d399aff9ff9b55241488b7f9e"},
   };

@@ -5,6 +5,15 @@
 // to change the paper's physics: a deliberate change updates the pin and says why in its commit.
 // The hashes are of the Release (GCC) build on the project's machine; a sanitizer build (clang)
 // may round differently, so it skips (its physics is checked by every other test).
+// The speculative hinge stop (engine/VehicleModelStop.cpp, issue "speed where users wait")
+// changed the worlds whose rod reaches its stop, and only those: abrupt-stop (and its noisy
+// variant), abrupt-stop-no-feedback, drag-study (and its 3-D variant), outdoor-sawtooth and
+// outdoor-sawtooth-no-feedback. Bullet's joint limit let the rod pass pi/4 (by up to 0.0095 rad
+// in outdoor-sawtooth) and rebound with a restitution of up to 0.2; the stop now ends the step
+// on pi/4 and locks inelastically (tests/engine/HingeStopTest.cpp). Each file's first changed
+// row is the log row of the first tick the old model passed pi/4; every world whose rod never
+// reaches the stop (hover, hover-paper-literal, forward, free-swing, crosswind-hover,
+// x-frame-hover) kept its bytes.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -30,9 +39,9 @@ std::vector<PinnedRun> pinnedRuns() {
       " --set 'wind.mean.velocity_m_s=[2,1,0]'";
   return {
       {"abrupt-stop", world("abrupt-stop"),
-       "79de407394cee94f38c4a0d502331db1085f48d99bc0ff89bbbdbfdc7c1c8649"},
+       "5bc66bef2bbc886a5adb998837330841e3da60618b6400a5367da0c502c1a944"},
       {"abrupt-stop-no-feedback", world("abrupt-stop-no-feedback"),
-       "279d898265012640ff2543de264755353bb2e377473b93f3ae7a476ccf346180"},
+       "3789116322f1d62aaa46c6fd3f4113c1c9d463a5858b8236454b2a3385bd51dd"},
       {"hover", world("hover"), "8a1538039615d43f25fac70a2edc60ee7d1330e8626cb90f619835045a70a7fe"},
       {"hover-paper-literal", world("hover-paper-literal"),
        "3ef9954ae7fd3f8bc87abf3c1bf77de42a4dedf35efd52b11b6f532a48e4db81"},
@@ -43,18 +52,18 @@ std::vector<PinnedRun> pinnedRuns() {
       {"crosswind-hover", world("crosswind-hover"),
        "937c4735b2829812b906ff39ed0b62f4a23f4015561efa88e0b59c54a11796cb"},
       {"drag-study", world("drag-study"),
-       "ab58c0813ed640a3fb0fbfd151bb84241e1fa259e1a8707476c8c201476d3b03"},
+       "b9c9f18259820bbab0f44c0d0a3c7f5efeaf51cbcd8ef99aa4df978be5065e31"},
       {"outdoor-sawtooth", world("outdoor-sawtooth"),
-       "fec4c1c78cf0d98ddc88dc0800e750697ba7a06eacc5c6ac6c93510527c071a7"},
+       "6004f2dde6e4cde81946c34c065006d0700a98b6f7aa3aff188d74c1235f9734"},
       {"outdoor-sawtooth-no-feedback", world("outdoor-sawtooth-no-feedback"),
-       "8a23de1909675399d1098d10181f85ee483e9343b3530f69ee5e51b0c52ad977"},
+       "8a75a344e505d8ed10d7bccd64862b72e262baf334538c211ff452446dbe894d"},
       {"x-frame-hover", world("x-frame-hover"),
        "8ea82d49e8d88ec3964f01ffed7e1af62dace39a1765fa39946be6b9191abaf4"},
       {"abrupt-stop-noisy", world("abrupt-stop") + noisy,
-       "2a46ed68e18e0172fdbbe0f5581493268f4a61cdb89ad120edf1b55007b0f8f2"},
+       "9851630855d4edbccd5fb40f3b82fc38f75c486c69e38e94689d96be06dc18f7"},
       {"drag-study-3d",
        world("drag-study") + " --set payload.beta_enabled=true --set initial.beta_rad=0.05",
-       "fcabdd89dcbc5021720ca753d3eae8de1afeca1b38b8cd950b8b89db35e9a3c6"},
+       "e6f6726d96f322522d36343b7a20559dee8661c609364ea480a0dddf3ce40e46"},
   };
 }
 

@@ -77,12 +77,16 @@ TEST(RunReport, A3DRunShowsTheLateralSwing) {
 }
 
 TEST(RunReport, ADragLimitCycleWarnsOfSaturationAndChatter) {
-  // GIVEN the case: strong vehicle and rotor drag drive the sliding-mode law into a
-  // limit cycle where two rotors bang between 0 and f_max
+  // GIVEN strong vehicle and rotor drag and twice the paper's swing gain, which drive the
+  // sliding-mode law into a limit cycle where two rotors bang between 0 and f_max. (Drag alone
+  // did so while the rod's stop rebounded, Bullet's joint limit returning up to 0.2 of each
+  // impact; with the inelastic stop it saturates 2 % of the time and does not chatter.)
   Scenario sc;
-  const RunOutput out = runWorld(
-      "abrupt-stop",
-      {"drag.vehicle_cd_area_m2=[0.015,0.015,0.04]", "drag.rotor_drag_N_s_m=[0.25,0.25,0]"}, &sc);
+  const RunOutput out =
+      runWorld("abrupt-stop",
+               {"drag.vehicle_cd_area_m2=[0.015,0.015,0.04]", "drag.rotor_drag_N_s_m=[0.25,0.25,0]",
+                "controller.gains.k_alpha_m_s_rad=2"},
+               &sc);
   ASSERT_EQ(out.result.status, RunStatus::Completed);
   // THEN the saturated time, counted here from the logged rotor forces, is what is warned about
   const auto& samples = out.telemetry.samples();

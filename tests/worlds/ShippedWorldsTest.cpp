@@ -22,12 +22,10 @@ TEST_P(ShippedWorld, LoadsAndRunsToCompletion) {
   EXPECT_EQ(out.result.status, RunStatus::Completed) << out.result.message;
   EXPECT_NEAR(out.result.t_end_s, sc.setup.sim.duration_s, 1e-9);
   EXPECT_FALSE(out.telemetry.samples().empty());
-  // No shipped world is an actuator limit cycle (RunReportTest shows the warning firing), but
-  // the published law in the outdoor sawtooth: without integral action it loses the position
-  // into the headwind (the reproduction's Table 2 claim) and from 35 s rotors 3 and 4 hit zero
-  // thrust at every swing.
-  const bool outdoor = sc.name == "outdoor-sawtooth";
-  EXPECT_EQ(out.metrics.chattering_rotors.empty(), !outdoor)
+  // No shipped world is an actuator limit cycle (RunReportTest shows the warning firing). The
+  // outdoor sawtooth was one while the rod's stop rebounded (Bullet's joint limit: rotors 3 and 4
+  // at zero thrust at every swing from 35 s); with the inelastic stop it is not.
+  EXPECT_TRUE(out.metrics.chattering_rotors.empty())
       << "rehits in a row: " << out.metrics.rotor_longest_rehit_run[2] << ", "
       << out.metrics.rotor_longest_rehit_run[3];
 }
