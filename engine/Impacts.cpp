@@ -42,10 +42,16 @@ ImpactCheck::ImpactCheck(const DivergenceLimits& limits, const VehicleParams& ve
                          const PayloadParams& payload, bool ground_enabled)
     : limits_(limits),
       contact_distance_m_(vehicle.collision_radius_m + payloadCollisionRadius_m(payload)),
-      ground_(ground_enabled) {}
+      ground_(ground_enabled),
+      // A rigid rod keeps its mass at least |l - h| from the vehicle's centre (the hinge h below
+      // it, the mass l beyond the hinge): farther than contact, the two can never touch.
+      vehicle_load_possible_(payload.kind != PayloadKind::Rod ||
+                             std::abs(payload.rod_length_m - payload.hinge_offset_m) <=
+                                 contact_distance_m_) {}
 
 bool ImpactCheck::vehicleLoadTouching(const BodyKinematics& k) const {
-  return (k.p_mass_W - k.vehicles.front().p_W).norm() <= contact_distance_m_;
+  return vehicle_load_possible_ &&
+         (k.p_mass_W - k.vehicles.front().p_W).norm() <= contact_distance_m_;
 }
 
 ContactFlags ImpactCheck::initialContacts(const BodyKinematics& k) const {

@@ -69,6 +69,9 @@ class ImpactCheck {
   /// (touchdowns, the fastest); `flags` becomes these contacts. True, with `impact` filled, when
   /// an onset was faster than its limit (the first one in the order vehicle-ground, links top to
   /// bottom, vehicle-load).
+  /// Whether any impact can happen at all (a ground, or a load that can reach the vehicle);
+  /// when not, the loop skips beforeStep and afterStep (nothing to judge).
+  bool active() const { return ground_ || vehicle_load_possible_; }
   bool afterStep(const GroundContact& ground, double t_s, ContactFlags& flags, RunResult& result,
                  Impact& impact) const;
 
@@ -77,7 +80,8 @@ class ImpactCheck {
   DivergenceLimits limits_;
   double contact_distance_m_;  ///< vehicle sphere + load sphere
   bool ground_;
-  double vehicle_ground_m_s_ = 0.0;      ///< closing speeds before the step
+  bool vehicle_load_possible_;       ///< false: a rod too long for its mass to reach the vehicle
+  double vehicle_ground_m_s_ = 0.0;  ///< closing speeds before the step
   std::vector<double> link_ground_m_s_;  ///< per link
   double vehicle_load_m_s_ = 0.0;
   bool vehicle_load_touching_ = false;  ///< in the state before the step

@@ -71,9 +71,10 @@ Simulation::VehicleRuntime::VehicleRuntime(const VehicleSetup& setup, const Simu
       input_noise_rng(vehicleStream(run, index, "input_noise")),
       jitter_rng(vehicleStream(run, index, "timing_jitter")) {
   if (!controller) throw std::invalid_argument("a controller is required");
-  if (setup.params.rotors.motor_time_constant_s < 0) {
-    throw std::invalid_argument("RotorParams::motor_time_constant_s must be >= 0");
-  }
+  const double tau = setup.params.rotors.motor_time_constant_s;
+  if (tau < 0) throw std::invalid_argument("RotorParams::motor_time_constant_s must be >= 0");
+  const double dt_s = 1.0 / run.sim.rates.physics_rate_hz;
+  motor_blend = tau > 0 ? 1.0 - std::exp(-dt_s / tau) : 1.0;
 }
 
 namespace {
@@ -263,9 +264,8 @@ void Simulation::accumulateFields(double t) {
 
 void Simulation::advanceBodies() {
   for (std::size_t i = 0; i < vehicles_.size(); ++i) {
-    // Motor lag: exact discretisation of tau f' = f_cmd - f over one tick.
-    const double tau = setup_.vehicles[i].params.rotors.motor_time_constant_s;
-    const double blend = tau > 0 ? 1.0 - std::exp(-dt_s_ / tau) : 1.0;
+    // Motor lag: exact discretisation of tau f' = f_cmd - f over one tick (motor_blend).
+    const double blend = vehicles_[i].motor_blend;
     ActuatorState& act = vehicles_[i].actuators;
     for (int r = 0; r < kRotorCount; ++r) {
       act.rotor_force_N[r] += blend * (act.rotor_command_N[r] - act.rotor_force_N[r]);
@@ -273,7 +273,9 @@ void Simulation::advanceBodies() {
     model_->applyRotorForces(act.rotor_force_N);
   }
   model_->applyPointForces(accumulator_.forces);
-  impacts_.beforeStep(model_->kinematics());  // the closing speeds, before any solver acts
+  // The closing speeds, before any solver acts (only where an impact can happen: the kinematics
+  // are then computed before the step as well as after it).
+  if (impacts_.active()) impacts_.beforeStep(model_->kinematics());
   model_->step();
   ++tick_;
 }

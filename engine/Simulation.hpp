@@ -118,7 +118,8 @@ class Simulation {
     std::mt19937_64 input_noise_rng;
     std::mt19937_64 jitter_rng;
     ActuatorState actuators;
-    Observation truth;  ///< controlUpdate's true observation, refilled (not state: scratch)
+    Observation truth;         ///< controlUpdate's true observation, refilled (not state: scratch)
+    double motor_blend = 1.0;  ///< 1 - exp(-dt / tau): the motor lag's step (a parameter)
   };
   void validateSetup() const;
   // The steps of one tick, in order (step()).

@@ -22,22 +22,19 @@ double fastestLink_rad_s(const BodyKinematics& k) {
 }  // namespace
 
 bool Simulation::checkDivergence(std::string& why) const {
-  const BodyKinematics& k = model_->kinematics();
-  const VehicleKinematics& vehicle = k.vehicles.front();
-  const HingeState h = model_->hinges();
+  // From the coordinates (every tick): the kinematics only for the link rates of a chain or
+  // cable, and for the message.
+  const VehicleModel::BaseMotion vehicle = model_->baseMotion();
   const DivergenceLimits& limits = setup_.sim.limits;
-  const bool not_finite = !vehicle.p_W.allFinite() || !vehicle.v_W.allFinite() ||
-                          !vehicle.w_B.allFinite() || !vehicle.R_WB.allFinite() ||
-                          !std::isfinite(h.alpha_q_rad) || !std::isfinite(h.alpha_qd_rad_s) ||
-                          !std::isfinite(h.beta_q_rad) || !std::isfinite(h.beta_qd_rad_s) ||
-                          !std::isfinite(k.p_mass_W.squaredNorm() + k.v_mass_W.squaredNorm());
+  const bool not_finite = !vehicle.finite;
   const bool too_far = !not_finite && vehicle.p_W.norm() > limits.max_distance_m;
   const bool too_fast = !not_finite && !too_far && vehicle.v_W.norm() > limits.max_speed_m_s;
-  const bool turning_too_fast = !not_finite && !too_far && !too_fast &&
-                                (vehicle.w_B.norm() > limits.max_body_rate_rad_s ||
-                                 std::abs(h.alpha_qd_rad_s) > limits.max_body_rate_rad_s ||
-                                 (setup_.payload.kind != PayloadKind::Rod &&
-                                  fastestLink_rad_s(k) > limits.max_body_rate_rad_s));
+  const bool turning_too_fast =
+      !not_finite && !too_far && !too_fast &&
+      (vehicle.w_W.norm() > limits.max_body_rate_rad_s ||
+       (setup_.payload.kind == PayloadKind::Rod
+            ? std::abs(model_->hinges().alpha_qd_rad_s) > limits.max_body_rate_rad_s
+            : fastestLink_rad_s(model_->kinematics()) > limits.max_body_rate_rad_s));
   if (!not_finite && !too_far && !too_fast && !turning_too_fast) return false;
   // The message stream only on the way out: constructing one every tick (its locale) cost 2 % of
   // a 10-link chain's whole loop.
@@ -85,6 +82,7 @@ void Simulation::trackLine() {
 }
 
 bool Simulation::checkImpacts() {
+  if (!impacts_.active()) return false;
   model_->groundContact(ground_seen_);
   Impact impact;
   if (!impacts_.afterStep(ground_seen_, time_s(), contacts_, result_, impact)) {

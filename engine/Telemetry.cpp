@@ -182,13 +182,24 @@ const std::vector<std::string>& Telemetry::columns() {
   return names;
 }
 
+void appendNumber(std::string& out, double value) {
+  if (std::isnan(value)) {
+    out += "nan";
+  } else if (std::isinf(value)) {
+    out += value > 0 ? "inf" : "-inf";
+  } else if (value == 0.0) {
+    out += '0';  // also folds -0 so files do not differ by a sign of zero
+  } else {
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+    out.append(buffer, result.ptr);
+  }
+}
+
 std::string formatNumber(double value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  if (value == 0.0) return "0";  // also folds -0 so files do not differ by a sign of zero
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
+  std::string text;
+  appendNumber(text, value);
+  return text;
 }
 
 void appendCsvHeader(std::string& out, const std::vector<TelemetryColumn>& columns) {
@@ -201,7 +212,7 @@ void appendCsvHeader(std::string& out, const std::vector<TelemetryColumn>& colum
 void appendCsvRow(std::string& out, const SimSample& s,
                   const std::vector<TelemetryColumn>& columns) {
   for (std::size_t i = 0; i < columns.size(); ++i) {
-    out += formatNumber(columns[i].value(s));
+    appendNumber(out, columns[i].value(s));  // straight into the row: no string per number
     out += i + 1 < columns.size() ? ',' : '\n';
   }
 }

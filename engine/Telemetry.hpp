@@ -67,5 +67,7 @@ void appendCsvRow(std::string& out, const SimSample& sample,
                   const std::vector<TelemetryColumn>& columns = telemetryColumns());
 /// Shortest round-trip decimal text of a double ("nan"/"inf" for non-finite values).
 std::string formatNumber(double value);
+/// The same text appended to `out` (no string of its own: the CSV rows are built this way).
+void appendNumber(std::string& out, double value);
 
 }  // namespace slungsim

@@ -6,7 +6,8 @@
 #     (default)     build the CLI, build/slungsim (what `slungsim run` needs), and the Python module,
 #                   build/python/slungsim (PYTHONPATH=build/python python3 -c "import slungsim")
 #     --all         build every target (tests and benchmarks too), as scripts/test.sh does, and
-#                   install pandas and matplotlib (the Python tests and examples use them)
+#                   install pandas and matplotlib (the Python tests and examples use them) and
+#                   MuJoCo (bench/mujoco_peer_bench)
 #     --with-clang  also install clang 14, its sanitizer/fuzzer runtimes and llvm-symbolizer
 #                   (scripts/sanitize.sh, scripts/fuzz.sh)
 #     --no-build    install packages only
@@ -29,6 +30,8 @@ PACKAGES=(
 )
 # What the Python tests and examples use when present (telemetry_frame, the plot example).
 PYTHON_EXTRAS=(python3-pandas python3-matplotlib)
+# MuJoCo 2.2.2, the benchmark-only peer of bench/mujoco_peer_bench (nothing else links it).
+BENCH_PACKAGES=(libmujoco-dev)
 # clang++-14, the ASan/UBSan/libFuzzer runtimes, llvm-symbolizer-14 (readable sanitizer stacks).
 CLANG_PACKAGES=(clang-14 libclang-rt-14-dev llvm-14)
 
@@ -36,7 +39,7 @@ TARGETS=(--target slungsim slungsim-python)
 BUILD=1
 for arg in "$@"; do
   case "$arg" in
-    --all) TARGETS=(); PACKAGES+=("${PYTHON_EXTRAS[@]}") ;;
+    --all) TARGETS=(); PACKAGES+=("${PYTHON_EXTRAS[@]}" "${BENCH_PACKAGES[@]}") ;;
     --with-clang) PACKAGES+=("${CLANG_PACKAGES[@]}") ;;
     --no-build) BUILD=0 ;;
     *) echo "setup: unknown option '$arg' (see the usage at the top of $0)" >&2; exit 2 ;;
