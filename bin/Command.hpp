@@ -28,4 +28,7 @@ void addRenderCommand(CLI::App& app, CommandList& commands);
 void addSweepCommand(CLI::App& app, CommandList& commands);   ///< sweep, sweep merge, sweep slurm
 void addSchemaCommand(CLI::App& app, CommandList& commands);  ///< schema
 
+/// compare: finished runs side by side (bin/CompareCommand.cpp)
+void addCompareCommand(CLI::App& app, CommandList& commands);
+
 }  // namespace slungsim::cli

@@ -293,4 +293,23 @@ std::string resultsCsv(const SweepManifest& m, const std::vector<RunSummary>& su
   return out;
 }
 
+std::vector<SummaryNumber> summaryNumbers(const std::string& text, const std::string& file) {
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const Json::exception& e) {
+    throw ScenarioError(file, "", std::string("not valid JSON (") + e.what() + ")");
+  }
+  if (!j.is_object()) throw ScenarioError(file, "", "expected a JSON object, got " + j.dump());
+  std::vector<SummaryNumber> out;
+  for (const Field& f : summaryFields(j, file)) {
+    const std::string cell = numberCell(f.value, file, f.key);  // checks it, as the table does
+    std::optional<double> value;
+    if (!cell.empty())
+      value = f.value.is_boolean() ? (f.value.get<bool>() ? 1.0 : 0.0) : f.value.get<double>();
+    out.push_back({f.column, f.key, value});
+  }
+  return out;
+}
+
 }  // namespace slungsim

@@ -5,6 +5,7 @@
 // form that reads back to the same double, so the table is byte-identical however the runs were
 // scheduled (jobs, shards, resumes).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,19 @@ void checkSummaryValues(const RunSummary& complete_summary);
 /// results.csv text from the runs' complete summaries (same order as manifest.runs); a null
 /// metric is an empty cell. Throws as checkSummaryValues does.
 std::string resultsCsv(const SweepManifest& manifest, const std::vector<RunSummary>& summaries);
+
+/// One number of a summary as results.csv tabulates it: its column (alpha_peak_rad,
+/// final_position_m_x, warnings_..., stop1_peak_alpha_rad, ...), its key in the file, its value
+/// (nothing for null; a warning's flag is 1 or 0).
+struct SummaryNumber {
+  std::string column, key;
+  std::optional<double> value;
+};
+
+/// The numbers of one summary.json's text that its results.csv row holds, in the table's order
+/// (metrics, warnings, then each abrupt stop's); `file` names it in errors. Throws ScenarioError
+/// as checkSummaryValues does, or for text that is not JSON.
+std::vector<SummaryNumber> summaryNumbers(const std::string& summary_text, const std::string& file);
 
 struct MergeReport {
   std::vector<std::string> missing;     ///< run ids with no summary in any folder
