@@ -5,6 +5,7 @@ set(SLUNGSIM_CLI_VARIANT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/slungsim.cpp
                                  ${CMAKE_CURRENT_SOURCE_DIR}/RunCommands.cpp)
 set(SLUNGSIM_CLI_RENDER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/RenderCommand.cpp
                                 ${CMAKE_CURRENT_SOURCE_DIR}/ReplayCommand.cpp
+                                ${CMAKE_CURRENT_SOURCE_DIR}/RenderCompare.cpp
                                 ${CMAKE_CURRENT_SOURCE_DIR}/VideoOptions.cpp)
 file(GLOB SLUNGSIM_CLI_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM SLUNGSIM_CLI_COMMON_SOURCES ${SLUNGSIM_CLI_VARIANT_SOURCES}

@@ -9,6 +9,7 @@
 
 #include "Command.hpp"
 #include "ExitCodes.hpp"
+#include "RenderCompare.hpp"
 #include "ReplayCommand.hpp"
 #include "VideoOptions.hpp"
 #include "worlds/ScenarioLoader.hpp"
@@ -20,6 +21,7 @@ namespace {
 struct RenderArgs {
   std::string scenario, out_dir, from;
   std::vector<std::string> sets;
+  std::vector<std::string> compare;  ///< --compare RUN_DIR...
   VideoOptions video;
   bool frames = false;
   bool no_video = false;
@@ -35,7 +37,16 @@ int replay(const RenderArgs& a) {
   return commandReplay({a.from, a.out_dir, a.video, a.frames, a.no_video});
 }
 
+int compare(const RenderArgs& a) {
+  if (!a.scenario.empty() || !a.from.empty() || !a.sets.empty()) {
+    throw std::invalid_argument(
+        "render --compare: runs are drawn as logged (no SCENARIO, --from, --set)");
+  }
+  return commandRenderCompare({a.compare, a.out_dir, a.video, a.frames, a.no_video});
+}
+
 int commandRender(const RenderArgs& args) {
+  if (!args.compare.empty()) return compare(args);
   if (!args.from.empty()) return replay(args);
   if (args.scenario.empty()) {
     throw std::invalid_argument("render: give a SCENARIO to simulate, or --from RUN_DIR");
@@ -88,6 +99,9 @@ void addRenderCommand(CLI::App& app, CommandList& commands) {
   render->add_option("scenario", args->scenario, "scenario file, or the name of a shipped world");
   render->add_option("--from", args->from,
                      "render this run folder (telemetry.csv + summary.json) instead of simulating");
+  render->add_option(
+      "--compare", args->compare,
+      "render 2-4 run folders side by side in one video, OUT/compare.mp4 (needs --out)");
   render->add_option("--set", args->sets, "override a scenario key: key.path=value (repeatable)");
   render->add_option("--out", args->out_dir, "output folder (default: out; with --from: RUN_DIR)");
   render->add_option("--video", args->video.video_path,

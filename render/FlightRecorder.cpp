@@ -72,7 +72,7 @@ struct FlightRecorder::Impl {
   bool finished = false;
   std::unique_ptr<FrameWorker> worker;  // last: destroyed first (it uses encoder and writer)
 
-  Impl(const RenderConfig& c, const SceneInfo& s)
+  Impl(const RenderConfig& c, const SceneInfo& s, FrameSink sink)
       : config(c),
         scene(s),
         context(makeContext(c, fallback_reason)),
@@ -87,9 +87,10 @@ struct FlightRecorder::Impl {
       vo.threads = c.video_threads;
       encoder = std::make_unique<VideoEncoder>(c.video_path, c.width_px, c.height_px, c.fps, vo);
     }
-    worker = std::make_unique<FrameWorker>([this](const Image& img, int index) {
+    worker = std::make_unique<FrameWorker>([this, sink](const Image& img, int index) {
       if (writer) writer->write(img, index);
       if (encoder) encoder->encode(img.rgba.data());
+      if (sink) sink(img, index);
     });
   }
   // The GL objects of renderer and HUD are deleted in this context, whichever is current now.
@@ -101,8 +102,8 @@ struct FlightRecorder::Impl {
   }
 };
 
-FlightRecorder::FlightRecorder(const RenderConfig& config, const SceneInfo& scene)
-    : impl_(std::make_unique<Impl>(config, scene)) {}
+FlightRecorder::FlightRecorder(const RenderConfig& config, const SceneInfo& scene, FrameSink sink)
+    : impl_(std::make_unique<Impl>(config, scene, std::move(sink))) {}
 
 FlightRecorder::~FlightRecorder() = default;
 

@@ -8,12 +8,14 @@
 //   for each render tick: rec.addSample(sample);
 //   rec.finish();  // flushes; the MP4 appears under its final name only now
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "engine/SimSample.hpp"
 #include "render/Camera.hpp"
+#include "render/Image.hpp"
 #include "render/RenderConfig.hpp"
 #include "render/SceneInfo.hpp"
 
@@ -21,9 +23,13 @@ namespace slungsim {
 
 class FlightRecorder {
  public:
+  /// Receives every finished frame on the worker thread, after the PNG and the encoder (its
+  /// index counts from 0): how `render --compare` (render/CompareRecorder.hpp) collects panes.
+  using FrameSink = std::function<void(const Image& frame, int frame_index)>;
+
   /// Validates the config (throws std::invalid_argument naming the field) and creates the
-  /// context, renderer, HUD, encoder and frames directory.
-  FlightRecorder(const RenderConfig& config, const SceneInfo& scene);
+  /// context, renderer, HUD, encoder and frames directory; `sink` (optional) gets each frame.
+  FlightRecorder(const RenderConfig& config, const SceneInfo& scene, FrameSink sink = {});
   /// Without finish(): stops the worker and deletes the temporary video file.
   ~FlightRecorder();
   FlightRecorder(const FlightRecorder&) = delete;
