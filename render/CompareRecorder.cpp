@@ -135,11 +135,11 @@ std::vector<double> rowTimes(const FlightLog& log) {
 
 ComparePane comparePane(const FlightLog& log, const std::vector<double>& row_times,
                         std::string label, double fps, std::int64_t frames) {
+  const std::vector<std::int64_t> rows = nearestRows(row_times, fps, frames);  // throws if empty
   ComparePane pane;
   pane.scene = log.scene();
   pane.label = std::move(label);
   pane.end_s = row_times.back();
-  const std::vector<std::int64_t> rows = nearestRows(row_times, fps, frames);
   std::vector<std::int64_t> wanted = rows;  // increasing: frame times and their rows both are
   wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
   std::size_t next = 0;
