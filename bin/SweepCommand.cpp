@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cstdlib>
@@ -25,16 +26,18 @@ namespace {
 namespace fs = std::filesystem;
 
 struct SweepArgs {
-  std::string file, out_dir, shard = "0/1";
+  std::string file, out_dir, shard = "0/1", output = "runs";
   int jobs = 1;
   bool resume = false, dry_run = false;
 };
 
-void printDryRun(const Experiment& e, const std::vector<SweepRun>& runs, int k, int n) {
+void printDryRun(const RunList& runs, int k, int n) {
+  const Experiment& e = runs.experiment();
   std::cout << "experiment " << e.name << " | base " << e.base << " | " << runs.size()
-            << " runs | hash " << experimentHash(e, runs) << "\n";
-  for (const SweepRun& r : runs) {
-    if (static_cast<int>(r.index % n) != k) continue;
+            << " runs | hash " << experimentHash(runs) << "\n";
+  for (std::size_t i = static_cast<std::size_t>(k); i < runs.size();
+       i += static_cast<std::size_t>(n)) {
+    const SweepRun r = runs.at(i);
     std::cout << r.index << " " << r.id;
     for (const auto& [key, value] : r.values) std::cout << " " << key << "=" << value;
     if (r.has_seed) std::cout << " seed=" << r.seed;
@@ -120,11 +123,14 @@ void printMergeHint(const std::string& dir, int k, int n, const SweepReport& r, 
 int commandSweep(const SweepArgs& a) {
   const auto [k, n] = parseShard(a.shard, [](const char* name) { return std::getenv(name); });
   if (a.jobs < 1 || a.jobs > 1024) throw std::invalid_argument("--jobs must be in [1, 1024]");
+  if (a.output != "runs" && a.output != "rows") {
+    throw std::invalid_argument("--output takes runs or rows, got '" + a.output + "'");
+  }
   const Experiment e = ExperimentLoader::loadFile(a.file);
-  const std::vector<SweepRun> runs = expandRuns(e);
-  validateRuns(e, runs);  // every run, before anything is written
+  const RunList runs(e);
+  validateRuns(runs, k, n);  // every run of this shard, before anything is written
   if (a.dry_run) {
-    printDryRun(e, runs, k, n);
+    printDryRun(runs, k, n);
     return exit_code::kOk;
   }
   if (a.out_dir.empty())
@@ -135,12 +141,13 @@ int commandSweep(const SweepArgs& a) {
   options.shard_index = k;
   options.shard_count = n;
   options.resume = a.resume;
+  options.output = a.output == "rows" ? SweepOutput::Rows : SweepOutput::Runs;
   options.stop_requested = &stopRequested();
   options.on_progress = progressLine();
   std::cerr << "sweep " << e.name << ": " << runs.size() << " runs";
   if (n > 1) std::cerr << ", shard " << k << "/" << n;
   std::cerr << ", " << a.jobs << " jobs -> " << a.out_dir << "\n";
-  const SweepReport r = runSweep(e, runs, options);
+  const SweepReport r = runSweep(runs, options);
   for (const std::string& c : r.corrupt) std::cerr << "corrupt: " << c << " (run again)\n";
   std::cerr << "ran " << r.ran << ", skipped " << r.skipped << " complete, " << r.remaining
             << " remaining of " << r.in_shard << " in " << r.wall_time_s << " s";
@@ -162,16 +169,19 @@ int commandMerge(const std::vector<std::string>& dirs, std::string out_dir) {
   if (out_dir.empty()) out_dir = dirs.front();
   const MergeReport r = mergeSweeps(dirs, out_dir);
   for (const std::string& c : r.corrupt) std::cerr << "corrupt: " << c << "\n";
+  for (const std::string& t : r.torn) std::cerr << "torn: " << t << "\n";
   for (const std::string& id : r.duplicated) {
     std::cerr << "duplicated: run " << id << " is complete in more than one folder (first kept)\n";
   }
-  auto list = [](const char* what, const std::vector<std::string>& ids) {
-    std::cerr << "error: " << ids.size() << " runs " << what << " (no results.csv written):";
+  auto list = [](const char* what, const std::vector<std::string>& ids, std::size_t count) {
+    std::cerr << "error: " << count << " runs " << what << " (no results.csv written):";
     for (const std::string& id : ids) std::cerr << " " << id;
+    if (count > ids.size()) std::cerr << " ... (" << count - ids.size() << " more)";
     std::cerr << "\n";
   };
-  if (!r.missing.empty()) list("are missing", r.missing);
-  if (!r.unusable.empty()) list("have only corrupt summaries", r.unusable);
+  if (!r.missing.empty())
+    list("are missing", r.missing, std::max(r.missing_count, r.missing.size()));
+  if (!r.unusable.empty()) list("have only corrupt summaries", r.unusable, r.unusable.size());
   if (!r.missing.empty() || !r.unusable.empty()) {
     std::cerr << "run their shards again with --resume, then merge\n";
     return exit_code::kInternalError;
@@ -182,11 +192,11 @@ int commandMerge(const std::vector<std::string>& dirs, std::string out_dir) {
 
 int commandSlurm(const std::string& file, SlurmOptions o) {
   const Experiment e = ExperimentLoader::loadFile(file);
-  const std::vector<SweepRun> runs = expandRuns(e);
-  validateRuns(e, runs);
+  const RunList runs(e);
+  validateRuns(runs);  // every run, once here: else every array task would fail on the cluster
   checkSlurmOptions(o);
   // Else every array task would fail on the cluster, after waiting in the queue.
-  refuseOtherExperiment(o.out_dir, e.name, experimentHash(e, runs));
+  refuseOtherExperiment(o.out_dir, e.name, experimentHash(runs));
   o.slungsim_path = fs::canonical("/proc/self/exe").string();
   o.experiment_path = fs::absolute(file).lexically_normal().string();
   o.out_dir = fs::absolute(o.out_dir).lexically_normal().string();
@@ -212,8 +222,14 @@ void addSweepCommand(CLI::App& app, CommandList& commands) {
   sweep->add_option("--jobs", a->jobs, "runs at once")->capture_default_str();
   sweep->add_option("--shard", a->shard, "K/N: only runs with index % N == K; or 'slurm'")
       ->capture_default_str();
-  sweep->add_flag("--resume", a->resume, "skip runs whose summary is complete");
-  sweep->add_flag("--dry-run", a->dry_run, "check every run and print the run list; run nothing");
+  sweep->add_flag("--resume", a->resume, "skip runs whose summary (or row) is complete");
+  sweep
+      ->add_option("--output", a->output,
+                   "runs: a folder per run (runs/ID/summary.json); rows: only each run's "
+                   "results row, appended to one file per shard (rows-K-of-N.jsonl)")
+      ->capture_default_str();
+  sweep->add_flag("--dry-run", a->dry_run,
+                  "check every run of the shard and print them; run nothing");
 
   auto m = std::make_shared<std::pair<std::vector<std::string>, std::string>>();
   CLI::App* merge = sweep->add_subcommand("merge", "merge shard folders into one results.csv");

@@ -7,6 +7,10 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -65,13 +69,48 @@ class ExperimentLoader {
   static Experiment loadString(const std::string& yaml, const std::string& name_for_messages);
 };
 
+/// The run list of an experiment without holding it: run i is made from its index when asked
+/// (grid points, zip groups and seeds by mixed-radix arithmetic; random draws from checkpoints of
+/// their generator every kDrawBlock draws), so memory does not grow with the run count and a
+/// shard makes only its own runs. The order is the one of expandRuns. `experiment` must outlive
+/// the list.
+class RunList {
+ public:
+  static constexpr std::size_t kDrawBlock = 1024;
+  explicit RunList(const Experiment& experiment);
+  const Experiment& experiment() const { return *e_; }
+  std::size_t size() const { return size_; }
+  /// Run `index` (< size()), equal to expandRuns(experiment)[index]. Thread-safe.
+  SweepRun at(std::size_t index) const;
+  /// The first run (in run order) identical to an earlier one, and the earliest such one: only
+  /// random draws can repeat a combination (the loader rejects repeated grid, zip and seed
+  /// values). Costs one pass over the draws, not over the runs.
+  std::optional<std::pair<std::size_t, std::size_t>> firstRepeatedRun() const;
+
+ private:
+  /// The values of draw `j` (a number, or a choice's index), one per random key.
+  std::vector<double> drawValues(std::size_t j) const;
+  std::string drawText(std::size_t key, double value) const;
+
+  const Experiment* e_;
+  std::size_t size_ = 1, replicates_ = 1;
+  std::vector<std::size_t> dim_sizes_;        ///< grid keys, zip groups, draws (last fastest)
+  std::vector<std::mt19937_64> checkpoints_;  ///< generator state before draw k * kDrawBlock
+  mutable std::mutex cache_mutex_;
+  mutable std::size_t cached_block_ = SIZE_MAX;
+  mutable std::vector<double> cached_draws_;  ///< that block's values, keys fastest
+};
+
 /// The run list, in its one deterministic order: grid points (last key fastest) x zip groups x
 /// random draws x seeds (fastest). Random draws are made once from the experiment's own seed and
-/// shared by every grid point (common random numbers).
+/// shared by every grid point (common random numbers). Holds every run: for small experiments
+/// and tests; the sweep itself goes through RunList.
 std::vector<SweepRun> expandRuns(const Experiment& experiment);
 
 /// Hash of the whole run list (base, ids, outputs): shards and merges of one experiment share it.
 std::string experimentHash(const Experiment& experiment, const std::vector<SweepRun>& runs);
+/// The same hash, made run by run (memory independent of the run count).
+std::string experimentHash(const RunList& runs);
 
 /// 64-bit FNV-1a of `text`, finalised, as 16 lower-case hex digits (stable across platforms).
 std::string stableHash(const std::string& text);

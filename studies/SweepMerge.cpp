@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/OutputFiles.hpp"
+#include "studies/SweepRows.hpp"
 #include "worlds/ScenarioError.hpp"
 
 namespace slungsim {
@@ -105,28 +106,44 @@ MergeReport mergeSweeps(const std::vector<std::string>& dirs, const std::string&
   if (dirs.empty()) throw ScenarioError("sweep merge", "", "give at least one sweep folder");
   const std::vector<SweepManifest> manifests = sameExperimentManifests(dirs);
   const SweepManifest& m = manifests.front();
+  for (std::size_t i = 0; i < manifests.size(); ++i) {
+    if (manifests[i].output != m.output) {
+      throw ScenarioError(dirs[i], "",
+                          "was made with another --output than " + dirs.front() +
+                              " (rows and run folders); merge folders of one kind");
+    }
+  }
+  if (m.output == SweepOutput::Rows) return mergeRowFolders(dirs, m, out_dir);
   MergeReport report;
-  std::vector<RunSummary> summaries;
-  std::vector<std::string> sources;  ///< the folder each summary is taken from
+  std::vector<std::size_t> sources;  ///< the folder each summary is taken from, by run
   for (const SweepRun& run : m.runs) {
     std::pair<std::string, RunSummary> taken;
     if (!findRun(run, dirs, m.hash, report, taken)) continue;
-    sources.push_back(taken.first);
-    summaries.push_back(std::move(taken.second));
+    sources.push_back(
+        static_cast<std::size_t>(std::find(dirs.begin(), dirs.end(), taken.first) - dirs.begin()));
   }
+  report.complete = sources.size();
+  report.missing_count = report.missing.size();
   if (!report.missing.empty() || !report.unusable.empty()) return report;
-  const std::string table = resultsCsv(m, summaries);  // throws on a bad value: nothing written
+  // The table first, summary by summary, into a temporary: a bad value throws before anything
+  // is written (the temporary is removed).
+  const std::string out = (fs::path(out_dir) / "results.csv").string();
   fs::create_directories(fs::path(out_dir) / "runs");
+  const std::string table = writeStreamToTemporary(out, [&](std::ostream& csv) {
+    writeResultsCsv(csv, m.swept_keys, m.runs.size(), [&](std::size_t i) {
+      const RunSummary s = readRunSummary(dirs[sources[i]], m.runs[i], m.hash);
+      return resultRow(m.runs[i], s.text, s.path);
+    });
+  });
   for (std::size_t i = 0; i < m.runs.size(); ++i) {
-    linkRun(fs::path(sources[i]) / "runs" / m.runs[i].id,
+    linkRun(fs::path(dirs[sources[i]]) / "runs" / m.runs[i].id,
             fs::path(out_dir) / "runs" / m.runs[i].id);
   }
-  const std::string out = (fs::path(out_dir) / "results.csv").string();
   if (!fs::exists(fs::path(out_dir) / "experiment.json")) {
     writeFileAtomically((fs::path(out_dir) / "experiment.json").string(), manifestJson(m));
     writeFileAtomically((fs::path(out_dir) / "manifest.csv").string(), manifestCsv(m));
   }
-  writeFileAtomically(out, table);
+  fs::rename(table, out);
   report.results_path = out;
   return report;
 }

@@ -2,13 +2,17 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+
+#include "engine/OutputFiles.hpp"
 
 #include "engine/Telemetry.hpp"
 #include "studies/SweepRunner.hpp"
@@ -117,83 +121,6 @@ std::string csvField(const std::string& text) {
   return out + "\"";
 }
 
-SweepManifest makeManifest(const Experiment& e, const std::vector<SweepRun>& runs) {
-  SweepManifest m;
-  m.name = e.name;
-  m.source = e.source_path;
-  m.base = e.base;
-  m.hash = experimentHash(e, runs);
-  m.swept_keys = e.sweptKeys();
-  m.has_seeds = !e.seeds.empty();
-  m.runs = runs;
-  return m;
-}
-
-std::string manifestJson(const SweepManifest& m) {
-  Json j;
-  j["format"] = "slungsim-sweep-1";
-  j["name"] = m.name;
-  j["source"] = m.source;
-  j["base"] = m.base;
-  j["hash"] = m.hash;
-  j["swept_keys"] = m.swept_keys;
-  j["has_seeds"] = m.has_seeds;
-  Json runs = Json::array();
-  for (const SweepRun& r : m.runs) {
-    Json values = Json::array();
-    for (const auto& [key, value] : r.values) values.push_back(value);
-    runs.push_back({{"id", r.id}, {"index", r.index}, {"values", values}, {"seed", r.seed}});
-  }
-  j["runs"] = runs;
-  return j.dump(1) + "\n";
-}
-
-SweepManifest readManifest(const std::string& path) {
-  if (!fs::is_regular_file(path)) {
-    throw ScenarioError(path, "", "not a sweep folder (no experiment.json)");
-  }
-  SweepManifest m;
-  try {
-    const Json j = Json::parse(readText(path));
-    if (j.at("format") != "slungsim-sweep-1") throw std::runtime_error("unknown format");
-    m.name = j.at("name");
-    m.source = j.at("source");
-    m.base = j.at("base");
-    m.hash = j.at("hash");
-    m.swept_keys = j.at("swept_keys").get<std::vector<std::string>>();
-    m.has_seeds = j.at("has_seeds");
-    for (const Json& r : j.at("runs")) {
-      SweepRun run;
-      run.id = r.at("id");
-      run.index = r.at("index");
-      run.seed = r.at("seed");
-      run.has_seed = m.has_seeds;
-      const Json& values = r.at("values");
-      for (std::size_t i = 0; i < m.swept_keys.size(); ++i) {
-        run.values.emplace_back(m.swept_keys[i], values.at(i).get<std::string>());
-      }
-      m.runs.push_back(std::move(run));
-    }
-  } catch (const std::exception& e) {
-    throw ScenarioError(path, "", std::string("not a valid sweep experiment.json: ") + e.what());
-  }
-  return m;
-}
-
-std::string manifestCsv(const SweepManifest& m) {
-  std::string out = "id,index";
-  for (const std::string& k : m.swept_keys) addField(out, csvField(k));
-  if (m.has_seeds) out += ",seed";
-  out += "\n";
-  for (const SweepRun& r : m.runs) {
-    out += r.id + "," + std::to_string(r.index);
-    for (const auto& [key, value] : r.values) addField(out, csvField(value));
-    if (m.has_seeds) addField(out, std::to_string(r.seed));
-    out += "\n";
-  }
-  return out;
-}
-
 RunSummary readRunSummary(const std::string& out_dir, const SweepRun& run,
                           const std::string& hash) {
   RunSummary r;
@@ -241,56 +168,118 @@ void checkSummaryValues(const RunSummary& summary) {
     (void)numberCell(f.value, summary.path, f.key);
 }
 
-std::string resultsCsv(const SweepManifest& m, const std::vector<RunSummary>& summaries) {
-  // Columns: the union of every summary's metric names in first-seen order, then the stops'.
-  std::vector<std::string> metric_columns, stop_fields;
-  std::set<std::string> seen;
-  std::vector<std::map<std::string, std::string>> rows(summaries.size());
-  std::vector<std::array<std::string, 3>> fixed(summaries.size());  // seed, status, time
-  std::size_t max_stops = 0;
-  for (std::size_t i = 0; i < summaries.size(); ++i) {
-    const std::string& file = summaries[i].path;
-    const Json j = Json::parse(summaries[i].text);
-    auto number = [&](const char* key) {
-      return numberCell(j.contains(key) ? j.at(key) : Json(), file, key);
-    };
-    fixed[i] = {number("seed"), csvField(j.at("status").get<std::string>()),
-                number("simulated_time_s")};
-    for (const Field& f : summaryFields(j, file)) {
-      rows[i][f.column] = numberCell(f.value, file, f.key);
-      const bool is_stop = f.key.rfind("metrics.abrupt_stops[", 0) == 0;
-      if (!is_stop && seen.insert(f.column).second) metric_columns.push_back(f.column);
-      if (is_stop && f.key.rfind("metrics.abrupt_stops[0].", 0) == 0) {
-        const std::string field = f.key.substr(f.key.rfind('.') + 1);
-        if (std::find(stop_fields.begin(), stop_fields.end(), field) == stop_fields.end()) {
-          stop_fields.push_back(field);
-        }
+ResultRow resultRow(const SweepRun& run, const std::string& text, const std::string& file) {
+  const Json j = Json::parse(text);
+  auto number = [&](const char* key) {
+    return numberCell(j.contains(key) ? j.at(key) : Json(), file, key);
+  };
+  ResultRow row;
+  row.index = run.index;
+  row.id = run.id;
+  for (const auto& [key, value] : run.values) row.values.push_back(value);
+  row.seed = number("seed");
+  row.status = j.at("status").get<std::string>();
+  row.simulated_time_s = number("simulated_time_s");
+  for (const Field& f : summaryFields(j, file)) {
+    const std::string cell = numberCell(f.value, file, f.key);
+    constexpr const char* kStops = "metrics.abrupt_stops[";
+    if (f.key.rfind(kStops, 0) != 0) {
+      row.cells.emplace_back(f.column, cell);
+      continue;
+    }
+    // metrics.abrupt_stops[k].field
+    const std::size_t k = std::stoul(f.key.substr(std::strlen(kStops)));
+    if (row.stops.size() <= k) row.stops.resize(k + 1);
+    row.stops[k].emplace_back(f.key.substr(f.key.rfind('.') + 1), cell);
+  }
+  // a stop with no fields still counts (summaryFields checked the list)
+  const Json& metrics = j.at("metrics");
+  if (metrics.contains("abrupt_stops")) {
+    row.stops.resize(std::max(row.stops.size(), metrics.at("abrupt_stops").size()));
+  }
+  return row;
+}
+
+namespace {
+
+/// The columns after the fixed ones: every metric name in first-seen order, then stop<k>_<f>
+/// for k up to the most stops of any row and the fields of the first stops in first-seen order.
+class MetricColumns {
+ public:
+  void add(const ResultRow& row) {
+    if (!(row.cells.size() == last_.size() &&
+          std::equal(row.cells.begin(), row.cells.end(), last_.begin(),
+                     [](const auto& a, const std::string& b) { return a.first == b; }))) {
+      last_.clear();
+      for (const auto& [column, cell] : row.cells) {
+        last_.push_back(column);
+        if (seen_.insert(column).second) metric_.push_back(column);
       }
     }
-    max_stops = std::max(max_stops, j.at("metrics").value("abrupt_stops", Json::array()).size());
-  }
-  for (std::size_t k = 1; k <= max_stops; ++k) {
-    for (const std::string& f : stop_fields) {
-      metric_columns.push_back("stop" + std::to_string(k) + "_" + f);
+    max_stops_ = std::max(max_stops_, row.stops.size());
+    if (row.stops.empty()) return;
+    for (const auto& [field, cell] : row.stops.front()) {
+      if (std::find(stop_fields_.begin(), stop_fields_.end(), field) == stop_fields_.end()) {
+        stop_fields_.push_back(field);
+      }
     }
   }
-  std::string out = "id,index";
-  for (const std::string& k : m.swept_keys) addField(out, csvField(k));
-  out += ",seed,status,simulated_time_s";
-  for (const std::string& c : metric_columns) addField(out, c);
-  out += "\n";
-  for (std::size_t i = 0; i < summaries.size(); ++i) {
-    const SweepRun& r = m.runs[i];
-    out += r.id + "," + std::to_string(r.index);
-    for (const auto& [key, value] : r.values) addField(out, csvField(value));
-    for (const std::string& f : fixed[i]) addField(out, f);
+  std::vector<std::string> all() const {
+    std::vector<std::string> columns = metric_;
+    for (std::size_t k = 1; k <= max_stops_; ++k) {
+      for (const std::string& f : stop_fields_)
+        columns.push_back("stop" + std::to_string(k) + "_" + f);
+    }
+    return columns;
+  }
+
+ private:
+  std::vector<std::string> metric_, stop_fields_, last_;
+  std::set<std::string> seen_;
+  std::size_t max_stops_ = 0;
+};
+
+}  // namespace
+
+void writeResultsCsv(std::ostream& out, const std::vector<std::string>& swept_keys,
+                     std::size_t count, const std::function<ResultRow(std::size_t)>& row) {
+  MetricColumns columns;
+  for (std::size_t i = 0; i < count; ++i) columns.add(row(i));
+  const std::vector<std::string> metric_columns = columns.all();
+  std::string line = "id,index";
+  for (const std::string& k : swept_keys) addField(line, csvField(k));
+  line += ",seed,status,simulated_time_s";
+  for (const std::string& c : metric_columns) addField(line, c);
+  out << line << "\n";
+  std::map<std::string, std::string> cells;
+  for (std::size_t i = 0; i < count; ++i) {
+    const ResultRow r = row(i);
+    cells.clear();
+    for (const auto& [column, cell] : r.cells) cells[column] = cell;
+    for (std::size_t k = 0; k < r.stops.size(); ++k) {
+      for (const auto& [field, cell] : r.stops[k]) {
+        cells["stop" + std::to_string(k + 1) + "_" + field] = cell;
+      }
+    }
+    line = r.id + "," + std::to_string(r.index);
+    for (const std::string& value : r.values) addField(line, csvField(value));
+    addField(line, r.seed);
+    addField(line, csvField(r.status));
+    addField(line, r.simulated_time_s);
     for (const std::string& c : metric_columns) {
-      auto it = rows[i].find(c);
-      addField(out, it == rows[i].end() ? std::string() : it->second);
+      auto it = cells.find(c);
+      addField(line, it == cells.end() ? std::string() : it->second);
     }
-    out += "\n";
+    out << line << "\n";
   }
-  return out;
+}
+
+std::string resultsCsv(const SweepManifest& m, const std::vector<RunSummary>& summaries) {
+  std::ostringstream out;
+  writeResultsCsv(out, m.swept_keys, summaries.size(), [&](std::size_t i) {
+    return resultRow(m.runs[i], summaries[i].text, summaries[i].path);
+  });
+  return out.str();
 }
 
 }  // namespace slungsim

@@ -5,6 +5,8 @@
 // form that reads back to the same double, so the table is byte-identical however the runs were
 // scheduled (jobs, shards, resumes).
 
+#include <functional>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -17,20 +19,43 @@ std::string csvField(const std::string& text);
 
 /// What a sweep folder records of its experiment (DIR/experiment.json): enough to rebuild the
 /// table without the experiment file.
+/// How a sweep keeps its runs: a folder per run (runs/ID/summary.json, the default), or only
+/// each run's results row, appended to one file per shard (SweepRows.hpp).
+enum class SweepOutput { Runs, Rows };
+
 struct SweepManifest {
   std::string name, source, base, hash;
   std::vector<std::string> swept_keys;
   bool has_seeds = false;
-  std::vector<SweepRun> runs;  ///< id, index, values, seed (overrides are not needed)
+  SweepOutput output = SweepOutput::Runs;
+  std::size_t run_count = 0;
+  /// id, index, values, seed (overrides are not needed). Read back only from a runs folder's
+  /// experiment.json; a rows folder's lists no runs (its rows carry them).
+  std::vector<SweepRun> runs;
 };
 
 SweepManifest makeManifest(const Experiment& experiment, const std::vector<SweepRun>& runs);
+/// The manifest without its run list (written run by run from `list`), for `output`.
+SweepManifest manifestHeader(const RunList& list, const std::string& hash, SweepOutput output);
 std::string manifestJson(const SweepManifest& manifest);
+/// experiment.json written to `out` run by run from `list` (a runs folder), or without runs (a
+/// rows folder): byte for byte manifestJson of the whole manifest.
+void writeManifestJson(std::ostream& out, const SweepManifest& header, const RunList& list);
 /// Throws ScenarioError naming the file when it is missing or not a sweep's experiment.json.
 SweepManifest readManifest(const std::string& experiment_json_path);
 
 /// manifest.csv text: id, index, every swept key, seed.
 std::string manifestCsv(const SweepManifest& manifest);
+/// The same, run by run from `list`.
+void writeManifestCsv(std::ostream& out, const SweepManifest& header, const RunList& list);
+
+/// `write(stream)` into a temporary beside `path`, checked, then renamed to `path`: never a
+/// half-written file under its name. Throws std::runtime_error naming the file.
+void writeStreamAtomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& write);
+/// The first half of that: the temporary's path, written and checked (removed if `write` throws).
+std::string writeStreamToTemporary(const std::string& path,
+                                   const std::function<void(std::ostream&)>& write);
 
 /// What a sweep folder holds of one run: DIR/runs/ID/summary.json.
 struct RunSummary {
@@ -52,6 +77,25 @@ RunSummary readRunSummary(const std::string& out_dir, const SweepRun& run,
 /// simulated_time_s, a metric or warning) is neither a finite number nor null.
 void checkSummaryValues(const RunSummary& complete_summary);
 
+/// One run's row of results.csv before the columns are laid out: its summary's numbers as cells.
+struct ResultRow {
+  std::size_t index = 0;
+  std::string id;
+  std::vector<std::string> values;             ///< the swept values, in swept-key order
+  std::string seed, status, simulated_time_s;  ///< cells (status as written in the summary)
+  std::vector<std::pair<std::string, std::string>> cells;  ///< column -> cell, metrics, warnings
+  std::vector<std::vector<std::pair<std::string, std::string>>> stops;  ///< per stop: field -> cell
+};
+
+/// The row of `run` from its summary's text (`file` for messages). Throws as checkSummaryValues.
+ResultRow resultRow(const SweepRun& run, const std::string& summary_text, const std::string& file);
+
+/// results.csv from `count` rows in run order: `row(i)` is called twice for each i, once for the
+/// columns (the union of every row's metric names in first-seen order, then the stops'), once to
+/// write, so memory does not grow with the run count.
+void writeResultsCsv(std::ostream& out, const std::vector<std::string>& swept_keys,
+                     std::size_t count, const std::function<ResultRow(std::size_t)>& row);
+
 /// results.csv text from the runs' complete summaries (same order as manifest.runs); a null
 /// metric is an empty cell. Throws as checkSummaryValues does.
 std::string resultsCsv(const SweepManifest& manifest, const std::vector<RunSummary>& summaries);
@@ -61,6 +105,9 @@ struct MergeReport {
   std::vector<std::string> corrupt;     ///< "FILE: reason" for every corrupt summary found
   std::vector<std::string> unusable;    ///< run ids whose only summaries are corrupt
   std::vector<std::string> duplicated;  ///< run ids complete in more than one folder
+  std::vector<std::string> torn;        ///< rows files whose last line is incomplete (ignored)
+  std::size_t missing_count = 0;        ///< all missing runs (`missing` lists at most 20 of rows)
+  std::size_t complete = 0;             ///< runs with a usable row or summary
   std::string results_path;             ///< written when every run has a complete summary
 };
 
