@@ -168,8 +168,10 @@ TEST_F(SweepScale, AMillionRunDryRunOfOneShardStaysSmallAndQuick) {
                          "  count: 1000000\n  keys:\n"
                          "    input_noise.thrust_variance_N2: {uniform: [0.001, 0.01]}\n";
   const std::string rss = out("rss.txt");
-  const auto r = runShell("timeout 60 /usr/bin/time -f %M -o " + rss + " " + SLUNGSIM_CLI_PATH +
-                          " sweep " + file + " --dry-run --shard 0/10000 2>&1 | tail -n 1");
+  // (SIGKILL: a dry run does not stop on SIGTERM; time reports the largest of its children)
+  const auto r =
+      runShell("/usr/bin/time -f %M -o " + rss + " timeout -s KILL 30 " + SLUNGSIM_CLI_PATH +
+               " sweep " + file + " --dry-run --shard 0/10000 2>&1 | tail -n 1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.substr(0, r.output.find(' ')), "990000") << r.output;  // the shard's last
   const double peak_mb = std::stod(readFile(rss)) / 1024.0;
