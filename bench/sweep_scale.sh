@@ -4,15 +4,18 @@
 # experiment of N runs (one random draw per run) as one shard and as shard 0 of 100, dry run and
 # real, kept as run folders (--output runs) and as rows (--output rows).
 #   usage: bench/sweep_scale.sh [--bin build/slungsim] [--runs "10000 100000"] [--duration 0.01]
-#                               [--jobs 2] [--modes "runs rows"] [--real-max 100000]
+#            [--jobs 2] [--modes "runs rows"] [--shards "0/1 0/100"] [--real-max 100000]
 # A binary without --output rows (main before it) is measured with --modes runs. Prints one
-# table row per case: runs, shards, what, mode, wall [s], peak RSS [MB], files.
+# table row per case: runs, shards, what, mode, wall [s], CPU (user + system) [s] (less
+# sensitive than wall to other load on the machine), peak RSS [MB], files left. "shard 0" of
+# 100 is one of the 100 processes a cluster runs (the others cost the same).
 set -euo pipefail
 bin=build/slungsim runs="10000 100000" duration=0.01 jobs=2 modes="runs rows" real_max=100000
+shard_list="0/1 0/100"
 while [ $# -gt 0 ]; do
   case "$1" in
     --bin) bin=$2 ;; --runs) runs=$2 ;; --duration) duration=$2 ;; --jobs) jobs=$2 ;;
-    --modes) modes=$2 ;; --real-max) real_max=$2 ;;
+    --modes) modes=$2 ;; --real-max) real_max=$2 ;; --shards) shard_list=$2 ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
   shift 2
@@ -38,15 +41,15 @@ YAML
 
 # measure LABEL ARGS...: runs the CLI under GNU time; prints wall and peak RSS [MB]
 measure() {
-  /usr/bin/time -f "%e %M" -o "$scratch/time.txt" "$bin" "$@" >/dev/null 2>"$scratch/err.txt" ||
+  /usr/bin/time -f "%e %U %S %M" -o "$scratch/time.txt" "$bin" "$@" >/dev/null 2>"$scratch/err.txt" ||
     { echo "failed: $bin $*" >&2; tail -3 "$scratch/err.txt" >&2; return 1; }
-  awk '{printf "%8.2f %8.1f", $1, $2 / 1024}' "$scratch/time.txt"
+  awk '{printf "%8.2f %8.2f %8.1f", $1, $2 + $3, $4 / 1024}' "$scratch/time.txt"
 }
 
-printf "%8s %6s %-14s %-5s %8s %8s %8s\n" runs shards what mode wall_s rss_MB files
+printf "%8s %6s %-14s %-5s %8s %8s %8s %8s\n" runs shards what mode wall_s cpu_s rss_MB files
 for n in $runs; do
   file=$(experiment "$n")
-  for shard in 0/1 0/100; do
+  for shard in $shard_list; do
     shards=${shard#*/}
     printf "%8s %6s %-14s %-5s %s %8s\n" "$n" "$shards" "dry run" - \
       "$(measure sweep "$file" --dry-run --shard "$shard")" -

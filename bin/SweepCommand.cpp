@@ -246,6 +246,9 @@ void addSweepCommand(CLI::App& app, CommandList& commands) {
   slurm->add_option("--time", s->second.time_limit, "time limit per task, HH:MM:SS");
   slurm->add_option("--cpus-per-task", s->second.cpus_per_task, "CPUs (= --jobs) per task")
       ->capture_default_str();
+  slurm->add_option("--output", s->second.output, "each task's sweep --output: runs or rows")
+      ->check(CLI::IsMember({"runs", "rows"}))
+      ->capture_default_str();
 
   commands.push_back({sweep, [a, m, s, sweep, merge, slurm] {
                         if (merge->parsed()) return commandMerge(m->first, m->second);

@@ -70,7 +70,8 @@ std::string slurmArrayScript(const SlurmOptions& o) {
   s += "exec " + shellQuote(o.slungsim_path) + " sweep " + shellQuote(o.experiment_path) +
        " --out " + shellQuote(o.out_dir) +
        " --shard \"${SLURM_ARRAY_TASK_ID:?not a Slurm array task}/" + std::to_string(o.tasks) +
-       "\" --resume --jobs \"${SLURM_CPUS_PER_TASK:-" + std::to_string(o.cpus_per_task) + "}\"\n";
+       "\" --resume --jobs \"${SLURM_CPUS_PER_TASK:-" + std::to_string(o.cpus_per_task) + "}\"" +
+       (o.output == "runs" ? "" : " --output " + shellQuote(o.output)) + "\n";
   return s;
 }
 

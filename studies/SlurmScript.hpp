@@ -16,6 +16,7 @@ struct SlurmOptions {
   int cpus_per_task = 1;        ///< also the sweep's --jobs inside each task
   std::string partition;        ///< empty: the cluster's default
   std::string time_limit;       ///< HH:MM:SS, empty: the partition's default
+  std::string output = "runs";  ///< the sweep's --output (runs: a folder per run; rows)
 };
 
 /// Throws std::invalid_argument for a bad option (tasks < 1, a malformed time, ...).

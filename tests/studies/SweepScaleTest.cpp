@@ -244,6 +244,18 @@ TEST_F(SweepScale, AResumeAfterATornLastRowMakesThatRunAgainAndTheSameTable) {
   EXPECT_NE(again.output.find("ran 0, skipped 8 complete"), std::string::npos) << again.output;
 }
 
+TEST_F(SweepScale, ASlurmArrayOfRowsPassesTheOutputToEveryTask) {
+  const auto r =
+      runCli("sweep slurm " + file + " --out " + out("cluster") + " --tasks 4 --output rows");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string script = readFile(out("cluster") + "/sweep.sbatch");
+  EXPECT_NE(script.find("/4\" --resume --jobs \"${SLURM_CPUS_PER_TASK:-1}\" --output 'rows'\n"),
+            std::string::npos)
+      << script;
+  ASSERT_EQ(runCli("sweep slurm " + file + " --out " + out("c2") + " --tasks 4").exit_code, 0);
+  EXPECT_EQ(readFile(out("c2") + "/sweep.sbatch").find("--output 'rows'"), std::string::npos);
+}
+
 TEST_F(SweepScale, RowsRefuseAnExperimentThatKeepsTelemetry) {
   std::ofstream(file) << kRowsExperiment << "outputs: [summary, telemetry]\n";
   const auto r = runCli("sweep " + file + " --out " + out("t") + " --output rows");
