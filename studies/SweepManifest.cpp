@@ -18,13 +18,6 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 /// Appends ",field" (GCC 12 warns falsely, -Wrestrict, about `out += "," + string`).
 void addField(std::string& out, const std::string& field) {
   out += ',';
@@ -178,7 +171,19 @@ SweepManifest readManifest(const std::string& path) {
   }
   SweepManifest m;
   try {
-    const Json j = Json::parse(readText(path));
+    // Streamed from the file, each run converted as soon as it is parsed and dropped from the
+    // document: no DOM of a long run list (a few hundred bytes a run) is built.
+    std::ifstream in(path, std::ios::binary);
+    const Json j = Json::parse(in, [&](int depth, Json::parse_event_t event, Json& r) {
+      if (event != Json::parse_event_t::object_end || depth != 2) return true;
+      SweepRun run;  // an element of "runs", the only objects at that depth
+      run.id = r.at("id");
+      run.index = r.at("index");
+      run.seed = r.at("seed");
+      for (const Json& v : r.at("values")) run.values.emplace_back("", v.get<std::string>());
+      m.runs.push_back(std::move(run));
+      return false;
+    });
     if (j.at("format") != "slungsim-sweep-1") throw std::runtime_error("unknown format");
     m.name = j.at("name");
     m.source = j.at("source");
@@ -190,19 +195,17 @@ SweepManifest readManifest(const std::string& path) {
       if (j.at("output") != "rows") throw std::runtime_error("unknown output");
       m.output = SweepOutput::Rows;
       m.run_count = j.at("run_count");
+      m.runs.clear();
       return m;
     }
-    for (const Json& r : j.at("runs")) {
-      SweepRun run;
-      run.id = r.at("id");
-      run.index = r.at("index");
-      run.seed = r.at("seed");
+    if (!j.contains("runs") || !j.at("runs").is_array()) throw std::runtime_error("no runs");
+    for (SweepRun& run : m.runs) {
       run.has_seed = m.has_seeds;
-      const Json& values = r.at("values");
-      for (std::size_t i = 0; i < m.swept_keys.size(); ++i) {
-        run.values.emplace_back(m.swept_keys[i], values.at(i).get<std::string>());
+      if (run.values.size() < m.swept_keys.size()) {
+        throw std::runtime_error("run " + run.id + " has fewer values than swept keys");
       }
-      m.runs.push_back(std::move(run));
+      run.values.resize(m.swept_keys.size());
+      for (std::size_t i = 0; i < m.swept_keys.size(); ++i) run.values[i].first = m.swept_keys[i];
     }
     m.run_count = m.runs.size();
   } catch (const ScenarioError&) {
