@@ -29,9 +29,8 @@ void validateRates(const RateParams& r) {
 
 /// The stream of vehicle `index` for `consumer`: the run's own name for vehicle 0 (so a
 /// one-vehicle run draws what it always drew), suffixed "/vehicle<i>" for the others.
-std::mt19937_64 vehicleStream(const SimulationSetup& run, std::size_t index,
-                              const std::string& consumer) {
-  const RandomStreams streams(run.sim.seed);
+std::mt19937_64 vehicleStream(std::uint64_t seed, std::size_t index, const std::string& consumer) {
+  const RandomStreams streams(seed);
   return streams.stream(index == 0 ? consumer : consumer + "/vehicle" + std::to_string(index));
 }
 
@@ -67,9 +66,9 @@ Simulation::VehicleRuntime::VehicleRuntime(const VehicleSetup& setup, const Simu
                                            std::size_t index, std::unique_ptr<Controller> law)
     : controller(std::move(law)),
       mixer(setup.params.rotors),
-      sensors(run.sensors, vehicleStream(run, index, "sensor_noise")),
-      input_noise_rng(vehicleStream(run, index, "input_noise")),
-      jitter_rng(vehicleStream(run, index, "timing_jitter")) {
+      sensors(run.sensors, vehicleStream(run.sim.seed, index, "sensor_noise")),
+      input_noise_rng(vehicleStream(run.sim.seed, index, "input_noise")),
+      jitter_rng(vehicleStream(run.sim.seed, index, "timing_jitter")) {
   if (!controller) throw std::invalid_argument("a controller is required");
   if (setup.params.rotors.motor_time_constant_s < 0) {
     throw std::invalid_argument("RotorParams::motor_time_constant_s must be >= 0");
@@ -121,6 +120,23 @@ Simulation::Simulation(const SimulationSetup& setup,
   sample_.vehicles.resize(setup.vehicles.size());
   if (setup.aero.enabled()) aero_ = makeAeroFields(setup.aero, RandomStreams(setup.sim.seed));
   for (VehicleRuntime& v : vehicles_) v.controller->reset();
+}
+
+// The streams exactly as the constructor seeds them (VehicleRuntime, makeAeroFields).
+void Simulation::seedInitialState(std::uint64_t seed, SimState& state) const {
+  if (state.vehicles.size() != vehicles_.size() ||
+      state.turbulence.has_value() != (aero_.turbulence != nullptr)) {
+    throw std::invalid_argument("seedInitialState: the state comes from another setup");
+  }
+  for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+    VehicleState& v = state.vehicles[i];
+    v.input_noise_rng = vehicleStream(seed, i, "input_noise");
+    v.jitter_rng = vehicleStream(seed, i, "timing_jitter");
+    v.sensors.rng = vehicleStream(seed, i, "sensor_noise");
+  }
+  if (state.turbulence) {
+    *state.turbulence = makeAeroFields(setup_.aero, RandomStreams(seed)).turbulence->state();
+  }
 }
 
 void Simulation::validateSetup() const {

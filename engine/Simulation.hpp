@@ -85,10 +85,19 @@ class Simulation {
   /// bit-for-bit as after state(). Throws std::invalid_argument for a state that does not fit.
   void setState(const SimState& state);
 
+  /// Rewrites the random streams of `state`, a state of a Simulation of this setup taken before
+  /// its first tick, to those a Simulation built with `seed` starts with: every vehicle's
+  /// input-noise, timing-jitter and sensor-noise streams, and the Dryden filters' stream with the
+  /// stationary start drawn from it. setState(state) then equals a fresh Simulation of this setup
+  /// with `seed`, bit for bit (a reset without rebuilding the bodies; python Simulation.reset).
+  void seedInitialState(std::uint64_t seed, SimState& state) const;
+
   SimSample sample() const;
   /// The true (noise-free) observation of the current state by vehicle `vehicle`, as its
   /// controller would get it without a sensor model; consumes no random numbers.
   Observation trueObservation(std::size_t vehicle = 0) const;
+  /// The same written into `into`, whose vectors keep their storage (no allocation once sized).
+  void trueObservation(std::size_t vehicle, Observation& into) const;
   std::int64_t tick() const { return tick_; }
   std::int64_t totalTicks() const { return total_ticks_; }
   double time_s() const { return static_cast<double>(tick_) * dt_s_; }

@@ -16,6 +16,11 @@ Observation Simulation::trueObservation(std::size_t vehicle) const {
   return o;
 }
 
+void Simulation::trueObservation(std::size_t vehicle, Observation& into) const {
+  if (vehicle >= vehicles_.size()) throw std::out_of_range("no vehicle " + std::to_string(vehicle));
+  fillTrueObservation(vehicle, into);
+}
+
 // Every field assigned (whatever `o` held before), the payload's vectors resized in place: the
 // loop refills one Observation every control tick without allocating.
 void Simulation::fillTrueObservation(std::size_t vehicle, Observation& o) const {

@@ -31,6 +31,7 @@ from typing import Any, Dict, Mapping, Optional, Tuple
 import numpy as np
 
 from . import Simulation, _override_mapping, load_scenario
+from ._core import HeldAction
 
 try:  # pragma: no cover - depends on the machine
     import gymnasium as _gym
@@ -82,19 +83,6 @@ def _box(low, high):
     return Box(low, high)
 
 
-class _HeldAction:
-    """The 'controller' of the environment: returns the agent's action at each control tick."""
-
-    def __init__(self):
-        self.action = (0.0, (0.0, 0.0, 0.0))
-
-    def update(self, observation, reference):
-        return self.action
-
-    def reset(self):
-        pass
-
-
 class SlungLoadEnv(_EnvBase):
     metadata = {"render_modes": []}
     observation_names = ("ex_m", "ey_m", "ez_m", "evx_m_s", "evy_m_s", "evz_m_s", "qw", "qx",
@@ -103,46 +91,51 @@ class SlungLoadEnv(_EnvBase):
     action_names = ("thrust_N", "tau_roll_Nm", "tau_pitch_Nm", "tau_yaw_Nm")
 
     def __init__(self, scenario: str = "abrupt-stop", overrides: Optional[Mapping[str, Any]] = None,
-                 swing_weight: float = 1.0):
+                 swing_weight: float = 1.0, copy: bool = True):
         self._scenario_name = scenario
         self._overrides = _override_mapping(overrides)
         self.swing_weight = float(swing_weight)
+        self.copy = bool(copy)
         base = load_scenario(scenario, self._overrides)  # validate now, not at the first reset
+        self._base_scenario = base
         self._default_seed = base.seed
         plant = base.plant
         torque = [float(t) for t in plant.max_torque_B_Nm]  # the layout's authority, per axis
         self.action_space = _box([0.0] + [-t for t in torque], [plant.max_thrust_N] + torque)
         self.observation_space = _box(np.full(17, -np.inf), np.full(17, np.inf))
         self.hover_action = np.array([plant.total_mass_kg * plant.gravity_m_s2, 0.0, 0.0, 0.0])
-        self._law = _HeldAction()
+        self._held = HeldAction(self.action_space.low, self.action_space.high)
+        self._base_sim: Optional[Simulation] = None  # built at the first reset, then restored
         self._sim: Optional[Simulation] = None
-        self._period_ticks = base.control_period_ticks
+        self._obs = np.zeros(17)  # written in place by every step (returned as is with copy=False)
+        self._info: Dict[str, Any] = {}
         self._episode = 0
         self.np_random = np.random.default_rng()
 
     @property
     def simulation(self) -> Simulation:
-        """The Simulation of the current episode (telemetry(), summary(), state())."""
+        """The Simulation of the current episode (telemetry(), summary(), state()). The same
+        object across episodes without per-episode overrides: reset() rewinds it."""
         if self._sim is None:
             raise RuntimeError("call reset() first")
         return self._sim
 
-    def _observe(self) -> Tuple[np.ndarray, Dict[str, Any]]:
-        o, r = self._sim.observation(), self._sim.reference()
-        e_p = o.p_W_m - r.p_W_m
-        obs = np.concatenate([e_p, o.v_W_m_s - r.v_W_m_s, o.q_WB_wxyz, o.w_B_rad_s,
-                              [o.alpha_rad, o.alpha_rate_rad_s, o.beta_rad, o.beta_rate_rad_s]])
-        info = {"time_s": self._sim.time_s, "status": self._sim.result().status
-                if self._sim.finished else "running",
-                "tracking_error_m": float(np.linalg.norm(e_p)), "alpha_rad": o.alpha_rad,
-                "beta_rad": o.beta_rad}
-        return obs, info
+    def _info_of(self, status, error_m, alpha_rad, beta_rad) -> Dict[str, Any]:
+        info = {} if self.copy else self._info
+        info["time_s"] = self._sim.time_s
+        info["status"] = "running" if status == 0 else self._sim._result()["status"]
+        info["tracking_error_m"] = error_m
+        info["alpha_rad"] = alpha_rad
+        info["beta_rad"] = beta_rad
+        return info
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[Mapping[str, Any]] = None):
         """A new episode. `seed` seeds the scenario (noise, turbulence) and the spaces' sampling;
         without it, the first episode uses the scenario's seed and later ones draw seeds from the
         generator of the last seeded reset. options={"overrides": {...}} changes scenario keys
-        for this episode."""
+        for this episode (that episode builds its own Simulation; the others restore one: the
+        state taken when it was built, with the seed's random streams, bit for bit as a freshly
+        built one)."""
         if _gym is not None:  # pragma: no cover
             super().reset(seed=seed)
         elif seed is not None:
@@ -155,36 +148,35 @@ class SlungLoadEnv(_EnvBase):
         else:
             scenario_seed = int(self.np_random.integers(0, 2**63 - 1))
         self._episode += 1
-        overrides = dict(self._overrides)
-        overrides.update(_override_mapping((options or {}).get("overrides")))
-        overrides["seed"] = scenario_seed
-        self._law = _HeldAction()
-        self._sim = Simulation(load_scenario(self._scenario_name, overrides), self._law)
-        return self._observe()
+        episode_overrides = _override_mapping((options or {}).get("overrides"))
+        if episode_overrides:
+            overrides = dict(self._overrides)
+            overrides.update(episode_overrides)
+            overrides["seed"] = scenario_seed
+            self._sim = Simulation(load_scenario(self._scenario_name, overrides), self._held)
+        else:
+            if self._base_sim is None:
+                self._base_sim = Simulation(self._base_scenario, self._held)
+            self._sim = self._base_sim
+            self._sim.reset(scenario_seed)
+        _, _, _, error_m, alpha_rad, beta_rad = self._sim._env_observation(self._obs)
+        obs = self._obs.copy() if self.copy else self._obs
+        return obs, self._info_of(0, error_m, alpha_rad, beta_rad)
 
     def step(self, action):
+        """One control period with `action` held. With copy=False the observation and the info
+        dict are the env's own, rewritten by the next step (nothing is allocated per step)."""
         if self._sim is None:
             raise RuntimeError("call reset() before step()")
-        if self._sim.finished:
-            raise RuntimeError("the episode has ended: call reset()")
-        a = np.asarray(action, dtype=np.float64).reshape(-1)
-        if a.shape != (4,) or not np.all(np.isfinite(a)):
+        status, clipped, reward, error_m, alpha_rad, beta_rad = self._sim._env_step(
+            action, self.swing_weight, self._obs)
+        if status == 3:
             raise ValueError(f"action must be 4 finite numbers {self.action_names}, got {action!r}")
-        clipped = np.clip(a, self.action_space.low, self.action_space.high)
-        self._law.action = (float(clipped[0]), clipped[1:])
-        self._sim.step(self._period_ticks)
-        if not self._sim.finished and self._sim.tick >= self._sim.total_ticks:
-            self._sim.step(1)  # the end of the scenario: completes the run (final sample)
-        obs, info = self._observe()
-        info["action_clipped"] = bool(np.any(clipped != a))
-        status = info["status"]
-        terminated = status not in ("running", "completed")
-        truncated = status == "completed"
-        if not np.all(np.isfinite(obs)):  # a diverged state: a finite observation, the worst reward
-            obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
-        swing = obs[13] ** 2 + obs[15] ** 2
-        reward = -(float(np.dot(obs[:3], obs[:3])) + self.swing_weight * float(swing))
-        return obs, reward, terminated, truncated, info
+        info = self._info_of(status, error_m, alpha_rad, beta_rad)
+        info["action_clipped"] = clipped
+        obs = self._obs.copy() if self.copy else self._obs
+        return obs, reward, status == 2, status == 1, info
 
     def close(self):
         self._sim = None
+        self._base_sim = None

@@ -1,9 +1,12 @@
 // slungsim._core: the pybind11 module. The Pythonic wrapper (load_scenario's overrides dict,
 // telemetry_frame, the environment) is python/slungsim/*.py; stubs in _core.pyi.
 
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -127,9 +130,79 @@ void bindState(py::module_& m) {
       });
 }
 
+/// The float64 buffer of `n` values in `h` (a C-contiguous, writeable 1-D NumPy array), written
+/// in place: no conversion, no copy (a copy would be written instead of the caller's buffer).
+double* outputBuffer(py::handle h, py::ssize_t n, const char* what) {
+  if (!py::isinstance<py::array>(h)) {
+    throw py::type_error(std::string(what) + " must be a NumPy float64 array of " +
+                         std::to_string(n) + " values");
+  }
+  auto a = py::reinterpret_borrow<py::array>(h);
+  if (!a.dtype().is(py::dtype::of<double>()) || a.ndim() != 1 || a.shape(0) != n ||
+      (a.flags() & py::array::c_style) == 0 || !a.writeable()) {
+    throw py::type_error(std::string(what) + " must be a writeable, contiguous float64 array of " +
+                         std::to_string(n) + " values");
+  }
+  return static_cast<double*>(a.mutable_data());
+}
+
+py::tuple envResult(const EnvStepResult& r) {
+  return py::make_tuple(static_cast<int>(r.status), r.clipped, r.reward, r.tracking_error_m,
+                        r.alpha_rad, r.beta_rad);
+}
+
+void bindEnvironment(py::module_& m, py::class_<PySimulation>& simulation) {
+  py::class_<HeldAction>(m, "HeldAction",
+                         "The action bounds of an environment (slungsim.env): a Simulation built "
+                         "with one holds the action of each _env_step, clipped to [low, high] "
+                         "(thrust_N, then the roll, pitch and yaw torques [N m]).")
+      .def(py::init([](const std::array<double, 4>& low, const std::array<double, 4>& high) {
+             for (int i = 0; i < 4; ++i) {
+               if (!std::isfinite(low[i]) || !std::isfinite(high[i]) || low[i] > high[i]) {
+                 throw std::invalid_argument(
+                     "HeldAction: low and high must be finite with low "
+                     "<= high, element " +
+                     std::to_string(i));
+               }
+             }
+             return HeldAction{low, high};
+           }),
+           py::arg("low"), py::arg("high"))
+      .def_readonly("low", &HeldAction::low)
+      .def_readonly("high", &HeldAction::high);
+  simulation
+      .def(
+          "_env_step",
+          [](PySimulation& sim, py::handle action, double swing_weight, py::handle observation) {
+            double* out = outputBuffer(observation, kEnvObservationSize, "observation");
+            // A float64 contiguous array is read in place; anything else converted (a copy).
+            auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(action);
+            if (!a || a.size() != 4) {
+              PyErr_Clear();
+              EnvStepResult bad;
+              bad.status = EnvStepResult::kBadAction;
+              return envResult(bad);
+            }
+            return envResult(sim.envStep(a.data(), swing_weight, out));
+          },
+          py::arg("action"), py::arg("swing_weight"), py::arg("observation"),
+          "One environment step into `observation` (17 float64): (status 0 running / 1 "
+          "truncated / 2 terminated / 3 bad action, clipped, reward, tracking_error_m, alpha_rad, "
+          "beta_rad).")
+      .def(
+          "_env_observation",
+          [](PySimulation& sim, py::handle observation) {
+            return envResult(
+                sim.envObservation(outputBuffer(observation, kEnvObservationSize, "observation")));
+          },
+          py::arg("observation"), "The environment's observation now, as _env_step.");
+}
+
 void bindSimulation(py::module_& m) {
-  py::class_<PySimulation>(m, "Simulation", py::dynamic_attr(),
-                           "One run of a scenario with a registered or a Python controller.")
+  py::class_<PySimulation> simulation(m, "Simulation", py::dynamic_attr(),
+                                      "One run of a scenario with a registered or a Python "
+                                      "controller (or an environment's HeldAction).");
+  simulation
       .def(py::init<const Scenario&, py::object>(), py::arg("scenario"),
            py::arg("controller") = py::none())
       .def("step", &PySimulation::step, py::arg("ticks") = 1,
@@ -155,6 +228,13 @@ void bindSimulation(py::module_& m) {
       .def("set_state", &PySimulation::setState, py::arg("state"),
            "Restores a snapshot of a Simulation of the same scenario (the same fingerprint; "
            "ValueError naming the keys that differ otherwise).")
+      .def("reset", &PySimulation::reset, py::arg("seed") = py::none(),
+           "Back to tick 0 as a Simulation freshly built from the scenario with `seed` (default: "
+           "the last seed) would be, bit for bit, without rebuilding the bodies (a restore of "
+           "the state taken when it was built, with the seed's random streams). The telemetry is "
+           "emptied; a Python controller's reset() is called, as when it is built.")
+      .def_property_readonly("seed", &PySimulation::seed,
+                             "the seed of the random streams (the scenario's, or the last reset's)")
       .def_property_readonly(
           "fingerprint", [](const PySimulation& sim) { return sim.fingerprint().hash; },
           "hash of every resolved parameter a state's meaning depends on (all but the seed and "
@@ -171,6 +251,7 @@ void bindSimulation(py::module_& m) {
            "The fully resolved scenario (every key, defaults filled in, overrides applied), as a "
            "run folder's scenario.yaml: `slungsim run` of it runs the scenario again. A Python "
            "law is not in it (the scenario's own controller is).");
+  bindEnvironment(m, simulation);
 }
 
 }  // namespace

@@ -17,8 +17,24 @@ namespace py = pybind11;
 
 namespace slungsim::python {
 
+/// An environment's law: the action envStep() set, held. Its command is the agent's input, not
+/// state of the law (clone() is null: setState leaves it; the command in effect is in SimState).
+class PySimulation::HeldActionLaw final : public Controller {
+ public:
+  Command update(const Observation&, const Reference&) override { return command; }
+  void reset() override { command = Command{}; }
+  std::string_view name() const override { return "python:slungsim.env.SlungLoadEnv"; }
+  Command command;
+};
+
 PySimulation::PySimulation(const Scenario& scenario, py::object controller) : scenario_(scenario) {
-  if (controller.is_none() || py::isinstance<py::str>(controller)) {
+  if (py::isinstance<HeldAction>(controller)) {
+    bounds_ = controller.cast<HeldAction>();
+    auto law = std::make_unique<HeldActionLaw>();
+    held_law_ = law.get();
+    controller_name_ = std::string(law->name());
+    sim_ = makeSimulation(scenario_.setup, std::move(law), makeReference(scenario_.reference));
+  } else if (controller.is_none() || py::isinstance<py::str>(controller)) {
     if (!controller.is_none()) {
       const std::string name = controller.cast<std::string>();
       if (name != scenario_.controller.name) {
@@ -38,9 +54,17 @@ PySimulation::PySimulation(const Scenario& scenario, py::object controller) : sc
     sim_ = makeSimulation(scenario_.setup, std::move(law), makeReference(scenario_.reference));
   }
   fingerprint_ = std::make_shared<const ScenarioFingerprint>(
-      scenarioFingerprint(scenario_, python_law_ != nullptr));
-  sim_->addObserver(scenario_.setup.sim.rates.log_period_ticks,
-                    [this](const SimSample& s) { samples_.push_back(s); });
+      scenarioFingerprint(scenario_, python_law_ != nullptr || held_law_ != nullptr));
+  // A row reuses the storage of the one logged there in an earlier episode (copy-assignment).
+  sim_->addObserver(scenario_.setup.sim.rates.log_period_ticks, [this](const SimSample& s) {
+    if (logged_ < samples_.size()) {
+      samples_[logged_] = s;
+    } else {
+      samples_.push_back(s);
+    }
+    ++logged_;
+  });
+  initial_ = sim_->state();
 }
 
 PySimulation::~PySimulation() = default;
@@ -130,14 +154,84 @@ void PySimulation::setState(const PyState& from) {
   sim_->setState(state);
   // The rows of this trajectory up to the state: a finished state already logged its final row.
   const std::int64_t first_dropped = state.finished ? state.tick + 1 : state.tick;
-  samples_.erase(std::find_if(samples_.begin(), samples_.end(),
-                              [&](const SimSample& s) { return s.tick >= first_dropped; }),
-                 samples_.end());
+  const auto logged = samples_.begin() + static_cast<std::ptrdiff_t>(logged_);
+  logged_ = static_cast<std::size_t>(
+      std::find_if(samples_.begin(), logged,
+                   [&](const SimSample& s) { return s.tick >= first_dropped; }) -
+      samples_.begin());
+}
+
+void PySimulation::reset(std::optional<std::uint64_t> seed) {
+  requireTickBoundary("reset");
+  if (seed) {
+    sim_->seedInitialState(*seed, initial_);
+    scenario_.setup.sim.seed = *seed;
+  }
+  sim_->setState(initial_);
+  // As when the Simulation is built: a law that setState leaves as it is (no copy of its state)
+  // is reset.
+  if (python_law_ != nullptr) python_law_->reset();
+  if (held_law_ != nullptr) held_law_->reset();
+  logged_ = 0;
+  wall_time_s_ = 0.0;
+}
+
+EnvStepResult PySimulation::envObservation(double* out) {
+  EnvStepResult r;
+  sim_->trueObservation(0, truth_);
+  const Reference ref = sim_->reference().at(sim_->time_s());
+  const Eigen::Vector3d e_p = truth_.p_W - ref.p_W;
+  const Eigen::Vector3d e_v = truth_.v_W - ref.v_W;
+  const Observation& o = truth_;
+  const double values[kEnvObservationSize] = {
+      e_p.x(),    e_p.y(),          e_p.z(),    e_v.x(),     e_v.y(),
+      e_v.z(),    o.q_WB.w(),       o.q_WB.x(), o.q_WB.y(),  o.q_WB.z(),
+      o.w_B.x(),  o.w_B.y(),        o.w_B.z(),  o.alpha_rad, o.alpha_rate_rad_s,
+      o.beta_rad, o.beta_rate_rad_s};
+  // A diverged state: a finite observation (non-finite values as 0).
+  for (int i = 0; i < kEnvObservationSize; ++i) out[i] = std::isfinite(values[i]) ? values[i] : 0.0;
+  r.tracking_error_m = e_p.norm();
+  r.alpha_rad = o.alpha_rad;
+  r.beta_rad = o.beta_rad;
+  return r;
+}
+
+EnvStepResult PySimulation::envStep(const double* action, double swing_weight, double* out) {
+  requireTickBoundary("step");
+  if (held_law_ == nullptr) {
+    throw std::logic_error("this Simulation was not built with a HeldAction (slungsim.env)");
+  }
+  if (sim_->finished()) throw std::runtime_error("the episode has ended: call reset()");
+  double clipped[4];
+  bool any_clipped = false;
+  for (int i = 0; i < 4; ++i) {
+    if (!std::isfinite(action[i])) {
+      EnvStepResult bad;
+      bad.status = EnvStepResult::kBadAction;
+      return bad;
+    }
+    clipped[i] = std::min(std::max(action[i], bounds_.low[i]), bounds_.high[i]);
+    any_clipped = any_clipped || clipped[i] != action[i];
+  }
+  held_law_->command.thrust_N = clipped[0];
+  held_law_->command.torque_B_Nm = Eigen::Vector3d(clipped[1], clipped[2], clipped[3]);
+  advance(scenario_.setup.sim.rates.control_period_ticks);
+  // The end of the scenario: the last tick completes the run (and logs the final sample).
+  if (!sim_->finished() && sim_->tick() >= sim_->totalTicks()) advance(1);
+  EnvStepResult r = envObservation(out);
+  r.clipped = any_clipped;
+  const double swing = out[13] * out[13] + out[15] * out[15];
+  r.reward = -((out[0] * out[0] + out[1] * out[1] + out[2] * out[2]) + swing_weight * swing);
+  if (sim_->finished()) {
+    r.status = sim_->result().status == RunStatus::Completed ? EnvStepResult::kTruncated
+                                                             : EnvStepResult::kTerminated;
+  }
+  return r;
 }
 
 py::dict PySimulation::telemetry() const {
   py::dict columns;
-  const auto n = static_cast<py::ssize_t>(samples_.size());
+  const auto n = static_cast<py::ssize_t>(logged_);
   for (const TelemetryColumn& c : telemetryColumns(scenario_.setup.payload)) {
     py::array_t<double> values(n);
     double* out = values.mutable_data();
@@ -149,7 +243,7 @@ py::dict PySimulation::telemetry() const {
 
 std::string PySimulation::summaryJson() const {
   MetricsAccumulator metrics = metricsAccumulatorFor(scenario_, sim_->reference());
-  for (const SimSample& s : samples_) metrics.add(s);
+  for (std::size_t i = 0; i < logged_; ++i) metrics.add(samples_[i]);
   RunOutput out;
   out.result = result();
   out.metrics = metrics.result();

@@ -14,9 +14,19 @@
 //
 // A state carries the fingerprint of the scenario it came from (ScenarioFingerprint.hpp);
 // setState() refuses another's, naming the keys that differ.
+//
+// reset(seed) goes back to tick 0 without rebuilding the bodies: it restores the state taken
+// when the Simulation was built, with the random streams of `seed` (Simulation::
+// seedInitialState), so it equals a freshly built Simulation of that seed bit for bit.
+//
+// An environment's Simulation (slungsim.env) is built with a HeldAction: its law is C++ and
+// holds the action envStep() sets, so a step of the environment calls no Python and allocates
+// nothing (the observation is written into the caller's buffer, the telemetry rows reuse the
+// storage of the previous episode's).
 
 #include <pybind11/pybind11.h>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -32,6 +42,27 @@ namespace slungsim::python {
 
 class PythonController;
 
+/// slungsim._core.HeldAction: an environment's action bounds (low, high: thrust_N and the three
+/// torques). A Simulation built with one holds the action envStep() sets, clipped to them.
+struct HeldAction {
+  std::array<double, 4> low{};
+  std::array<double, 4> high{};
+};
+
+/// What envStep() reports besides the observation.
+struct EnvStepResult {
+  enum Status { kRunning = 0, kTruncated = 1, kTerminated = 2, kBadAction = 3 };
+  Status status = kRunning;
+  bool clipped = false;
+  double reward = 0.0;
+  double tracking_error_m = 0.0;
+  double alpha_rad = 0.0;  ///< as observed (before a non-finite value is written as 0)
+  double beta_rad = 0.0;
+};
+
+/// The number of values envStep() writes: slungsim.env's observation.
+inline constexpr int kEnvObservationSize = 17;
+
 /// slungsim.State: the engine's snapshot and the fingerprint of the scenario it was taken from.
 struct PyState {
   SimState state;
@@ -41,6 +72,7 @@ struct PyState {
 class PySimulation {
  public:
   /// `controller`: None (the scenario's), a registered name, or a Python law (PythonController).
+  /// A HeldAction builds an environment's Simulation (envStep()).
   PySimulation(const Scenario& scenario, pybind11::object controller);
   ~PySimulation();
 
@@ -66,6 +98,21 @@ class PySimulation {
   void setState(const PyState& state);
   const ScenarioFingerprint& fingerprint() const { return *fingerprint_; }
 
+  /// Back to tick 0 as a Simulation freshly built from this scenario with `seed` (default: the
+  /// last seed) would be, bit for bit, without rebuilding the bodies. The telemetry is emptied;
+  /// a Python law's reset() is called (as when it is built), a C++ law restored.
+  void reset(std::optional<std::uint64_t> seed);
+  std::uint64_t seed() const { return scenario_.setup.sim.seed; }
+
+  /// One step of slungsim.env: `action` (thrust_N, three torques; non-finite: kBadAction, nothing
+  /// stepped) clipped to the HeldAction's bounds and held for one control period (and the final
+  /// tick when the duration is reached), then the observation written into `observation`
+  /// (kEnvObservationSize values; non-finite values as 0) and the reward with `swing_weight`.
+  /// Throws std::logic_error without a HeldAction, std::runtime_error once the run has ended.
+  EnvStepResult envStep(const double* action, double swing_weight, double* observation);
+  /// The environment's observation now (envStep()'s), |p - p_ref| [m], alpha and beta.
+  EnvStepResult envObservation(double* observation);
+
   /// One NumPy array per telemetry column (telemetryColumns() order), built in one pass each.
   pybind11::dict telemetry() const;
   /// summary.json text of the run so far.
@@ -84,8 +131,15 @@ class PySimulation {
   bool stepping_ = false;  ///< inside advance(): the controller may be running
   std::unique_ptr<Simulation> sim_;
   PythonController* python_law_ = nullptr;  ///< owned by sim_, when the law is Python
+  class HeldActionLaw;
+  HeldActionLaw* held_law_ = nullptr;  ///< owned by sim_, in an environment's Simulation
+  HeldAction bounds_;
   std::string controller_name_;
+  SimState initial_;  ///< the state before the first tick, with the last seed's streams
+  /// The logged samples are samples_[0, logged_): the rest keep their storage for reuse.
   std::vector<SimSample> samples_;
+  std::size_t logged_ = 0;
+  Observation truth_;  ///< envObservation()'s scratch (its vectors keep their storage)
   double wall_time_s_ = 0.0;
 };
 
