@@ -54,13 +54,17 @@ class Box:
             raise ValueError("low and high must have the same shape")
         self.shape = self.low.shape
         self.dtype = np.dtype(dtype)
-        self._rng = np.random.default_rng(seed)
+        self.seed(seed)
 
     def seed(self, seed: Optional[int] = None):
-        self._rng = np.random.default_rng(seed)
+        # The generator is made at the first sample (default_rng costs ~10 us: a seeded reset
+        # would pay it every episode); it starts from `seed` whenever it is made.
+        self._seed, self._rng = seed, None
         return [seed]
 
     def sample(self) -> np.ndarray:
+        if self._rng is None:
+            self._rng = np.random.default_rng(self._seed)
         low = np.where(np.isfinite(self.low), self.low, -1.0)
         high = np.where(np.isfinite(self.high), self.high, 1.0)
         return self._rng.uniform(low, high).astype(self.dtype)
@@ -107,10 +111,25 @@ class SlungLoadEnv(_EnvBase):
         self._held = HeldAction(self.action_space.low, self.action_space.high)
         self._base_sim: Optional[Simulation] = None  # built at the first reset, then restored
         self._sim: Optional[Simulation] = None
+        self._env_step = None
         self._obs = np.zeros(17)  # written in place by every step (returned as is with copy=False)
         self._info: Dict[str, Any] = {}
         self._episode = 0
-        self.np_random = np.random.default_rng()
+        self._np_random_seed: Optional[int] = None
+        self._np_random: Optional[np.random.Generator] = None
+
+    if _gym is None:
+        @property
+        def np_random(self) -> np.random.Generator:
+            """The env's generator (Gymnasium's np_random), made at its first use from the last
+            reset's seed (so a seeded reset does not pay for a generator it may never use)."""
+            if self._np_random is None:
+                self._np_random = np.random.default_rng(self._np_random_seed)
+            return self._np_random
+
+        @np_random.setter
+        def np_random(self, value: np.random.Generator) -> None:
+            self._np_random = value
 
     @property
     def simulation(self) -> Simulation:
@@ -139,7 +158,7 @@ class SlungLoadEnv(_EnvBase):
         if _gym is not None:  # pragma: no cover
             super().reset(seed=seed)
         elif seed is not None:
-            self.np_random = np.random.default_rng(seed)
+            self._np_random_seed, self._np_random = int(seed), None
         if seed is not None:
             scenario_seed = int(seed)
             self.action_space.seed(seed)
@@ -159,6 +178,8 @@ class SlungLoadEnv(_EnvBase):
                 self._base_sim = Simulation(self._base_scenario, self._held)
             self._sim = self._base_sim
             self._sim.reset(scenario_seed)
+        # Bound once: a pybind11 method looked up per call makes a bound-method object per step.
+        self._env_step = self._sim._env_step
         _, _, _, error_m, alpha_rad, beta_rad = self._sim._env_observation(self._obs)
         obs = self._obs.copy() if self.copy else self._obs
         return obs, self._info_of(0, error_m, alpha_rad, beta_rad)
@@ -168,7 +189,7 @@ class SlungLoadEnv(_EnvBase):
         dict are the env's own, rewritten by the next step (nothing is allocated per step)."""
         if self._sim is None:
             raise RuntimeError("call reset() before step()")
-        status, clipped, reward, error_m, alpha_rad, beta_rad = self._sim._env_step(
+        status, clipped, reward, error_m, alpha_rad, beta_rad = self._env_step(
             action, self.swing_weight, self._obs)
         if status == 3:
             raise ValueError(f"action must be 4 finite numbers {self.action_names}, got {action!r}")
@@ -178,5 +199,5 @@ class SlungLoadEnv(_EnvBase):
         return obs, reward, status == 2, status == 1, info
 
     def close(self):
-        self._sim = None
+        self._sim = self._env_step = None
         self._base_sim = None
