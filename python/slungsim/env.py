@@ -22,6 +22,14 @@ Action (float64, 4): collective thrust [N] in [0, 4 f_max] and body torques (rol
 Reward: -(|p - p_ref|^2 + swing_weight (alpha^2 + beta^2)) per step. terminated: the run
 diverged, hit the rod stop (with alpha_limit.fatal) or the physics failed; truncated: the
 scenario's duration was reached.
+
+Speed: the env builds its Simulation once (at the first reset). reset() restores the state taken
+then, with the random streams of the episode's seed (Simulation.reset): bit for bit the episode a
+freshly built env of that seed runs, without rebuilding the Bullet world. The action is held by a
+C++ law (no Python call inside the physics) and a step runs its control period in C++ with the
+GIL released, writing the observation into the env's own buffer. step() returns a copy of it
+(copy=True, the default) or, with copy=False, the buffer itself and the env's own info dict,
+both rewritten by the next step: then a step allocates nothing.
 """
 
 from __future__ import annotations
@@ -178,7 +186,7 @@ class SlungLoadEnv(_EnvBase):
                 self._base_sim = Simulation(self._base_scenario, self._held)
             self._sim = self._base_sim
             self._sim.reset(scenario_seed)
-        # Bound once: a pybind11 method looked up per call makes a bound-method object per step.
+        # Bound once per episode: a step then makes no attribute lookup through the Simulation.
         self._env_step = self._sim._env_step
         _, _, _, error_m, alpha_rad, beta_rad = self._sim._env_observation(self._obs)
         obs = self._obs.copy() if self.copy else self._obs

@@ -151,6 +151,43 @@ py::tuple envResult(const EnvStepResult& r) {
                         r.alpha_rad, r.beta_rad);
 }
 
+/// The C++ exception being handled as the Python error pybind11 would raise for it.
+void setPythonError() {
+  try {
+    throw;
+  } catch (py::error_already_set& e) {
+    e.restore();
+  } catch (const py::builtin_exception& e) {
+    e.set_error();
+  } catch (const std::invalid_argument& e) {
+    PyErr_SetString(PyExc_ValueError, e.what());
+  } catch (const std::exception& e) {
+    PyErr_SetString(PyExc_RuntimeError, e.what());
+  }
+}
+
+PyObject* envStepCall(PyObject* self, PyObject* const* args, Py_ssize_t nargs) {
+  try {
+    if (nargs != 3) throw py::type_error("_env_step(action, swing_weight, observation)");
+    PySimulation& sim = py::cast<PySimulation&>(py::handle(self));
+    const double swing_weight = PyFloat_AsDouble(args[1]);
+    if (swing_weight == -1.0 && PyErr_Occurred()) throw py::error_already_set();
+    double* out = outputBuffer(args[2], kEnvObservationSize, "observation");
+    // A float64 contiguous array is read in place; anything else converted (a copy).
+    auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(args[0]);
+    if (!a || a.size() != 4) {
+      PyErr_Clear();
+      EnvStepResult bad;
+      bad.status = EnvStepResult::kBadAction;
+      return envResult(bad).release().ptr();
+    }
+    return envResult(sim.envStep(a.data(), swing_weight, out)).release().ptr();
+  } catch (...) {
+    setPythonError();
+    return nullptr;
+  }
+}
+
 void bindEnvironment(py::module_& m, py::class_<PySimulation>& simulation) {
   py::class_<HeldAction>(m, "HeldAction",
                          "The action bounds of an environment (slungsim.env): a Simulation built "
@@ -170,32 +207,25 @@ void bindEnvironment(py::module_& m, py::class_<PySimulation>& simulation) {
            py::arg("low"), py::arg("high"))
       .def_readonly("low", &HeldAction::low)
       .def_readonly("high", &HeldAction::high);
-  simulation
-      .def(
-          "_env_step",
-          [](PySimulation& sim, py::handle action, double swing_weight, py::handle observation) {
-            double* out = outputBuffer(observation, kEnvObservationSize, "observation");
-            // A float64 contiguous array is read in place; anything else converted (a copy).
-            auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(action);
-            if (!a || a.size() != 4) {
-              PyErr_Clear();
-              EnvStepResult bad;
-              bad.status = EnvStepResult::kBadAction;
-              return envResult(bad);
-            }
-            return envResult(sim.envStep(a.data(), swing_weight, out));
-          },
-          py::arg("action"), py::arg("swing_weight"), py::arg("observation"),
-          "One environment step into `observation` (17 float64): (status 0 running / 1 "
-          "truncated / 2 terminated / 3 bad action, clipped, reward, tracking_error_m, alpha_rad, "
-          "beta_rad).")
-      .def(
-          "_env_observation",
-          [](PySimulation& sim, py::handle observation) {
-            return envResult(
-                sim.envObservation(outputBuffer(observation, kEnvObservationSize, "observation")));
-          },
-          py::arg("observation"), "The environment's observation now, as _env_step.");
+  // _env_step is a METH_FASTCALL method descriptor, not a pybind11 function: pybind11's
+  // dispatcher allocates its argument vectors on every call (and a descriptor is called without
+  // a bound-method object), so a step allocates nothing.
+  static PyMethodDef env_step{
+      "_env_step", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(&envStepCall)),
+      METH_FASTCALL,
+      "_env_step(action, swing_weight, observation): one environment step into `observation` "
+      "(17 float64) -> (status 0 running / 1 truncated / 2 terminated / 3 bad action, clipped, "
+      "reward, tracking_error_m, alpha_rad, beta_rad)."};
+  auto* type = reinterpret_cast<PyTypeObject*>(simulation.ptr());
+  simulation.attr("_env_step") =
+      py::reinterpret_steal<py::object>(PyDescr_NewMethod(type, &env_step));
+  simulation.def(
+      "_env_observation",
+      [](PySimulation& sim, py::handle observation) {
+        return envResult(
+            sim.envObservation(outputBuffer(observation, kEnvObservationSize, "observation")));
+      },
+      py::arg("observation"), "The environment's observation now, as _env_step.");
 }
 
 void bindSimulation(py::module_& m) {
