@@ -90,7 +90,12 @@ const Observation& SensorModel::measure(const Observation& truth) {
   // latency is in [0, kMaxLatencyControlPeriods] (checked at construction): no overflow, and the
   // pipeline keeps at least the measurement just pushed.
   const std::size_t keep = static_cast<std::size_t>(params_.latency_control_periods) + 1;
-  if (pipeline_.size() >= keep) {
+  if (keep == 1 && pipeline_.size() == 1) {
+    // No latency: the one measurement is rewritten in place (copy-assignment keeps the vectors'
+    // capacity; dropping and pushing it would free and allocate a deque node every control tick,
+    // an Observation being larger than libstdc++'s node).
+    pipeline_.front() = truth;
+  } else if (pipeline_.size() >= keep) {
     // Full: the oldest measurement is dropped, and its vectors' storage takes the new one.
     Observation recycled = std::move(pipeline_.front());
     pipeline_.pop_front();

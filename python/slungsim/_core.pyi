@@ -131,7 +131,7 @@ class HeldAction:
     @property
     def high(self) -> List[float]: ...
 
-EnvResult = Tuple[int, bool, float, float, float, float]
+EnvResult = Tuple[int, bool, float, float, float, float, float]
 
 class Simulation:
     def __init__(self, scenario: Scenario, controller: ControllerLike = None) -> None: ...

@@ -147,9 +147,9 @@ class SlungLoadEnv(_EnvBase):
             raise RuntimeError("call reset() first")
         return self._sim
 
-    def _info_of(self, status, error_m, alpha_rad, beta_rad) -> Dict[str, Any]:
+    def _info_of(self, status, error_m, alpha_rad, beta_rad, time_s) -> Dict[str, Any]:
         info = {} if self.copy else self._info
-        info["time_s"] = self._sim.time_s
+        info["time_s"] = time_s
         info["status"] = "running" if status == 0 else self._sim._result()["status"]
         info["tracking_error_m"] = error_m
         info["alpha_rad"] = alpha_rad
@@ -188,20 +188,20 @@ class SlungLoadEnv(_EnvBase):
             self._sim.reset(scenario_seed)
         # Bound once per episode: a step then makes no attribute lookup through the Simulation.
         self._env_step = self._sim._env_step
-        _, _, _, error_m, alpha_rad, beta_rad = self._sim._env_observation(self._obs)
+        _, _, _, error_m, alpha_rad, beta_rad, time_s = self._sim._env_observation(self._obs)
         obs = self._obs.copy() if self.copy else self._obs
-        return obs, self._info_of(0, error_m, alpha_rad, beta_rad)
+        return obs, self._info_of(0, error_m, alpha_rad, beta_rad, time_s)
 
     def step(self, action):
         """One control period with `action` held. With copy=False the observation and the info
         dict are the env's own, rewritten by the next step (nothing is allocated per step)."""
         if self._sim is None:
             raise RuntimeError("call reset() before step()")
-        status, clipped, reward, error_m, alpha_rad, beta_rad = self._env_step(
+        status, clipped, reward, error_m, alpha_rad, beta_rad, time_s = self._env_step(
             action, self.swing_weight, self._obs)
         if status == 3:
             raise ValueError(f"action must be 4 finite numbers {self.action_names}, got {action!r}")
-        info = self._info_of(status, error_m, alpha_rad, beta_rad)
+        info = self._info_of(status, error_m, alpha_rad, beta_rad, time_s)
         info["action_clipped"] = clipped
         obs = self._obs.copy() if self.copy else self._obs
         return obs, reward, status == 2, status == 1, info

@@ -148,7 +148,7 @@ double* outputBuffer(py::handle h, py::ssize_t n, const char* what) {
 
 py::tuple envResult(const EnvStepResult& r) {
   return py::make_tuple(static_cast<int>(r.status), r.clipped, r.reward, r.tracking_error_m,
-                        r.alpha_rad, r.beta_rad);
+                        r.alpha_rad, r.beta_rad, r.time_s);
 }
 
 /// The C++ exception being handled as the Python error pybind11 would raise for it.
@@ -215,7 +215,7 @@ void bindEnvironment(py::module_& m, py::class_<PySimulation>& simulation) {
       METH_FASTCALL,
       "_env_step(action, swing_weight, observation): one environment step into `observation` "
       "(17 float64) -> (status 0 running / 1 truncated / 2 terminated / 3 bad action, clipped, "
-      "reward, tracking_error_m, alpha_rad, beta_rad)."};
+      "reward, tracking_error_m, alpha_rad, beta_rad, time_s)."};
   auto* type = reinterpret_cast<PyTypeObject*>(simulation.ptr());
   simulation.attr("_env_step") =
       py::reinterpret_steal<py::object>(PyDescr_NewMethod(type, &env_step));

@@ -193,6 +193,7 @@ EnvStepResult PySimulation::envObservation(double* out) {
   r.tracking_error_m = e_p.norm();
   r.alpha_rad = o.alpha_rad;
   r.beta_rad = o.beta_rad;
+  r.time_s = sim_->time_s();
   return r;
 }
 

@@ -58,6 +58,7 @@ struct EnvStepResult {
   double tracking_error_m = 0.0;
   double alpha_rad = 0.0;  ///< as observed (before a non-finite value is written as 0)
   double beta_rad = 0.0;
+  double time_s = 0.0;
 };
 
 /// The number of values envStep() writes: slungsim.env's observation.
