@@ -187,3 +187,70 @@ def test_an_env_step_allocates_nothing():
     kept = first.copy()
     env.step(action)
     assert first.tobytes() == kept.tobytes()
+
+
+MALLOC_COUNTER = r"""
+#define _GNU_SOURCE
+#include <dlfcn.h>
+#include <stddef.h>
+unsigned long slungsim_test_allocations = 0;
+static void* (*real_malloc)(size_t);
+static void* (*real_calloc)(size_t, size_t);
+static void* (*real_realloc)(void*, size_t);
+void* malloc(size_t n) {
+  if (!real_malloc) real_malloc = (void* (*)(size_t))dlsym(RTLD_NEXT, "malloc");
+  ++slungsim_test_allocations;
+  return real_malloc(n);
+}
+void* realloc(void* p, size_t n) {
+  if (!real_realloc) real_realloc = (void* (*)(void*, size_t))dlsym(RTLD_NEXT, "realloc");
+  ++slungsim_test_allocations;
+  return real_realloc(p, n);
+}
+"""
+
+COUNT_STEPS = r"""
+import ctypes, itertools, sys
+from slungsim.env import SlungLoadEnv
+count = ctypes.c_ulong.in_dll(ctypes.CDLL(None), "slungsim_test_allocations")
+env = SlungLoadEnv("abrupt-stop", {"duration_s": 30}, copy=sys.argv[1] == "copy")
+action = env.hover_action.copy()
+env.reset(seed=1)
+for _ in range(3000):  # the first episode allocates its telemetry rows, kept for the next
+    env.step(action)
+env.reset(seed=2)
+step = env.step
+for _ in range(100):
+    step(action)
+def calls(steps):
+    before = count.value
+    for _ in itertools.repeat(None, steps):
+        step(action)
+    return count.value - before
+print(calls(0), calls(2000))
+"""
+
+
+def test_an_env_step_calls_malloc_nowhere(tmp_path):
+    """The C heap too (the engine, pybind11, NumPy): malloc and realloc counted by a preloaded
+    counter over 2,000 steps of a second episode (control ticks, logged rows, the observation and
+    the returned values), against the count over none."""
+    import os
+    import shutil
+    import subprocess
+    import sys
+
+    cc = shutil.which("cc") or shutil.which("gcc")
+    if cc is None:
+        pytest.skip("no C compiler for the malloc counter")
+    source = tmp_path / "count.c"
+    source.write_text(MALLOC_COUNTER)
+    library = tmp_path / "libcount.so"
+    subprocess.run([cc, "-O2", "-shared", "-fPIC", str(source), "-o", str(library), "-ldl"],
+                   check=True)
+    for mode in ("copy", "no-copy"):
+        out = subprocess.run([sys.executable, "-c", COUNT_STEPS, mode], check=True,
+                             capture_output=True, text=True,
+                             env={**os.environ, "LD_PRELOAD": str(library)}).stdout
+        over_none, over_steps = map(int, out.split())
+        assert over_steps == over_none == 0, (mode, out)
