@@ -90,6 +90,7 @@ class Simulation {
   /// input-noise, timing-jitter and sensor-noise streams, and the Dryden filters' stream with the
   /// stationary start drawn from it. setState(state) then equals a fresh Simulation of this setup
   /// with `seed`, bit for bit (a reset without rebuilding the bodies; python Simulation.reset).
+  /// setup() keeps the seed this Simulation was built with.
   void seedInitialState(std::uint64_t seed, SimState& state) const;
 
   SimSample sample() const;

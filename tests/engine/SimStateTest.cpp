@@ -109,6 +109,32 @@ TEST_P(SimStateContinuation, RewindingTheSameSimulationReplaysTheSameFuture) {
 INSTANTIATE_TEST_SUITE_P(StatefulAndStaticLaws, SimStateContinuation,
                          ::testing::Values("sliding-mode", "pid-cascade", "lqr"));
 
+TEST_P(SimStateContinuation, AnInitialStateReseededEqualsASimulationBuiltWithThatSeed) {
+  // GIVEN the state of a run (seed 1) taken before its first tick, its streams reseeded to 7
+  Scenario sc = everythingOn(GetParam());
+  sc.setup.sim.seed = 1;
+  auto sim = buildSimulation(sc);
+  Recorder rows(*sim);
+  SimState initial = sim->state();
+  sim->seedInitialState(7, initial);
+  // WHEN the run goes on to tick 1237 (every stream, filter and the pipeline advanced) and is then
+  //      restored to that state, against a Simulation built with seed 7
+  rows.stepTo(1237);
+  sim->setState(initial);
+  const Rows reseeded = rows.stepTo(3000);
+  sc.setup.sim.seed = 7;
+  auto fresh = buildSimulation(sc);
+  Recorder fresh_rows(*fresh);
+  const Rows expected = fresh_rows.stepTo(3000);
+  // THEN every telemetry value of every tick is bit-identical, and seed 1's run is another
+  ASSERT_EQ(expected.size(), 3000u);
+  EXPECT_TRUE(bitIdentical(expected, reseeded));
+  sc.setup.sim.seed = 1;
+  auto seed1 = buildSimulation(sc);
+  Recorder seed1_rows(*seed1);
+  EXPECT_FALSE(bitIdentical(expected, seed1_rows.stepTo(3000)));
+}
+
 TEST(SimState, WithoutTheControllerSnapshotTheContinuationDiffers) {
   // A control check that the test above can fail: the sliding-mode law integrates alpha, so
   // restoring everything except the controller's integrator gives a different future.
