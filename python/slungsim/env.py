@@ -190,7 +190,9 @@ class SlungLoadEnv(_EnvBase):
         self._env_step = self._sim._env_step
         _, _, _, error_m, alpha_rad, beta_rad, time_s = self._sim._env_observation(self._obs)
         obs = self._obs.copy() if self.copy else self._obs
-        return obs, self._info_of(0, error_m, alpha_rad, beta_rad, time_s)
+        info = self._info_of(0, error_m, alpha_rad, beta_rad, time_s)
+        info.pop("action_clipped", None)  # the env's own dict (copy=False) had the last step's
+        return obs, info
 
     def step(self, action):
         """One control period with `action` held. With copy=False the observation and the info

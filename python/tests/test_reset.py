@@ -181,6 +181,7 @@ def test_an_env_step_allocates_nothing():
     traced(100)  # warm the free lists
     assert traced(3000) == traced(0)
     assert step(action)[0] is obs  # the same buffer, rewritten
+    assert "action_clipped" not in env.reset(seed=1)[1]  # a reset's info has no step's key
     # The default copies: a returned observation stays what it was.
     env = SlungLoadEnv("abrupt-stop", {"duration_s": 30})
     first, _ = env.reset(seed=1)
