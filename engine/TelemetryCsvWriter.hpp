@@ -1,13 +1,18 @@
 #pragma once
 // Streams telemetry rows to disk while the run goes, so memory stays bounded for any duration:
-// rows go to `<path>.tmp<pid>` through a 64 KiB buffer; the caller renames the temporary to
-// `path` once the run has ended (commitTogether, or commit()). Every write is checked: a full
-// disk throws std::runtime_error naming the file, and a writer destroyed before its commit
-// removes its temporary, so nothing incomplete ever stands under the final name.
+// rows go to `<path>.tmp<pid>`; the caller renames the temporary to `path` once the run has ended
+// (commitTogether, or commit()). The loop only copies each row's numbers (a few dozen doubles)
+// into a block; a worker thread formats full blocks and writes them, so on two cores the text
+// costs the simulation nothing (it was a sixth of `slungsim run`'s instructions). Every write is
+// checked: a full disk throws std::runtime_error naming the file (at the next write() or at
+// finish()), and a writer destroyed before its commit removes its temporary, so nothing
+// incomplete ever stands under the final name.
 
+#include <condition_variable>
 #include <cstdint>
+#include <mutex>
 #include <string>
-
+#include <thread>
 #include <vector>
 
 #include "engine/SimSample.hpp"
@@ -40,16 +45,26 @@ class TelemetryCsvWriter {
   bool failed() const { return failed_; }
 
  private:
-  void flushBuffer();
-  [[noreturn]] void fail(const std::string& what);
+  void handOver();     ///< gives the filled block to the worker (waits while it is busy)
+  void formatLoop();   ///< the worker: formats and writes each block handed over
+  void stopWorker();   ///< hands over what is left and joins the worker
+  void checkWorker();  ///< throws (fail) if the worker's write failed
+  [[noreturn]] void fail(const std::string& what, int error_number);
 
   std::string path_;
   std::string temporary_;
   std::vector<TelemetryColumn> columns_;
-  std::string buffer_;
-  int fd_ = -1;
+  std::vector<double> filling_;  ///< the loop's block: rows x columns values
   std::int64_t rows_ = 0;
   bool failed_ = false;
+  int fd_ = -1;
+  // Shared with the worker, under mutex_.
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<double> handed_;  ///< the block the worker formats next (empty: none)
+  bool stopping_ = false;
+  int write_errno_ = 0;  ///< the worker's failed write (0: none)
+  std::thread worker_;
 };
 
 }  // namespace slungsim

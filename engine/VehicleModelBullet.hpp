@@ -75,7 +75,16 @@ struct JointStop {
 
 /// Everything Bullet, built whole from the parameters.
 struct VehicleModel::Bullet {
-  btDefaultCollisionConfiguration collision_config;
+  /// Pools of 64 manifolds and algorithms instead of Bullet's 4096 (a body has at most a
+  /// contact per link with the ground; past a pool Bullet allocates from the heap): the default
+  /// pools were zeroed at every model's construction, a third of a short run's start-up.
+  static btDefaultCollisionConstructionInfo smallPools() {
+    btDefaultCollisionConstructionInfo info;
+    info.m_defaultMaxPersistentManifoldPoolSize = 64;
+    info.m_defaultMaxCollisionAlgorithmPoolSize = 64;
+    return info;
+  }
+  btDefaultCollisionConfiguration collision_config{smallPools()};
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
