@@ -12,7 +12,7 @@ list(REMOVE_ITEM SLUNGSIM_CLI_COMMON_SOURCES ${SLUNGSIM_CLI_VARIANT_SOURCES}
 
 add_library(slungsim_cli_common OBJECT ${SLUNGSIM_CLI_COMMON_SOURCES})
 target_link_libraries(slungsim_cli_common PUBLIC slungsim_studies slungsim_worlds slungsim_engine
-                      slungsim_controllers slungsim_figures CLI11::CLI11)
+                      slungsim_controllers slungsim_figures slungsim_report CLI11::CLI11)
 
 add_executable(slungsim ${SLUNGSIM_CLI_VARIANT_SOURCES})
 target_compile_definitions(slungsim PRIVATE SLUNGSIM_WITH_RENDER=0)

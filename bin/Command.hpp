@@ -27,5 +27,6 @@ void addStudyCommand(CLI::App& app, CommandList& commands);      ///< study drag
 void addRenderCommand(CLI::App& app, CommandList& commands);
 void addSweepCommand(CLI::App& app, CommandList& commands);   ///< sweep, sweep merge, sweep slurm
 void addSchemaCommand(CLI::App& app, CommandList& commands);  ///< schema
+void addReportCommand(CLI::App& app, CommandList& commands);  ///< report
 
 }  // namespace slungsim::cli

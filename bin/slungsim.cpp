@@ -81,6 +81,7 @@ int main(int argc, char** argv) {
 #endif
   cli::addSweepCommand(app, commands);
   cli::addSchemaCommand(app, commands);
+  cli::addReportCommand(app, commands);
   // Further subcommands register here, one line each.
 
   try {

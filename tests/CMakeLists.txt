@@ -24,6 +24,8 @@ slungsim_add_test_area(studies slungsim_studies nlohmann_json::nlohmann_json)
 slungsim_add_test_area(render slungsim_render_scenario slungsim_render slungsim_engine)
 slungsim_add_test_area(figures slungsim_figures)
 slungsim_add_test_area(cli slungsim_worlds slungsim_render nlohmann_json::nlohmann_json)
+# slungsim report; its browser tests (label browser) run Debian's chromium (scripts/setup.sh).
+slungsim_add_test_area(report slungsim_report slungsim_render nlohmann_json::nlohmann_json)
 # A telemetry column name looked up through telemetryColumnName() is checked at compile time:
 # the correct spelling compiles, a misspelt one must not (engine/TelemetrySchema.hpp).
 foreach(case IN ITEMS "pitch;SpeltRight;FALSE" "pich;MisspeltNameDoesNotCompile;TRUE")
@@ -37,7 +39,7 @@ foreach(case IN ITEMS "pitch;SpeltRight;FALSE" "pich;MisspeltNameDoesNotCompile;
   set_tests_properties(engine.TelemetrySchema${name} PROPERTIES WILL_FAIL ${will_fail})
 endforeach()
 
-foreach(area cli studies figures)
+foreach(area cli studies figures report)
   if(TARGET test_${area})
     add_dependencies(test_${area} slungsim slungsim-render)
   endif()
