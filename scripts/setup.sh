@@ -26,7 +26,13 @@ PACKAGES=(
   gnuplot-nox time
   slurm-wlm munge parallel
   python3 python3-dev pybind11-dev python3-numpy python3-pytest
+  # `slungsim report`: chromium runs its page headless in the tests (tests/report/)
+  chromium
 )
+# npm installs the report page's pinned JavaScript libraries (report/web). Debian's nodejs and
+# npm unless a node with its own npm is there already (NodeSource's nodejs bundles npm and
+# conflicts with Debian's npm package).
+command -v npm >/dev/null || PACKAGES+=(nodejs npm)
 # What the Python tests and examples use when present (telemetry_frame, the plot example).
 PYTHON_EXTRAS=(python3-pandas python3-matplotlib)
 # clang++-14, the ASan/UBSan/libFuzzer runtimes, llvm-symbolizer-14 (readable sanitizer stacks).
@@ -64,6 +70,17 @@ if ((${#missing[@]})); then
   export DEBIAN_FRONTEND=noninteractive
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# The report page's JavaScript libraries (uPlot, three.js) at the versions report/web's
+# package-lock.json pins, from the npm registry; skipped when that lock file is what was
+# installed last (the stamp holds its SHA-256).
+WEB=report/web
+LOCK_SUM=$(sha256sum "$WEB/package-lock.json" | cut -d' ' -f1)
+if [[ "$(cat "$WEB/node_modules/.slungsim-lock-sha256" 2>/dev/null)" != "$LOCK_SUM" ]]; then
+  echo "setup: npm ci in $WEB" >&2
+  (cd "$WEB" && npm ci --no-audit --no-fund --loglevel=error)
+  echo "$LOCK_SUM" >"$WEB/node_modules/.slungsim-lock-sha256"
 fi
 
 ((BUILD)) || exit 0

@@ -26,6 +26,16 @@ slungsim_add_test_area(figures slungsim_figures)
 slungsim_add_test_area(cli slungsim_worlds slungsim_render nlohmann_json::nlohmann_json)
 # slungsim report; its browser tests (label browser) run Debian's chromium (scripts/setup.sh).
 slungsim_add_test_area(report slungsim_report slungsim_render nlohmann_json::nlohmann_json)
+file(GLOB SLUNGSIM_BROWSER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report_browser/*.cpp)
+add_executable(test_report_browser ${SLUNGSIM_BROWSER_TESTS})
+target_link_libraries(test_report_browser PRIVATE slungsim_render slungsim_engine
+                      nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_include_directories(test_report_browser PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_report_browser PRIVATE SLUNGSIM_CLI_PATH="$<TARGET_FILE:slungsim>"
+                           SLUNGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_report_browser slungsim)
+gtest_discover_tests(test_report_browser DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600 LABELS browser RUN_SERIAL TRUE)
 # A telemetry column name looked up through telemetryColumnName() is checked at compile time:
 # the correct spelling compiles, a misspelt one must not (engine/TelemetrySchema.hpp).
 foreach(case IN ITEMS "pitch;SpeltRight;FALSE" "pich;MisspeltNameDoesNotCompile;TRUE")

@@ -212,7 +212,11 @@
     canvas.setAttribute('data-vehicle', [c('x')[i], c('y')[i], c('z')[i]].join(','));
     canvas.setAttribute('data-drawn-vehicle', [v.x, v.y, v.z].join(','));
     canvas.setAttribute('data-load', [l.x, l.y, l.z].join(','));
-    if (measure) canvas.setAttribute('data-colors', String(distinctColours(r)));
+    if (measure) {
+      var box = canvas.getBoundingClientRect();
+      canvas.setAttribute('data-colors', String(distinctColours(r)));
+      canvas.setAttribute('data-rect', [box.left + window.scrollX, box.top + window.scrollY, box.width, box.height].map(Math.round).join(','));
+    }
     r.hud.textContent = 't = ' + r.t[i].toFixed(2) + ' s   z = ' + v.z.toFixed(2) + ' m   alpha = ' +
       (c('alpha') ? c('alpha')[i].toFixed(3) : '—') + ' rad   wind ' + speed.toFixed(1) + ' m/s';
   }

@@ -39,10 +39,21 @@
     return String(v);
   };
 
-  /// Pixels a chart drew: its canvas's non-transparent pixels.
-  S.ink = function (canvas) {
+  /// Pixels of a chart's canvas in one of its series' colours (within 8 per channel: the core
+  /// of an antialiased line keeps its colour): how much of the data it drew, not its axes.
+  S.ink = function (chart) {
+    var canvas = chart.root.querySelector('canvas');
+    var colours = chart.series.slice(1).map(function (s) {
+      var hex = typeof s.stroke === 'function' ? s.stroke(chart, 1) : s.stroke;
+      return [1, 3, 5].map(function (k) { return parseInt(String(hex).substr(k, 2), 16); });
+    });
     var px = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data, n = 0;
-    for (var i = 3; i < px.length; i += 4) if (px[i] !== 0) n++;
+    for (var i = 0; i < px.length; i += 4) {
+      for (var c = 0; c < colours.length; c++) {
+        var k = colours[c];
+        if (px[i + 3] > 200 && Math.abs(px[i] - k[0]) <= 8 && Math.abs(px[i + 1] - k[1]) <= 8 && Math.abs(px[i + 2] - k[2]) <= 8) { n++; break; }
+      }
+    }
     return n;
   };
 
@@ -152,11 +163,8 @@
     });
   }
 
-  function inkCharts() {
-    document.querySelectorAll('[data-plot]').forEach(function (w) {
-      var c = w.querySelector('canvas');
-      w.setAttribute('data-ink', String(c ? S.ink(c) : 0));
-    });
+  function inkCharts(charts) {
+    charts.forEach(function (u) { u.root.parentNode.setAttribute('data-ink', String(S.ink(u))); });
   }
 
   // ---- the rest of a run's page ----------------------------------------------------------------
@@ -207,8 +215,9 @@
       ' · uPlot ' + g.uplot_version + ' · three.js ' + g.three_version;
   }
 
+  var allCharts = [];
   function finished() {
-    inkCharts();
+    inkCharts(allCharts);
     S.mark('ready');
     document.documentElement.setAttribute('data-timings', marks.join(' '));
     document.documentElement.setAttribute('data-load-ms', performance.now().toFixed(1));
@@ -220,6 +229,7 @@
     var plotSec = S.section('plots', 'Telemetry');
     var charts = [], replay = null;
     charts = plots(plotSec, data.telemetry, function (t) { if (replay) replay.setTime(t); });
+    allCharts = charts;
     S.mark('charts');
     metrics();
     scenario();

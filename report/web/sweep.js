@@ -23,7 +23,7 @@
       series.push({ label: 'min', stroke: colour, width: 0.5, dash: [4, 4], points: { show: false } });
       columns.push(s.mean, s.max, s.min);
       var base = 1 + 3 * k;
-      bands.push({ series: [base + 1, base + 2], fill: colour + '22' });
+      bands.push({ series: [base + 1, base + 2], fill: colour + '22' });  // max over min
     });
     var xAxis = { label: view.x };
     if (!view.numeric_x) {
@@ -61,10 +61,9 @@
       wrap.querySelectorAll('p').forEach(function (p) { p.remove(); });
       if (!view) { wrap.appendChild(S.el('p', { text: 'No view for this choice (x and hue must differ).' })); return; }
       var c = chartOf(view, Math.min(1000, Math.max(400, sec.clientWidth)));
+      c.opts.hooks = { draw: [function (u) { wrap.setAttribute('data-ink', String(S.ink(u))); }] };  // uPlot draws in a microtask
       chart = new uPlot(c.opts, c.columns, wrap);
       note.textContent = view.rows_used + ' runs used' + (view.note ? '; ' + view.note : '') + '.';
-      var canvas = wrap.querySelector('canvas');
-      wrap.setAttribute('data-ink', String(canvas ? S.ink(canvas) : 0));
     }
     [ySel, xSel, hueSel].forEach(function (s) { s.addEventListener('change', show); });
     show();
