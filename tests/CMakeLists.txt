@@ -35,7 +35,7 @@ target_compile_definitions(test_report_browser PRIVATE SLUNGSIM_CLI_PATH="$<TARG
                            SLUNGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_report_browser slungsim)
 gtest_discover_tests(test_report_browser DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 600 LABELS browser RUN_SERIAL TRUE)
+                     PROPERTIES TIMEOUT 600 LABELS browser)
 # A telemetry column name looked up through telemetryColumnName() is checked at compile time:
 # the correct spelling compiles, a misspelt one must not (engine/TelemetrySchema.hpp).
 foreach(case IN ITEMS "pitch;SpeltRight;FALSE" "pich;MisspeltNameDoesNotCompile;TRUE")

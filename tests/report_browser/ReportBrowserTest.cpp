@@ -39,10 +39,11 @@ std::string chromium() {
     }                                                                                      \
   } while (0)
 
-/// chromium headless on `url` with `what` (--dump-dom or --screenshot=FILE), its own profile.
+/// chromium headless on `url`: the DOM after the scripts ran, and a screenshot into `png`.
 /// --virtual-time-budget lets the page's scripts and their promises run to the end before the
 /// dump (virtual time only advances when the page is idle; the budget is an upper bound).
-std::string browse(const fs::path& profile, const std::string& url, const std::string& what) {
+std::string browse(const fs::path& profile, const std::string& url, const fs::path& png) {
+  const std::string what = "--screenshot=" + png.string() + " --dump-dom";
   const CliResult r = runShell(chromium() +
                                " --headless --no-sandbox --disable-gpu --use-angle=swiftshader"
                                " --enable-unsafe-swiftshader --no-first-run --hide-scrollbars"
@@ -124,13 +125,17 @@ class ReportBrowser : public ::testing::Test {
     delete csv_;
     delete dir_;
   }
-  /// The DOM at slider time `fragment` (#t=...), dumped once per time for all tests.
+  /// The DOM at slider time `fragment` (#t=...), dumped once per time for all tests; its
+  /// screenshot is shotAt(fragment).
   static const std::string& domAt(const std::string& fragment) {
     static std::map<std::string, std::string> doms;
     if (!doms.count(fragment)) {
-      doms[fragment] = browse(dir_->path / "profile", url(fragment), "--dump-dom");
+      doms[fragment] = browse(dir_->path / "profile", url(fragment), shotAt(fragment));
     }
     return doms[fragment];
+  }
+  static fs::path shotAt(const std::string& fragment) {
+    return dir_->path / ("shot" + fragment.substr(1) + ".png");
   }
   static std::string url(const std::string& fragment) {
     return "file://" + (run_ / "report.html").string() + fragment;
@@ -177,7 +182,7 @@ TEST_F(ReportBrowser, RunPageLoadsCleanlyAndDrawsEveryChartAndTheReplay) {
             << attribute(dom, "<html", "data-timings") << ")\n";
 }
 
-TEST_F(ReportBrowser, SliderTimeMovesTheReplayToThatRow) {
+TEST_F(ReportBrowser, SliderTimeMovesTheReplayToThatRowAndTheScreenshotsShowIt) {
   REQUIRE_BROWSER();
   std::vector<std::vector<double>> drawn;
   for (const char* fragment : {"#t=1", "#t=11.5"}) {
@@ -197,22 +202,18 @@ TEST_F(ReportBrowser, SliderTimeMovesTheReplayToThatRow) {
     drawn.push_back(vehicle);
   }
   EXPECT_GT(std::abs(drawn[1][0] - drawn[0][0]), 0.5);  // 1.5 s into an 8 m/s ramp along +x
-}
 
-TEST_F(ReportBrowser, ScreenshotsAreNotBlankAndTheReplayChangesWithTheSlider) {
-  REQUIRE_BROWSER();
-  TempDir profile("report-browser-profile");
-  const std::string& dom = domAt("#t=1");
-  const std::vector<double> rect = numbers(attribute(dom, "data-engine=\"three.js", "data-rect"));
+  // Screenshots: not blank, and the 3-D view differs between the two times.
+  const std::vector<double> rect =
+      numbers(attribute(domAt("#t=1"), "data-engine=\"three.js", "data-rect"));
   ASSERT_EQ(rect.size(), 4u);
   const int x0 = static_cast<int>(rect[0]), y0 = static_cast<int>(rect[1]);
   const int w = static_cast<int>(rect[2]), h = static_cast<int>(rect[3]);
   ASSERT_LE(y0 + h, kHeight) << "the 3-D view is below the first screen";
   std::vector<Image> shots;
   for (const char* t : {"#t=1", "#t=11.5"}) {
-    const fs::path png = profile.path / (std::string("shot") + t + ".png");
-    browse(profile.path, url(t), "--screenshot=" + png.string());
-    shots.push_back(readPng(png.string()));
+    domAt(t);
+    shots.push_back(readPng(shotAt(t).string()));
     ASSERT_EQ(shots.back().width_px, kWidth);
     EXPECT_GE(distinctColours(shots.back(), 0, 0, kWidth, kHeight), 200u) << t;
     EXPECT_GE(distinctColours(shots.back(), x0, y0, w, h), 50u) << t;
@@ -241,8 +242,9 @@ TEST(ReportBrowserSweep, SweepPageLoadsCleanlyWithItsViewAndTable) {
                 .exit_code,
             0);
   ASSERT_EQ(runCli("report " + (dir.path / "sweep").string()).exit_code, 0);
-  const std::string dom = browse(
-      dir.path / "profile", "file://" + (dir.path / "sweep/report.html").string(), "--dump-dom");
+  const std::string dom =
+      browse(dir.path / "profile", "file://" + (dir.path / "sweep/report.html").string(),
+             dir.path / "sweep.png");
   ASSERT_EQ(attribute(dom, "<html", "data-ready"), "1") << errorText(dom);
   EXPECT_EQ(attribute(dom, "id=\"report-errors\"", "data-count"), "0") << errorText(dom);
   EXPECT_GE(std::stol(attribute(dom, "data-plot=\"sweep\"", "data-ink")), 100);
