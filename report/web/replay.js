@@ -129,7 +129,8 @@
     var lineMat = new THREE.LineBasicMaterial({ color: 0x333333 });
     var payload = lineOf(THREE, payloadPoints(THREE, col, scene, 0, new THREE.Vector3()), lineMat);
     world.add(payload);
-    var load = new THREE.Mesh(new THREE.SphereGeometry(scene.bob_radius_m > 0 ? scene.bob_radius_m : Math.max(0.02, 0.15 * arm), 20, 14),
+    var loadRadius = scene.bob_radius_m > 0 ? scene.bob_radius_m : Math.max(0.02, 0.15 * arm);
+    var load = new THREE.Mesh(new THREE.SphereGeometry(loadRadius, 20, 14),
       new THREE.MeshStandardMaterial({ color: 0x2a9d55, roughness: 0.5 }));
     world.add(load);
     var wx = col('wind_x'), wy = col('wind_y'), wz = col('wind_z');
@@ -143,15 +144,21 @@
 
     var camera = new THREE.PerspectiveCamera(40, view.clientWidth / view.clientHeight, 0.01, 2000);
     camera.up.set(0, 0, 1);
-    vehicle.position.set(xs[0], ys[0], zs[0]);  // pose() moves the camera by the vehicle's moves
-    var d = Math.max(1.2, 3.2 * (length + arm));
-    camera.position.set(xs[0] + d * 0.9, ys[0] - d * 1.6, zs[0] + d * 0.5 - length / 2);
+    vehicle.position.set(xs[0], ys[0], zs[0]);
+    // Framing: the camera looks at the middle of the payload (between the vehicle and the load)
+    // from the distance at which the vehicle and the payload hanging straight fill 1/1.25 of
+    // the view's height (40 degree field of view), at least 1 m; it follows that midpoint.
+    var extent = length + 2 * arm, d = Math.max(1.0, 1.25 * extent / (2 * Math.tan(Math.PI / 9)));
+    var mid = new THREE.Vector3(xs[0], ys[0], zs[0] - length / 2);
+    var dir = new THREE.Vector3(0.45, -0.85, 0.28).normalize();
+    camera.position.copy(mid).addScaledVector(dir, d);
     var controls = new T.OrbitControls(camera, renderer.domElement);
-    controls.target.set(xs[0], ys[0], zs[0] - length / 2);
+    controls.target.copy(mid);
     controls.update();
+    load.scale.setScalar(Math.max(1, 0.012 * d / loadRadius));  // at least ~6 px across
     return { THREE: THREE, col: col, scene: scene, rows: rows, t: t, view: view, hud: hud, renderer: renderer, world: world, camera: camera, controls: controls,
       vehicle: vehicle, payload: payload, lineMat: lineMat, isCable: isCable, tension: tension, load: load, arrow: arrow, wind: wx ? [wx, wy, wz] : null,
-      ghost: ghost, trailGeom: trailGeom, arm: arm, length: length, follow: true };
+      ghost: ghost, trailGeom: trailGeom, arm: arm, length: length, follow: true, mid: mid.clone() };
   }
 
   function nearestRow(t, time) {
@@ -171,7 +178,6 @@
   function pose(r, i) {
     var THREE = r.THREE, c = r.col;
     var p = new THREE.Vector3(c('x')[i], c('y')[i], c('z')[i]);
-    var prev = r.vehicle.position.clone();
     r.vehicle.position.copy(p);
     r.vehicle.rotation.set(c('roll')[i], c('pitch')[i], c('yaw')[i], 'ZYX');  // R = Rz(yaw) Ry(pitch) Rx(roll)
     r.vehicle.updateMatrixWorld();
@@ -193,12 +199,14 @@
       }
     } else r.arrow.visible = false;
     r.trailGeom.setDrawRange(0, i + 1);
-    if (r.follow && i !== r.row) {  // keep the camera's offset to the vehicle
-      var delta = p.clone().sub(prev);
+    var mid = p.clone().add(r.load.position).multiplyScalar(0.5);
+    if (r.follow && i !== r.row) {  // keep the camera's offset to the payload's middle
+      var delta = mid.clone().sub(r.mid);
       r.camera.position.add(delta);
       r.controls.target.add(delta);
       r.controls.update();
     }
+    r.mid = mid;
     return speed;
   }
 
