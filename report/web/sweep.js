@@ -49,6 +49,7 @@
     options(hueSel, [''].concat(data.experiment.swept_keys), function (v) { return v || '(none)'; });
     var preferred = views.filter(function (v) { return /settling_time_s$|peak_rad$/.test(v.y); })[0];
     if (preferred) ySel.value = preferred.y;
+    if (data.experiment.swept_keys.length > 1) hueSel.value = data.experiment.swept_keys[1];  // as plot-sweep --hue
     sec.appendChild(S.el('div', { class: 'sweep-controls' }, [
       S.el('label', {}, ['y ', ySel]), S.el('label', {}, ['x ', xSel]), S.el('label', {}, ['hue ', hueSel])]));
     var wrap = S.el('div', { class: 'plot', 'data-plot': 'sweep' }), note = S.el('p', { class: 'hint' });
