@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian 12 machine for slungsim and builds the CLI and the Python module
 # (Release) in ./build.
-# Idempotent: installs only missing Debian packages, then configures and builds.
+# Idempotent: installs only missing Debian packages and, when report/web/package-lock.json
+# changed, the report page's pinned JavaScript libraries (npm ci), then configures and builds.
 #   usage: scripts/setup.sh [--all] [--with-clang] [--no-build]   (as root, or with sudo)
 #     (default)     build the CLI, build/slungsim (what `slungsim run` needs), and the Python module,
 #                   build/python/slungsim (PYTHONPATH=build/python python3 -c "import slungsim")

@@ -77,6 +77,24 @@ TEST_F(ReportCli, NeitherRunNorSweepFolderIsBadInput) {
   EXPECT_TRUE(filesIn(empty).empty());
 }
 
+TEST_F(ReportCli, MissingLibrariesNameTheFileAndTheSetupStep) {
+  const fs::path web = dir_->path / "web-without-node-modules";
+  fs::create_directories(web);
+  for (const char* f : {"report.html", "report.js", "replay.js", "sweep.js", "report.css"}) {
+    fs::copy_file(fs::path(SLUNGSIM_SOURCE_DIR) / "report/web" / f, web / f);
+  }
+  const fs::path page = dir_->path / "no-libraries.html";
+  const CliResult r = runShell("SLUNGSIM_REPORT_WEB_DIR=" + web.string() + " " + SLUNGSIM_CLI_PATH +
+                               " report " + run_.string() + " -o " + page.string() + " 2>&1");
+  EXPECT_EQ(r.exit_code, 1) << r.output;  // an installation problem, not bad input
+  EXPECT_NE(r.output.find((web / "node_modules/uplot/dist/uPlot.iife.min.js").string() +
+                          ": cannot be read"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("scripts/setup.sh"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(page));
+}
+
 TEST_F(ReportCli, PageHoldsTheRunsFilesExactly) {
   const fs::path page = dir_->path / "cw.html";
   const CliResult r = runCli("report " + run_.string() + " -o " + page.string());
