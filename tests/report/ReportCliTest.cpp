@@ -173,5 +173,29 @@ TEST(ReportSweep, PageHoldsTheTableAndAViewPerMetricAndKey) {
   EXPECT_TRUE(found);
 }
 
+TEST(ReportSweep, RunsFlagWritesAPagePerRunAndTheTableLinksThem) {
+  TempDir dir("report-sweep-runs");
+  std::string experiment = readFile(std::string(SLUNGSIM_SOURCE_DIR) +
+                                    "/studies/experiments/rod-length-vs-k-alpha.yaml");
+  experiment.replace(experiment.find("duration_s: 20"), 14, "duration_s: 1");
+  experiment += "outputs: [summary, telemetry]\n";  // the run pages need telemetry
+  std::ofstream(dir.path / "rod.yaml") << experiment;
+  const fs::path sweep = dir.path / "sweep";
+  ASSERT_EQ(
+      runCli("sweep " + (dir.path / "rod.yaml").string() + " --out " + sweep.string()).exit_code,
+      0);
+  const CliResult r = runCli("report " + sweep.string() + " --runs");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("wrote 12 run pages"), std::string::npos) << r.output;
+  const nlohmann::json data = pageData(readFile(sweep / "report.html"));
+  ASSERT_EQ(data["runs"].size(), 12u);
+  for (const nlohmann::json& run : data["runs"]) {
+    const std::string id = run["id"];
+    EXPECT_EQ(run["link"], "runs/" + id + "/report.html");
+    const nlohmann::json page = pageData(readFile(sweep / "runs" / id / "report.html"));
+    EXPECT_EQ(page["kind"], "run") << id;
+  }
+}
+
 }  // namespace
 }  // namespace slungsim::testing
