@@ -27,6 +27,7 @@ void addStudyCommand(CLI::App& app, CommandList& commands);      ///< study drag
 void addRenderCommand(CLI::App& app, CommandList& commands);
 void addSweepCommand(CLI::App& app, CommandList& commands);   ///< sweep, sweep merge, sweep slurm
 void addSchemaCommand(CLI::App& app, CommandList& commands);  ///< schema
+void addReportCommand(CLI::App& app, CommandList& commands);  ///< report
 
 /// compare: finished runs side by side (bin/CompareCommand.cpp)
 void addCompareCommand(CLI::App& app, CommandList& commands);

@@ -82,6 +82,7 @@ int main(int argc, char** argv) {
   cli::addSweepCommand(app, commands);
   cli::addSchemaCommand(app, commands);
   cli::addCompareCommand(app, commands);
+  cli::addReportCommand(app, commands);
   // Further subcommands register here, one line each.
 
   try {
