@@ -1,23 +1,28 @@
 #pragma once
-// Turns the sample sequence into a Camera for each frame. Modes:
-//   chase      behind and to the right of the vehicle, following its yaw; position and yaw
-//              smoothed with first-order filters over simulated time (deterministic: depends
-//              only on the samples given)
-//   side       the paper's planar view: looks along +y at the x–z plane, x to the right, z up,
-//              following the vehicle (smoothed)
-//   side-ortho the same with an orthographic projection (RenderConfig::ortho_height_m)
-//   fixed      a world camera framing the whole flight: the reference path, the start, the
-//              flight's extent when known in advance (replay: SceneInfo::has_flight_extent), and
-//              every position seen so far — live, the extent is not known, so when the vehicle
-//              or the mass leaves the framed box the box grows (with a margin, so rarely) and the
-//              framing follows smoothly; the vehicle is never lost
+// Turns the frames' samples into a Camera for each frame (render/CameraFraming.hpp does the
+// geometry). Every mode frames a sphere around the vehicle(s) and the whole payload (rod, chain
+// links, a slack cable's curve, the load) over the frame and the frames of the next
+// kLookAhead_s, smoothed over simulated time (deterministic: it depends only on the samples
+// given), never smaller than the frame's own bodies and never so large that the vehicle is drawn
+// under kMinVehicleFraction of the image height. Modes differ in where they look from:
+//   chase      behind and to the right of the vehicle, following its (smoothed) yaw
+//   side       the paper's planar view: looks along +y at the x-z plane, x to the right, z up
+//   side-ortho the same with an orthographic projection, at least RenderConfig::ortho_height_m
+//   fixed      a fixed direction (from -y, a little -x, above); it frames the reference positions
+//              of the window (the ghost) too when they fit within the size limit
+// The look-ahead is why frames come out kLookAhead_s of simulated time after their sample:
+// LookAheadQueue holds them until their window has arrived (a replay and a live render both go
+// through it in FlightRecorder, so they frame the same).
 
 #include <Eigen/Core>
+#include <cstddef>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "engine/SimSample.hpp"
 #include "render/Camera.hpp"
+#include "render/CameraFraming.hpp"
 #include "render/RenderConfig.hpp"
 #include "render/SceneInfo.hpp"
 
@@ -31,31 +36,59 @@ const char* cameraModeName(CameraMode mode);
 
 class CameraRig {
  public:
+  /// Simulated time after a frame whose bodies it frames too.
+  static constexpr double kLookAhead_s = 0.6;
+  /// Time constant of the framed sphere's centre (the radius: CameraFraming.hpp smoothSphere).
+  /// Half the look-ahead: at a constant velocity v the window's centre leads the vehicle by
+  /// v L / 2 and the filter lags by v tau, so the vehicle stays centred.
+  static constexpr double kSmoothing_s = 0.5 * kLookAhead_s;
+
   CameraRig(const RenderConfig& config, const SceneInfo& scene);
-  /// Advances the smoothing filters to sample.t_s and returns the camera for this frame.
-  Camera update(const SimSample& sample);
+  /// Advances the smoothing to now.t_s and returns the camera for this frame; `ahead` are the
+  /// frames after it up to kLookAhead_s later (fewer at the end of a run).
+  Camera update(const SimSample& now, std::span<const SimSample> ahead = {});
   CameraMode mode() const { return mode_; }
+  /// The sphere the last camera framed.
+  const Ball& framedSphere() const { return sphere_; }
+  const FramingLens& lens() const { return lens_; }
 
  private:
-  Camera makeCamera(const Eigen::Vector3d& eye_W, const Eigen::Vector3d& target_W) const;
-  void initFixed(const SimSample& s);
-  /// Grows the fixed camera's box to hold `p_W` (with a margin) and advances its framing.
-  void updateFixed(const SimSample& s, double dt_s);
-  Camera fixedCamera() const;
+  Camera makeCamera(const CameraPose& pose) const;
+  Eigen::Vector3d viewDirection(const SimSample& now, double dt_s);
 
   CameraMode mode_;
-  int width_px_, height_px_;
-  double fov_deg_, ortho_height_m_;
-  double rod_length_m_;
-  std::vector<Eigen::Vector3d> reference_path_W_;
-  bool has_flight_extent_ = false;
-  Eigen::Vector3d flight_lo_W_ = Eigen::Vector3d::Zero(), flight_hi_W_ = Eigen::Vector3d::Zero();
+  SceneInfo scene_;
+  FramingLens lens_;
+  double mass_radius_m_;
   bool initialised_ = false;
   double last_t_s_ = 0.0;
-  Eigen::Vector3d target_W_ = Eigen::Vector3d::Zero();
   double yaw_rad_ = 0.0;
-  Eigen::Vector3d box_lo_W_ = Eigen::Vector3d::Zero(), box_hi_W_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d framed_lo_W_ = Eigen::Vector3d::Zero(), framed_hi_W_ = Eigen::Vector3d::Zero();
+  Ball sphere_;
+  std::vector<Ball> balls_, context_;  // scratch
+};
+
+/// Frames wait here until the frames kLookAhead_s after them have arrived (or the run ended):
+///   queue.push(sample); while (queue.ready()) { rig.update(queue.front(), queue.ahead());
+///   queue.pop(); }   ... and at the end queue.close() and the same loop.
+class LookAheadQueue {
+ public:
+  explicit LookAheadQueue(double look_ahead_s = CameraRig::kLookAhead_s);
+  /// Queues a frame (times increasing; a sample not after the last one is ignored).
+  void push(const SimSample& sample);
+  /// No more frames: every queued frame is ready.
+  void close() { closed_ = true; }
+  bool ready() const;
+  bool empty() const { return head_ == frames_.size(); }
+  const SimSample& front() const { return frames_[head_]; }
+  /// The frames after front() up to look_ahead_s later.
+  std::span<const SimSample> ahead() const;
+  void pop();
+
+ private:
+  double look_ahead_s_;
+  bool closed_ = false;
+  std::vector<SimSample> frames_;
+  std::size_t head_ = 0;
 };
 
 }  // namespace slungsim

@@ -64,6 +64,7 @@ struct FlightRecorder::Impl {
   CameraRig rig;
   std::unique_ptr<VideoEncoder> encoder;
   std::unique_ptr<FrameWriter> writer;
+  LookAheadQueue queue;  // frames wait for their look-ahead window (CameraRig.hpp)
   std::vector<Eigen::Vector3d> trail_W;
   std::array<double, 4> rotor_angle_rad{};
   std::optional<double> last_t_s;
@@ -109,6 +110,17 @@ FlightRecorder::~FlightRecorder() = default;
 void FlightRecorder::addSample(const SimSample& s) {
   Impl& m = *impl_;
   if (m.finished) throw std::logic_error("FlightRecorder: addSample() after finish()");
+  m.queue.push(s);
+  renderReady();
+}
+
+void FlightRecorder::renderReady() {
+  Impl& m = *impl_;
+  for (; m.queue.ready(); m.queue.pop()) renderFrame(m.queue.front(), m.queue.ahead());
+}
+
+void FlightRecorder::renderFrame(const SimSample& s, std::span<const SimSample> ahead) {
+  Impl& m = *impl_;
   m.context->makeCurrent();
   // History: blade angles (integrated over simulated time) and the trail.
   const double dt = m.last_t_s ? std::max(s.t_s - *m.last_t_s, 0.0) : 0.0;
@@ -125,7 +137,7 @@ void FlightRecorder::addSample(const SimSample& s) {
       m.trail_W.erase(m.trail_W.begin());
     }
   }
-  const Camera camera = m.rig.update(s);
+  const Camera camera = m.rig.update(s, ahead);
   SceneFrame frame;
   frame.sample = s;
   frame.trail_W = m.trail_W;
@@ -144,6 +156,8 @@ void FlightRecorder::addSample(const SimSample& s) {
 void FlightRecorder::finish() {
   Impl& m = *impl_;
   if (m.finished) return;
+  m.queue.close();
+  renderReady();
   m.worker->finish();
   if (m.encoder) m.encoder->finish();
   m.finished = true;

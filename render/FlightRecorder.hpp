@@ -1,14 +1,17 @@
 #pragma once
-// Renders a run: one frame per addSample() (the simulation calls it every K physics ticks,
-// K = physics rate / fps), written as PNG and/or encoded to H.264 MP4 on a worker thread while
-// the next frame renders. Keeps the trail and the blade angles itself; the cameras' smoothing
-// depends only on the sample sequence, so the same run gives the same frames.
+// Renders a run: one frame per addSample() (the simulation calls it at the physics tick nearest
+// each frame time k / fps), written as PNG and/or encoded to H.264 MP4 on a worker thread while
+// the next frame renders. A frame is rendered once the frames CameraRig::kLookAhead_s after it
+// have been added (the cameras frame that window), the rest in finish(). Keeps the trail and the
+// blade angles itself; the cameras' smoothing depends only on the sample sequence, so the same
+// run gives the same frames, live or replayed.
 //
 //   FlightRecorder rec(config, scene);
 //   for each render tick: rec.addSample(sample);
 //   rec.finish();  // flushes; the MP4 appears under its final name only now
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -29,10 +32,12 @@ class FlightRecorder {
   FlightRecorder(const FlightRecorder&) = delete;
   FlightRecorder& operator=(const FlightRecorder&) = delete;
 
-  /// Renders one frame for this sample and queues it for PNG writing / encoding.
+  /// Adds this sample's frame; renders (and queues for PNG writing / encoding) every frame whose
+  /// look-ahead window is now complete.
   void addSample(const SimSample& sample);
-  /// Waits for the worker, flushes the encoder, writes the MP4 trailer and renames FILE.tmp to
-  /// FILE. Idempotent. Rethrows any error from the worker.
+  /// Renders the frames still waiting for their window, waits for the worker, flushes the encoder,
+  /// writes the MP4 trailer and renames FILE.tmp to FILE. Idempotent. Rethrows any error from the
+  /// worker.
   void finish();
   /// Frames fully written (PNG and/or encoded); equals the number of samples after finish().
   int framesWritten() const;
@@ -54,6 +59,9 @@ class FlightRecorder {
   static constexpr double kBladeSpinRatio = 0.02;
 
  private:
+  void renderReady();
+  void renderFrame(const SimSample& sample, std::span<const SimSample> ahead);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

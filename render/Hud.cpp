@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "render/FontAtlas.hpp"
@@ -68,12 +69,83 @@ std::vector<std::string> Hud::payloadLines(const SimSample& s, const SceneInfo& 
   return lines;
 }
 
-std::vector<std::string> Hud::legendLines(bool ghost) {
-  std::vector<std::string> lines = {
-      "trail (vehicle path)", "reference path", "x axis", "y axis",
-      format("wind: arrow length ~ speed up to %.0f m/s", kWindArrowFullSpeed_m_s)};
-  if (ghost) lines.emplace_back("ghost: reference position");
+namespace {
+struct LegendEntry {
+  std::string text;
+  Eigen::Vector3f rgb;
+};
+
+std::vector<LegendEntry> legendEntries(const Hud::LegendContent& c) {
+  std::vector<LegendEntry> out = {{"trail (vehicle path)", scene_colors::kTrail}};
+  if (c.reference) out.push_back({"reference path", scene_colors::kReference});
+  out.push_back({"x axis", scene_colors::kAxisX});
+  out.push_back({"y axis", scene_colors::kAxisY});
+  if (c.wind) {
+    out.push_back({format("wind: arrow length ~ speed up to %.0f m/s", kWindArrowFullSpeed_m_s),
+                   scene_colors::kWind});
+  }
+  if (c.ghost) out.push_back({"ghost: reference position", scene_colors::kGhost});
+  if (c.drop_line) out.push_back({"drop line: height above ground", scene_colors::kDropLine});
+  return out;
+}
+}  // namespace
+
+Hud::LegendContent Hud::legendContent(const SimSample& s, const SceneInfo& scene,
+                                      const Camera& camera, bool ghost) {
+  LegendContent c;
+  c.reference = referencePathDrawn(scene);
+  c.wind = windArrow(s, scene).visible;
+  c.ghost = ghost && s.vehicles.front().reference.p_W.allFinite();
+  c.drop_line = dropLine(s, scene, camera).visible;
+  return c;
+}
+
+std::vector<std::string> Hud::legendLines(const LegendContent& content) {
+  std::vector<std::string> lines;
+  for (const LegendEntry& e : legendEntries(content)) lines.push_back(e.text);
   return lines;
+}
+
+std::vector<Hud::AxisLabel> Hud::axisLabels(const Camera& cam, double ground_z_m,
+                                            const std::function<double(const std::string&)>& width,
+                                            double line_height_px) {
+  const Eigen::Vector3d e = cam.eye_W();
+  struct Candidate {
+    double distance_m;
+    AxisLabel label;
+  };
+  std::vector<Candidate> candidates;
+  const int x_lo = static_cast<int>(std::floor((e.x() - 60.0) / 5.0)) * 5;
+  for (int x = x_lo; x <= x_lo + 120; x += 5) {
+    const Eigen::Vector3d p(x, 0.0, ground_z_m);
+    const double dist = (p - e).norm();
+    if (dist > 60.0) continue;
+    const auto px = cam.project_px(p);
+    if (!px || px->x() < 0 || px->x() > cam.width_px() || px->y() < 0 ||
+        px->y() > cam.height_px()) {
+      continue;
+    }
+    AxisLabel l;
+    l.text = std::to_string(x) + " m";
+    l.width_px = width(l.text);
+    l.x_px = px->x();
+    l.baseline_px = px->y() - 4.0;
+    candidates.push_back({dist, l});
+  }
+  std::stable_sort(
+      candidates.begin(), candidates.end(),
+      [](const Candidate& a, const Candidate& b) { return a.distance_m < b.distance_m; });
+  const double gap = 0.5 * line_height_px;
+  std::vector<AxisLabel> kept;
+  for (const Candidate& c : candidates) {
+    const AxisLabel& l = c.label;
+    const bool overlaps = std::any_of(kept.begin(), kept.end(), [&](const AxisLabel& k) {
+      return std::abs(l.x_px - k.x_px) < 0.5 * (l.width_px + k.width_px) + gap &&
+             std::abs(l.baseline_px - k.baseline_px) < line_height_px + gap;
+    });
+    if (!overlaps) kept.push_back(l);
+  }
+  return kept;
 }
 
 struct Hud::Impl {
@@ -96,20 +168,73 @@ struct Hud::Impl {
     return px.x() >= 0 && px.x() <= width && px.y() >= 0 && px.y() <= height;
   }
 
-  /// Distance markers on the x axis (small font): every 5 m in view.
+  /// Distance markers on the x axis (small font): every 5 m in view, none overlapping.
   void distanceLabels(const Camera& cam, double ground_z_m) {
-    const Eigen::Vector3d e = cam.eye_W();
-    const int x_lo = static_cast<int>(std::floor((e.x() - 60.0) / 5.0)) * 5;
-    for (int x = x_lo; x <= x_lo + 120; x += 5) {
-      const Eigen::Vector3d p(x, 0.0, ground_z_m);
-      if ((p - e).norm() > 60.0) continue;
-      const auto px = cam.project_px(p);
-      if (!px || !onScreen(*px)) continue;
-      const std::string label = std::to_string(x) + " m";
-      const float w = static_cast<float>(small.textWidth_px(label));
-      batch.text(small_id, label, static_cast<float>(px->x()) - 0.5f * w,
-                 static_cast<float>(px->y()) - 4.0f, kDim);
+    const auto labels = axisLabels(
+        cam, ground_z_m, [this](const std::string& t) { return small.textWidth_px(t); },
+        small.lineHeight_px());
+    for (const AxisLabel& l : labels) {
+      batch.text(small_id, l.text, static_cast<float>(l.x_px - 0.5 * l.width_px),
+                 static_cast<float>(l.baseline_px), kDim);
     }
+  }
+
+  /// A label on a dark box, its baseline's left end at (x, y).
+  void boxedLabel(const std::string& label, float x, float y) {
+    const float w = static_cast<float>(small.textWidth_px(label)), lh = small.lineHeight_px();
+    batch.rect(small_id, x - 3, y - small.ascender_px() - 2, x + w + 3, y + 0.3f * lh, kPanel);
+    batch.text(small_id, label, x, y, kWhite);
+  }
+
+  /// The ground cue's height where the drop line leaves the image (its lowest visible point).
+  void dropLineLabel(const SimSample& s, const SceneInfo& scene, const Camera& cam) {
+    const DropLine d = dropLine(s, scene, cam);
+    if (!d.visible) return;
+    std::optional<Eigen::Vector2d> lowest;
+    for (int i = 0; i <= 64; ++i) {  // walk down the line to the last point in the image
+      const auto px = cam.project_px(d.top_W + (i / 64.0) * (d.foot_W - d.top_W));
+      if (px && onScreen(*px)) lowest = px;
+    }
+    if (!lowest) return;
+    const std::string label = format("%.2f m above ground", d.height_m);
+    const float w = static_cast<float>(small.textWidth_px(label));
+    const float x = std::clamp(static_cast<float>(lowest->x()) + 8.0f, 4.0f, width - w - 8.0f);
+    const float y =
+        std::min(static_cast<float>(lowest->y()), height - 0.6f * small.lineHeight_px());
+    boxedLabel(label, x, y);
+  }
+
+  /// The ghost labelled with its distance from the vehicle: beside it when in view (far away it
+  /// is small), at the image edge in its direction when not.
+  void ghostMarker(const SimSample& s, const Camera& cam) {
+    const Eigen::Vector3d& p = s.vehicles.front().reference.p_W;
+    if (!p.allFinite()) return;
+    const double dist = (p - s.body.vehicles.front().p_W).norm();
+    const auto px = cam.project_px(p);
+    if (px && onScreen(*px)) {
+      boxedLabel(format("ghost %.1f m", dist), static_cast<float>(px->x()) + 10.0f,
+                 static_cast<float>(px->y()) - 10.0f);
+      return;
+    }
+    // The direction on the image plane, from the view-space position (flipped when behind).
+    const Eigen::Vector4d v = cam.view() * p.homogeneous();
+    Eigen::Vector2d dir(v.x(), -v.y());
+    if (v.z() > 0.0 && !cam.isOrthographic()) dir = -dir;
+    if (!(dir.norm() > 1e-9)) dir = Eigen::Vector2d(0.0, 1.0);
+    dir.normalize();
+    const Eigen::Vector2d centre(0.5 * width, 0.5 * height);
+    const double margin = 0.08 * height;
+    const double hx = 0.5 * width - 2.5 * margin, hy = 0.5 * height - margin;
+    const double scale = std::min(std::abs(dir.x()) > 1e-9 ? hx / std::abs(dir.x()) : 1e9,
+                                  std::abs(dir.y()) > 1e-9 ? hy / std::abs(dir.y()) : 1e9);
+    const Eigen::Vector2d at = centre + scale * dir;
+    const std::string text = format("ghost %.1f m", dist);
+    const std::string label = dir.x() < 0 ? "<- " + text : text + " ->";
+    const float w = static_cast<float>(small.textWidth_px(label));
+    const float x = static_cast<float>(at.x()) - 0.5f * w, y = static_cast<float>(at.y());
+    batch.rect(small_id, x - 9, y - small.ascender_px() - 2, x - 4, y + 2,
+               opaque(scene_colors::kGhost));
+    boxedLabel(label, x, y);
   }
 
   /// The wind speed beside the arrow's tip (the arrow saturates; the label does not).
@@ -120,32 +245,29 @@ struct Hud::Impl {
     const auto tail = cam.project_px(a.tail_W);
     if (!px || !onScreen(*px)) return;
     const std::string label = format(a.saturated ? "%.1f m/s (capped)" : "%.1f m/s", a.speed_m_s);
-    const float w = static_cast<float>(small.textWidth_px(label)), lh = small.lineHeight_px();
+    const float w = static_cast<float>(small.textWidth_px(label));
     // Beyond the tip, on the side the arrow points to, so the label does not cover the arrow.
     const bool points_left = tail && tail->x() > px->x();
     const float x = static_cast<float>(px->x()) + (points_left ? -6.0f - w : 6.0f);
     const float y = static_cast<float>(px->y()) - 6.0f;
-    batch.rect(small_id, x - 3, y - small.ascender_px() - 2, x + w + 3, y + 0.3f * lh, kPanel);
-    batch.text(small_id, label, x, y, kWhite);
+    boxedLabel(label, x, y);
   }
 
   /// Bottom-left: a colour swatch and a name for each thing drawn in a colour.
-  void legend(bool ghost) {
-    const std::vector<std::string> lines = legendLines(ghost);
-    const Eigen::Vector3f colours[] = {scene_colors::kTrail, scene_colors::kReference,
-                                       scene_colors::kAxisX, scene_colors::kAxisY,
-                                       scene_colors::kWind,  scene_colors::kGhost};
+  void legend(const LegendContent& content) {
+    const std::vector<LegendEntry> entries = legendEntries(content);
     const float lh = static_cast<float>(small.lineHeight_px()), pad = std::round(0.5f * lh);
     const float swatch = 1.6f * lh;
     int wmax = 0;
-    for (const auto& l : lines) wmax = std::max(wmax, small.textWidth_px(l));
-    const float y0 = height - pad - 2 * pad - lh * lines.size();
+    for (const auto& e : entries) wmax = std::max(wmax, small.textWidth_px(e.text));
+    const float y0 = height - pad - 2 * pad - lh * entries.size();
     batch.rect(small_id, pad, y0, pad + 3 * pad + swatch + wmax, height - pad, kPanel);
-    for (std::size_t i = 0; i < lines.size(); ++i) {
+    for (std::size_t i = 0; i < entries.size(); ++i) {
       const float base = y0 + pad + small.ascender_px() + lh * i;
       const float mid = base - 0.35f * small.ascender_px();
-      batch.rect(small_id, 2 * pad, mid - 2.0f, 2 * pad + swatch, mid + 2.0f, opaque(colours[i]));
-      batch.text(small_id, lines[i], 3 * pad + swatch, base, kWhite);
+      batch.rect(small_id, 2 * pad, mid - 2.0f, 2 * pad + swatch, mid + 2.0f,
+                 opaque(entries[i].rgb));
+      batch.text(small_id, entries[i].text, 3 * pad + swatch, base, kWhite);
     }
   }
 
@@ -183,7 +305,9 @@ struct Hud::Impl {
     batch.begin(framebuffer, width, height);
     distanceLabels(cam, scene.groundZ_m());
     windLabel(s, scene, cam);
-    legend(ghost);
+    dropLineLabel(s, scene, cam);
+    if (ghost) ghostMarker(s, cam);
+    legend(legendContent(s, scene, cam, ghost));
     batch.flush(small_id);
     panel(s, scene);
     names(scene, camera_name);

@@ -200,4 +200,29 @@ void addGhost(SceneParts& parts, const SimSample& s, const SceneInfo& scene) {
   }
 }
 
+DropLine dropLine(const SimSample& s, const SceneInfo& scene, const Camera& camera) {
+  DropLine d;
+  const Eigen::Vector3d& pv = s.body.vehicles.front().p_W;
+  const Eigen::Vector3d& pm = s.body.p_mass_W;
+  const Eigen::Vector3d top = pm.allFinite() && (!pv.allFinite() || pm.z() < pv.z()) ? pm : pv;
+  if (!top.allFinite()) return d;
+  const double g = scene.groundZ_m();
+  if (!(top.z() > g + 1e-3)) return d;
+  d.top_W = top;
+  d.foot_W = Eigen::Vector3d(top.x(), top.y(), g);
+  d.height_m = top.z() - g;
+  const auto px = camera.project_px(d.foot_W);
+  d.visible = !px || px->x() < 0 || px->x() > camera.width_px() || px->y() < 0 ||
+              px->y() > camera.height_px();
+  return d;
+}
+
+bool referencePathDrawn(const SceneInfo& scene) {
+  const auto& path = scene.reference_path_W;
+  for (const Eigen::Vector3d& p : path) {
+    if (p.allFinite() && path.front().allFinite() && (p - path.front()).norm() > 1e-3) return true;
+  }
+  return false;
+}
+
 }  // namespace slungsim

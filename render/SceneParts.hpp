@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/SimSample.hpp"
+#include "render/Camera.hpp"
 #include "render/InstancedMesh.hpp"
 #include "render/SceneInfo.hpp"
 
@@ -68,5 +69,20 @@ struct WindArrow {
 inline constexpr double kWindArrowFullSpeed_m_s = 10.0;
 inline constexpr double kWindArrowArms = 4.0;
 WindArrow windArrow(const SimSample& s, const SceneInfo& scene);
+
+/// The ground cue: when the ground right below the lowest body (the load, or the vehicle if it
+/// is lower) is off-screen, a vertical line from that body down to the ground, labelled with
+/// the height (the HUD places the label where the line leaves the image). Not drawn when that
+/// ground point is in view (the shadow blob shows the height then) or the body is not above the
+/// ground.
+struct DropLine {
+  bool visible = false;
+  Eigen::Vector3d top_W = Eigen::Vector3d::Zero(), foot_W = Eigen::Vector3d::Zero();
+  double height_m = 0.0;  ///< top above the drawn ground (SceneInfo::groundZ_m)
+};
+DropLine dropLine(const SimSample& s, const SceneInfo& scene, const Camera& camera);
+
+/// Whether the reference has any extent to draw as a path (not one repeated point).
+bool referencePathDrawn(const SceneInfo& scene);
 
 }  // namespace slungsim

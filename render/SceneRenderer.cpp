@@ -279,6 +279,11 @@ struct SceneRenderer::Impl {
     ribbon_data.clear();
     appendRibbon(ribbon_data, reference_W, cam, 2.5, scene_colors::kReference, 0.75f, 0.75f);
     appendRibbon(ribbon_data, f.trail_W, cam, 3.5, scene_colors::kTrail, 0.15f, 0.95f);
+    const DropLine drop = dropLine(f.sample, scene, cam);
+    if (drop.visible) {
+      const std::array<Eigen::Vector3d, 2> line = {drop.top_W, drop.foot_W};
+      appendRibbon(ribbon_data, line, cam, 2.0, scene_colors::kDropLine, 0.85f, 0.85f);
+    }
     if (ribbon_data.empty()) return;
     ribbon.use();
     ribbon.set("u_vp", vp);

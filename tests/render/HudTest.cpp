@@ -1,4 +1,5 @@
 #include "render/Hud.hpp"
+#include "render/SceneParts.hpp"
 
 #include <gtest/gtest.h>
 
@@ -41,15 +42,79 @@ TEST(HudTest, PanelShowsAlphaAndBetaInDegreesWindAndController) {
   EXPECT_NE(zero[4].find("+0.0°"), std::string::npos) << zero[4];
 }
 
-TEST(HudTest, LegendNamesTrailReferenceAxesWindScaleAndGhost) {
-  const auto plain = Hud::legendLines(false);
-  const auto with_ghost = Hud::legendLines(true);
-  EXPECT_EQ(with_ghost.size(), plain.size() + 1);
-  std::string all;
-  for (const auto& l : with_ghost) all += l + "\n";
+TEST(HudTest, LegendListsOnlyWhatTheFrameDraws) {
+  const Camera cam =
+      Camera::perspective({0, -4, 3}, {0, 0, 1.5}, Eigen::Vector3d::UnitZ(), 60.0, 320, 180);
+  SimSample windy = test::makeSample(1.0, {0, 0, 2}, 0.0);  // wind (-3, 1, 0) m/s
+  SimSample calm = windy;
+  calm.aero.vehicles.front().wind_W.setZero();
+  const SceneInfo path = test::makeScene();  // a reference path from x = 3 to -2 m
+  SceneInfo hover = path;
+  hover.reference_path_W.assign(40, Eigen::Vector3d(0, 0, 2));  // one point: no path drawn
+  auto text = [&](const SimSample& s, const SceneInfo& scene, bool ghost) {
+    std::string all;
+    for (const auto& l : Hud::legendLines(Hud::legendContent(s, scene, cam, ghost)))
+      all += l + "\n";
+    return all;
+  };
+  const std::string full = text(windy, path, true);
   for (const char* word : {"trail", "reference", "x axis", "y axis", "wind", "10 m/s", "ghost"}) {
-    EXPECT_NE(all.find(word), std::string::npos) << word << " missing from\n" << all;
+    EXPECT_NE(full.find(word), std::string::npos) << word << " missing from\n" << full;
   }
+  const std::string bare = text(calm, hover, false);
+  for (const char* word : {"wind", "ghost", "reference"}) {
+    EXPECT_EQ(bare.find(word), std::string::npos) << word << " listed but not drawn:\n" << bare;
+  }
+  EXPECT_NE(bare.find("trail"), std::string::npos) << bare;
+  // The ground (z = 0) below a vehicle at 2 m is in view here: no drop line entry; seen from
+  // close by, level, it is not, and the entry appears with the line.
+  EXPECT_EQ(full.find("drop line"), std::string::npos) << full;
+  const Camera level =
+      Camera::perspective({0, -1.5, 2}, {0, 0, 2}, Eigen::Vector3d::UnitZ(), 40.0, 320, 180);
+  EXPECT_TRUE(dropLine(windy, path, level).visible);
+  const auto lines = Hud::legendLines(Hud::legendContent(windy, path, level, false));
+  EXPECT_NE(lines.back().find("drop line"), std::string::npos) << lines.back();
+}
+
+TEST(HudTest, AxisDistanceLabelsNeverOverlap) {
+  // GIVEN a low camera looking down the x axis (as the chase view of the 3 m cable did), where
+  // the labels every 5 m crowd towards the horizon ("65 m70 m75 m")
+  const Camera cam =
+      Camera::perspective({-2, -4, 6}, {20, 0, 4}, Eigen::Vector3d::UnitZ(), 60.0, 1280, 720);
+  auto width = [](const std::string& t) { return 9.0 * t.size(); };  // ~DejaVu at 16 px
+  const double lh = 19.0;
+  // (the precondition: placed naively, every 5 m in view, some of them do overlap)
+  int naive = 0, naive_overlaps = 0;
+  std::vector<Eigen::Vector2d> all;
+  for (int x = -60; x <= 60; x += 5) {
+    const Eigen::Vector3d p(x, 0, 0);
+    const auto px = cam.project_px(p);
+    if ((p - cam.eye_W()).norm() > 60.0 || !px || px->x() < 0 || px->x() > 1280 || px->y() < 0 ||
+        px->y() > 720) {
+      continue;
+    }
+    for (const auto& q : all) naive_overlaps += std::abs(q.x() - px->x()) < width("65 m");
+    all.push_back(*px);
+    ++naive;
+  }
+  ASSERT_GT(naive_overlaps, 0);
+  // WHEN placed; THEN no two boxes (width x line height) overlap, and the near ones stay
+  const auto labels = Hud::axisLabels(cam, 0.0, width, lh);
+  ASSERT_GE(labels.size(), 4u);
+  EXPECT_LT(static_cast<int>(labels.size()), naive);
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    for (std::size_t j = i + 1; j < labels.size(); ++j) {
+      const auto& a = labels[i];
+      const auto& b = labels[j];
+      const bool overlap = std::abs(a.x_px - b.x_px) < 0.5 * (a.width_px + b.width_px) &&
+                           std::abs(a.baseline_px - b.baseline_px) < lh;
+      EXPECT_FALSE(overlap) << a.text << " and " << b.text;
+    }
+  }
+  std::string kept;
+  for (const auto& l : labels) kept += l.text + ", ";
+  EXPECT_EQ(kept.rfind("10 m, 15 m, 20 m, 25 m, ", 0), 0u)
+      << "the nearest labels are kept: " << kept;
 }
 
 TEST(HudTest, DrawsTextPixels) {
