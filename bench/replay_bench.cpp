@@ -87,7 +87,7 @@ void replay(benchmark::State& state, bool encode) {
     const double cpu0 = processCpu_s();
     const FlightLog log(kRunDir.string());  // reads and checks every row, like the CLI
     FlightRecorder rec(config(encode), log.scene());
-    replayFlight(log, static_cast<int>(log.logRate_hz() / kFps), rec);
+    replayFlight(log, kFps, rec);
     rec.finish();
     frames += rec.framesWritten();
     cpu_s += processCpu_s() - cpu0;

@@ -58,9 +58,9 @@ int commandRender(const RenderArgs& args) {
   VideoRecording recording(sc, a.video, video_path, frames_dir);
   const auto& rates = sc.setup.sim.rates;
   std::cerr << "render " << sc.name << ": " << a.video.width_px << "x" << a.video.height_px << ", "
-            << recording.fps() << " fps (every " << recording.periodTicks() << " ticks of "
-            << rates.physics_rate_hz << " Hz physics), camera " << a.video.camera << ", aa "
-            << a.video.antialias << ", GL " << recording.glDescription() << "\n";
+            << recording.fps() << " fps (a frame every " << recording.ticksPerFrame()
+            << " ticks of " << rates.physics_rate_hz << " Hz physics), camera " << a.video.camera
+            << ", aa " << a.video.antialias << ", GL " << recording.glDescription() << "\n";
   RunOptions options;
   options.out_dir = a.out_dir;
   options.stop_requested = &stopRequested();
@@ -85,7 +85,8 @@ void addRenderCommand(CLI::App& app, CommandList& commands) {
       "simulate a scenario and render it: DIR/flight.mp4 (H.264), optional PNG frames, plus "
       "telemetry.csv and summary.json; or, with --from RUN_DIR, render a finished run from its "
       "telemetry (no physics)");
-  render->add_option("scenario", args->scenario, "scenario file, or the name of a shipped world");
+  render->add_option("scenario", args->scenario,
+                     "scenario file, or the name of a shipped world (required unless --from)");
   render->add_option("--from", args->from,
                      "render this run folder (telemetry.csv + summary.json) instead of simulating");
   render->add_option("--set", args->sets, "override a scenario key: key.path=value (repeatable)");

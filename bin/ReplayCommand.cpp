@@ -36,8 +36,7 @@ int commandReplay(const ReplayArgs& a) {
   validateVideoOptions(clock, a.video, !video_path.empty());
   VideoOptions resolved = a.video;
   resolved.fps = resolveFps(clock, a.video.fps);
-  const int stride = renderPeriod(clock, resolved.fps);
-  const std::int64_t frames = replayFrameCount(log.rows(), stride);
+  const std::int64_t frames = replayFrameCount(log.rows(), log.logRate_hz(), resolved.fps);
 
   std::filesystem::create_directories(out_dir);
   if (!video_path.empty()) {
@@ -48,9 +47,10 @@ int commandReplay(const ReplayArgs& a) {
   FlightRecorder recorder(renderConfigFor(resolved, video_path, frames_dir), log.scene());
   std::cerr << "replay " << log.scene().scenario_name << " from " << a.run_dir << " (" << log.rows()
             << " telemetry rows, run " << log.status() << "): " << resolved.width_px << "x"
-            << resolved.height_px << ", " << resolved.fps << " fps (every " << stride
-            << " rows of the " << log.logRate_hz() << " Hz log), camera " << resolved.camera
-            << ", aa " << resolved.antialias << ", GL " << recorder.backendName() << " ("
+            << resolved.height_px << ", " << resolved.fps << " fps (a frame every "
+            << log.logRate_hz() / resolved.fps << " rows of the " << log.logRate_hz()
+            << " Hz log, the row nearest each frame time), camera " << resolved.camera << ", aa "
+            << resolved.antialias << ", GL " << recorder.backendName() << " ("
             << recorder.contextDescription()
             << (recorder.fallbackReason().empty() ? ""
                                                   : "; EGL not used: " + recorder.fallbackReason())
@@ -62,7 +62,7 @@ int commandReplay(const ReplayArgs& a) {
   }
   ProgressBar progress("render", frames);
   const bool complete = replayFlight(
-      log, stride, recorder, [&](int done) { progress.update(done); }, &stopRequested());
+      log, resolved.fps, recorder, [&](int done) { progress.update(done); }, &stopRequested());
   recorder.finish();
   progress.update(recorder.framesWritten());
   progress.finish();

@@ -30,8 +30,9 @@ void addVideoOptions(CLI::App& cmd, VideoOptions& opts, bool with_video) {
                         ->capture_default_str());
   options.push_back(cmd.add_option(
       "--fps", opts.fps,
-      "frames per simulated second, at most 1000; must divide the physics rate (at 1000 Hz: 20, "
-      "25, 40, 50, ...). Default: the whole rate nearest 30 that does (1000 Hz: 25)"));
+      "frames per simulated second, any value up to the physics rate (with --from: the log "
+      "rate) and 1000; each frame is the tick nearest its time k/fps, the video a constant "
+      "fps. Default: the whole rate nearest 30 that divides the rate (1000 Hz: 25)"));
   options.push_back(cmd.add_option("--camera", opts.camera, joined(videoCameras()))
                         ->check(CLI::IsMember(videoCameras()))
                         ->capture_default_str());
@@ -42,7 +43,9 @@ void addVideoOptions(CLI::App& cmd, VideoOptions& opts, bool with_video) {
       cmd.add_option("--x264-preset", opts.preset, "libx264 preset: " + joined(x264Presets()))
           ->check(CLI::IsMember(x264Presets()))
           ->capture_default_str());
-  options.push_back(cmd.add_flag("!--no-hud", opts.hud, "no text overlay"));
+  // A callback flag: "!--no-hud" bound to `hud` would print its default as "--no-hud{false}".
+  options.push_back(cmd.add_flag_callback(
+      "--no-hud", [&opts] { opts.hud = false; }, "no text overlay"));
   options.push_back(cmd.add_option("--gl", opts.gl,
                                    "GL back end: auto (surfaceless EGL if it works, else OSMesa) | "
                                    "egl | osmesa. Default: $SLUNGSIM_GL, else auto"));

@@ -1,20 +1,18 @@
 #include "render/FlightReplay.hpp"
 
-#include <stdexcept>
+#include "render/FrameTimes.hpp"
 
 namespace slungsim {
 
-std::int64_t replayFrameCount(std::int64_t rows, int stride_rows) {
-  if (stride_rows < 1) throw std::invalid_argument("replay stride_rows must be >= 1");
-  if (rows <= 0) return 0;
-  const std::int64_t on_grid = (rows + stride_rows - 1) / stride_rows;
-  return on_grid + ((rows - 1) % stride_rows != 0 ? 1 : 0);
+std::int64_t replayFrameCount(std::int64_t rows, double log_rate_hz, double fps) {
+  return frameCount(rows - 1, log_rate_hz, fps);
 }
 
-bool replayFlight(const FlightLog& log, int stride_rows, FlightRecorder& recorder,
+bool replayFlight(const FlightLog& log, double fps, FlightRecorder& recorder,
                   const std::function<void(int)>& progress, const std::atomic<bool>* stop) {
-  if (stride_rows < 1) throw std::invalid_argument("replay stride_rows must be >= 1");
+  const double rate_hz = log.logRate_hz();
   const std::int64_t last = log.rows() - 1;
+  std::int64_t k = 0, next = frameStep(0, rate_hz, fps);
   bool any = false, interrupted = false;
   double last_t_s = 0.0;
   log.forEachSample([&](std::int64_t i, const SimSample& s) {
@@ -22,7 +20,8 @@ bool replayFlight(const FlightLog& log, int stride_rows, FlightRecorder& recorde
       interrupted = true;
       return false;
     }
-    if (i % stride_rows != 0 && i != last) return true;
+    if (i != next && i != last) return true;
+    while (next <= i) next = frameStep(++k, rate_hz, fps);
     if (any && !(s.t_s > last_t_s)) return true;
     any = true;
     last_t_s = s.t_s;

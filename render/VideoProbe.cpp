@@ -62,12 +62,15 @@ VideoProbe VideoProbe::probe(const std::string& path) {
   VideoProbe out;
   out.codec_name = dec->name;
   out.fps = av_q2d(st->avg_frame_rate);
+  out.time_base_num = st->time_base.num;
+  out.time_base_den = st->time_base.den;
   out.moov_before_mdat = moovFirst(path);
   std::unique_ptr<AVPacket, av::PacketDeleter> pkt(av_packet_alloc());
   std::unique_ptr<AVFrame, av::FrameDeleter> frame(av_frame_alloc());
   auto receive = [&] {
     while (avcodec_receive_frame(ctx.get(), frame.get()) == 0) {
       ++out.frames_decoded;
+      out.frame_pts.push_back(frame->best_effort_timestamp);
       out.width_px = frame->width;
       out.height_px = frame->height;
       const char* name = av_get_pix_fmt_name(static_cast<AVPixelFormat>(frame->format));

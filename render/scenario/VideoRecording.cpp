@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "render/FlightRecorder.hpp"
+#include "render/FrameTimes.hpp"
 #include "render/ProgressBar.hpp"
 #include "render/RenderContext.hpp"
 #include "render/scenario/ScenarioScene.hpp"
@@ -21,6 +22,9 @@ namespace {
 constexpr int kMinSize_px = kMinVideoSize_px;
 constexpr int kMaxSize_px = kMaxVideoSize_px;
 constexpr double kMaxFps = 1000.0;
+/// One frame per 1000 s of simulated time at the least: below, the frame times are not worth a
+/// video (and a frame period in ticks must stay a finite integer: 1e-300 fps would not).
+constexpr double kMinFps = 1e-3;
 
 [[noreturn]] void badOption(const std::string& option, const std::string& rule,
                             const std::string& value) {
@@ -82,10 +86,10 @@ void validateVideoOptions(const FrameClock& clock, const VideoOptions& opts, boo
   requireMember("--aa", opts.antialias, videoAntialiasModes());
   requireMember("--x264-preset", opts.preset, x264Presets());
   (void)resolveGlBackend(opts);
-  if (opts.fps != 0.0 && !(opts.fps > 0.0 && opts.fps <= kMaxFps)) {
-    badOption("--fps", "0 (auto) or a number in (0, 1000]", numberText(opts.fps));
+  if (opts.fps != 0.0 && !(opts.fps >= kMinFps && opts.fps <= kMaxFps)) {
+    badOption("--fps", "0 (auto) or a number in [0.001, 1000]", numberText(opts.fps));
   }
-  (void)renderPeriod(clock, resolveFps(clock, opts.fps));
+  (void)observerPeriod(clock, resolveFps(clock, opts.fps));
 }
 
 FrameClock physicsClock(const Scenario& scenario) {
@@ -120,49 +124,33 @@ double resolveFps(const FrameClock& clock, double fps) {
   return best;
 }
 
-int renderPeriodTicks(const Scenario& scenario, double fps) {
-  return renderPeriod(physicsClock(scenario), fps);
+int observerPeriodTicks(const Scenario& scenario, double fps) {
+  return observerPeriod(physicsClock(scenario), fps);
 }
 
-int renderPeriod(const FrameClock& clock, double fps) {
+int observerPeriod(const FrameClock& clock, double fps) {
   const double base_hz = clock.rate_hz;
-  if (!(fps > 0.0 && fps <= kMaxFps)) {
-    badOption("--fps", "a number in (0, 1000]", numberText(fps));
+  if (!(fps >= kMinFps && fps <= kMaxFps)) {
+    badOption("--fps", "a number in [0.001, 1000]", numberText(fps));
   }
+  if (!(fps <= base_hz)) {
+    badOption("--fps",
+              std::string("at most the ") + clock.rate + " " + numberText(base_hz) +
+                  " Hz (at most one frame per step of " + clock.steps + ")",
+              numberText(fps));
+  }
+  // Frame k is step round(k base / fps) (render/FrameTimes.hpp). When fps divides the rate the
+  // frames are every `ratio` steps, else the observer sees every step and picks them.
   const double ratio = base_hz / fps;
   const double whole = std::round(ratio);
-  // A tiny fps makes the ratio overflow an int (1e-300 fps: inf ticks): no whole period either.
-  const bool fits = std::isfinite(ratio) && whole >= 1 && whole <= INT_MAX;
-  if (!fits || std::abs(ratio - whole) > 1e-9 * ratio) {
-    std::ostringstream msg;
-    msg << "--fps " << fps << ": the frame period must be a whole number of " << clock.steps
-        << ", but the " << clock.rate << " " << base_hz << " Hz / " << fps << " fps = " << ratio
-        << " " << clock.steps << "; choose an fps that divides " << base_hz << " Hz";
-    // Suggest the nearest valid rates.
-    std::vector<double> near;
-    for (int k = 1; k <= 100000 && near.size() < 64; ++k) {
-      const double f = base_hz / k;
-      if (f < 1.0) break;
-      if (std::abs(f - std::round(f)) < 1e-9 && f <= 240.0) near.push_back(std::round(f));
-    }
-    std::sort(near.begin(), near.end(),
-              [fps](double a, double b) { return std::abs(a - fps) < std::abs(b - fps); });
-    if (!near.empty()) {
-      msg << " (e.g. ";
-      for (std::size_t i = 0; i < std::min<std::size_t>(3, near.size()); ++i) {
-        msg << (i ? ", " : "") << near[i];
-      }
-      msg << ")";
-    }
-    throw std::invalid_argument(msg.str());
-  }
-  return static_cast<int>(whole);
+  const bool divides = whole <= INT_MAX && std::abs(ratio - whole) <= 1e-9 * ratio;
+  return divides ? static_cast<int>(whole) : 1;
 }
 
-std::int64_t expectedFrames(const Scenario& scenario, int period_ticks) {
+std::int64_t expectedFrames(const Scenario& scenario, double fps) {
   const auto total = static_cast<std::int64_t>(
       std::llround(scenario.setup.sim.duration_s * scenario.setup.sim.rates.physics_rate_hz));
-  return (total + period_ticks - 1) / period_ticks + 1;
+  return frameCount(total, scenario.setup.sim.rates.physics_rate_hz, fps);
 }
 
 RenderConfig renderConfigFor(const VideoOptions& o, const std::string& video_path,
@@ -186,10 +174,11 @@ RenderConfig renderConfigFor(const VideoOptions& o, const std::string& video_pat
 VideoRecording::VideoRecording(const Scenario& scenario, const VideoOptions& opts,
                                std::string video_path, std::string frames_dir)
     : fps_(resolveFps(scenario, opts.fps)),
-      period_ticks_(renderPeriodTicks(scenario, fps_)),
+      rate_hz_(scenario.setup.sim.rates.physics_rate_hz),
+      period_ticks_(observerPeriodTicks(scenario, fps_)),
       width_px_(opts.width_px),
       height_px_(opts.height_px),
-      expected_frames_(expectedFrames(scenario, period_ticks_)),
+      expected_frames_(expectedFrames(scenario, fps_)),
       video_path_(std::move(video_path)),
       frames_dir_(std::move(frames_dir)) {
   validateVideoOptions(scenario, opts, !video_path_.empty());
@@ -214,23 +203,37 @@ std::string VideoRecording::glDescription() const {
 
 std::pair<int, Simulation::Observer> VideoRecording::observer() {
   return {period_ticks_, [this](const SimSample& s) {
-            // The final sample of a run that ends on the render grid is not a new frame.
-            if (s.t_s <= last_t_s_) return;
-            last_t_s_ = s.t_s;
-            recorder_->addSample(s);
-            progress_->update(recorder_->framesRendered());
+            if (s.t_s <= last_t_s_) return;  // a repeated final sample is not a new frame
+            if (s.tick < next_tick_) {
+              // Between frame ticks: kept in case the run ends here (its final state).
+              final_ = s;
+              has_final_ = true;
+              return;
+            }
+            has_final_ = false;
+            addFrame(s);
+            while (next_tick_ <= s.tick) next_tick_ = frameStep(++next_frame_, rate_hz_, fps_);
           }};
 }
 
+void VideoRecording::addFrame(const SimSample& s) {
+  last_t_s_ = s.t_s;
+  recorder_->addSample(s);
+  progress_->update(recorder_->framesRendered());
+}
+
 int VideoRecording::finish() {
+  // A run that ended between two frame ticks: its final state is the last frame.
+  if (has_final_ && final_.t_s > last_t_s_) addFrame(final_);
+  has_final_ = false;
   recorder_->finish();
   progress_->update(recorder_->framesWritten());
   progress_->finish();
   const int frames = recorder_->framesWritten();
   if (!video_path_.empty()) {
     std::cerr << "wrote " << video_path_ << " (" << frames << " frames, " << width_px_ << "x"
-              << height_px_ << ", " << fps_ << " fps = every " << period_ticks_
-              << " physics ticks)\n";
+              << height_px_ << ", " << fps_ << " fps = a frame every " << ticksPerFrame()
+              << " physics ticks, at the tick nearest each frame time)\n";
   }
   if (!frames_dir_.empty()) {
     std::cerr << "wrote " << frames << " PNG frames to " << frames_dir_ << "/\n";

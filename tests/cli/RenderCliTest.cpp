@@ -119,12 +119,38 @@ TEST_F(RenderCliTest, FramesFlagWritesOnePngPerFrame) {
   EXPECT_TRUE(fs::exists(dir_ / "frames" / "notes.txt"));
 }
 
-TEST_F(RenderCliTest, FpsThatDoesNotDivideThePhysicsRateIsBadInput) {
+TEST_F(RenderCliTest, AnyFpsUpToThePhysicsRateGivesAConstantFrameRateVideo) {
+  // GIVEN 1 s of hover at 1000 Hz and 30 fps, which does not divide it (33.3 ticks a frame)
   const CliResult r = cli("render hover --set duration_s=1 --out '" + dir_.string() +
-                          "' --width 320 --height 180 --fps 7");
+                          "' --width 320 --height 180 --fps 30 --frames");
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  // THEN frames k = 0..30 (frame 30 at tick 1000, the final state): 31 frames and PNGs
+  EXPECT_EQ(countFiles(dir_ / "frames", ".png"), 31);
+  const VideoProbe p = VideoProbe::probe((dir_ / "flight.mp4").string());
+  EXPECT_EQ(p.frames_decoded, 31);
+  // ... with exact constant-rate timestamps: frame k at pts * time base = k / 30 s exactly (the
+  // MP4 muxer keeps its own time base, 1/15360 s here: 512 per frame), integers compared.
+  EXPECT_DOUBLE_EQ(p.fps, 30.0);
+  ASSERT_EQ(p.frame_pts.size(), 31u);
+  ASSERT_GT(p.time_base_num, 0);
+  for (int k = 0; k < 31; ++k) {
+    EXPECT_EQ(p.frame_pts[k] * p.time_base_num * 30, static_cast<long long>(k) * p.time_base_den)
+        << "frame " << k << ": pts " << p.frame_pts[k] << " in " << p.time_base_num << "/"
+        << p.time_base_den << " s";
+  }
+  // 60 fps too: frames 0..60.
+  const CliResult sixty = cli("render hover --set duration_s=1 --out '" + dir_.string() +
+                              "' --width 320 --height 180 --fps 60");
+  ASSERT_EQ(sixty.exit_code, 0) << sixty.stderr_text;
+  EXPECT_EQ(VideoProbe::probe((dir_ / "flight.mp4").string()).frames_decoded, 61);
+}
+
+TEST_F(RenderCliTest, FpsAboveThePhysicsRateIsBadInput) {
+  const CliResult r = cli("render hover --set duration_s=1 --set rates.physics_hz=500 --out '" +
+                          dir_.string() + "' --width 320 --height 180 --fps 600");
   EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
   EXPECT_NE(r.stderr_text.find("--fps"), std::string::npos) << r.stderr_text;
-  EXPECT_NE(r.stderr_text.find("1000 Hz"), std::string::npos) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("500 Hz"), std::string::npos) << r.stderr_text;
   EXPECT_FALSE(fs::exists(dir_ / "flight.mp4"));
   EXPECT_FALSE(fs::exists(dir_ / "summary.json"));  // rejected before simulating
 
@@ -221,11 +247,11 @@ TEST_F(RenderCliTest, EveryBadVideoOptionIsBadInputBeforeAnythingIsCreated) {
   const fs::path out = dir_ / "out";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"--fps 1e-300", "--fps"},
+      {"--fps 0.0005", "--fps"},
       {"--fps -25", "--fps"},
       {"--fps nan", "--fps"},
       {"--fps inf", "--fps"},
       {"--fps 5000", "--fps"},
-      {"--fps 7", "--fps"},
       {"--x264-preset bogus", "--x264-preset"},
       {"--width 0", "--width"},
       {"--width 100000", "--width"},

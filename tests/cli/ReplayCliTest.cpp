@@ -50,6 +50,54 @@ CliResult liveRun(const fs::path& dir) {
                 "--fps 100 --frames --no-video --ghost");
 }
 
+/// The frames of `a` and `b` (k = 0 .. n-1) agree within kTolerance; returns the worst channel
+/// difference.
+int expectSameFrames(const fs::path& a, const fs::path& b, int n) {
+  int worst = 0;
+  for (int k = 0; k < n; ++k) {
+    const auto x = slungsim::readPng((a / frameName(k)).string());
+    const auto y = slungsim::readPng((b / frameName(k)).string());
+    const auto d = slungsim::compareImages(x, y, kTolerance);
+    worst = std::max(worst, d.max_channel_diff);
+    EXPECT_EQ(d.pixels_over_tolerance, 0)
+        << frameName(k) << ": max difference " << d.max_channel_diff;
+  }
+  return worst;
+}
+
+TEST(ReplayCliTest, LiveAndReplayAgreeFrameForFrameAtAnFpsThatDoesNotDivideTheRate) {
+  // GIVEN 1 s of crosswind-hover at 1000 Hz, logged at the physics rate, rendered live at 30 fps
+  // (frame k at tick round(100 k / 3): 0, 33, 67, 100, ...)
+  TempDir tmp("replay-30fps");
+  const fs::path live = tmp.path / "live", replay = tmp.path / "replay";
+  const CliResult a =
+      runCli("render crosswind-hover --set duration_s=1 --set rates.log_hz=1000 --out " +
+             shellQuoted(live) + kSmall + "--fps 30 --frames --no-video");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  // WHEN the log is replayed at 30 fps (the row nearest each frame time: the same ticks)
+  const CliResult b = runCli("render --from " + shellQuoted(live) + " --out " +
+                             shellQuoted(replay) + kSmall + "--fps 30 --frames --no-video");
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  // THEN 31 frames each, frame for frame the same
+  ASSERT_EQ(countPngs(live / "frames"), 31);
+  ASSERT_EQ(countPngs(replay / "frames"), 31);
+  RecordProperty("max_channel_difference",
+                 expectSameFrames(live / "frames", replay / "frames", 31));
+  // The default 100 Hz log replayed at 30 fps gives as many frames (rows nearest k / 30 s).
+  const fs::path coarse = tmp.path / "coarse", coarse_replay = tmp.path / "coarse-replay";
+  ASSERT_EQ(runCli("run crosswind-hover --set duration_s=1 --out " + shellQuoted(coarse)).exit_code,
+            0);
+  const CliResult c = runCli("render --from " + shellQuoted(coarse) + " --out " +
+                             shellQuoted(coarse_replay) + kSmall + "--fps 30 --frames --no-video");
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  EXPECT_EQ(countPngs(coarse_replay / "frames"), 31);
+  // ... and more frames than the log has rows per second is bad input, naming the log rate.
+  const CliResult d = runCli("render --from " + shellQuoted(coarse) + " --out " +
+                             shellQuoted(coarse_replay) + kSmall + "--fps 120");
+  EXPECT_EQ(d.exit_code, 2) << d.output;
+  EXPECT_NE(d.output.find("log rate 100 Hz"), std::string::npos) << d.output;
+}
+
 TEST(ReplayCliTest, ReplayAtTheLogRateGivesTheLiveFrames) {
   TempDir tmp("replay-equal");
   const fs::path live = tmp.path / "live", replay = tmp.path / "replay";

@@ -14,6 +14,7 @@
 #include "engine/Telemetry.hpp"
 #include "engine/TelemetryReader.hpp"
 #include "render/FlightReplay.hpp"
+#include "render/FrameTimes.hpp"
 
 namespace slungsim {
 namespace {
@@ -226,13 +227,27 @@ TEST(FlightLogTest, NonFiniteNumbersOfADivergedRunAreReadAndLeftOut) {
                  {"telemetry.csv:3:", "column 'x': 'nan' is not finite"});
 }
 
-TEST(FlightReplayTest, OneFrameEveryStrideRowsPlusTheLastRow) {
-  EXPECT_EQ(replayFrameCount(101, 4), 26);  // rows 0, 4, ..., 100
-  EXPECT_EQ(replayFrameCount(102, 4), 27);  // ... and row 101
-  EXPECT_EQ(replayFrameCount(1, 4), 1);
-  EXPECT_EQ(replayFrameCount(0, 4), 0);
-  EXPECT_EQ(replayFrameCount(7, 1), 7);
-  EXPECT_THROW(replayFrameCount(7, 0), std::invalid_argument);
+TEST(FlightReplayTest, OneFrameAtTheRowNearestEachFrameTimePlusTheLastRow) {
+  // A 100 Hz log at 25 fps: one frame every 4 rows.
+  EXPECT_EQ(replayFrameCount(101, 100.0, 25.0), 26);  // rows 0, 4, ..., 100
+  EXPECT_EQ(replayFrameCount(102, 100.0, 25.0), 27);  // ... and row 101
+  EXPECT_EQ(replayFrameCount(1, 100.0, 25.0), 1);
+  EXPECT_EQ(replayFrameCount(0, 100.0, 25.0), 0);
+  EXPECT_EQ(replayFrameCount(7, 100.0, 100.0), 7);
+  // 30 fps from 100 Hz (not a divisor): frame k at row round(10 k / 3) = 0, 3, 7, 10, ..., and
+  // 1 s (rows 0..100) gives frames 0..30, frame 30 at row 100 exactly.
+  EXPECT_EQ(frameStep(1, 100.0, 30.0), 3);
+  EXPECT_EQ(frameStep(2, 100.0, 30.0), 7);
+  EXPECT_EQ(frameStep(3, 100.0, 30.0), 10);
+  EXPECT_EQ(replayFrameCount(101, 100.0, 30.0), 31);
+  // 60 fps from 1000 Hz: round(50 k / 3) = 0, 17, 33, 50, ...
+  EXPECT_EQ(frameStep(1, 1000.0, 60.0), 17);
+  EXPECT_EQ(frameStep(2, 1000.0, 60.0), 33);
+  EXPECT_EQ(frameStep(3, 1000.0, 60.0), 50);
+  EXPECT_EQ(frameCount(20000, 1000.0, 60.0), 1201);  // 20 s: 0 .. 1200
+  EXPECT_EQ(frameCount(20001, 1000.0, 60.0), 1202);  // one tick more: the final state too
+  EXPECT_THROW(replayFrameCount(7, 100.0, 0.0), std::invalid_argument);
+  EXPECT_THROW(replayFrameCount(7, 100.0, 120.0), std::invalid_argument);  // above the log rate
 }
 
 }  // namespace
