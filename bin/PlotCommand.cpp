@@ -174,7 +174,8 @@ void addPlotCommand(CLI::App& app, CommandList& commands) {
                    "folders written by `slungsim run` (or telemetry.csv files); overlaid, more "
                    "than 5 as small multiples")
       ->required();
-  plot->add_option("-o,--output", args->output, "figure file: .png, .svg or .pdf")->required();
+  plot->add_option("-o,--output,--out", args->output, "figure file: .png, .svg or .pdf")
+      ->required();
   plot->add_option("--panels", args->panels, panelsHelp())->delimiter(',');
   plot->add_option("--from", args->from, "start of the time window [s]");
   plot->add_option("--to", args->to, "end of the time window [s]");

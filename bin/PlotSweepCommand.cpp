@@ -45,7 +45,7 @@ void addPlotSweepCommand(CLI::App& app, CommandList& commands) {
   cmd->add_flag("--logx", args->spec.force_log_x,
                 "log x axis (default: when every x > 0 and they span more than 2 decades)");
   cmd->add_option("--title", args->title, "figure title (default: METRIC against KEY)");
-  cmd->add_option("-o,--output", args->output, "figure file: .png, .svg or .pdf")->required();
+  cmd->add_option("-o,--output,--out", args->output, "figure file: .png, .svg or .pdf")->required();
   commands.push_back({cmd, [args] { return commandPlotSweep(*args); }});
 }
 

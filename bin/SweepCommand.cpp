@@ -207,8 +207,8 @@ void addSweepCommand(CLI::App& app, CommandList& commands) {
   CLI::App* sweep = app.add_subcommand(
       "sweep", "run an experiment file (grid, zip, random draws, seeds) in parallel or as shards");
   sweep->require_subcommand(0, 1);
-  sweep->add_option("experiment", a->file, "experiment file (YAML)");
-  sweep->add_option("--out", a->out_dir, "output folder");
+  sweep->add_option("experiment", a->file, "experiment file (YAML; required unless merge/slurm)");
+  sweep->add_option("--out", a->out_dir, "output folder (required, except with --dry-run)");
   sweep->add_option("--jobs", a->jobs, "runs at once")->capture_default_str();
   sweep->add_option("--shard", a->shard, "K/N: only runs with index % N == K; or 'slurm'")
       ->capture_default_str();

@@ -18,6 +18,9 @@ using gnuplot::quoted;
 
 constexpr const char* kMarkerColour = "#707070";
 constexpr const char* kLimitColour = "#b03030";
+/// Every run's reference is drawn dashed in this one colour, its key entry too (a reference in
+/// a run's colour read as that run; in the key it took the first run's colour).
+constexpr const char* kReferenceColour = "#000000";
 
 std::string number(double v) {
   if (!std::isfinite(v)) return "NaN";
@@ -118,7 +121,9 @@ std::string GnuplotFigure::panelScript(std::size_t i, const std::vector<RunData>
   std::ostringstream s;
   s << "unset arrow\nunset label\nset ylabel " << quoted(p.ylabel) << "\n"
     << (i + 1 == panels_.size() ? "set xlabel 't [s]'\n" : "unset xlabel\n")
-    << (i == 0 ? "set key outside top center horizontal\n" : "unset key\n");
+    // The key below the last panel: above the first one gnuplot sets it right under the
+    // multiplot title, and a key of several runs ran into it.
+    << (i + 1 == panels_.size() ? "set key outside bottom center horizontal\n" : "unset key\n");
   std::set<double> stops;
   double peak = 0.0;
   for (std::size_t r = first; r < last; ++r) {
@@ -139,7 +144,6 @@ std::string GnuplotFigure::panelScript(std::size_t i, const std::vector<RunData>
       << " offset character 0, character 0.6 tc rgb '" << kLimitColour << "'\n";
   }
   s << "plot ";
-  const bool single = last - first == 1;
   bool reference_titled = false;
   for (std::size_t r = first; r < last; ++r) {
     const std::string colour = gnuplot::paletteColour(r - first);
@@ -148,8 +152,8 @@ std::string GnuplotFigure::panelScript(std::size_t i, const std::vector<RunData>
       << "' title " << quoted(runs_[r].label);
     if (data[r].ref[i].empty()) continue;
     s << ", \\\n     $run" << r << " using 1:" << 3 + 2 * i << " with lines dt 2 lw 1.3 lc rgb '"
-      << (single ? "#000000" : colour) << "' ";
-    s << (i == 0 && !reference_titled ? "title 'reference (dashed)'" : "notitle");
+      << kReferenceColour << "' ";
+    s << (i + 1 == panels_.size() && !reference_titled ? "title 'reference (dashed)'" : "notitle");
     reference_titled = true;
   }
   if (limit) {

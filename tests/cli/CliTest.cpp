@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "CliTestSupport.hpp"
@@ -110,6 +111,40 @@ TEST(Cli, ACleanRunReportsNoControllerFailSafes) {
 
 TEST(Cli, UsageErrorExitsTwo) {
   EXPECT_EQ(runCli("run").exit_code, 2);
+}
+
+TEST(Cli, EveryCommandsHelpStatesWhereItsOutputGoesTheSameWay) {
+  // Every --out / -o says its default (CLI11's "=value", or "(default: ...)" when it depends)
+  // or that it is required (CLI11's REQUIRED, or "(required ...)" when it depends); no flag
+  // shows CLI11's "{false}" (a "!--no-hud" flag bound to a bool did).
+  for (const char* command : {"run", "render", "plot", "plot-sweep", "reproduce", "sweep",
+                              "sweep merge", "sweep slurm", "study drag"}) {
+    const auto help = runCli(std::string(command) + " --help");
+    ASSERT_EQ(help.exit_code, 0) << command << ": " << help.output;
+    EXPECT_EQ(help.output.find("{false}"), std::string::npos) << command << ":\n" << help.output;
+    EXPECT_EQ(help.output.find("{true}"), std::string::npos) << command << ":\n" << help.output;
+    std::istringstream lines(help.output);
+    std::string line, next;
+    int outs = 0;
+    std::getline(lines, line);
+    while (std::getline(lines, next)) {
+      const std::string opt = line.substr(0, line.find_first_not_of(' '));
+      const std::string trimmed = line.substr(opt.size());
+      if (trimmed.rfind("--out ", 0) == 0 || trimmed.rfind("-o,", 0) == 0) {
+        ++outs;
+        const std::string text = line + " " + next;  // CLI11 may wrap the description
+        const bool said = text.find("--out TEXT=") != std::string::npos ||
+                          text.find("(default:") != std::string::npos ||
+                          text.find("REQUIRED") != std::string::npos ||
+                          text.find("(required") != std::string::npos;
+        EXPECT_TRUE(said) << command << ": " << line;
+      }
+      line = next;
+    }
+    EXPECT_EQ(outs, 1) << command << ":\n" << help.output;
+  }
+  // The file outputs answer to --out as well as -o.
+  EXPECT_NE(runCli("plot --help").output.find("-o,--output,--out"), std::string::npos);
 }
 
 TEST(Cli, ReproduceWithAnUnknownCaseIsAUsageError) {

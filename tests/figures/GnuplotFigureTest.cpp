@@ -200,6 +200,36 @@ TEST_F(GnuplotFigureTest, GivenMoreRunsThanReadableThenSmallMultiples) {
   EXPECT_TRUE(fs::exists(png));
 }
 
+TEST_F(GnuplotFigureTest, GivenATitleAndSeveralRunsThenTheKeyIsBelowAndReferencesInOneColour) {
+  // GIVEN four runs with a reference and a title (the reproduce baselines figure's shape)
+  GnuplotFigure figure("Baselines on the abrupt stop");
+  for (int i = 0; i < 4; ++i) {
+    const std::string n = std::to_string(i);
+    figure.addRun(writeRun(std::string("b").append(n), 0.1 * (i + 1)),
+                  std::string("controller ").append(n));
+  }
+  const std::string s = figure.script("x.png", "x.png.tmp");
+  // THEN the key is set once, below the last panel: gnuplot puts an "outside top" key flush
+  // under the multiplot title, where four entries ran into it
+  EXPECT_EQ(s.find("set key outside top"), std::string::npos) << s;
+  const std::size_t key = s.find("set key outside bottom");
+  ASSERT_NE(key, std::string::npos) << s;
+  EXPECT_EQ(s.find("set key", key + 1), std::string::npos) << "one key";
+  EXPECT_GT(key, s.rfind("set ylabel")) << "on the last panel";
+  // ... and every dashed reference is drawn in the reference colour, not in its run's colour
+  std::size_t at = 0;
+  int dashed = 0;
+  while ((at = s.find("with lines dt 2", at)) != std::string::npos) {
+    EXPECT_EQ(s.compare(s.find("lc rgb '", at) + 8, 7, "#000000"), 0) << s.substr(at, 60);
+    ++dashed;
+    ++at;
+  }
+  EXPECT_GE(dashed, 4);
+  const fs::path png = dir_ / "baselines.png";
+  figure.write(png.string());
+  EXPECT_TRUE(fs::exists(png));
+}
+
 TEST_F(GnuplotFigureTest, GivenMissingColumnWhenWrittenThenErrorNamesColumnAndNoFile) {
   GnuplotFigure figure;
   figure.addRun(writeRun("a", 0.3, "alpha"), "a");
