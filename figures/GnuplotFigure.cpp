@@ -123,7 +123,8 @@ std::string GnuplotFigure::panelScript(std::size_t i, const std::vector<RunData>
     << (i + 1 == panels_.size() ? "set xlabel 't [s]'\n" : "unset xlabel\n")
     // The key below the last panel: above the first one gnuplot sets it right under the
     // multiplot title, and a key of several runs ran into it.
-    << (i + 1 == panels_.size() ? "set key outside bottom center horizontal\n" : "unset key\n");
+    << (i + 1 == panels_.size() ? "set key outside bottom center horizontal height 1.5\n"
+                                : "unset key\n");
   std::set<double> stops;
   double peak = 0.0;
   for (std::size_t r = first; r < last; ++r) {
@@ -144,7 +145,10 @@ std::string GnuplotFigure::panelScript(std::size_t i, const std::vector<RunData>
       << " offset character 0, character 0.6 tc rgb '" << kLimitColour << "'\n";
   }
   s << "plot ";
-  bool reference_titled = false;
+  bool any_reference = false;  // in any panel: the key (on the last panel) names the dashes
+  for (std::size_t r = first; r < last; ++r) {
+    for (const auto& ref : data[r].ref) any_reference = any_reference || !ref.empty();
+  }
   for (std::size_t r = first; r < last; ++r) {
     const std::string colour = gnuplot::paletteColour(r - first);
     if (r != first) s << ", \\\n     ";
@@ -152,9 +156,11 @@ std::string GnuplotFigure::panelScript(std::size_t i, const std::vector<RunData>
       << "' title " << quoted(runs_[r].label);
     if (data[r].ref[i].empty()) continue;
     s << ", \\\n     $run" << r << " using 1:" << 3 + 2 * i << " with lines dt 2 lw 1.3 lc rgb '"
-      << kReferenceColour << "' ";
-    s << (i + 1 == panels_.size() && !reference_titled ? "title 'reference (dashed)'" : "notitle");
-    reference_titled = true;
+      << kReferenceColour << "' notitle";
+  }
+  if (any_reference && i + 1 == panels_.size()) {
+    s << ", \\\n     NaN with lines dt 2 lw 1.3 lc rgb '" << kReferenceColour
+      << "' title 'reference (dashed)'";
   }
   if (limit) {
     for (double sign : {1.0, -1.0}) {

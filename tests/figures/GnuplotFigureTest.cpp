@@ -216,6 +216,11 @@ TEST_F(GnuplotFigureTest, GivenATitleAndSeveralRunsThenTheKeyIsBelowAndReference
   ASSERT_NE(key, std::string::npos) << s;
   EXPECT_EQ(s.find("set key", key + 1), std::string::npos) << "one key";
   EXPECT_GT(key, s.rfind("set ylabel")) << "on the last panel";
+  // which names the dashes once, though the last panel (thrust) has no reference itself
+  const std::size_t named = s.find("title 'reference (dashed)'");
+  ASSERT_NE(named, std::string::npos) << s;
+  EXPECT_GT(named, key);
+  EXPECT_EQ(s.find("title 'reference (dashed)'", named + 1), std::string::npos);
   // ... and every dashed reference is drawn in the reference colour, not in its run's colour
   std::size_t at = 0;
   int dashed = 0;
