@@ -25,8 +25,9 @@ struct SceneInfo {
   double hinge_offset_m = 0.0;  ///< hinge below the CoM along -z_B
   double mass_radius_m = 0.0;   ///< drawn radius of the slung mass; 0 = a default visual size
   std::vector<Eigen::Vector3d> reference_path_W;  ///< sampled reference positions, whole run [m]
-  /// Box around every vehicle and mass position of the flight, when known in advance (replay);
-  /// the fixed camera frames it together with the reference path and the start.
+  /// Box around every vehicle and mass position of the flight, when known in advance (replay).
+  /// The cameras no longer use it (they frame a look-ahead window the live render has too, so
+  /// that both frame alike: CameraRig.hpp); kept for what reads a run's extent.
   bool has_flight_extent = false;
   Eigen::Vector3d flight_lo_W = Eigen::Vector3d::Zero(), flight_hi_W = Eigen::Vector3d::Zero();
   double reference_yaw_rad = 0.0;  ///< replay: the ghost's yaw (telemetry has no yaw_ref)
