@@ -163,7 +163,7 @@ TEST(ReplayCliTest, ABadRunFolderIsBadInputNamingTheFileAndNothingIsWritten) {
   const std::string summary = readFile(run / "summary.json");
 
   expectBadRun(tmp.path / "nope", out, {"nope", "no such folder"});
-  expectBadRun(run, out, {"--fps", "log rate", "100 Hz"}, "--fps 7");
+  expectBadRun(run, out, {"--fps", "log rate", "100 Hz"}, "--fps 120");  // above the log rate
 
   std::string renamed = csv;
   renamed.replace(renamed.find("mass_x"), 6, "mass_q");

@@ -45,13 +45,15 @@ fs::path writeWorld(const fs::path& dir, const std::string& payload, const std::
 }
 
 /// Renders `world` live at the log rate and replays it; every frame pair within kTolerance.
-void expectReplayEqualsLive(const fs::path& dir, const fs::path& world) {
+void expectReplayEqualsLive(const fs::path& dir, const fs::path& world,
+                            const std::string& extra = "") {
   const fs::path live = dir / "live", replay = dir / "replay";
   const CliResult a = runCli("render " + shellQuoted(world) + " --out " + shellQuoted(live) +
-                             kSmall + "--fps 100 --frames --no-video");
+                             kSmall + "--fps 100 --frames --no-video" + extra);
   ASSERT_EQ(a.exit_code, 0) << a.output;
-  const CliResult b = runCli("render --from " + shellQuoted(live) + " --out " +
-                             shellQuoted(replay) + kSmall + "--fps 100 --frames --no-video");
+  const CliResult b =
+      runCli("render --from " + shellQuoted(live) + " --out " + shellQuoted(replay) + kSmall +
+             "--fps 100 --frames --no-video" + extra);
   ASSERT_EQ(b.exit_code, 0) << b.output;
   for (int k = 0; k <= 60; k += 6) {
     const auto x = slungsim::readPng((live / "frames" / frameName(k)).string());
@@ -75,11 +77,13 @@ TEST(ReplayPayloadCliTest, AChainReplaysToTheLiveFrames) {
 
 /// Pixels of the contact ring's white (every channel >= 235: kContact is 250 grey) in the middle
 /// of a 320x180 chase frame, between the HUD's boxes, where the load is.
+/// White pixels (the contact ring's colour; nothing else in a frame without the HUD is this
+/// white) anywhere in the frame: the cameras frame the load wherever it is (CameraRig.hpp).
 int ringPixels(const fs::path& png) {
   const slungsim::Image img = slungsim::readPng(png.string());
   int n = 0;
-  for (int y = 40; y <= 120; ++y) {
-    for (int x = 110; x <= 210; ++x) {
+  for (int y = 0; y < img.height_px; ++y) {
+    for (int x = 0; x < img.width_px; ++x) {
       const std::uint8_t* p = img.pixel(x, y);
       n += std::min({p[0], p[1], p[2]}) >= 235 ? 1 : 0;
     }
@@ -113,7 +117,7 @@ TEST(ReplayPayloadCliTest, ASlackCableOverTheGroundReplaysToTheLiveFrames) {
   std::string yaml = readFile(world);
   yaml.replace(yaml.find("initial: {"), 10, "initial: {load_distance_m: 1.0, ");
   std::ofstream(world) << yaml;
-  expectReplayEqualsLive(tmp.path, world);
+  expectReplayEqualsLive(tmp.path, world, " --no-hud");  // white text would read as a ring
   const auto summary = nlohmann::json::parse(readFile(tmp.path / "live" / "summary.json"));
   EXPECT_DOUBLE_EQ(summary["scene"]["cable_length_m"].get<double>(), 1.5);
   EXPECT_DOUBLE_EQ(summary["scene"]["ground_height_m"].get<double>(), 0.9);
