@@ -229,7 +229,10 @@ struct Hud::Impl {
                                   std::abs(dir.y()) > 1e-9 ? hy / std::abs(dir.y()) : 1e9);
     const Eigen::Vector2d at = centre + scale * dir;
     const std::string text = format("ghost %.1f m", dist);
-    const std::string label = dir.x() < 0 ? "<- " + text : text + " ->";
+    // An ASCII arrow along the larger screen component (the atlas has no arrow glyphs).
+    const bool across = std::abs(dir.x()) >= std::abs(dir.y());
+    const std::string label = across ? (dir.x() < 0 ? "<- " + text : text + " ->")
+                                     : (dir.y() < 0 ? "^ " + text : "v " + text);
     const float w = static_cast<float>(small.textWidth_px(label));
     const float x = static_cast<float>(at.x()) - 0.5f * w, y = static_cast<float>(at.y());
     batch.rect(small_id, x - 9, y - small.ascender_px() - 2, x - 4, y + 2,
