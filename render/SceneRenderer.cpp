@@ -23,6 +23,14 @@ Eigen::Matrix4f toGl(const Eigen::Matrix4d& m) {
   return m.cast<float>();
 }
 
+/// `src` with `#define NAME 1` after its #version line (GLSL wants #version first).
+std::string withDefine(const char* src, const char* name) {
+  std::string s(src);
+  const std::size_t eol = s.find('\n');
+  return s.insert(eol == std::string::npos ? s.size() : eol + 1,
+                  std::string("#define ") + name + " 1\n");
+}
+
 void checkComplete(const char* what) {
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -40,7 +48,12 @@ struct SceneRenderer::Impl {
   std::vector<Eigen::Vector3d> reference_W;  // decimated
 
   ShaderProgram sky{"sky", shaders::sky_vert, shaders::sky_frag};
-  ShaderProgram plane{"ground", shaders::plane_vert, shaders::plane_frag};
+  // The ground without and with the contact rings (GROUND_RINGS): the ring code costs every
+  // ground pixel even with both rings off, so it is compiled in only while one is on.
+  ShaderProgram plane_plain{"ground", shaders::plane_vert, shaders::plane_frag};
+  ShaderProgram plane_rings{"ground+rings", shaders::plane_vert,
+                            withDefine(shaders::plane_frag, "GROUND_RINGS").c_str()};
+  ShaderProgram* plane = &plane_plain;  // the one drawGround picked for this frame
   ShaderProgram mesh{"mesh", shaders::mesh_vert, shaders::mesh_frag};
   ShaderProgram ribbon{"ribbon", shaders::ribbon_vert, shaders::ribbon_frag};
   ShaderProgram fxaa{"fxaa", shaders::fullscreen_vert, shaders::fxaa_frag};
@@ -194,15 +207,15 @@ struct SceneRenderer::Impl {
                  double half, const Eigen::Vector3f& base, bool blobs,
                  const std::array<Eigen::Vector4f, 2>& blob_data,
                  const std::array<Eigen::Vector4f, 2>& rings) {
-    plane.set("u_origin", Eigen::Vector3f(origin.cast<float>()));
-    plane.set("u_half_u", Eigen::Vector3f((half * u).cast<float>()));
-    plane.set("u_half_v", Eigen::Vector3f((half * v).cast<float>()));
-    plane.set("u_axis_u", Eigen::Vector3f(u.cast<float>()));
-    plane.set("u_axis_v", Eigen::Vector3f(v.cast<float>()));
-    plane.set("u_base", base);
-    plane.set("u_blob_on", blobs ? 1.0f : 0.0f);
-    glUniform4fv(plane.uniform("u_blobs"), 2, blob_data[0].data());
-    glUniform4fv(plane.uniform("u_rings"), 2, rings[0].data());
+    plane->set("u_origin", Eigen::Vector3f(origin.cast<float>()));
+    plane->set("u_half_u", Eigen::Vector3f((half * u).cast<float>()));
+    plane->set("u_half_v", Eigen::Vector3f((half * v).cast<float>()));
+    plane->set("u_axis_u", Eigen::Vector3f(u.cast<float>()));
+    plane->set("u_axis_v", Eigen::Vector3f(v.cast<float>()));
+    plane->set("u_base", base);
+    plane->set("u_blob_on", blobs ? 1.0f : 0.0f);
+    glUniform4fv(plane->uniform("u_blobs"), 2, blob_data[0].data());
+    glUniform4fv(plane->uniform("u_rings"), 2, rings[0].data());  // -1 (a no-op) without rings
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     triangles += 2;
   }
@@ -239,20 +252,23 @@ struct SceneRenderer::Impl {
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     const SimSample& s = f.sample;
-    plane.use();
-    plane.set("u_vp", vp);
-    plane.set("u_eye", Eigen::Vector3f(cam.eye_W().cast<float>()));
-    plane.set("u_fog", Eigen::Vector3f(0.80f, 0.86f, 0.93f));
-    plane.set("u_fog_range", Eigen::Vector2f(40.0f, 220.0f));
-    plane.set("u_color_u", scene_colors::kAxisX);
-    plane.set("u_color_v", scene_colors::kAxisY);
-    plane.set("u_ring_color", scene_colors::kContact);
+    const std::array<Eigen::Vector4f, 2> rings = contactRings(s);
+    const bool ring_on = rings[0].w() > 0.0f || rings[1].w() > 0.0f;
+    plane = ring_on || opt.ground_rings_always ? &plane_rings : &plane_plain;
+    plane->use();
+    plane->set("u_vp", vp);
+    plane->set("u_eye", Eigen::Vector3f(cam.eye_W().cast<float>()));
+    plane->set("u_fog", Eigen::Vector3f(0.80f, 0.86f, 0.93f));
+    plane->set("u_fog_range", Eigen::Vector2f(40.0f, 220.0f));
+    plane->set("u_color_u", scene_colors::kAxisX);
+    plane->set("u_color_v", scene_colors::kAxisY);
+    plane->set("u_ring_color", scene_colors::kContact);
     const auto blobs = shadowBlobs(s);
     const double g = scene.groundZ_m();
     const bool above = s.body.vehicles.front().p_W.z() > g - 0.01;
     const Eigen::Vector3d ground_c(std::round(cam.eye_W().x()), std::round(cam.eye_W().y()), g);
     drawPlane(ground_c, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 400.0,
-              Eigen::Vector3f(0.60f, 0.64f, 0.56f), above, blobs, contactRings(s));
+              Eigen::Vector3f(0.60f, 0.64f, 0.56f), above, blobs, rings);
     if (f.xz_backdrop) {
       const Eigen::Vector3d back_c(std::round(s.body.vehicles.front().p_W.x()),
                                    s.body.vehicles.front().p_W.y() + 8.0, 0.0);

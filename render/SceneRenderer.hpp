@@ -38,6 +38,9 @@ class SceneRenderer {
     Eigen::Vector3f link_marker_rgb{0.0f, 1.0f, 1.0f};
     /// GL framebuffer to draw into: RenderContext::framebuffer() (0 = the default one).
     unsigned target_framebuffer = 0;
+    /// The ground shader with the contact-ring code in every frame, not only while a ring is on
+    /// (the frames are the same; this is the reference the tests compare the faster one with).
+    bool ground_rings_always = false;
   };
 
   SceneRenderer(const Options& options, const SceneInfo& scene);

@@ -33,6 +33,10 @@ void main() {
     shade *= 1.0 - u_blob_on * u_blobs[i].w * exp(-2.5 * d * d);
   }
   col *= shade;
+  // Compiled in only while a ring is on (SceneRenderer's "ground+rings" program): llvmpipe runs
+  // both sides of a branch under a mask, so the loop cost every ground pixel ~3 ms a 720p frame
+  // even with both rings off, when it leaves col as it is.
+#ifdef GROUND_RINGS
   for (int i = 0; i < 2; ++i) {
     if (u_rings[i].w > 0.0) {
       float r = length(v_p.xy - u_rings[i].xy);
@@ -42,6 +46,7 @@ void main() {
                                                0.0, 1.0));
     }
   }
+#endif
   float dist = length(v_p - u_eye);
   col = mix(col, u_fog, smoothstep(u_fog_range.x, u_fog_range.y, dist));
   o_color = vec4(col, 1.0);
