@@ -58,6 +58,17 @@ EGLContext createCore(EGLDisplay display, int major, int minor) {
   return eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
 }
 
+/// Whether the current context lists `name` (core profiles list extensions one by one).
+bool hasGlExtension(const char* name) {
+  GLint n = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &n);
+  for (GLint i = 0; i < n; ++i) {
+    const auto* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, i));
+    if (e && std::strcmp(e, name) == 0) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 EglContext::EglContext(int width_px, int height_px) : width_(width_px), height_(height_px) {
@@ -91,6 +102,7 @@ EglContext::EglContext(int width_px, int height_px) : width_(width_px), height_(
           "vendor?)");
     }
     description_ = std::string(version) + " / " + (renderer ? renderer : "?");
+    pack_invert_ = hasGlExtension("GL_MESA_pack_invert");
     createFramebuffer();
   } catch (...) {
     release();
@@ -118,7 +130,9 @@ void EglContext::createFramebuffer() {
   // Like a fresh default framebuffer: cleared, bound.
   glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  rows_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4u, 0);
+  if (!pack_invert_) {
+    rows_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4u, 0);
+  }
 }
 
 void EglContext::release() noexcept {
@@ -152,8 +166,14 @@ void EglContext::makeCurrent() {
 void EglContext::readFrame(Image& out) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rows_.data());
   out.resize(width_, height_);
+  if (pack_invert_) {  // Mesa writes the rows top first: the one copy
+    glPixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
+    glPixelStorei(GL_PACK_INVERT_MESA, GL_FALSE);
+    return;
+  }
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rows_.data());
   const std::size_t row_bytes = static_cast<std::size_t>(width_) * 4u;
   for (int y = 0; y < height_; ++y) {  // GL rows are bottom-up: the one flip
     std::memcpy(out.rgba.data() + static_cast<std::size_t>(y) * row_bytes,

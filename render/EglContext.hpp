@@ -2,8 +2,9 @@
 // RAII surfaceless EGL context (EGL_PLATFORM_SURFACELESS_MESA: no display server, no GPU needed;
 // llvmpipe on this machine): GL 4.5 core, falling back to 3.3 core, rendering into an FBO (RGBA8
 // colour + 24-bit depth renderbuffers) since there is no surface. readFrame() reads the FBO back
-// with glReadPixels (bottom row first) and flips it once, so the image is top row first exactly
-// like OsmesaContext's.
+// with glReadPixels straight into the image, top row first exactly like OsmesaContext's: Mesa
+// flips the rows as it copies them (GL_MESA_pack_invert, one copy per frame); without that
+// extension it reads bottom row first into a buffer of its own and flips it (two copies).
 //
 // The gl* entry points the renderer calls are Mesa's (libOSMesa exports them, dispatching through
 // the shared libglapi that libEGL_mesa also uses); the constructor checks that they reach this
@@ -39,7 +40,8 @@ class EglContext final : public RenderContext {
   void* context_ = nullptr;
   int width_ = 0, height_ = 0;
   unsigned fbo_ = 0, color_rb_ = 0, depth_rb_ = 0;
-  std::vector<std::uint8_t> rows_;  // glReadPixels target, bottom row first
+  bool pack_invert_ = false;        // GL_MESA_pack_invert: glReadPixels writes top row first
+  std::vector<std::uint8_t> rows_;  // without it: the glReadPixels target, bottom row first
   std::string description_;
 };
 
