@@ -31,6 +31,8 @@ class EglContext final : public RenderContext {
   void readFrame(Image& out) override;
   std::string description() const override { return description_; }
   const char* backendName() const override { return "egl"; }
+  /// Whether readFrame copies once (GL_MESA_pack_invert: Mesa flips the rows as it reads).
+  bool readsInOneCopy() const { return pack_invert_; }
 
  private:
   void createFramebuffer();

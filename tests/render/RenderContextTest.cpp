@@ -29,6 +29,11 @@ TEST(RenderContextTest, SurfacelessEglGivesACoreContextAndAnFbo) {
   EXPECT_NE(ctx.framebuffer(), 0u) << "no surface: it must render into an FBO";
   EXPECT_STREQ(ctx.backendName(), "egl");
   EXPECT_EQ(OsmesaContext(8, 8).framebuffer(), 0u);
+  // Mesa's core profiles have GL_MESA_pack_invert: the readback is one copy, not read + flip
+  // (BothBackEndsReadFramesTopRowFirst checks that its rows come out top first).
+  if (ctx.description().find("Mesa") != std::string::npos) {
+    EXPECT_TRUE(ctx.readsInOneCopy());
+  }
 }
 
 /// Top half red, bottom half blue, cleared through GL (y is up in GL).
