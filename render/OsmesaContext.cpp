@@ -1,6 +1,5 @@
 #include "render/OsmesaContext.hpp"
 
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -70,9 +69,14 @@ void OsmesaContext::makeCurrent() {
 }
 
 void OsmesaContext::readFrame(Image& out) {
-  glFinish();  // OSMesa copies its colour buffer into buffer_ (flipping rows) here
   out.resize(width_, height_);
-  std::memcpy(out.rgba.data(), buffer_.data(), buffer_.size());
+  auto* ctx = static_cast<OSMesaContext>(context_);
+  // The same context and size: Mesa keeps its framebuffer and only retargets the copy.
+  if (!OSMesaMakeCurrent(ctx, out.rgba.data(), GL_UNSIGNED_BYTE, width_, height_)) {
+    throw std::runtime_error("OsmesaContext: OSMesaMakeCurrent (readback) failed");
+  }
+  glFinish();     // OSMesa copies its colour buffer into out (flipping rows) here
+  makeCurrent();  // later flushes copy into buffer_, never into the image handed on
 }
 
 }  // namespace slungsim

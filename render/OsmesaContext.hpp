@@ -1,7 +1,9 @@
 #pragma once
 // RAII OSMesa context (GL 4.5 core, falling back to 3.3 core) rendering into client memory.
 // OSMesa is told to store rows top-down (OSMESA_Y_UP = 0), so the only row flip happens inside
-// Mesa's copy to the client buffer and readFrame() is a plain memcpy.
+// Mesa's copy to the client buffer. readFrame() points that copy at the image itself (the client
+// buffer is only where glFinish copies the frame to) and then back at the context's own buffer,
+// so the frame is copied once and the image is not written after readFrame returns.
 
 #include <cstdint>
 #include <vector>
