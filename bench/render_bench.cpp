@@ -7,15 +7,45 @@
 // The machine is shared: besides wall-clock fps, `cpu_ms` is the process CPU time per frame over
 // all threads (rasteriser, worker, encoder), which other load disturbs much less; on 2 cores,
 // 2000 / cpu_ms is the fps the work would reach with both cores to itself.
+//
+// The three figures, side by side in one run against ffmpeg's own encode of a synthetic
+// 720p source (the baseline):
+//   Render_FXAA                 render only (FXAA, HUD, readback), no PNG, no video
+//   EncodeOnly_FXAA_<preset>    the same flight's frames, rendered beforehand and held in memory,
+//                               through VideoEncoder alone (RGBA -> yuv420p, libx264, MP4)
+//   RenderEncode_FXAA_<preset>  together, through FlightRecorder
+//   FfmpegCli_testsrc2_<preset> `ffmpeg -f lavfi -i testsrc2=size=1280x720:rate=100 -frames:v N
+//                               -c:v libx264 -preset P -crf 20 -threads 2 -f null -` (the Debian
+//                               ffmpeg CLI, package `ffmpeg`), timed as a child process (wall
+//                               clock and its CPU time); skipped if /usr/bin/ffmpeg is missing
+// and a table of the ratios against the baseline is printed at the end.
 
 #include <benchmark/benchmark.h>
 
+#include <spawn.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <Eigen/Geometry>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "render/FlightRecorder.hpp"
+#include "render/PngReader.hpp"
+#include "render/VideoEncoder.hpp"
+
+extern "C" {
+#include <libswscale/swscale.h>
+}
+
+extern char** environ;
 
 namespace {
 
@@ -55,30 +85,221 @@ double processCpu_s() {
   return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-void run(benchmark::State& state, RenderConfig cfg) {
+/// Per case: frames, wall seconds and CPU seconds over all its iterations (for the ratio table).
+struct Totals {
+  double frames = 0.0, wall_s = 0.0, cpu_s = 0.0;
+};
+std::map<std::string, Totals>& totals() {
+  static std::map<std::string, Totals> t;
+  return t;
+}
+
+void report(benchmark::State& state, const std::string& name, double frames, double wall_s,
+            double cpu_s) {
+  Totals& t = totals()[name];
+  t.frames += frames;
+  t.wall_s += wall_s;
+  t.cpu_s += cpu_s;
+  state.SetItemsProcessed(static_cast<std::int64_t>(frames));
+  state.counters["fps"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
+  state.counters["cpu_ms"] = 1e3 * cpu_s / frames;
+}
+
+double wallNow_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void run(benchmark::State& state, const char* name, RenderConfig cfg) {
   cfg.width_px = 1280;
   cfg.height_px = 720;
   long triangles = 0;
-  double cpu_s = 0.0;
+  double cpu_s = 0.0, wall_s = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     auto rec = std::make_unique<FlightRecorder>(cfg, scene());
-    const double cpu0 = processCpu_s();
+    const double cpu0 = processCpu_s(), wall0 = wallNow_s();
     state.ResumeTiming();
     for (int k = 0; k < kFrames; ++k) rec->addSample(sampleAt(k));
     rec->finish();
     cpu_s += processCpu_s() - cpu0;
+    wall_s += wallNow_s() - wall0;
     triangles = rec->lastTriangleCount();
     state.PauseTiming();
     rec.reset();
     state.ResumeTiming();
   }
-  state.SetItemsProcessed(state.iterations() * kFrames);
-  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations() * kFrames),
-                                             benchmark::Counter::kIsRate);
+  report(state, name, static_cast<double>(state.iterations() * kFrames), wall_s, cpu_s);
   state.counters["triangles"] = static_cast<double>(triangles);
-  state.counters["cpu_ms"] = 1e3 * cpu_s / static_cast<double>(state.iterations() * kFrames);
   if (!cfg.video_path.empty()) std::filesystem::remove(cfg.video_path);
+}
+
+/// The bench flight's kFrames FXAA frames (with the HUD), rendered once and kept in memory: what
+/// the encoder alone is timed on. Rendered through FlightRecorder as PNGs and read back, so they
+/// are exactly the frames the together case encodes.
+const std::vector<Image>& renderedFrames() {
+  static const std::vector<Image> frames = [] {
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("slungsim_render_bench_frames." + std::to_string(::getpid()));
+    RenderConfig cfg;
+    cfg.width_px = 1280;
+    cfg.height_px = 720;
+    cfg.frames_dir = dir.string();
+    {
+      FlightRecorder rec(cfg, scene());
+      for (int k = 0; k < kFrames; ++k) rec.addSample(sampleAt(k));
+      rec.finish();
+    }
+    std::vector<Image> out;
+    for (int k = 0; k < kFrames; ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%06d.png", k);
+      out.push_back(readPng((dir / name).string()));
+    }
+    // SLUNGSIM_BENCH_KEEP_FRAMES=DIR keeps the PNGs there (to compare frames across builds).
+    if (const char* keep = std::getenv("SLUNGSIM_BENCH_KEEP_FRAMES")) {
+      std::filesystem::remove_all(keep);
+      std::filesystem::rename(dir, keep);
+    }
+    std::filesystem::remove_all(dir);
+    return out;
+  }();
+  return frames;
+}
+
+void encodeOnly(benchmark::State& state, const char* name, const char* preset) {
+  const std::vector<Image>& frames = renderedFrames();
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("slungsim_encode_bench." + std::to_string(::getpid()) + ".mp4"))
+                               .string();
+  VideoEncoder::Options o;  // what FlightRecorder passes for this preset
+  const RenderConfig defaults;
+  o.preset = preset;
+  o.crf = defaults.video_crf;
+  o.threads = defaults.video_threads;
+  double cpu_s = 0.0, wall_s = 0.0;
+  for (auto _ : state) {
+    const double cpu0 = processCpu_s(), wall0 = wallNow_s();
+    VideoEncoder enc(path, 1280, 720, 30.0, o);
+    for (const Image& f : frames) enc.encode(f.rgba.data());
+    enc.finish();
+    cpu_s += processCpu_s() - cpu0;
+    wall_s += wallNow_s() - wall0;
+  }
+  report(state, name, static_cast<double>(state.iterations() * kFrames), wall_s, cpu_s);
+  std::filesystem::remove(path);
+}
+
+/// The RGBA -> yuv420p conversion alone over the rendered frames: libswscale SWS_BILINEAR (what
+/// VideoEncoder used before) or rgbaToYuv420p (what it uses now, within 1 of it).
+void convert(benchmark::State& state, const char* name, bool use_swscale) {
+  const std::vector<Image>& frames = renderedFrames();
+  const int w = 1280, h = 720;
+  std::vector<std::uint8_t> y(w * h), u(w * h / 4), v(w * h / 4);
+  SwsContext* sws = sws_getContext(w, h, AV_PIX_FMT_RGBA, w, h, AV_PIX_FMT_YUV420P, SWS_BILINEAR,
+                                   nullptr, nullptr, nullptr);
+  double cpu_s = 0.0, wall_s = 0.0;
+  for (auto _ : state) {
+    const double cpu0 = processCpu_s(), wall0 = wallNow_s();
+    for (const Image& f : frames) {
+      if (use_swscale) {
+        const std::uint8_t* src[1] = {f.rgba.data()};
+        const int src_stride[1] = {4 * w};
+        std::uint8_t* dst[3] = {y.data(), u.data(), v.data()};
+        const int dst_stride[3] = {w, w / 2, w / 2};
+        sws_scale(sws, src, src_stride, 0, h, dst, dst_stride);
+      } else {
+        rgbaToYuv420p(f.rgba.data(), 4 * w, w, h, y.data(), w, u.data(), w / 2, v.data(), w / 2);
+      }
+      benchmark::DoNotOptimize(y.data());
+    }
+    cpu_s += processCpu_s() - cpu0;
+    wall_s += wallNow_s() - wall0;
+  }
+  sws_freeContext(sws);
+  report(state, name, static_cast<double>(state.iterations() * kFrames), wall_s, cpu_s);
+}
+
+/// ffmpeg's own encode of its synthetic 720p source, as a child process: wall clock and the
+/// child's CPU time (getrusage of the waited-for child). kCliFrames frames so that the process
+/// start (~0.1 s) is a small part of it.
+constexpr int kCliFrames = 600;
+void ffmpegCli(benchmark::State& state, const char* name, const char* preset) {
+  const char* exe = "/usr/bin/ffmpeg";
+  if (::access(exe, X_OK) != 0) {
+    state.SkipWithError("no /usr/bin/ffmpeg (Debian package ffmpeg): baseline not measured");
+    return;
+  }
+  const std::string frames = std::to_string(kCliFrames);
+  std::vector<std::string> args = {exe,
+                                   "-nostdin",
+                                   "-hide_banner",
+                                   "-loglevel",
+                                   "error",
+                                   "-f",
+                                   "lavfi",
+                                   "-i",
+                                   "testsrc2=size=1280x720:rate=100",
+                                   "-frames:v",
+                                   frames,
+                                   "-c:v",
+                                   "libx264",
+                                   "-preset",
+                                   preset,
+                                   "-crf",
+                                   std::to_string(RenderConfig{}.video_crf),
+                                   "-threads",
+                                   std::to_string(RenderConfig{}.video_threads),
+                                   "-f",
+                                   "null",
+                                   "-"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  double cpu_s = 0.0, wall_s = 0.0;
+  for (auto _ : state) {
+    const double wall0 = wallNow_s();
+    pid_t pid = 0;
+    if (posix_spawn(&pid, exe, nullptr, nullptr, argv.data(), environ) != 0) {
+      state.SkipWithError("posix_spawn ffmpeg failed");
+      return;
+    }
+    int status = 0;
+    rusage u{};
+    if (wait4(pid, &status, 0, &u) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      state.SkipWithError("ffmpeg failed");
+      return;
+    }
+    wall_s += wallNow_s() - wall0;
+    cpu_s +=
+        u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  }
+  report(state, name, static_cast<double>(state.iterations() * kCliFrames), wall_s, cpu_s);
+}
+
+/// Every case against the baseline of its preset (FfmpegCli_testsrc2_<preset>), this run.
+void printRatios() {
+  const auto& t = totals();
+  std::printf(
+      "\nratios against ffmpeg's own encode (same run): fps = frames / wall s, cpu ms per frame\n");
+  std::printf("%-44s %8s %8s %10s %10s\n", "case", "fps", "cpu_ms", "fps/base", "cpu/base");
+  for (const auto& [name, r] : t) {
+    const std::string& bare = name;
+    const std::string preset = bare.find("veryfast") != std::string::npos    ? "veryfast"
+                               : bare.find("ultrafast") != std::string::npos ? "ultrafast"
+                                                                             : "superfast";
+    std::string base_name;
+    for (const auto& [n, b] : t) {
+      if (n.rfind("BM_FfmpegCli_testsrc2_" + preset, 0) == 0) base_name = n;
+    }
+    const double fps = r.frames / r.wall_s, cpu_ms = 1e3 * r.cpu_s / r.frames;
+    if (base_name.empty()) {
+      std::printf("%-44s %8.1f %8.2f %10s %10s\n", bare.c_str(), fps, cpu_ms, "-", "-");
+      continue;
+    }
+    const Totals& b = t.at(base_name);
+    std::printf("%-44s %8.1f %8.2f %10.3f %10.3f\n", bare.c_str(), fps, cpu_ms,
+                fps / (b.frames / b.wall_s), cpu_ms / (1e3 * b.cpu_s / b.frames));
+  }
 }
 
 RenderConfig renderOnly(bool aa, int msaa) {
@@ -100,49 +321,72 @@ RenderConfig on(RenderConfig c, const char* gl) {
 }
 
 void BM_Render_NoAA(benchmark::State& s) {
-  run(s, renderOnly(false, 0));
+  run(s, __func__, renderOnly(false, 0));
 }
 void BM_Render_NoAA_EGL(benchmark::State& s) {
-  run(s, on(renderOnly(false, 0), "egl"));
+  run(s, __func__, on(renderOnly(false, 0), "egl"));
 }
 void BM_Render_NoAA_OSMesa(benchmark::State& s) {
-  run(s, on(renderOnly(false, 0), "osmesa"));
+  run(s, __func__, on(renderOnly(false, 0), "osmesa"));
 }
 void BM_Render_FXAA_EGL(benchmark::State& s) {
-  run(s, on(renderOnly(true, 0), "egl"));
+  run(s, __func__, on(renderOnly(true, 0), "egl"));
 }
 void BM_Render_FXAA_OSMesa(benchmark::State& s) {
-  run(s, on(renderOnly(true, 0), "osmesa"));
+  run(s, __func__, on(renderOnly(true, 0), "osmesa"));
 }
 void BM_RenderEncode_FXAA_superfast_EGL(benchmark::State& s) {
-  run(s, on(withVideo(true, 0, "superfast"), "egl"));
+  run(s, __func__, on(withVideo(true, 0, "superfast"), "egl"));
 }
 void BM_RenderEncode_FXAA_superfast_OSMesa(benchmark::State& s) {
-  run(s, on(withVideo(true, 0, "superfast"), "osmesa"));
+  run(s, __func__, on(withVideo(true, 0, "superfast"), "osmesa"));
 }
 void BM_Render_FXAA(benchmark::State& s) {
-  run(s, renderOnly(true, 0));
+  run(s, __func__, renderOnly(true, 0));
 }
 void BM_Render_MSAA4(benchmark::State& s) {
-  run(s, renderOnly(true, 4));
+  run(s, __func__, renderOnly(true, 4));
 }
 void BM_RenderEncode_NoAA_ultrafast(benchmark::State& s) {
-  run(s, withVideo(false, 0, "ultrafast"));
+  run(s, __func__, withVideo(false, 0, "ultrafast"));
 }
 void BM_RenderEncode_NoAA_veryfast(benchmark::State& s) {
-  run(s, withVideo(false, 0, "veryfast"));
+  run(s, __func__, withVideo(false, 0, "veryfast"));
 }
 void BM_RenderEncode_FXAA_veryfast(benchmark::State& s) {
-  run(s, withVideo(true, 0, "veryfast"));
+  run(s, __func__, withVideo(true, 0, "veryfast"));
 }
 void BM_RenderEncode_FXAA_ultrafast(benchmark::State& s) {
-  run(s, withVideo(true, 0, "ultrafast"));
+  run(s, __func__, withVideo(true, 0, "ultrafast"));
 }
 void BM_RenderEncode_FXAA_superfast(benchmark::State& s) {
-  run(s, withVideo(true, 0, "superfast"));
+  run(s, __func__, withVideo(true, 0, "superfast"));
 }
 void BM_RenderEncode_MSAA4_veryfast(benchmark::State& s) {
-  run(s, withVideo(true, 4, "veryfast"));
+  run(s, __func__, withVideo(true, 4, "veryfast"));
+}
+void BM_RenderEncode_FXAA_superfast_1thread(benchmark::State& s) {
+  RenderConfig c = withVideo(true, 0, "superfast");
+  c.video_threads = 1;
+  run(s, __func__, c);
+}
+void BM_EncodeOnly_FXAA_superfast(benchmark::State& s) {
+  encodeOnly(s, __func__, "superfast");
+}
+void BM_EncodeOnly_FXAA_veryfast(benchmark::State& s) {
+  encodeOnly(s, __func__, "veryfast");
+}
+void BM_Convert_swscale(benchmark::State& s) {
+  convert(s, __func__, true);
+}
+void BM_Convert_rgbaToYuv420p(benchmark::State& s) {
+  convert(s, __func__, false);
+}
+void BM_FfmpegCli_testsrc2_superfast(benchmark::State& s) {
+  ffmpegCli(s, __func__, "superfast");
+}
+void BM_FfmpegCli_testsrc2_veryfast(benchmark::State& s) {
+  ffmpegCli(s, __func__, "veryfast");
 }
 
 }  // namespace
@@ -170,6 +414,10 @@ BENCHMARK(BM_RenderEncode_FXAA_superfast)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2)
     ->UseRealTime();
+BENCHMARK(BM_RenderEncode_FXAA_superfast_1thread)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
 BENCHMARK(BM_RenderEncode_MSAA4_veryfast)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2)
@@ -186,4 +434,27 @@ BENCHMARK(BM_RenderEncode_FXAA_superfast_OSMesa)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2)
     ->UseRealTime();
-BENCHMARK_MAIN();
+BENCHMARK(BM_EncodeOnly_FXAA_superfast)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
+BENCHMARK(BM_EncodeOnly_FXAA_veryfast)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_Convert_swscale)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_Convert_rgbaToYuv420p)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_FfmpegCli_testsrc2_superfast)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK(BM_FfmpegCli_testsrc2_veryfast)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  printRatios();
+  return 0;
+}

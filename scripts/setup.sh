@@ -19,6 +19,7 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev
   nettle-dev  # SHA-256 of each run's scenario.yaml (worlds/Sha256.hpp)
   libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
+  ffmpeg  # bench/render_bench's baseline: ffmpeg's own libx264 encode of its testsrc2 source
   # surfaceless EGL: libEGL + headers (GLVND), Mesa's EGL vendor with EGL_PLATFORM_SURFACELESS_MESA
   # (libEGL_mesa.so.0), and the llvmpipe driver it loads at run time (swrast_dri.so)
   libegl-dev libegl-mesa0 libgl1-mesa-dri
