@@ -8,6 +8,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -60,6 +62,25 @@ TEST(VideoEncoderTest, GivenTheDiskFillsWhenEncodingThenErrorNamesTheFileAndNoth
     EXPECT_FALSE(std::filesystem::exists(path)) << limit;
     EXPECT_TRUE(test::temporariesIn(dir.path).empty()) << limit;
   }
+}
+
+// The same frames give the same MP4 bytes (the conversion is plain integer arithmetic, x264's
+// frame threads are deterministic, the muxer writes no time stamp).
+TEST(VideoEncoderTest, SameFramesGiveIdenticalBytes) {
+  test::TempDir dir("encoder_same");
+  std::vector<std::string> bytes;
+  for (int run = 0; run < 2; ++run) {
+    const std::string path = (dir.path / ("v" + std::to_string(run) + ".mp4")).string();
+    VideoEncoder::Options o;
+    o.threads = 2;
+    VideoEncoder encoder(path, kWidth, kHeight, 25.0, o);
+    for (int k = 0; k < 12; ++k) encoder.encode(frame(k).data());
+    encoder.finish();
+    std::ifstream in(path, std::ios::binary);
+    bytes.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  ASSERT_GT(bytes[0].size(), 1000u);
+  EXPECT_TRUE(bytes[0] == bytes[1]) << "two runs with 2 encoder threads differ";
 }
 
 }  // namespace
