@@ -70,7 +70,7 @@ TEST(VideoEncoderTest, SameFramesGiveIdenticalBytes) {
   test::TempDir dir("encoder_same");
   std::vector<std::string> bytes;
   for (int run = 0; run < 2; ++run) {
-    const std::string path = (dir.path / ("v" + std::to_string(run) + ".mp4")).string();
+    const std::string path = (dir.path / (run == 0 ? "a.mp4" : "b.mp4")).string();
     VideoEncoder::Options o;
     o.threads = 2;
     VideoEncoder encoder(path, kWidth, kHeight, 25.0, o);
