@@ -33,6 +33,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -320,137 +321,57 @@ RenderConfig on(RenderConfig c, const char* gl) {
   return c;
 }
 
-void BM_Render_NoAA(benchmark::State& s) {
-  run(s, __func__, renderOnly(false, 0));
+/// A render case: frames through FlightRecorder with this config.
+using Case = std::function<void(benchmark::State&, const char*)>;
+Case rendering(RenderConfig c) {
+  return [c](benchmark::State& s, const char* name) { run(s, name, c); };
 }
-void BM_Render_NoAA_EGL(benchmark::State& s) {
-  run(s, __func__, on(renderOnly(false, 0), "egl"));
-}
-void BM_Render_NoAA_OSMesa(benchmark::State& s) {
-  run(s, __func__, on(renderOnly(false, 0), "osmesa"));
-}
-void BM_Render_FXAA_EGL(benchmark::State& s) {
-  run(s, __func__, on(renderOnly(true, 0), "egl"));
-}
-void BM_Render_FXAA_OSMesa(benchmark::State& s) {
-  run(s, __func__, on(renderOnly(true, 0), "osmesa"));
-}
-void BM_RenderEncode_FXAA_superfast_EGL(benchmark::State& s) {
-  run(s, __func__, on(withVideo(true, 0, "superfast"), "egl"));
-}
-void BM_RenderEncode_FXAA_superfast_OSMesa(benchmark::State& s) {
-  run(s, __func__, on(withVideo(true, 0, "superfast"), "osmesa"));
-}
-void BM_Render_FXAA(benchmark::State& s) {
-  run(s, __func__, renderOnly(true, 0));
-}
-void BM_Render_MSAA4(benchmark::State& s) {
-  run(s, __func__, renderOnly(true, 4));
-}
-void BM_RenderEncode_NoAA_ultrafast(benchmark::State& s) {
-  run(s, __func__, withVideo(false, 0, "ultrafast"));
-}
-void BM_RenderEncode_NoAA_veryfast(benchmark::State& s) {
-  run(s, __func__, withVideo(false, 0, "veryfast"));
-}
-void BM_RenderEncode_FXAA_veryfast(benchmark::State& s) {
-  run(s, __func__, withVideo(true, 0, "veryfast"));
-}
-void BM_RenderEncode_FXAA_ultrafast(benchmark::State& s) {
-  run(s, __func__, withVideo(true, 0, "ultrafast"));
-}
-void BM_RenderEncode_FXAA_superfast(benchmark::State& s) {
-  run(s, __func__, withVideo(true, 0, "superfast"));
-}
-void BM_RenderEncode_MSAA4_veryfast(benchmark::State& s) {
-  run(s, __func__, withVideo(true, 4, "veryfast"));
-}
-void BM_RenderEncode_FXAA_superfast_1thread(benchmark::State& s) {
-  RenderConfig c = withVideo(true, 0, "superfast");
+RenderConfig oneEncoderThread(RenderConfig c) {
   c.video_threads = 1;
-  run(s, __func__, c);
+  return c;
 }
-void BM_EncodeOnly_FXAA_superfast(benchmark::State& s) {
-  encodeOnly(s, __func__, "superfast");
-}
-void BM_EncodeOnly_FXAA_veryfast(benchmark::State& s) {
-  encodeOnly(s, __func__, "veryfast");
-}
-void BM_Convert_swscale(benchmark::State& s) {
-  convert(s, __func__, true);
-}
-void BM_Convert_rgbaToYuv420p(benchmark::State& s) {
-  convert(s, __func__, false);
-}
-void BM_FfmpegCli_testsrc2_superfast(benchmark::State& s) {
-  ffmpegCli(s, __func__, "superfast");
-}
-void BM_FfmpegCli_testsrc2_veryfast(benchmark::State& s) {
-  ffmpegCli(s, __func__, "veryfast");
+
+/// Every case, in the order they run; the ffmpeg baselines once each (kCliFrames frames).
+const std::vector<std::pair<const char*, Case>>& cases() {
+  static const std::vector<std::pair<const char*, Case>> all = {
+      {"BM_Render_NoAA", rendering(renderOnly(false, 0))},
+      {"BM_Render_FXAA", rendering(renderOnly(true, 0))},
+      {"BM_Render_MSAA4", rendering(renderOnly(true, 4))},
+      {"BM_RenderEncode_NoAA_ultrafast", rendering(withVideo(false, 0, "ultrafast"))},
+      {"BM_RenderEncode_NoAA_veryfast", rendering(withVideo(false, 0, "veryfast"))},
+      {"BM_RenderEncode_FXAA_veryfast", rendering(withVideo(true, 0, "veryfast"))},
+      {"BM_RenderEncode_FXAA_ultrafast", rendering(withVideo(true, 0, "ultrafast"))},
+      {"BM_RenderEncode_FXAA_superfast", rendering(withVideo(true, 0, "superfast"))},
+      {"BM_RenderEncode_FXAA_superfast_1thread",
+       rendering(oneEncoderThread(withVideo(true, 0, "superfast")))},
+      {"BM_RenderEncode_MSAA4_veryfast", rendering(withVideo(true, 4, "veryfast"))},
+      {"BM_Render_NoAA_EGL", rendering(on(renderOnly(false, 0), "egl"))},
+      {"BM_Render_NoAA_OSMesa", rendering(on(renderOnly(false, 0), "osmesa"))},
+      {"BM_Render_FXAA_EGL", rendering(on(renderOnly(true, 0), "egl"))},
+      {"BM_Render_FXAA_OSMesa", rendering(on(renderOnly(true, 0), "osmesa"))},
+      {"BM_RenderEncode_FXAA_superfast_EGL", rendering(on(withVideo(true, 0, "superfast"), "egl"))},
+      {"BM_RenderEncode_FXAA_superfast_OSMesa",
+       rendering(on(withVideo(true, 0, "superfast"), "osmesa"))},
+      {"BM_EncodeOnly_FXAA_superfast", [](auto& s, auto n) { encodeOnly(s, n, "superfast"); }},
+      {"BM_EncodeOnly_FXAA_veryfast", [](auto& s, auto n) { encodeOnly(s, n, "veryfast"); }},
+      {"BM_Convert_swscale", [](auto& s, auto n) { convert(s, n, true); }},
+      {"BM_Convert_rgbaToYuv420p", [](auto& s, auto n) { convert(s, n, false); }},
+      {"BM_FfmpegCli_testsrc2_superfast", [](auto& s, auto n) { ffmpegCli(s, n, "superfast"); }},
+      {"BM_FfmpegCli_testsrc2_veryfast", [](auto& s, auto n) { ffmpegCli(s, n, "veryfast"); }},
+  };
+  return all;
 }
 
 }  // namespace
 
-BENCHMARK(BM_Render_NoAA)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_Render_FXAA)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_Render_MSAA4)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_RenderEncode_NoAA_ultrafast)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(2)
-    ->UseRealTime();
-BENCHMARK(BM_RenderEncode_NoAA_veryfast)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(2)
-    ->UseRealTime();
-BENCHMARK(BM_RenderEncode_FXAA_veryfast)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(2)
-    ->UseRealTime();
-BENCHMARK(BM_RenderEncode_FXAA_ultrafast)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(2)
-    ->UseRealTime();
-BENCHMARK(BM_RenderEncode_FXAA_superfast)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(2)
-    ->UseRealTime();
-BENCHMARK(BM_RenderEncode_FXAA_superfast_1thread)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(2)
-    ->UseRealTime();
-BENCHMARK(BM_RenderEncode_MSAA4_veryfast)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(2)
-    ->UseRealTime();
-BENCHMARK(BM_Render_NoAA_EGL)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_Render_NoAA_OSMesa)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_Render_FXAA_EGL)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_Render_FXAA_OSMesa)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_RenderEncode_FXAA_superfast_EGL)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(2)
-    ->UseRealTime();
-BENCHMARK(BM_RenderEncode_FXAA_superfast_OSMesa)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(2)
-    ->UseRealTime();
-BENCHMARK(BM_EncodeOnly_FXAA_superfast)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(2)
-    ->UseRealTime();
-BENCHMARK(BM_EncodeOnly_FXAA_veryfast)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_Convert_swscale)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_Convert_rgbaToYuv420p)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_FfmpegCli_testsrc2_superfast)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1)
-    ->UseRealTime();
-BENCHMARK(BM_FfmpegCli_testsrc2_veryfast)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1)
-    ->UseRealTime();
-
 int main(int argc, char** argv) {
+  for (const auto& [name, fn] : cases()) {
+    const bool cli = std::string(name).find("FfmpegCli") != std::string::npos;
+    benchmark::RegisterBenchmark(name, [name = name, fn = fn](benchmark::State& s) { fn(s, name); })
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(cli ? 1 : 2)
+        ->UseRealTime();
+  }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -23,14 +23,6 @@ Eigen::Matrix4f toGl(const Eigen::Matrix4d& m) {
   return m.cast<float>();
 }
 
-/// `src` with `#define NAME 1` after its #version line (GLSL wants #version first).
-std::string withDefine(const char* src, const char* name) {
-  std::string s(src);
-  const std::size_t eol = s.find('\n');
-  return s.insert(eol == std::string::npos ? s.size() : eol + 1,
-                  std::string("#define ") + name + " 1\n");
-}
-
 void checkComplete(const char* what) {
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -48,11 +40,10 @@ struct SceneRenderer::Impl {
   std::vector<Eigen::Vector3d> reference_W;  // decimated
 
   ShaderProgram sky{"sky", shaders::sky_vert, shaders::sky_frag};
-  // The ground without and with the contact rings (GROUND_RINGS): the ring code costs every
-  // ground pixel even with both rings off, so it is compiled in only while one is on.
+  // The ground without and with the ring code (costly even with both rings off; plane.frag).
   ShaderProgram plane_plain{"ground", shaders::plane_vert, shaders::plane_frag};
   ShaderProgram plane_rings{"ground+rings", shaders::plane_vert,
-                            withDefine(shaders::plane_frag, "GROUND_RINGS").c_str()};
+                            ShaderProgram::withDefine(shaders::plane_frag, "GROUND_RINGS").c_str()};
   ShaderProgram* plane = &plane_plain;  // the one drawGround picked for this frame
   ShaderProgram mesh{"mesh", shaders::mesh_vert, shaders::mesh_frag};
   ShaderProgram ribbon{"ribbon", shaders::ribbon_vert, shaders::ribbon_frag};
@@ -253,8 +244,8 @@ struct SceneRenderer::Impl {
     glDepthMask(GL_TRUE);
     const SimSample& s = f.sample;
     const std::array<Eigen::Vector4f, 2> rings = contactRings(s);
-    const bool ring_on = rings[0].w() > 0.0f || rings[1].w() > 0.0f;
-    plane = ring_on || opt.ground_rings_always ? &plane_rings : &plane_plain;
+    const bool ring = rings[0].w() > 0.0f || rings[1].w() > 0.0f || opt.ground_rings_always;
+    plane = ring ? &plane_rings : &plane_plain;
     plane->use();
     plane->set("u_vp", vp);
     plane->set("u_eye", Eigen::Vector3f(cam.eye_W().cast<float>()));

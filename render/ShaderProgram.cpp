@@ -46,6 +46,12 @@ ShaderProgram::ShaderProgram(std::string name, const char* vertex_src, const cha
   glDetachShader(program_.get(), fs.get());
 }
 
+std::string ShaderProgram::withDefine(const char* src, const char* name) {
+  const std::string s(src);
+  const std::size_t eol = s.find('\n') + 1;  // 0 (the very start) without a newline
+  return s.substr(0, eol) + "#define " + name + " 1\n" + s.substr(eol);
+}
+
 GLint ShaderProgram::uniform(const char* uniform_name) {
   auto it = locations_.find(uniform_name);
   if (it != locations_.end()) return it->second;

@@ -13,6 +13,8 @@ namespace slungsim {
 class ShaderProgram {
  public:
   ShaderProgram(std::string name, const char* vertex_src, const char* fragment_src);
+  /// `src` with `#define NAME 1` after its first line (GLSL wants #version first): a variant.
+  static std::string withDefine(const char* src, const char* name);
   void use() const { glUseProgram(program_.get()); }
   GLint uniform(const char* uniform_name);
   void set(const char* n, float v) { glUniform1f(uniform(n), v); }
