@@ -190,9 +190,9 @@ void encodeOnly(benchmark::State& state, const char* name, const char* preset) {
   std::filesystem::remove(path);
 }
 
-/// The RGBA -> yuv420p conversion alone over the rendered frames: libswscale SWS_BILINEAR (what
-/// VideoEncoder used before) or rgbaToYuv420p (what it uses now, within 1 of it).
-void convert(benchmark::State& state, const char* name, bool use_swscale) {
+/// The RGBA -> yuv420p conversion alone over the rendered frames: libswscale SWS_BILINEAR, what
+/// VideoEncoder uses.
+void convert(benchmark::State& state, const char* name) {
   const std::vector<Image>& frames = renderedFrames();
   const int w = 1280, h = 720;
   std::vector<std::uint8_t> y(w * h), u(w * h / 4), v(w * h / 4);
@@ -202,15 +202,11 @@ void convert(benchmark::State& state, const char* name, bool use_swscale) {
   for (auto _ : state) {
     const double cpu0 = processCpu_s(), wall0 = wallNow_s();
     for (const Image& f : frames) {
-      if (use_swscale) {
-        const std::uint8_t* src[1] = {f.rgba.data()};
-        const int src_stride[1] = {4 * w};
-        std::uint8_t* dst[3] = {y.data(), u.data(), v.data()};
-        const int dst_stride[3] = {w, w / 2, w / 2};
-        sws_scale(sws, src, src_stride, 0, h, dst, dst_stride);
-      } else {
-        rgbaToYuv420p(f.rgba.data(), 4 * w, w, h, y.data(), w, u.data(), w / 2, v.data(), w / 2);
-      }
+      const std::uint8_t* src[1] = {f.rgba.data()};
+      const int src_stride[1] = {4 * w};
+      std::uint8_t* dst[3] = {y.data(), u.data(), v.data()};
+      const int dst_stride[3] = {w, w / 2, w / 2};
+      sws_scale(sws, src, src_stride, 0, h, dst, dst_stride);
       benchmark::DoNotOptimize(y.data());
     }
     cpu_s += processCpu_s() - cpu0;
@@ -354,8 +350,7 @@ const std::vector<std::pair<const char*, Case>>& cases() {
        rendering(on(withVideo(true, 0, "superfast"), "osmesa"))},
       {"BM_EncodeOnly_FXAA_superfast", [](auto& s, auto n) { encodeOnly(s, n, "superfast"); }},
       {"BM_EncodeOnly_FXAA_veryfast", [](auto& s, auto n) { encodeOnly(s, n, "veryfast"); }},
-      {"BM_Convert_swscale", [](auto& s, auto n) { convert(s, n, true); }},
-      {"BM_Convert_rgbaToYuv420p", [](auto& s, auto n) { convert(s, n, false); }},
+      {"BM_Convert_swscale", [](auto& s, auto n) { convert(s, n); }},
       {"BM_FfmpegCli_testsrc2_superfast", [](auto& s, auto n) { ffmpegCli(s, n, "superfast"); }},
       {"BM_FfmpegCli_testsrc2_veryfast", [](auto& s, auto n) { ffmpegCli(s, n, "veryfast"); }},
   };

@@ -5,15 +5,13 @@ extern "C" {
 #include <libavformat/avformat.h>
 #include <libavutil/imgutils.h>
 #include <libavutil/opt.h>
+#include <libswscale/swscale.h>
 }
 
 #include <unistd.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
-#include <vector>
-
 #include "render/AvHandles.hpp"
 
 namespace slungsim {
@@ -23,6 +21,9 @@ void check(int err, const char* what) {
   if (err < 0)
     throw std::runtime_error(std::string("VideoEncoder: ") + what + ": " + av::errorText(err));
 }
+struct SwsDeleter {
+  void operator()(SwsContext* s) const { sws_freeContext(s); }
+};
 struct FormatDeleter {
   void operator()(AVFormatContext* f) const {
     if (f->pb) avio_closep(&f->pb);
@@ -55,87 +56,7 @@ void checkArguments(const std::string& path, int width_px, int height_px, double
   }
   if (path.empty()) throw std::invalid_argument("VideoEncoder: empty video path");
 }
-// BT.601 (SMPTE 170M) limited range in fixed point, 2^-15 per unit: Y = 16 + 219/255 (0.299 R +
-// 0.587 G + 0.114 B), Cb = 128 + 224/255 (B - Y') / 1.772, Cr = 128 + 224/255 (R - Y') / 1.402.
-constexpr int kFixBits = 15;
-constexpr int fix(double c) {
-  return static_cast<int>(c * (1 << kFixBits) + (c >= 0.0 ? 0.5 : -0.5));
-}
-constexpr double kYScale = 219.0 / 255.0, kCScale = 224.0 / 255.0;
-constexpr int kYR = fix(0.299 * kYScale), kYG = fix(0.587 * kYScale), kYB = fix(0.114 * kYScale);
-constexpr int kUR = fix(-0.299 / 1.772 * kCScale), kUG = fix(-0.587 / 1.772 * kCScale),
-              kUB = fix(0.886 / 1.772 * kCScale);
-constexpr int kVR = fix(0.701 / 1.402 * kCScale), kVG = fix(-0.587 / 1.402 * kCScale),
-              kVB = fix(-0.114 / 1.402 * kCScale);
-
-// The two row kernels are integer-only, so every clone gives the same bytes; GCC vectorises them
-// (AVX2 where the CPU has it, picked at load time).
-#define SLUNGSIM_ROW_KERNEL __attribute__((target_clones("avx2", "default")))
-
-/// One RGBA row: its luma, and the R, G, B sums of each horizontal pixel pair (for chroma).
-SLUNGSIM_ROW_KERNEL void lumaAndPairSums(const std::uint8_t* __restrict rgba, int width,
-                                         std::uint8_t* __restrict y,
-                                         std::uint16_t* __restrict pairs) {
-  for (int x = 0; x < width; ++x) {
-    const std::uint8_t* p = rgba + 4 * x;
-    y[x] = static_cast<std::uint8_t>(
-        (kYR * p[0] + kYG * p[1] + kYB * p[2] + (16 << kFixBits) + (1 << (kFixBits - 1))) >>
-        kFixBits);
-  }
-  const int half = width / 2;
-  for (int i = 0; i < half; ++i) {
-    const std::uint8_t* p = rgba + 8 * i;
-    pairs[i] = static_cast<std::uint16_t>(p[0] + p[4]);
-    pairs[half + i] = static_cast<std::uint16_t>(p[1] + p[5]);
-    pairs[2 * half + i] = static_cast<std::uint16_t>(p[2] + p[6]);
-  }
-}
-
-/// A chroma row from the pair sums of the rows 2k-1, 2k, 2k+1, 2k+2 (tent 1, 3, 3, 1: 16 pixels
-/// in all, hence the 4 more fraction bits).
-SLUNGSIM_ROW_KERNEL void chromaRow(const std::uint16_t* __restrict a,
-                                   const std::uint16_t* __restrict b,
-                                   const std::uint16_t* __restrict c,
-                                   const std::uint16_t* __restrict d, int half,
-                                   std::uint8_t* __restrict u, std::uint8_t* __restrict v) {
-  constexpr int kBits = kFixBits + 4;
-  constexpr int kOffset = (128 << kBits) + (1 << (kBits - 1));  // keeps every sum positive
-  for (int i = 0; i < half; ++i) {
-    int s[3];
-    for (int ch = 0; ch < 3; ++ch) {
-      const int j = ch * half + i;
-      s[ch] = a[j] + 3 * (b[j] + c[j]) + d[j];
-    }
-    u[i] = static_cast<std::uint8_t>((kUR * s[0] + kUG * s[1] + kUB * s[2] + kOffset) >> kBits);
-    v[i] = static_cast<std::uint8_t>((kVR * s[0] + kVG * s[1] + kVB * s[2] + kOffset) >> kBits);
-  }
-}
-
 }  // namespace
-
-void rgbaToYuv420p(const std::uint8_t* rgba, int rgba_stride, int width_px, int height_px,
-                   std::uint8_t* y, int y_stride, std::uint8_t* u, int u_stride, std::uint8_t* v,
-                   int v_stride) {
-  const int half = width_px / 2;
-  // The pair sums of the last 4 source rows (row r in slot r % 4).
-  std::vector<std::uint16_t> ring(static_cast<std::size_t>(4 * 3 * half));
-  auto slot = [&](int row) { return ring.data() + static_cast<std::size_t>(row % 4) * 3 * half; };
-  auto convertRow = [&](int row) {
-    lumaAndPairSums(rgba + static_cast<std::ptrdiff_t>(row) * rgba_stride, width_px,
-                    y + static_cast<std::ptrdiff_t>(row) * y_stride, slot(row));
-  };
-  convertRow(0);
-  convertRow(1);
-  for (int k = 0; 2 * k < height_px; ++k) {
-    const int next = 2 * k + 2;
-    if (next < height_px) convertRow(next);  // overwrites row 2k-2's slot, no longer needed
-    const int above = std::max(2 * k - 1, 0), below = std::min(next, height_px - 1);
-    chromaRow(slot(above), slot(2 * k), slot(2 * k + 1), slot(below), half,
-              u + static_cast<std::ptrdiff_t>(k) * u_stride,
-              v + static_cast<std::ptrdiff_t>(k) * v_stride);
-    if (next + 1 < height_px) convertRow(next + 1);
-  }
-}
 
 struct VideoEncoder::Impl {
   std::string path, tmp_path;
@@ -145,6 +66,7 @@ struct VideoEncoder::Impl {
   std::unique_ptr<AVCodecContext, av::CodecContextDeleter> codec;
   std::unique_ptr<AVFrame, av::FrameDeleter> frame;
   std::unique_ptr<AVPacket, av::PacketDeleter> packet;
+  std::unique_ptr<SwsContext, SwsDeleter> sws;
   AVStream* stream = nullptr;
   std::int64_t next_pts = 0;
   bool finished = false;
@@ -229,7 +151,7 @@ struct VideoEncoder::Impl {
     checkWrite("avformat_write_header", hr);
   }
 
-  /// The reusable yuv420p frame and packet.
+  /// The reusable yuv420p frame and packet, and the RGBA -> yuv420p converter.
   void allocateFrame() {
     frame.reset(av_frame_alloc());
     packet.reset(av_packet_alloc());
@@ -238,6 +160,9 @@ struct VideoEncoder::Impl {
     frame->width = width;
     frame->height = height;
     check(av_frame_get_buffer(frame.get(), 0), "av_frame_get_buffer");
+    sws.reset(sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, AV_PIX_FMT_YUV420P,
+                             SWS_BILINEAR, nullptr, nullptr, nullptr));
+    if (!sws) throw std::runtime_error("VideoEncoder: sws_getContext failed");
   }
 };
 
@@ -264,9 +189,9 @@ void VideoEncoder::encode(const std::uint8_t* rgba) {
   Impl& m = *impl_;
   if (m.finished) throw std::logic_error("VideoEncoder: encode() after finish()");
   check(av_frame_make_writable(m.frame.get()), "av_frame_make_writable");
-  AVFrame* f = m.frame.get();
-  rgbaToYuv420p(rgba, 4 * m.width, m.width, m.height, f->data[0], f->linesize[0], f->data[1],
-                f->linesize[1], f->data[2], f->linesize[2]);
+  const std::uint8_t* src[1] = {rgba};
+  const int src_stride[1] = {4 * m.width};
+  sws_scale(m.sws.get(), src, src_stride, 0, m.height, m.frame->data, m.frame->linesize);
   m.frame->pts = m.next_pts++;
   check(avcodec_send_frame(m.codec.get(), m.frame.get()), "avcodec_send_frame");
   m.drain();

@@ -11,18 +11,6 @@
 
 namespace slungsim {
 
-/// RGBA (rows top to bottom, `rgba_stride` bytes apart) to 8-bit yuv420p: BT.601 matrix, limited
-/// range (what VideoEncoder tags the stream with). The filter is libswscale's SWS_BILINEAR one
-/// for this conversion (the converter VideoEncoder used before): luma per pixel; chroma from the
-/// mean of each horizontal pixel pair, filtered vertically with the tent 1/8, 3/8, 3/8, 1/8 over
-/// the rows 2k-1 .. 2k+2 (edge rows repeated), i.e. sited between rows 2k and 2k+1. Fixed point
-/// with 2^-15 coefficients, rounded once: within 1 of libswscale's output in every sample (it
-/// rounds to 15 bits between its passes), in 1/3 of its time (0.7 vs 2.1 ms CPU a 720p frame).
-/// width_px and height_px even.
-void rgbaToYuv420p(const std::uint8_t* rgba, int rgba_stride, int width_px, int height_px,
-                   std::uint8_t* y, int y_stride, std::uint8_t* u, int u_stride, std::uint8_t* v,
-                   int v_stride);
-
 class VideoEncoder {
  public:
   struct Options {
