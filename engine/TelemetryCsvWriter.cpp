@@ -1,6 +1,8 @@
 #include "engine/TelemetryCsvWriter.hpp"
 
 #include <fcntl.h>
+#include <pthread.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -40,7 +42,13 @@ TelemetryCsvWriter::TelemetryCsvWriter(std::string path, std::vector<TelemetryCo
   appendCsvHeader(header, columns_);
   if (const int error = writeAll(fd_, header)) fail("write failed for " + temporary_, error);
   filling_.reserve(kRowsPerBlock * columns_.size());
+  // The worker blocks every signal (it inherits the mask it is created with): SIGINT/SIGTERM
+  // reach the thread that runs the loop, as without the worker.
+  sigset_t all, previous;
+  sigfillset(&all);
+  pthread_sigmask(SIG_SETMASK, &all, &previous);
   worker_ = std::thread([this] { formatLoop(); });
+  pthread_sigmask(SIG_SETMASK, &previous, nullptr);
 }
 
 TelemetryCsvWriter::~TelemetryCsvWriter() {

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "render/CameraRig.hpp"
 #include "render/FlightRecorder.hpp"
 #include "render/FontAtlas.hpp"
 #include "render/FrameWorker.hpp"
@@ -162,6 +163,7 @@ struct CompareRecorder::Impl {
   std::vector<ComparePane> panes;
   CompareLayout layout;
   std::int64_t frames = 0, done = 0;
+  std::vector<std::int64_t> fed;  ///< per pane: the first frame whose sample is not yet given
   FontAtlas label_font, bar_font;
   Image canvas;
   Mailbox mailbox;
@@ -187,6 +189,7 @@ struct CompareRecorder::Impl {
     canvas.resize(c.width_px, c.height_px);
     fill(canvas, {0, 0, c.width_px, c.height_px}, kBackground);
     mailbox.images.resize(panes.size());
+    fed.assign(panes.size(), 0);
     for (std::size_t i = 0; i < panes.size(); ++i) {
       drawLabel(i);
       RenderConfig pc = c;
@@ -263,12 +266,33 @@ struct CompareRecorder::Impl {
       x = text(canvas, bar_font, piece, x, y, colour, r);
   }
 
+  bool freshAt(std::size_t pane, std::int64_t k) const {
+    const auto& of = panes[pane].sample_of_frame;
+    return k == 0 || of[static_cast<std::size_t>(k)] != of[static_cast<std::size_t>(k - 1)];
+  }
+
+  /// Gives pane i's recorder the fresh samples of the frames up to `upto`: a recorder renders a
+  /// frame once the frames CameraRig::kLookAhead_s after it have come (its framing looks ahead,
+  /// as in `render --from`), so the samples go ahead of the frame being composed. Once the
+  /// pane's last sample is in, its recorder is finished: it renders what it still holds.
+  void feed(std::size_t i, std::int64_t upto) {
+    upto = std::min(upto, frames - 1);
+    for (; fed[i] <= upto; ++fed[i]) {
+      if (freshAt(i, fed[i])) recorders[i]->addSample(sampleAt(i, fed[i]));
+    }
+    const ComparePane& p = panes[i];
+    const auto last = static_cast<std::int64_t>(p.samples.size()) - 1;
+    if (p.sample_of_frame[static_cast<std::size_t>(upto)] == last) recorders[i]->finish();
+  }
+
   void renderFrame(std::int64_t k) {
+    // The look-ahead in frames, and one more: the window is measured between sample times.
+    const auto ahead =
+        static_cast<std::int64_t>(std::ceil(CameraRig::kLookAhead_s * config.fps)) + 1;
     std::vector<bool> fresh(panes.size());
     for (std::size_t i = 0; i < panes.size(); ++i) {
-      const auto& of = panes[i].sample_of_frame;
-      fresh[i] = k == 0 || of[static_cast<std::size_t>(k)] != of[static_cast<std::size_t>(k - 1)];
-      if (fresh[i]) recorders[i]->addSample(sampleAt(i, k));
+      fresh[i] = freshAt(i, k);
+      feed(i, k + ahead);
     }
     for (std::size_t i = 0; i < panes.size(); ++i) {
       if (fresh[i]) paste(canvas, mailbox.take(i), layout.views[i]);

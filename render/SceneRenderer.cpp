@@ -19,10 +19,6 @@ namespace slungsim {
 
 namespace {
 
-Eigen::Matrix4f toGl(const Eigen::Matrix4d& m) {
-  return m.cast<float>();
-}
-
 void checkComplete(const char* what) {
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -329,7 +325,7 @@ struct SceneRenderer::Impl {
 
   void render(const SceneFrame& f, const Camera& cam) {
     triangles = 0;
-    const Eigen::Matrix4f vp = toGl(cam.viewProjection());
+    const Eigen::Matrix4f vp = cam.viewProjection().cast<float>();
     const Eigen::Vector3f sun = Eigen::Vector3f(0.45f, -0.35f, 0.82f).normalized();
     glBindFramebuffer(GL_FRAMEBUFFER,
                       opt.antialias == Antialias::Msaa ? fbo.get() : opt.target_framebuffer);

@@ -77,12 +77,19 @@ TEST_F(SweepCli, InterruptedSweepResumesToTheSameTable) {
   const fs::path telemetry_tmp = held / ("telemetry.csv.tmp" + std::to_string(pid));
   const bool inside = testing::waitFor(
       held, [&] { return fs::exists(telemetry_tmp); }, std::chrono::minutes(2), pid);
-  // WHEN SIGINT is sent, and only then the lock released. The sweep has one thread with --jobs 1
-  // (checked), so that thread runs the handler before it returns from flock(): the stop is
-  // requested before run 3 ends, whatever the timing.
+  // WHEN SIGINT is sent, and only then the lock released. With --jobs 1 one thread of the sweep
+  // takes signals (checked: the telemetry writer's worker blocks them all), so that thread runs
+  // the handler before it returns from flock(): the stop is requested before run 3 ends,
+  // whatever the timing.
   std::size_t threads = 0;
   for (const auto& t : fs::directory_iterator("/proc/" + std::to_string(pid) + "/task")) {
-    threads += t.is_directory() ? 1 : 0;
+    std::ifstream status(t.path() / "status");
+    std::string line;
+    while (std::getline(status, line)) {
+      if (line.rfind("SigBlk:", 0) != 0) continue;
+      const unsigned long long blocked = std::stoull(line.substr(7), nullptr, 16);
+      threads += (blocked & (1ull << (SIGINT - 1))) == 0 ? 1 : 0;  // SIGINT not blocked
+    }
   }
   ::kill(pid, SIGINT);
   ::close(lock);
