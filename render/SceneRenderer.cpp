@@ -344,7 +344,7 @@ struct SceneRenderer::Impl {
     mesh.set("u_eye", Eigen::Vector3f(cam.eye_W().cast<float>()));
     triangles += box.draw(parts.boxes) + cylinder.draw(parts.cylinders) +
                  sphere.draw(parts.spheres) + cone.draw(parts.cones);
-    drawSky(toGl(cam.viewProjection().inverse()), sun);
+    drawSky(Eigen::Matrix4d(cam.viewProjection().inverse()).cast<float>(), sun);
 
     // Translucent: reference path, trail, ghost, rotor discs (depth-tested, no depth writes).
     glEnable(GL_BLEND);
