@@ -56,11 +56,13 @@ TEST(Cli, InterruptStopsCleanlyAndKeepsTelemetry) {
     execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >/dev/null 2>&1").c_str(), nullptr);
     _exit(127);
   }
-  // The event: telemetry rows reach the run's temporary file, so the loop is running (and the
+  // The event: telemetry rows reach the run's temporary file (more than its header, which is
+  // written when the file is made; rows follow in blocks), so the loop is running (and the
   // handlers, installed first thing in main, are in place) however loaded the machine is.
   const auto streaming = dir.path / ("telemetry.csv.tmp" + std::to_string(pid));
   const bool running = waitFor(
-      dir.path, [&] { return fileSize(streaming) > 0; }, std::chrono::minutes(5), pid);
+      dir.path, [&] { return fileSize(streaming) > 0 && countLines(readFile(streaming)) > 10; },
+      std::chrono::minutes(5), pid);
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
