@@ -125,12 +125,13 @@ TEST(Cli, SigtermDuringARunStopsCleanlyAndKeepsTelemetry) {
       testing::spawnCli({"run", "hover", "--set", "duration_s=100000", "--out", dir.path.string()},
                         dir.path / "stderr.txt");
   ASSERT_GT(pid, 0);
-  // The event: bytes in the run's temporary file (the writer flushes in 64 KiB blocks, so the
-  // first bytes mean rows), so the loop is running and the handlers, installed first thing in
-  // main, are in place.
+  // The event: rows in the run's temporary file beyond its header (the writer writes the header
+  // when it makes the file, the rows in blocks), so the loop is running and the handlers,
+  // installed first thing in main, are in place.
   const auto streaming = dir.path / ("telemetry.csv.tmp" + std::to_string(pid));
   const bool running = waitFor(
-      dir.path, [&] { return fileSize(streaming) > 0; }, std::chrono::minutes(5), pid);
+      dir.path, [&] { return fileSize(streaming) > 0 && countLines(readFile(streaming)) > 10; },
+      std::chrono::minutes(5), pid);
   kill(pid, SIGTERM);
   int status = 0;
   waitpid(pid, &status, 0);
