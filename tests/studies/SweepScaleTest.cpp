@@ -175,7 +175,12 @@ TEST_F(SweepScale, AMillionRunDryRunOfOneShardStaysSmallAndQuick) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.substr(0, r.output.find(' ')), "990000") << r.output;  // the shard's last
   const double peak_mb = std::stod(readFile(rss)) / 1024.0;
-  EXPECT_LT(peak_mb, 100.0);  // the promise (README); measured ~25 MB
+  // The promise (README); measured ~25 MB. Not under ASan, whose shadow memory and quarantine
+  // alone take ~500 MB of RSS (measured 571 MB); there the 30 s bound still fails a run list
+  // held or validated whole.
+  if (!testing::kSanitizerBuild) {
+    EXPECT_LT(peak_mb, 100.0);
+  }
 }
 
 TEST_F(SweepScale, RowsGiveTheRunFoldersTableByteForByteWithJobsAndShards) {
