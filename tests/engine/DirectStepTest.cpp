@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "MultibodyStateFlat.hpp"
 #include "engine/ForceField.hpp"
 #include "engine/VehicleModel.hpp"
 
@@ -23,17 +24,7 @@ bool sameBits(double a, double b) {
 
 /// Every generalised coordinate and rate, bit for bit; names the first that differs.
 ::testing::AssertionResult sameState(const MultibodyState& a, const MultibodyState& b) {
-  std::vector<double> x, y;
-  auto flatten = [](const MultibodyState& s, std::vector<double>& v) {
-    for (int i = 0; i < 3; ++i) v.push_back(s.base_position_W_m[i]);
-    for (int i = 0; i < 4; ++i) v.push_back(s.base_rotation_BW_xyzw[i]);
-    for (int i = 0; i < 3; ++i) v.push_back(s.base_velocity_W_m_s[i]);
-    for (int i = 0; i < 3; ++i) v.push_back(s.base_angular_velocity_W_rad_s[i]);
-    v.insert(v.end(), s.joint_positions.begin(), s.joint_positions.end());
-    v.insert(v.end(), s.joint_velocities.begin(), s.joint_velocities.end());
-  };
-  flatten(a, x);
-  flatten(b, y);
+  const std::vector<double> x = testing::flattenState(a), y = testing::flattenState(b);
   if (x.size() != y.size()) return ::testing::AssertionFailure() << "different sizes";
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (!sameBits(x[i], y[i])) {

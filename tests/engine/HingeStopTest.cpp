@@ -13,6 +13,7 @@
 #include <cstring>
 #include <vector>
 
+#include "MultibodyStateFlat.hpp"
 #include "engine/VehicleModel.hpp"
 
 namespace slungsim {
@@ -20,16 +21,7 @@ namespace {
 
 constexpr double kStop = M_PI / 4;
 
-std::vector<double> flatten(const MultibodyState& s) {
-  std::vector<double> v;
-  for (int i = 0; i < 3; ++i) v.push_back(s.base_position_W_m[i]);
-  for (int i = 0; i < 4; ++i) v.push_back(s.base_rotation_BW_xyzw[i]);
-  for (int i = 0; i < 3; ++i) v.push_back(s.base_velocity_W_m_s[i]);
-  for (int i = 0; i < 3; ++i) v.push_back(s.base_angular_velocity_W_rad_s[i]);
-  v.insert(v.end(), s.joint_positions.begin(), s.joint_positions.end());
-  v.insert(v.end(), s.joint_velocities.begin(), s.joint_velocities.end());
-  return v;
-}
+using testing::flattenState;
 
 PayloadParams rodWithStop(bool beta) {
   PayloadParams p;
@@ -84,7 +76,7 @@ Comparison compare(VehicleModel& a, VehicleModel& b, double seconds, double dt,
       const double d = std::abs(a.hinges().alpha_q_rad - b.hinges().alpha_q_rad);
       c.largest_difference = std::max(c.largest_difference, d);
     } else {
-      const std::vector<double> x = flatten(a.state()), y = flatten(b.state());
+      const std::vector<double> x = flattenState(a.state()), y = flattenState(b.state());
       for (std::size_t j = 0; j < x.size(); ++j) {
         c.largest_difference = std::max(c.largest_difference, std::abs(x[j] - y[j]));
       }
@@ -298,7 +290,7 @@ FirstImpact firstImpact(HingeStopModel stop_model, double dt) {
       m->applyRotorForces({f, f, f, f});
       m->step();
     }
-    same = same && flatten(model.state()) == flatten(reference.state());
+    same = same && flattenState(model.state()) == flattenState(reference.state());
     if (same) out.identical_steps = i + 1;
     const double q = model.hinges().alpha_q_rad;
     if (after < 0 && std::abs(q) >= kStop - 1e-12) {
