@@ -108,12 +108,7 @@ int commandRenderCompare(const RenderCompareArgs& a) {
   recorder.finish();
   progress.update(recorder.framesWritten());
   progress.finish();
-  if (!video_path.empty()) {
-    std::cerr << "wrote " << video_path << " (" << recorder.framesWritten() << " frames)\n";
-  }
-  if (!frames_dir.empty()) {
-    std::cerr << "wrote " << recorder.framesWritten() << " PNG frames to " << frames_dir << "/\n";
-  }
+  printRenderOutputs(video_path, frames_dir, recorder.framesWritten());
   return complete ? exit_code::kOk : exit_code::kInterrupted;
 }
 

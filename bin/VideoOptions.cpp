@@ -1,5 +1,6 @@
 #include "VideoOptions.hpp"
 
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,16 @@ void addVideoOptions(CLI::App& cmd, VideoOptions& opts, bool with_video) {
   // On `run`, video settings without --video would be silently ignored: make that a usage error.
   if (video != nullptr) {
     for (CLI::Option* option : options) option->needs(video);
+  }
+}
+
+void printRenderOutputs(const std::string& video_path, const std::string& frames_dir,
+                        int frames_written) {
+  if (!video_path.empty()) {
+    std::cerr << "wrote " << video_path << " (" << frames_written << " frames)\n";
+  }
+  if (!frames_dir.empty()) {
+    std::cerr << "wrote " << frames_written << " PNG frames to " << frames_dir << "/\n";
   }
 }
 
