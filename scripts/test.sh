@@ -3,7 +3,7 @@
 # clang included), builds every target in ./build, runs the test suite, then the sanitizer run
 # (scripts/sanitize.sh, ./build-asan) and 60 s of fuzzing (scripts/fuzz.sh, ./build-fuzz).
 # Every stage runs even if an earlier one failed; exits non-zero if any failed, and ends with
-# one line per stage (ctest's "N% tests passed" lines included).
+# one line per stage (ctest's "N% tests passed" lines and the names of failed tests included).
 #   usage: scripts/test.sh [FUZZ_SECONDS]      (default 60)
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -24,6 +24,12 @@ stage() {  # stage NAME COMMAND...: runs it, output to the terminal and to LOG_D
   tally=$(grep -E '^[0-9]+% tests passed' "$LOG_DIR/$name.log" | tail -n 1)
   [[ -n "$tally" ]] && line+=" | $tally"
   summary+=("$line")
+  # the names of failed tests, so that the last lines of a CI log say which test to look at
+  local failed_test
+  while IFS= read -r failed_test; do
+    summary+=("  failed: ${failed_test#"${failed_test%%[![:space:]]*}"}")
+  done < <(sed -n '/^The following tests FAILED:/,/^Errors while running CTest/{/^[[:space:]]*[0-9]\+ - /p}' \
+    "$LOG_DIR/$name.log")
   ((rc == 0)) || failed=1
   return "$rc"
 }
