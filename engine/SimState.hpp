@@ -38,6 +38,9 @@ struct MultibodyState {
   /// joint (the relative angular velocity in the link frame) [rad/s], the cable's [m/s].
   std::vector<double> joint_velocities;
   double line_tension_N = 0.0;  ///< the cable's tension over the last step (reported, not state)
+  /// A team's (engine/TeamModel.hpp): each line's tension over the last step (reported); empty
+  /// for one vehicle.
+  std::vector<double> line_tensions_N;
 };
 
 /// The held command and motor state of the vehicle.
