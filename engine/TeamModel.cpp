@@ -36,6 +36,10 @@ int vehicleLink(std::size_t line) {
 }
 
 constexpr int kMaxActiveSetIterations = 64;
+// The lines' problem is small: matrices of at most kMaxLines rows live on the stack.
+using LineMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, TeamModel::kMaxLines,
+                                 TeamModel::kMaxLines>;
+using LineVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, TeamModel::kMaxLines, 1>;
 constexpr int kGaussSeidelSweeps = 10000;  // the fallback only (never needed so far)
 constexpr double kTautTolerance = 1e-9;    // relative to the length
 
@@ -60,14 +64,21 @@ struct TeamModel::Bullet {
   btAlignedObjectArray<btMatrix3x3> scratch_m;
   btVector3 gravity;
   std::vector<double> tension_N;  ///< per line, over the last step
-  // the line limits' scratch: per row, the unit impulse's response of every velocity
+  // the line limits' scratch: per row, the unit impulse's response of every velocity, and the
+  // rows' coordinates, bounds and states (sized once: no allocation per step)
   std::vector<btScalar> unit, response;
+  std::vector<int> dof, at;
+  std::vector<double> lo, hi;
+  std::vector<std::size_t> active;
 };
 
 TeamModel::TeamModel(const TeamBodyParams& params, double gravity_m_s2, double dt_s)
     : params_(params), gravity_m_s2_(gravity_m_s2), dt_s_(dt_s) {
   const std::size_t n = params.vehicles.size();
-  if (n == 0) throw std::invalid_argument("a team needs at least one vehicle");
+  if (n == 0 || n > static_cast<std::size_t>(kMaxLines)) {
+    throw std::invalid_argument("a team has 1 to " + std::to_string(kMaxLines) + " vehicles, not " +
+                                std::to_string(n));
+  }
   if (params.lines.size() != n) {
     throw std::invalid_argument("a team needs one line per vehicle: " + std::to_string(n) +
                                 " vehicles, " + std::to_string(params.lines.size()) + " lines");
@@ -325,9 +336,13 @@ void TeamModel::solveLineLimits() {
   const std::size_t n = lineCount();
   const btScalar* v = body.getVelocityVector();
   const int dofs = 6 + body.getNumDofs();
-  std::vector<int> dof(n);
-  std::vector<double> lo(n), hi(n);
-  std::vector<int> at(n, 0);  // -1 lower bound, +1 upper, 0 free
+  std::vector<int>& dof = b.dof;
+  std::vector<int>& at = b.at;  // -1 lower bound, +1 upper, 0 free
+  std::vector<double>&lo = b.lo, &hi = b.hi;
+  dof.resize(n);
+  at.resize(n);
+  lo.resize(n);
+  hi.resize(n);
   bool any = false;
   for (std::size_t i = 0; i < n; ++i) {
     const CableParams& line = params_.lines[i].line;
@@ -349,33 +364,34 @@ void TeamModel::solveLineLimits() {
                                         b.scratch_v);
     b.unit[static_cast<std::size_t>(dof[j])] = 0.0;
   }
-  Eigen::MatrixXd K(n, n);
-  Eigen::VectorXd v_free(n);
+  LineMatrix K(n, n);
+  LineVector v_free(n);
   for (std::size_t i = 0; i < n; ++i) {
     v_free[i] = v[dof[i]];
     for (std::size_t j = 0; j < n; ++j) K(i, j) = b.response[j * dofs + dof[i]];
   }
-  Eigen::VectorXd mu = Eigen::VectorXd::Zero(n);
+  LineVector mu = LineVector::Zero(n);
   bool solved = false;
+  std::vector<std::size_t>& active = b.active;
   for (int iteration = 0; iteration < kMaxActiveSetIterations && !solved; ++iteration) {
-    std::vector<std::size_t> active;
+    active.clear();
     for (std::size_t i = 0; i < n; ++i) {
       if (at[i] != 0) active.push_back(i);
     }
     mu.setZero();
     if (!active.empty()) {
-      Eigen::MatrixXd K_aa(active.size(), active.size());
-      Eigen::VectorXd rhs(active.size());
+      LineMatrix K_aa(active.size(), active.size());
+      LineVector rhs(active.size());
       for (std::size_t a = 0; a < active.size(); ++a) {
         const std::size_t i = active[a];
         rhs[a] = (at[i] > 0 ? hi[i] : lo[i]) - v_free[i];
         for (std::size_t c = 0; c < active.size(); ++c) K_aa(a, c) = K(i, active[c]);
       }
-      const Eigen::VectorXd mu_a = K_aa.llt().solve(rhs);
+      const LineVector mu_a = K_aa.llt().solve(rhs);
       for (std::size_t a = 0; a < active.size(); ++a) mu[active[a]] = mu_a[a];
     }
     solved = true;
-    const Eigen::VectorXd rate = v_free + K * mu;
+    const LineVector rate = v_free + K * mu;
     for (std::size_t i = 0; i < n; ++i) {
       if ((at[i] > 0 && mu[i] > 0) || (at[i] < 0 && mu[i] < 0)) {
         at[i] = 0;  // it would push (pull) against its bound: free it

@@ -120,6 +120,7 @@ class TeamModel {
   static constexpr double kLinkMass_kg = 1e-6;  ///< direction link and line end
   static constexpr double kLinkInertia_kgm2 = 1e-10;
   static constexpr double kMinDistanceFraction = 0.01;  ///< the line's lower limit, x length
+  static constexpr int kMaxLines = 16;                  ///< vehicles (one line each) at most
 
  private:
   struct Bullet;
