@@ -72,4 +72,29 @@ inline double tiltCompensationCos(const EulerZYX& e, double max_tilt_rad) {
   return std::max(std::cos(e.pitch_rad) * std::cos(e.roll_rad), std::cos(max_tilt_rad));
 }
 
+/// The vector of a skew-symmetric matrix: vee(hat(w)) = w.
+inline Eigen::Vector3d vee(const Eigen::Matrix3d& S) {
+  return {S(2, 1), S(0, 2), S(1, 0)};
+}
+
+/// The attitude whose body z is along `thrust_W` (nonzero) with the heading of yaw_rad: x_B is the
+/// projection of (cos yaw, sin yaw, 0) onto the plane normal to z_B.
+inline Eigen::Matrix3d attitudeFromThrustDirection(const Eigen::Vector3d& thrust_W,
+                                                   double yaw_rad) {
+  const Eigen::Vector3d z_d = thrust_W.normalized();
+  const Eigen::Vector3d x_c(std::cos(yaw_rad), std::sin(yaw_rad), 0.0);
+  const Eigen::Vector3d y_d = z_d.cross(x_c).normalized();
+  const Eigen::Vector3d x_d = y_d.cross(z_d);
+  Eigen::Matrix3d R_d;
+  R_d.col(0) = x_d;
+  R_d.col(1) = y_d;
+  R_d.col(2) = z_d;
+  return R_d;
+}
+
+/// The geometric attitude error e_R = 1/2 vee(R_d^T R - R^T R_d) (body frame; Lee et al.).
+inline Eigen::Vector3d attitudeError(const Eigen::Matrix3d& R_d, const Eigen::Matrix3d& R) {
+  return 0.5 * vee(R_d.transpose() * R - R.transpose() * R_d);
+}
+
 }  // namespace slungsim

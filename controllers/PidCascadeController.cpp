@@ -21,10 +21,6 @@ void requireNonNegative(double value, const char* field) {
   }
 }
 
-Eigen::Vector3d vee(const Eigen::Matrix3d& S) {
-  return {S(2, 1), S(0, 2), S(1, 0)};
-}
-
 /// Position P -> velocity setpoint: the reference's feed-forward plus a correction clamped to
 /// the horizontal and vertical speed limits.
 Eigen::Vector3d velocitySetpoint(const PidCascadeGains& k, const Observation& o,
@@ -87,25 +83,12 @@ void integrateVelocityError(const PidCascadeGains& k, const Eigen::Vector3d& e_v
   }
 }
 
-/// Desired attitude: body z along F, heading from the reference yaw.
-Eigen::Matrix3d desiredAttitude(const Eigen::Vector3d& F, double yaw_rad) {
-  const Eigen::Vector3d z_d = F.normalized();
-  const Eigen::Vector3d x_c(std::cos(yaw_rad), std::sin(yaw_rad), 0.0);
-  const Eigen::Vector3d y_d = z_d.cross(x_c).normalized();
-  const Eigen::Vector3d x_d = y_d.cross(z_d);
-  Eigen::Matrix3d R_d;
-  R_d.col(0) = x_d;
-  R_d.col(1) = y_d;
-  R_d.col(2) = z_d;
-  return R_d;
-}
-
 /// Attitude P on the rotation error e_R = 1/2 vee(R_d^T R - R^T R_d) (body frame) -> body-rate
 /// setpoint, clamped.
 Eigen::Vector3d rateSetpoint(const PidCascadeGains& k, const Eigen::Matrix3d& R_d,
                              const Eigen::Quaterniond& q_WB) {
   const Eigen::Matrix3d R = q_WB.normalized().toRotationMatrix();
-  const Eigen::Vector3d e_R = 0.5 * vee(R_d.transpose() * R - R.transpose() * R_d);
+  const Eigen::Vector3d e_R = attitudeError(R_d, R);
   Eigen::Vector3d w_sp(-k.kp_att_rp_1_s * e_R.x(), -k.kp_att_rp_1_s * e_R.y(),
                        -k.kp_att_yaw_1_s * e_R.z());
   w_sp.x() = std::clamp(w_sp.x(), -k.max_rate_rp_rad_s, k.max_rate_rp_rad_s);
@@ -200,7 +183,7 @@ Command PidCascadeController::update(const Observation& o, const Reference& ref)
       limitedThrust(k, a_des, plant_.totalMass_kg(), plant_.gravity_m_s2, thrust_max);
   integrateVelocityError(k, e_v, demand.saturation_sign, dt, vel_integral_m_s2_);
 
-  const Eigen::Matrix3d R_d = desiredAttitude(demand.F_W_N, ref.yaw_rad);
+  const Eigen::Matrix3d R_d = attitudeFromThrustDirection(demand.F_W_N, ref.yaw_rad);
   last_tilt_rad_ = std::acos(std::clamp(R_d(2, 2), -1.0, 1.0));
   last_pitch_d_rad_ = std::atan2(R_d(0, 2), R_d(2, 2));
 
