@@ -127,7 +127,7 @@ TeamModel::TeamModel(const TeamBodyParams& params, double gravity_m_s2, double d
   for (std::size_t i = 0; i < n; ++i) {
     const TeamLine& line = params.lines[i];
     const VehicleParams& v = params.vehicles[line.vehicle];
-    b.body->setupSpherical(directionLink(i), kLinkMass_kg, tiny, -1, none, toBt(line.point_P_m),
+    b.body->setupSpherical(directionLink(i), 0.0, tiny, -1, none, toBt(line.point_P_m),
                            btVector3(0, 0, 0), true);
     b.body->setupPrismatic(lineEndLink(i), kLinkMass_kg, tiny, directionLink(i), none,
                            btVector3(0, 0, 1), btVector3(0, 0, 0), btVector3(0, 0, 0), true);
@@ -505,7 +505,7 @@ std::vector<TeamModel::BodyState> TeamModel::bodyStates() const {
         k.payload.R_WB * rotationOf(body.getJointPosMultiDof(directionLink(i)));
     const btScalar* wg = body.getJointVelMultiDof(directionLink(i));
     const Eigen::Vector3d w_G = k.payload.w_W + R_WG * Eigen::Vector3d(wg[0], wg[1], wg[2]);
-    bodies.push_back({{l.p_bottom_W, l.v_bottom_W, R_WG, w_G}, kLinkMass_kg, tiny});
+    bodies.push_back({{l.p_bottom_W, l.v_bottom_W, R_WG, w_G}, 0.0, tiny});
     bodies.push_back({{l.p_top_W, l.v_top_W, R_WG, w_G}, kLinkMass_kg, tiny});
     const VehicleParams& vp = params_.vehicles[params_.lines[i].vehicle];
     bodies.push_back({k.vehicles[params_.lines[i].vehicle], vp.mass_kg, vp.inertia_B_kgm2});
@@ -547,7 +547,7 @@ double TeamModel::mechanicalEnergy_J() const {
 }
 
 double TeamModel::totalMass_kg() const {
-  double m = params_.payload.mass_kg + 2.0 * kLinkMass_kg * static_cast<double>(lineCount());
+  double m = params_.payload.mass_kg + kLinkMass_kg * static_cast<double>(lineCount());
   for (const VehicleParams& v : params_.vehicles) m += v.mass_kg;
   return m;
 }

@@ -2,9 +2,12 @@
 // A team's bodies in Bullet (issue 19): several vehicles carrying one rigid-body payload on
 // massless lines, one btMultiBody whose floating base is the payload. Each line i is a branch:
 //   link 3i    direction link: spherical joint at the payload attachment point_P, its frame's z
-//              axis the line's direction UP from the payload to the vehicle (massless-ish);
+//              axis the line's direction UP from the payload to the vehicle (massless; an inertia
+//              of kLinkInertia_kgm2 keeps its turn about its own axis, which nothing drives,
+//              invertible);
 //   link 3i+1  line end: prismatic joint along that z axis, the coordinate is the distance from
-//              the payload attachment to the vehicle attachment (massless-ish);
+//              the payload attachment to the vehicle attachment (kLinkMass_kg at the vehicle's
+//              attachment, as the single vehicle's cable has its direction link there);
 //   link 3i+2  the vehicle: spherical joint at the line end, its CoM at -point_B in its frame.
 // A tree, no closed loop: Featherstone's articulated-body algorithm is exact for it. The
 // inextensible line's unilateral limit (kMinDistanceFraction L <= d <= L) is solved here, for all
@@ -105,7 +108,7 @@ class TeamModel {
   /// Every coordinate and rate is finite.
   bool finite() const;
 
-  /// Of every body (the direction links and line ends too, whose masses are 1e-6 kg) [kg m/s].
+  /// Of every body (the line ends too, whose masses are kLinkMass_kg) [kg m/s].
   Eigen::Vector3d linearMomentum_W() const;
   /// About the world origin [kg m^2/s].
   Eigen::Vector3d angularMomentum_W() const;

@@ -2,11 +2,9 @@
 // lines, the trifilar pendulum's torsional and parallel periods, conservation in free flight, and
 // a slack line's snatch. "Very heavy vehicles held at hover thrust" stand for fixed supports: a
 // vehicle of mass M pulled by a tension T moves with T / M, so every expected value below is
-// exact up to a relative m / M (< 1e-8 with M = 1e8 kg and payloads below 1 kg). The lines'
-// direction links (TeamModel::kLinkMass_kg each, at the payload's attachments) hang on the lines
-// with the payload: the closed forms count them. The line ends' (as light, at the vehicles)
-// weight is shared between the line and the vehicle: up to kLinkMass_kg g = 1e-5 N of a
-// tension, the tolerance kLineEndWeight_N below.
+// exact up to a relative m / M (< 1e-8 with M = 1e8 kg and payloads below 1 kg). The line ends'
+// weight (TeamModel::kLinkMass_kg each, at the vehicles) is shared between the line and the
+// vehicle: up to kLinkMass_kg g = 1e-5 N of a tension, the tolerance kLineEndWeight_N below.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -74,7 +72,7 @@ TEST(TeamModelStatics, APointMassOnTwoLinesPullsEachWithHalfItsWeightOverCosThet
       holdVehicles(team);
       team.step();
     }
-    const double m = 0.5 + 2 * TeamModel::kLinkMass_kg;
+    const double m = 0.5;
     const double expected = m * kG / (2.0 * std::cos(theta));
     for (double t : team.lineTensions_N()) {
       EXPECT_NEAR(t, expected, kLineEndWeight_N + 1e-8 * expected) << theta;
@@ -108,7 +106,7 @@ TEST(TeamModelStatics, TheTrianglesTensionsSolveTheThreeEquilibriumEquations) {
     team.step();
   }
   Eigen::Matrix3d A;
-  Eigen::Vector3d b((0.25 + 3 * TeamModel::kLinkMass_kg) * kG, 0, 0);
+  Eigen::Vector3d b(0.25 * kG, 0, 0);
   for (int i = 0; i < 3; ++i) {
     const Eigen::Vector3d& a = team.params().lines[i].point_P_m;
     A.col(i) << 1.0, a.x(), a.y();

@@ -3,12 +3,14 @@
 // into each other.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <span>
 
 #include "controllers/ControllerRegistry.hpp"
 #include "controllers/TeamControllerRegistry.hpp"
+#include "engine/RodAngles.hpp"
 #include "engine/Simulation.hpp"
 #include "engine/TeamSimulation.hpp"
 #include "worlds/References.hpp"
@@ -114,6 +116,64 @@ TEST(TeamSimulationCrash, TwoVehiclesFlownIntoEachOtherEndAsCrashed) {
   EXPECT_GT(r.t_end_s, 0.1);
   EXPECT_LT(r.t_end_s, 10.0);
   EXPECT_LE(sim.metrics().min_vehicle_gap_m, 0.0);
+}
+
+/// Today's cable world: the paper's vehicle with a 0.1 kg point load on a 1 m inextensible cable,
+/// flown by sliding-mode (with alpha feedback) to 1 m ahead and 0.5 m up.
+SimulationSetup cableWorld(double duration_s) {
+  SimulationSetup s;
+  s.payload.kind = PayloadKind::Cable;
+  s.payload.mass_kg = 0.1;
+  s.payload.cable.length_m = 1.0;
+  s.sim.duration_s = duration_s;
+  return s;
+}
+
+// GIVEN a one-vehicle team holding a point mass by one line, and today's cable world
+// THEN the two fly the same flight: the vehicle's and the load's paths agree to 1e-5 m over 5 s.
+// Not bit for bit: the team's tree is rooted at the load (the cable's at the vehicle), so the same
+// arithmetic happens in another order; and the cable's load turns with its line (its inertia
+// 1e-6 m L^2 about every axis), the team's payload freely: 1e-6 of the swing's inertia m L^2, over
+// a 3 m flight a few micrometres. Measured: 2.5e-6 m for both (with a 1e-6 kg direction link at
+// the load, since removed, it was 1.1e-5 m).
+TEST(TeamSimulationOneVehicle, EqualsTodaysCableWorld) {
+  const SimulationSetup single = cableWorld(5.0);
+  const PlantModel plant = plantModelFor(single);
+  Simulation cable(single, ControllerRegistry::builtIn().make("sliding-mode", "", {}, plant),
+                   std::make_shared<SetpointReference>(Eigen::Vector3d(1.0, 0, 0.5), 0.0));
+  TeamSetup team;
+  team.bodies.vehicles = {single.vehicles[0].params};
+  team.bodies.payload.mass_kg = 0.1;
+  team.bodies.payload.inertia_P_kgm2 = Eigen::Vector3d::Constant(1e-6 * 0.1 * 1.0);
+  team.bodies.payload.shape = PayloadShape::Sphere;
+  TeamLine line;
+  line.line.length_m = 1.0;
+  team.bodies.lines = {line};
+  // the cable world's start (the paper's Table 1): vehicle at x = 3 pitched by 0.1 rad, the line
+  // at alpha = 0.1 (engine/RodAngles.hpp initialLineDirection)
+  const InitialState& start = single.vehicles[0].initial;
+  const Eigen::Vector3d down = initialLineDirection(start).d_W;
+  team.initial.payload_p_W = start.p_W_m + 1.0 * down;
+  team.initial.line_dir_W = {down};
+  team.initial.vehicle_q_WB = {
+      Eigen::Quaterniond(Eigen::AngleAxisd(start.pitch_rad, Eigen::Vector3d::UnitY()))};
+  team.sim = single.sim;
+  TeamSimulation pair(team, teamLaw("decentralized:sliding-mode", team),
+                      std::make_shared<SetpointReference>(Eigen::Vector3d(1.0, 0, -0.5), 0.0));
+  double vehicle_m = 0.0, load_m = 0.0;
+  while (cable.step() && pair.step()) {
+    vehicle_m = std::max(vehicle_m, (cable.vehicle().kinematics().vehicles[0].p_W -
+                                     pair.bodies().kinematics().vehicles[0].p_W)
+                                        .norm());
+    load_m = std::max(
+        load_m,
+        (cable.vehicle().kinematics().p_mass_W - pair.bodies().kinematics().payload.p_W).norm());
+  }
+  EXPECT_EQ(cable.tick(), pair.tick());
+  EXPECT_LT(vehicle_m, 1e-5);
+  EXPECT_LT(load_m, 1e-5);
+  // and it flew somewhere: the comparison is not of two vehicles standing still
+  EXPECT_GT(cable.vehicle().kinematics().vehicles[0].p_W.x(), 0.9);
 }
 
 }  // namespace
