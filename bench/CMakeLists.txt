@@ -7,7 +7,7 @@ set(SLUNGSIM_BENCH_LIBS_loop_bench slungsim_worlds slungsim_engine slungsim_cont
 set(SLUNGSIM_BENCH_LIBS_render_bench slungsim_render)
 set(SLUNGSIM_BENCH_LIBS_replay_bench slungsim_render_scenario slungsim_render slungsim_worlds)
 set(SLUNGSIM_BENCH_LIBS_sweep_bench slungsim_studies slungsim_worlds)
-set(SLUNGSIM_BENCH_LIBS_team_bench slungsim_engine)
+set(SLUNGSIM_BENCH_LIBS_team_bench slungsim_worlds slungsim_engine slungsim_controllers)
 file(GLOB SLUNGSIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 # MuJoCo 2.2.2 (Debian's libmujoco-dev, installed by `scripts/setup.sh --all`) is a peer for the
 # benchmark only: nothing else links it. Without it that one benchmark is not built.

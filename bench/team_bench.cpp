@@ -2,10 +2,12 @@
 // carrying one payload on taut lines, every line's limit active each tick (the worst case of the
 // lines' solve), against a baseline of the same run: the single vehicle's raw direct step of
 // the paper's rod (VehicleModel::applyRotorForces + step). The team's vehicles hover, each at its
-// weight plus its share of the payload's, on a circle of 0.5 m around a 0.25 kg payload on 0.5 m
-// lines. A table of ns/tick, ticks/s and the ratio to the baseline (medians over
-// --benchmark_repetitions) is printed at the end (README, "Performance"). The full loop of a team
-// (controllers, telemetry) is not built yet: this is the physics step alone.
+// weight plus its share of the payload's, above attachments on a circle of 0.3 m (one vehicle: at
+// the CoM) of a 0.25 kg payload, on 0.5 m lines. A table of ns/tick, ticks/s and the ratio to the
+// baseline (medians over
+// --benchmark_repetitions) is printed at the end (README, "Performance"), with the full loop
+// (engine/TeamSimulation.hpp: the cooperative-geometric law at 250 Hz, mixers, motor lag, the
+// contact and divergence checks, the metrics; no telemetry) and its ratio to the physics step.
 
 #include <benchmark/benchmark.h>
 
@@ -15,8 +17,11 @@
 #include <map>
 #include <vector>
 
+#include "controllers/TeamControllerRegistry.hpp"
 #include "engine/TeamModel.hpp"
+#include "engine/TeamSimulation.hpp"
 #include "engine/VehicleModel.hpp"
+#include "worlds/References.hpp"
 
 namespace {
 
@@ -33,7 +38,9 @@ TeamBodyParams ring(int vehicles) {
     TeamLine l;
     l.vehicle = static_cast<std::size_t>(i);
     const double a = 2 * M_PI * i / vehicles;
-    l.point_P_m = Eigen::Vector3d(0.3 * std::cos(a), 0.3 * std::sin(a), 0.0);
+    // one vehicle holds the payload above its CoM (off it, nothing would keep the plate level)
+    const double r = vehicles == 1 ? 0.0 : 0.3;
+    l.point_P_m = Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);
     l.line.length_m = 0.5;
     p.lines.push_back(l);
   }
@@ -56,6 +63,27 @@ void BM_TeamStep(benchmark::State& state) {
   if (!team.finite()) state.SkipWithError("the team diverged");
 }
 BENCHMARK(BM_TeamStep)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Arg(6);
+
+/// The full loop of the same team: the cooperative-geometric law at 250 Hz holding the payload
+/// still at hover, the mixers, the motor lag, the contact and divergence checks, the metrics.
+void BM_TeamLoop(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  TeamSetup setup;
+  setup.bodies = ring(n);
+  setup.sim.duration_s = 1e6;
+  const TeamPlantModel plant = teamPlantModel(setup);
+  TeamSimulation sim(setup,
+                     TeamControllerRegistry::builtIn().make("cooperative-geometric", "", {}, plant),
+                     std::make_shared<SetpointReference>(Eigen::Vector3d::Zero(), 0.0));
+  for (auto _ : state) {
+    if (!sim.step()) {
+      state.SkipWithError(sim.result().message.c_str());
+      break;
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_TeamLoop)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Arg(6);
 
 void BM_RawRodStep(benchmark::State& state) {
   VehicleModel model(VehicleParams{}, PayloadParams{}, kG, kDt);
@@ -88,9 +116,12 @@ class TableReporter : public benchmark::ConsoleReporter {
     const double raw = ns_["BM_RawRodStep"];
     std::printf("\nteam physics step (ns/tick, ticks/s, x the single rod's raw step %.0f ns)\n",
                 raw);
+    std::printf("vehicles  physics ns  k ticks/s  x rod | full loop ns  k ticks/s  raw/full\n");
     for (int n : {1, 2, 3, 4, 6}) {
       const double ns = ns_["BM_TeamStep/" + std::to_string(n)];
-      std::printf("%d vehicles  %7.0f ns  %8.0f k/s  %5.2f x\n", n, ns, 1e6 / ns, ns / raw);
+      const double loop = ns_["BM_TeamLoop/" + std::to_string(n)];
+      std::printf("%8d  %10.0f  %9.0f  %5.2f | %12.0f  %9.0f  %8.2f\n", n, ns, 1e6 / ns, ns / raw,
+                  loop, 1e6 / loop, ns / loop);
     }
   }
 
