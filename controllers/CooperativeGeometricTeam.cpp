@@ -94,6 +94,7 @@ void CooperativeGeometricTeam::reset() {
   swing_integral_rad_s_.setZero();
   last_F_W_N_.setZero();
   last_M_W_Nm_.setZero();
+  last_w_dot_P_.setZero();
   last_swing_rad_.setZero();
   last_mu_W_N_.assign(plant_.size(), Eigen::Vector3d::Zero());
   last_f_W_N_.assign(plant_.size(), Eigen::Vector3d::Zero());
@@ -152,14 +153,15 @@ void CooperativeGeometricTeam::payloadWrench(const TeamPayloadState& payload,
   const Eigen::Vector3d e_R = attitudeError(R_d, R_WP);
   const Eigen::Matrix3d& J = plant_.payload_inertia_P_kgm2;
   const Eigen::Vector3d& w = payload.w_P;
-  const Eigen::Vector3d M_P =
-      J * (-k.kp_att_payload_1_s2 * e_R - k.kd_rate_payload_1_s * w) + w.cross(J * w);
-  last_M_W_Nm_ = R_WP * M_P;
+  // The angular acceleration asked for (payload frame); M is what makes it.
+  last_w_dot_P_ = -k.kp_att_payload_1_s2 * e_R - k.kd_rate_payload_1_s * w;
+  last_M_W_Nm_ = R_WP * (J * last_w_dot_P_ + w.cross(J * w));
 }
 
 Command CooperativeGeometricTeam::vehicleCommand(std::size_t i, const Observation& o,
                                                  const TeamPayloadState& payload,
-                                                 const Eigen::Vector3d& a_c_W, double yaw_ref_rad) {
+                                                 const Eigen::Vector3d& a_att_W,
+                                                 double yaw_ref_rad) {
   const CooperativeGeometricGains& k = gains_;
   const PlantModel& v = plant_.vehicles[i];
   const double m = v.vehicle_mass_kg, L = plant_.line_length_m[i], g = plant_.gravity_m_s2;
@@ -169,7 +171,7 @@ Command CooperativeGeometricTeam::vehicleCommand(std::size_t i, const Observatio
   // The line carries only its part along d; the part across d is made by moving the vehicle.
   const double tension_N = std::max(0.0, -mu.dot(d));
   const Eigen::Vector3d e_d = d.cross(d.cross(desiredLineDirection(mu)));
-  const Eigen::Vector3d f_raw = tension_N * (-d) + m * (a_c_W + g * kUp) +
+  const Eigen::Vector3d f_raw = tension_N * (-d) + m * (a_att_W + g * kUp) +
                                 m * L * (k.kp_line_1_s2 * e_d + k.kd_line_1_s * d_rate) +
                                 m * L * d_rate.squaredNorm() * d;
   const Eigen::Vector3d f = tiltLimited(f_raw, 0.1 * m * g, k.max_tilt_rad);
@@ -202,13 +204,20 @@ void CooperativeGeometricTeam::update(std::span<const Observation> vehicles,
   const Reference desired = swingShiftedReference(payload, R_WP, ref);
   payloadWrench(payload, R_WP, desired);
   last_mu_W_N_ = lineForces_W_N(R_WP, last_F_W_N_, last_M_W_Nm_);
+  // Each vehicle moves with its attachment's acceleration asked for: the CoM's plus the
+  // rotation's (without the latter the payload's rotation would have to drag the vehicles
+  // along: the attitude loop would see the vehicles' inertia about the CoM, ~100 times the
+  // plate's).
   const Eigen::Vector3d a_c_W = last_F_W_N_ / plant_.payload_mass_kg - plant_.gravity_m_s2 * kUp;
+  const Eigen::Vector3d& w = payload.w_P;
   for (std::size_t i = 0; i < n; ++i) {
     if (!isFiniteMeasurement(vehicles[i])) {
       commands[i] = hoverFailSafe(plant_.vehicles[i]);
       continue;
     }
-    commands[i] = vehicleCommand(i, vehicles[i], payload, a_c_W, ref.yaw_rad);
+    const Eigen::Vector3d& a = plant_.attachment_P_m[i];
+    const Eigen::Vector3d a_att_W = a_c_W + R_WP * (last_w_dot_P_.cross(a) + w.cross(w.cross(a)));
+    commands[i] = vehicleCommand(i, vehicles[i], payload, a_att_W, ref.yaw_rad);
   }
 }
 

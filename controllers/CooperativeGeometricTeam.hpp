@@ -9,9 +9,10 @@
 //  2. line forces:     mu = P^+ [F; M] (controllers/WrenchDistribution.hpp) + an internal force
 //     that tilts each line outward by splay_angle_rad (projected onto the null space of P);
 //  3. per vehicle:     d_d = -mu/|mu|; e_d = d x (d x d_d) (= the part of d - d_d across d);
-//     f = t (-d) + m_i (a_c + g e_z) + m_i L_i (kp_line e_d + kd_line d') + m_i L_i |d'|^2 d,
-//     t = max(0, -mu . d), a_c = F/m_0 - g e_z (the payload acceleration asked for), with the
-//     tilt of f limited to max_tilt_rad;
+//     f = t (-d) + m_i (a_i + g e_z) + m_i L_i (kp_line e_d + kd_line d') + m_i L_i |d'|^2 d,
+//     t = max(0, -mu . d), a_i = F/m_0 - g e_z + R (w_dot_d x a_i + w x (w x a_i)) (the
+//     attachment's acceleration asked for, w_dot_d = -kp_R e_R - kd_R w_P), with the tilt of f
+//     limited to max_tilt_rad;
 //  4. attitude:        b3_d = f/|f|, heading from the reference yaw, tau = J (-kp_att e_R -
 //     kd_att w_B) + w_B x J w_B, clamped per axis to the PlantModel's max_torque_B_Nm;
 //     thrust_N = f . b3 (the measured body z), clamped to [0, max_thrust_N].
@@ -31,10 +32,10 @@ namespace slungsim {
 struct CooperativeGeometricGains {
   double kp_pos_1_s2 = 4.0;                  ///< payload position (acceleration per metre)
   double kd_vel_1_s = 4.0;                   ///< payload velocity: double pole at -2 1/s
-  double kp_att_payload_1_s2 = 16.0;         ///< payload attitude (angular acceleration per rad)
-  double kd_rate_payload_1_s = 8.0;          ///< payload rate: double pole at -4 1/s
-  double kp_line_1_s2 = 36.0;                ///< line direction (per unit direction error)
-  double kd_line_1_s = 12.0;                 ///< line direction rate: double pole at -6 1/s
+  double kp_att_payload_1_s2 = 9.0;          ///< payload attitude (angular acceleration per rad)
+  double kd_rate_payload_1_s = 6.0;          ///< payload rate: double pole at -3 1/s
+  double kp_line_1_s2 = 64.0;                ///< line direction (per unit direction error)
+  double kd_line_1_s = 16.0;                 ///< line direction rate: double pole at -8 1/s
   double kp_att_1_s2 = 400.0;                ///< vehicle attitude
   double kd_rate_1_s = 40.0;                 ///< vehicle rate: double pole at -20 1/s
   double splay_angle_rad = 0.0;              ///< lines tilted outward by this at rest (0: plumb)
@@ -77,7 +78,7 @@ class CooperativeGeometricTeam final : public TeamController {
   void payloadWrench(const TeamPayloadState& payload, const Eigen::Matrix3d& R_WP,
                      const Reference& desired);
   Command vehicleCommand(std::size_t i, const Observation& o, const TeamPayloadState& payload,
-                         const Eigen::Vector3d& a_c_W, double yaw_ref_rad);
+                         const Eigen::Vector3d& a_att_W, double yaw_ref_rad);
 
   TeamPlantModel plant_;
   CooperativeGeometricGains gains_;
@@ -86,6 +87,7 @@ class CooperativeGeometricTeam final : public TeamController {
   // Diagnostics of the last update.
   Eigen::Vector3d last_F_W_N_ = Eigen::Vector3d::Zero(), last_M_W_Nm_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d last_swing_rad_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d last_w_dot_P_ = Eigen::Vector3d::Zero();  ///< angular acceleration asked for
   std::vector<Eigen::Vector3d> last_mu_W_N_, last_f_W_N_;
 };
 

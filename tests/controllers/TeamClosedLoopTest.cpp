@@ -96,6 +96,40 @@ struct Flight {
   double final_shift_m = 0.0;  ///< |k_s int(sigma)| at the end
 };
 
+/// n vehicles at rest around a point mass at the origin, their unit lines leaning out by `splay`
+/// at the angles 2 pi i / n (where the law's splay puts them).
+State splayedAtRest(std::size_t n, double splay) {
+  State s;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = 2.0 * M_PI * static_cast<double>(i) / static_cast<double>(n);
+    const Eigen::Vector3d d =
+        -(std::cos(splay) * kUp + std::sin(splay) * Eigen::Vector3d(std::cos(a), std::sin(a), 0));
+    s.x.push_back(s.x0 - d);
+    s.v.push_back(Eigen::Vector3d::Zero());
+  }
+  return s;
+}
+
+/// What the law sees of the model state (the true state; T: the line tensions).
+TeamPayloadState observe(const State& s, const Eigen::VectorXd& T, double t_s,
+                         std::vector<Observation>& vehicles) {
+  const std::size_t n = s.x.size();
+  TeamPayloadState payload =
+      test::restingPayload(s.x0, Eigen::Quaterniond::Identity(), std::vector<Eigen::Vector3d>(n));
+  payload.t_s = t_s;
+  payload.v_W = s.v0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d u = s.x0 - s.x[i], du = s.v0 - s.v[i];
+    const Eigen::Vector3d d = u.normalized();
+    payload.line_dir_W[i] = d;
+    payload.line_dir_rate_W[i] = (du - d * d.dot(du)) / u.norm();
+    payload.line_tension_N[i] = T(static_cast<int>(i));
+    vehicles[i].p_W = s.x[i];
+    vehicles[i].v_W = s.v[i];
+  }
+  return payload;
+}
+
 /// Three vehicles hold a point mass on 1 m lines splayed 0.3 rad, at rest at the origin; the
 /// payload reference steps to (1, 0.5, 0.5) m at t = 0 and the team flies 20 s.
 Flight stepResponse(double swing_feedback_m_s_rad) {
@@ -112,14 +146,7 @@ Flight stepResponse(double swing_feedback_m_s_rad) {
   gains.splay_angle_rad = splay;
   gains.swing_feedback_m_s_rad = swing_feedback_m_s_rad;
   CooperativeGeometricTeam law(plant, gains);
-  State s;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double a = 2.0 * M_PI * static_cast<double>(i) / static_cast<double>(n);
-    const Eigen::Vector3d d =
-        -(std::cos(splay) * kUp + std::sin(splay) * Eigen::Vector3d(std::cos(a), std::sin(a), 0));
-    s.x.push_back(s.x0 - d);
-    s.v.push_back(Eigen::Vector3d::Zero());
-  }
+  State s = splayedAtRest(n, splay);
   Reference ref;
   ref.p_W = {1.0, 0.5, 0.5};
   Flight out;
@@ -129,19 +156,7 @@ Flight stepResponse(double swing_feedback_m_s_rad) {
   for (int k = 0; k < ticks; ++k) {
     Eigen::VectorXd T;
     (void)model.derivative(s, &T);
-    TeamPayloadState payload =
-        test::restingPayload(s.x0, Eigen::Quaterniond::Identity(), std::vector<Eigen::Vector3d>(n));
-    payload.t_s = 0.004 * k;
-    payload.v_W = s.v0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::Vector3d u = s.x0 - s.x[i], du = s.v0 - s.v[i];
-      const Eigen::Vector3d d = u.normalized();
-      payload.line_dir_W[i] = d;
-      payload.line_dir_rate_W[i] = (du - d * d.dot(du)) / u.norm();
-      payload.line_tension_N[i] = T(static_cast<int>(i));
-      obs[i].p_W = s.x[i];
-      obs[i].v_W = s.v[i];
-    }
+    const TeamPayloadState payload = observe(s, T, 0.004 * k, obs);
     law.update(obs, payload, ref, commands);
     model.f = law.lastThrustVectors_W_N();
     (void)model.derivative(s, &T);  // the tensions under the new forces
@@ -164,15 +179,16 @@ Flight stepResponse(double swing_feedback_m_s_rad) {
 
 TEST(TeamClosedLoop, AStepInThePayloadReferenceConverges) {
   // The law is exact for this plant at rest (statics tests), so the error must go to zero, not
-  // to a bias. The payload loop's double pole at -2 1/s alone would leave (1 + 2t) e^{-2t} of a
-  // 1.22 m step after 20 s: 1e-16 m; the slower coupled modes (line loop, ZOH) still leave far
-  // below the 1 mm asked here. Lines: back at the splay angle, cos 0.3 = 0.955.
+  // to a bias: the payload loop's double pole at -2 1/s alone leaves (1 + 2t) e^{-2t} of the
+  // 1.22 m step after 20 s, 2e-16 m; measured with the coupled loops: 5e-12 m. The bound 1e-6 m
+  // (and 1e-6 m/s) leaves room for the coupling on other platforms, while a wrong feed-forward
+  // or a sign error leaves millimetres or diverges. Lines: back at the splay angle.
   for (double k_s : {0.0, 0.5}) {
     const Flight f = stepResponse(k_s);
-    EXPECT_LT(f.final_error_m, 1e-3) << "k_s = " << k_s;
-    EXPECT_LT(f.final_speed_m_s, 1e-3) << "k_s = " << k_s;
+    EXPECT_LT(f.final_error_m, 1e-6) << "k_s = " << k_s;
+    EXPECT_LT(f.final_speed_m_s, 1e-6) << "k_s = " << k_s;
     EXPECT_GT(f.min_tension_N, 0.0) << "a line went slack (the rigid links pushed)";
-    EXPECT_NEAR(f.final_line_cos, std::cos(0.3), 1e-3);
+    EXPECT_NEAR(f.final_line_cos, std::cos(0.3), 1e-6);
     std::printf(
         "[ measured ] k_s = %.1f: settle (2 cm) %.3f s, peak swing %.4f rad, "
         "min tension %.3f N, final error %.2e m\n",
