@@ -160,3 +160,62 @@ TEST(CooperativeGeometricTeam, SymmetricSplayTiltsEveryLineOfAnEquilateralPlateB
 
 }  // namespace
 }  // namespace slungsim
+
+namespace slungsim {
+namespace {
+
+TEST(CooperativeGeometricTeam, TheSplayOfAnAsymmetricPlateAddsNoWrench) {
+  // RotorTM's plate with its CoM off centre, turned and tilted: the splay's outward push is not
+  // internal by itself, so only its null-space part may be added; the lines still make exactly
+  // the wrench asked for.
+  TeamPlantModel plant = test::trianglePlate();
+  for (Eigen::Vector3d& a : plant.attachment_P_m) a += Eigen::Vector3d(0.05, 0.03, 0.0);
+  CooperativeGeometricTeam law(plant, {.splay_angle_rad = 0.3});
+  const Eigen::Matrix3d R =
+      (Eigen::AngleAxisd(0.7, kUp) * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
+  const Eigen::Vector3d F(0.3, -0.2, 2.6), M(0.01, -0.02, 0.005);
+  const std::vector<Eigen::Vector3d> mu = law.lineForces_W_N(R, F, M);
+  Eigen::Vector3d sum_F = Eigen::Vector3d::Zero(), sum_M = Eigen::Vector3d::Zero();
+  double lean = 0.0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    sum_F += mu[i];
+    sum_M += (R * plant.attachment_P_m[i]).cross(mu[i]);
+    lean += std::atan2(mu[i].head<2>().norm(), mu[i].z()) / 3.0;
+  }
+  EXPECT_LT((sum_F - F).norm(), kTol);
+  EXPECT_LT((sum_M - M).norm(), kTol);
+  EXPECT_GT(lean, 0.2);  // and the lines do lean out
+}
+
+TEST(CooperativeGeometricTeam, ThrustVectorIsLinePullWeightDirectionPdAndCentripetalTerm) {
+  // GIVEN the plate exactly at the reference (F = m_0 g e_z, M = 0, no payload acceleration
+  // asked for) but line 0 leaning by eps in x and turning at omega in the x-z plane
+  // THEN f_0 = t (-d) + m g e_z + m L (kp_line e_d + kd_line d') + m L |d'|^2 d with, written
+  // out for d = (sin eps, 0, -cos eps), d_d = -e_z, d' = omega (cos eps, 0, sin eps):
+  // t = (m_0 g / 3) cos eps, e_d = d x (d x d_d) = (sin eps cos eps, 0, sin^2 eps).
+  const TeamPlantModel plant = test::trianglePlate();
+  const CooperativeGeometricGains k;
+  CooperativeGeometricTeam law(plant, k);
+  const double eps = 0.04, omega = 0.3, m = 0.6, L = 0.5, g = 9.81;
+  const double se = std::sin(eps), ce = std::cos(eps);
+  std::vector<Eigen::Vector3d> dirs(3, -kUp);
+  dirs[0] = {se, 0.0, -ce};
+  TeamPayloadState payload = test::restingPayload({0, 0, 0}, Eigen::Quaterniond::Identity(), dirs);
+  payload.line_dir_rate_W[0] = omega * Eigen::Vector3d(ce, 0.0, se);
+  std::vector<Observation> vehicles(3);
+  std::vector<Command> commands(3);
+  law.update(vehicles, payload, Reference{}, commands);
+  const double t = 0.25 * g / 3.0 * ce;
+  const Eigen::Vector3d expected = t * Eigen::Vector3d(-se, 0.0, ce) + m * g * kUp +
+                                   m * L *
+                                       (k.kp_line_1_s2 * Eigen::Vector3d(se * ce, 0.0, se * se) +
+                                        k.kd_line_1_s * omega * Eigen::Vector3d(ce, 0.0, se)) +
+                                   m * L * omega * omega * Eigen::Vector3d(se, 0.0, -ce);
+  EXPECT_LT((law.lastThrustVectors_W_N()[0] - expected).norm(), kTol);
+  // The level vehicle (body z up) is given the vertical part of f as its collective.
+  EXPECT_NEAR(commands[0].thrust_N, expected.z(), kTol);
+}
+
+}  // namespace
+}  // namespace slungsim
