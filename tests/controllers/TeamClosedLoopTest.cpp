@@ -130,9 +130,25 @@ TeamPayloadState observe(const State& s, const Eigen::VectorXd& T, double t_s,
   return payload;
 }
 
-/// Three vehicles hold a point mass on 1 m lines splayed 0.3 rad, at rest at the origin; the
-/// payload reference steps to (1, 0.5, 0.5) m at t = 0 and the team flies 20 s.
-Flight stepResponse(double swing_feedback_m_s_rad) {
+/// The payload reference: a step to (1, 0.5, 0.5) m at t = 0, or (abrupt stop) 1 m/s along x
+/// for 3 s (the team starts cruising at that speed), then held at x = 3 m.
+Reference referenceAt(bool abrupt_stop, double t_s) {
+  Reference ref;
+  if (!abrupt_stop) {
+    ref.p_W = {1.0, 0.5, 0.5};
+  } else if (t_s < 3.0) {
+    ref.p_W = {t_s, 0.0, 0.0};
+    ref.v_W = {1.0, 0.0, 0.0};
+  } else {
+    ref.p_W = {3.0, 0.0, 0.0};
+  }
+  return ref;
+}
+
+/// Three vehicles hold a point mass on 1 m lines splayed 0.3 rad, at rest at the origin, and
+/// fly referenceAt(abrupt_stop, t) for 20 s. For the abrupt stop, the swing is measured after
+/// the stop.
+Flight fly(double swing_feedback_m_s_rad, bool abrupt_stop) {
   const std::size_t n = 3;
   const double splay = 0.3;
   PointMassTeam model;
@@ -147,8 +163,11 @@ Flight stepResponse(double swing_feedback_m_s_rad) {
   gains.swing_feedback_m_s_rad = swing_feedback_m_s_rad;
   CooperativeGeometricTeam law(plant, gains);
   State s = splayedAtRest(n, splay);
+  if (abrupt_stop) {  // already cruising with the reference: only the stop is abrupt
+    s.v0 = referenceAt(true, 0.0).v_W;
+    for (Eigen::Vector3d& v : s.v) v = s.v0;
+  }
   Reference ref;
-  ref.p_W = {1.0, 0.5, 0.5};
   Flight out;
   std::vector<Observation> obs(n);
   std::vector<Command> commands(n);
@@ -157,11 +176,14 @@ Flight stepResponse(double swing_feedback_m_s_rad) {
     Eigen::VectorXd T;
     (void)model.derivative(s, &T);
     const TeamPayloadState payload = observe(s, T, 0.004 * k, obs);
+    ref = referenceAt(abrupt_stop, 0.004 * k);
     law.update(obs, payload, ref, commands);
     model.f = law.lastThrustVectors_W_N();
     (void)model.derivative(s, &T);  // the tensions under the new forces
     out.min_tension_N = std::min(out.min_tension_N, T.minCoeff());
-    out.peak_swing_rad = std::max(out.peak_swing_rad, law.lastSwing_rad().norm());
+    if (!abrupt_stop || k * 0.004 >= 3.0) {
+      out.peak_swing_rad = std::max(out.peak_swing_rad, law.lastSwing_rad().norm());
+    }
     if ((s.x0 - ref.p_W).norm() > 0.02) out.settle_s = 0.004 * (k + 1);
     for (int sub = 0; sub < 4; ++sub) s = rk4(model, s, 0.001);
   }
@@ -184,7 +206,7 @@ TEST(TeamClosedLoop, AStepInThePayloadReferenceConverges) {
   // (and 1e-6 m/s) leaves room for the coupling on other platforms, while a wrong feed-forward
   // or a sign error leaves millimetres or diverges. Lines: back at the splay angle.
   for (double k_s : {0.0, 0.5}) {
-    const Flight f = stepResponse(k_s);
+    const Flight f = fly(k_s, /*abrupt_stop=*/false);
     EXPECT_LT(f.final_error_m, 1e-6) << "k_s = " << k_s;
     EXPECT_LT(f.final_speed_m_s, 1e-6) << "k_s = " << k_s;
     EXPECT_GT(f.min_tension_N, 0.0) << "a line went slack (the rigid links pushed)";
@@ -193,6 +215,29 @@ TEST(TeamClosedLoop, AStepInThePayloadReferenceConverges) {
         "[ measured ] k_s = %.1f: settle (2 cm) %.3f s, peak swing %.4f rad, "
         "min tension %.3f N, final error %.2e m\n",
         k_s, f.settle_s, f.peak_swing_rad, f.min_tension_N, f.final_error_m);
+  }
+}
+
+}  // namespace
+}  // namespace slungsim
+
+namespace slungsim {
+namespace {
+
+TEST(TeamClosedLoop, AnAbruptStopSettlesWithAndWithoutSwingFeedback) {
+  // The paper's manoeuvre for the team: 1 m/s for 3 s, then the reference stops dead. Both
+  // variants must come to rest at the (shifted, for k_s > 0) target with every line taut; the
+  // swing after the stop is measured (printed) for the comparison the issue asks for.
+  for (double k_s : {0.0, 0.5}) {
+    const Flight f = fly(k_s, /*abrupt_stop=*/true);
+    EXPECT_LT(f.final_error_m, 1e-6) << "k_s = " << k_s;
+    EXPECT_LT(f.final_speed_m_s, 1e-6) << "k_s = " << k_s;
+    EXPECT_GT(f.min_tension_N, 0.0);
+    std::printf(
+        "[ measured ] abrupt stop, k_s = %.1f: last 2 cm from the reference %.3f s, peak swing "
+        "after "
+        "the stop %.4f rad, final shift %.2e m\n",
+        k_s, f.settle_s, f.peak_swing_rad, f.final_shift_m);
   }
 }
 
