@@ -234,9 +234,8 @@ TEST(TeamClosedLoop, AnAbruptStopSettlesWithAndWithoutSwingFeedback) {
     EXPECT_LT(f.final_speed_m_s, 1e-6) << "k_s = " << k_s;
     EXPECT_GT(f.min_tension_N, 0.0);
     std::printf(
-        "[ measured ] abrupt stop, k_s = %.1f: last 2 cm from the reference %.3f s, peak swing "
-        "after "
-        "the stop %.4f rad, final shift %.2e m\n",
+        "[ measured ] abrupt stop, k_s = %.1f: last 2 cm from the reference %.3f s, "
+        "peak swing after the stop %.4f rad, final shift %.2e m\n",
         k_s, f.settle_s, f.peak_swing_rad, f.final_shift_m);
   }
 }

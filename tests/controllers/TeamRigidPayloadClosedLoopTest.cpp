@@ -25,6 +25,8 @@ struct Body {
   Eigen::Vector4d q{0.0, 0.0, 0.0, 1.0};        ///< (x, y, z, w) coefficients of q_WP
   Eigen::Vector3d w = Eigen::Vector3d::Zero();  ///< payload frame
   std::vector<Eigen::Vector3d> x, v;
+  std::vector<Eigen::Vector4d> qv;  ///< vehicle attitudes q_WB (used with attitude dynamics)
+  std::vector<Eigen::Vector3d> wv;  ///< vehicle body rates [rad/s]
 
   Eigen::Matrix3d R() const { return Eigen::Quaterniond(q).normalized().toRotationMatrix(); }
 };
@@ -33,6 +35,15 @@ struct PlateTeam {
   TeamPlantModel plant = test::trianglePlate(0.0);
   double m_i = 0.6, g = 9.81;
   std::vector<Eigen::Vector3d> f = std::vector<Eigen::Vector3d>(3, Eigen::Vector3d::Zero());
+  /// false: each vehicle's force is the law's thrust vector f_i (ideal attitude); true: each
+  /// vehicle is a rigid body turned by its commanded torques, its thrust thrust_N along its z.
+  bool attitude_dynamics = false;
+  std::vector<Command> held = std::vector<Command>(3);
+
+  Eigen::Vector3d vehicleForce(const Body& s, std::size_t i) const {
+    if (!attitude_dynamics) return f[i];
+    return held[i].thrust_N * Eigen::Quaterniond(s.qv[i]).normalized().toRotationMatrix().col(2);
+  }
 
   struct Rates {
     Eigen::Vector3d a0, w_dot;
@@ -59,7 +70,7 @@ struct PlateTeam {
     const double w_b = 50.0;
     for (std::size_t i = 0; i < n; ++i) {
       const Eigen::Vector3d& a_P = plant.attachment_P_m[i];
-      out.a.push_back((f[i] + T(i) * d[i]) / m_i - g * kUp);
+      out.a.push_back((vehicleForce(s, i) + T(i) * d[i]) / m_i - g * kUp);
       const Eigen::Vector3d u = s.x0 + R * a_P - s.x[i];
       const Eigen::Vector3d du = s.v0 + R * s.w.cross(a_P) - s.v[i];
       const Eigen::Vector3d a_att = out.a0 + R * (out.w_dot.cross(a_P) + s.w.cross(s.w.cross(a_P)));
@@ -89,6 +100,12 @@ struct PlateTeam {
     ds.w = r.w_dot;
     ds.x = s.v;
     ds.v = r.a;
+    for (std::size_t i = 0; i < s.qv.size(); ++i) {
+      const Eigen::Vector3d J = plant.vehicles[i].inertia_B_kgm2, wb = s.wv[i];
+      const Eigen::Quaterniond qb(s.qv[i]), wq(0.0, wb.x(), wb.y(), wb.z());
+      ds.qv.push_back(0.5 * (qb * wq).coeffs());
+      ds.wv.push_back((held[i].torque_B_Nm - wb.cross(J.cwiseProduct(wb))).cwiseQuotient(J));
+    }
     return ds;
   }
 };
@@ -103,6 +120,10 @@ Body axpy(const Body& s, double h, const Body& k) {
     out.x[i] += h * k.x[i];
     out.v[i] += h * k.v[i];
   }
+  for (std::size_t i = 0; i < s.qv.size(); ++i) {
+    out.qv[i] += h * k.qv[i];
+    out.wv[i] += h * k.wv[i];
+  }
   return out;
 }
 
@@ -111,6 +132,7 @@ Body rk4(const PlateTeam& m, const Body& s, double h) {
   const Body k3 = m.derivative(axpy(s, h / 2, k2)), k4 = m.derivative(axpy(s, h, k3));
   Body out = axpy(axpy(axpy(axpy(s, h / 6, k1), h / 3, k2), h / 3, k3), h / 6, k4);
   out.q.normalize();
+  for (Eigen::Vector4d& q : out.qv) q.normalize();
   return out;
 }
 
@@ -131,46 +153,73 @@ TeamPayloadState observe(const PlateTeam& m, const Body& s, std::vector<Observat
     p.line_tension_N[i] = T(static_cast<int>(i));
     vehicles[i].p_W = s.x[i];
     vehicles[i].v_W = s.v[i];
+    vehicles[i].q_WB = Eigen::Quaterniond(s.qv[i]).normalized();
+    vehicles[i].w_B = s.wv[i];
   }
   return p;
 }
 
-TEST(TeamClosedLoop, TrianglePlateStepsInPositionAndYawAndEndsLevelAtTheReference) {
+struct PlateFlight {
+  double position_error_m = 0.0, attitude_error_rad = 0.0, rate_rad_s = 0.0, min_tension_N = 1e9;
+  double worst_line_cos = 1.0;  ///< the least vertical line at the end (1 = plumb)
+};
+
+/// The plate, at rest on plumb lines below its three vehicles, steps to (1, -0.5, 0.3) m and
+/// 0.5 rad of yaw; 20 s.
+PlateFlight flyPlateStep(bool attitude_dynamics) {
   PlateTeam model;
-  model.plant.vehicles.assign(3, model.plant.vehicles[0]);
+  model.attitude_dynamics = attitude_dynamics;
   for (PlantModel& v : model.plant.vehicles) v.vehicle_mass_kg = model.m_i;
   CooperativeGeometricTeam law(model.plant, {});
-  Body s;  // plumb lines from vehicles at rest above the attachments, plate level at yaw 0
+  Body s;
   for (const Eigen::Vector3d& a : model.plant.attachment_P_m) {
     s.x.push_back(a + 0.5 * kUp);
     s.v.push_back(Eigen::Vector3d::Zero());
+    s.qv.emplace_back(0.0, 0.0, 0.0, 1.0);
+    s.wv.push_back(Eigen::Vector3d::Zero());
   }
   Reference ref;
   ref.p_W = {1.0, -0.5, 0.3};
   ref.yaw_rad = 0.5;
   std::vector<Observation> obs(3);
   std::vector<Command> commands(3);
-  double min_tension_N = 1e9;
+  PlateFlight out;
   for (int k = 0; k < 5000; ++k) {  // 20 s of 4 ms control periods
     law.update(obs, observe(model, s, obs), ref, commands);
     model.f = law.lastThrustVectors_W_N();
-    min_tension_N = std::min(min_tension_N, model.tensions(s).minCoeff());
+    model.held = commands;
+    out.min_tension_N = std::min(out.min_tension_N, model.tensions(s).minCoeff());
     for (int sub = 0; sub < 4; ++sub) s = rk4(model, s, 0.001);
   }
   const Eigen::Matrix3d R_d = Eigen::AngleAxisd(ref.yaw_rad, kUp).toRotationMatrix();
-  const double attitude_error_rad = Eigen::AngleAxisd(R_d.transpose() * s.R()).angle();
-  std::printf(
-      "[ measured ] plate: final error %.2e m, attitude error %.2e rad, min tension %.3f N\n",
-      (s.x0 - ref.p_W).norm(), attitude_error_rad, min_tension_N);
-  // As for the point mass (TeamClosedLoopTest): exact at rest, so no bias may remain; the
-  // attitude loop's double pole at -4 1/s is faster than the position loop's.
-  EXPECT_LT((s.x0 - ref.p_W).norm(), 1e-6);
-  EXPECT_LT(attitude_error_rad, 1e-6);
-  EXPECT_LT(s.w.norm(), 1e-6);
-  EXPECT_GT(min_tension_N, 0.0);
+  out.position_error_m = (s.x0 - ref.p_W).norm();
+  out.attitude_error_rad = Eigen::AngleAxisd(R_d.transpose() * s.R()).angle();
+  out.rate_rad_s = s.w.norm();
   for (std::size_t i = 0; i < 3; ++i) {
     const Eigen::Vector3d att = s.x0 + s.R() * model.plant.attachment_P_m[i];
-    EXPECT_NEAR((s.x[i] - att).normalized().dot(kUp), 1.0, 1e-9) << "line " << i << " plumb";
+    out.worst_line_cos = std::min(out.worst_line_cos, (s.x[i] - att).normalized().dot(kUp));
+  }
+  return out;
+}
+
+TEST(TeamClosedLoop, TrianglePlateStepsInPositionAndYawAndEndsLevelAtTheReference) {
+  // Ideal attitude (the force is f_i), then the vehicles as rigid bodies turned by the law's
+  // torques with the thrust along their own z (the attitude PD and thrust_N = f . b3 in the loop).
+  // As for the point mass (TeamClosedLoopTest): exact at rest, so no bias may remain (measured:
+  // ideal 3e-12 m and 3e-14 rad, simulated attitude 6e-11 m and 3e-8 rad after 20 s); the
+  // bounds leave room for the coupling on other platforms.
+  for (bool attitude_dynamics : {false, true}) {
+    const PlateFlight f = flyPlateStep(attitude_dynamics);
+    std::printf(
+        "[ measured ] plate (%s attitude): final error %.2e m, attitude error %.2e rad, "
+        "min tension %.3f N\n",
+        attitude_dynamics ? "simulated" : "ideal", f.position_error_m, f.attitude_error_rad,
+        f.min_tension_N);
+    EXPECT_LT(f.position_error_m, 1e-6) << attitude_dynamics;
+    EXPECT_LT(f.attitude_error_rad, 1e-6) << attitude_dynamics;
+    EXPECT_LT(f.rate_rad_s, 1e-6) << attitude_dynamics;
+    EXPECT_GT(f.min_tension_N, 0.0) << attitude_dynamics;
+    EXPECT_NEAR(f.worst_line_cos, 1.0, 1e-9) << "lines plumb at the end";
   }
 }
 
