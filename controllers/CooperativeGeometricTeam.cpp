@@ -195,6 +195,7 @@ void CooperativeGeometricTeam::update(std::span<const Observation> vehicles,
                                       std::span<Command> commands) {
   checkTeamSizes(plant_, vehicles.size(), commands.size(), name());
   const std::size_t n = plant_.size();
+  checkPayloadSizes(payload, n, name());
   if (!isFinite(payload, n) || !isFinite(ref)) {
     // Fail safe: every vehicle at its hover thrust, state untouched.
     for (std::size_t i = 0; i < n; ++i) commands[i] = hoverFailSafe(plant_.vehicles[i]);

@@ -55,8 +55,7 @@ void checkTeamPlant(const TeamPlantModel& plant) {
 }
 
 bool isFinite(const TeamPayloadState& s, std::size_t n) {
-  if (s.line_dir_W.size() != n || s.line_dir_rate_W.size() != n || s.line_tension_N.size() != n ||
-      s.line_taut.size() != n) {
+  if (s.line_dir_W.size() < n || s.line_dir_rate_W.size() < n || s.line_tension_N.size() < n) {
     return false;
   }
   if (!std::isfinite(s.t_s) || !s.p_W.allFinite() || !s.v_W.allFinite() ||
@@ -76,6 +75,17 @@ Eigen::Vector3d formationOffset_W(const TeamPlantModel& plant, std::size_t i, do
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   return Eigen::AngleAxisd(yaw_rad, up) * plant.attachment_P_m.at(i) +
          (plant.line_length_m.at(i) + plant.hinge_offset_m.at(i)) * up;
+}
+
+void checkPayloadSizes(const TeamPayloadState& s, std::size_t n, std::string_view law) {
+  if (s.line_dir_W.size() != n || s.line_dir_rate_W.size() != n || s.line_tension_N.size() != n ||
+      s.line_taut.size() != n) {
+    throw std::invalid_argument(
+        std::string(law) + ": the payload state needs one entry per line (" + std::to_string(n) +
+        ") in line_dir_W, line_dir_rate_W, " + "line_tension_N and line_taut, got " +
+        std::to_string(s.line_dir_W.size()) + ", " + std::to_string(s.line_dir_rate_W.size()) +
+        ", " + std::to_string(s.line_tension_N.size()) + ", " + std::to_string(s.line_taut.size()));
+  }
 }
 
 void checkTeamSizes(const TeamPlantModel& plant, std::size_t observations, std::size_t commands,

@@ -77,8 +77,14 @@ class TeamController {
 /// control_period_s or gravity_m_s2 is not the team's.
 void checkTeamPlant(const TeamPlantModel& plant);
 
-/// The per-line lists hold `vehicle_count` entries and every number is finite (t_s included).
+/// Every number of the payload state and of its first `vehicle_count` lines is finite (t_s
+/// included); false also when a per-line list is shorter.
 bool isFinite(const TeamPayloadState& payload, std::size_t vehicle_count);
+
+/// Throws std::invalid_argument (naming `law`) unless every per-line list of the payload state
+/// has `vehicle_count` entries.
+void checkPayloadSizes(const TeamPayloadState& payload, std::size_t vehicle_count,
+                       std::string_view law);
 
 /// Vehicle i's formation offset from the payload CoM with the lines vertical at rest and the
 /// payload level at heading yaw_rad: R_z(yaw) attachment_P_m[i] + (line_length_m[i] +

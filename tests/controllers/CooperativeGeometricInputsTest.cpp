@@ -91,6 +91,16 @@ TEST(CooperativeGeometricTeam, WrongSizesAndBadGainsAreRejected) {
   CooperativeGeometricTeam law(team.plant, {});
   std::vector<Command> two(2);
   EXPECT_THROW(law.update(team.vehicles, team.payload, team.ref, two), std::invalid_argument);
+  TeamPayloadState short_payload = team.payload;
+  short_payload.line_taut.pop_back();
+  try {
+    law.update(team.vehicles, short_payload, team.ref, team.commands);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "cooperative-geometric: the payload state needs one entry per line (3) in "
+              "line_dir_W, line_dir_rate_W, line_tension_N and line_taut, got 3, 3, 3, 2");
+  }
   EXPECT_THROW(CooperativeGeometricTeam(team.plant, {.splay_angle_rad = M_PI / 2}),
                std::invalid_argument);
   EXPECT_THROW(CooperativeGeometricTeam(team.plant, {.kp_line_1_s2 = -1.0}), std::invalid_argument);
