@@ -176,5 +176,52 @@ TEST(TeamSimulationOneVehicle, EqualsTodaysCableWorld) {
   EXPECT_GT(cable.vehicle().kinematics().vehicles[0].p_W.x(), 0.9);
 }
 
+/// The triangle's abrupt stop: the payload's reference speeds up along x to 1 m/s over 3 s (from
+/// t = 1 s), stops at once at t = 4 s and holds; the run ends at 10 s. Returns the largest swing
+/// of the payload against the formation (TeamMetrics' definition) after the stop, and over the
+/// last 2 s.
+struct StopSwing {
+  double after_stop_rad = 0.0, last_2_s_rad = 0.0;
+  RunStatus status = RunStatus::Completed;
+};
+StopSwing triangleAbruptStop(double swing_feedback_m_s_rad) {
+  const TeamSetup setup = triangleTeam(10.0);
+  GainValues gains{{"swing_feedback_m_s_rad", swing_feedback_m_s_rad}};
+  TeamSimulation sim(
+      setup,
+      TeamControllerRegistry::builtIn().make("cooperative-geometric", "", gains,
+                                             teamPlantModel(setup)),
+      std::make_shared<SawtoothVelocityReference>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(),
+                                                  1.0, 3.0, 6.0, 1, 1.0, 0.0));
+  StopSwing out;
+  sim.addObserver(1, [&](const TeamSample& s) {
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (const TeamKinematics::Body& v : s.bodies.vehicles) centroid += v.p_W / 3.0;
+    const Eigen::Vector3d hang = s.bodies.payload.p_W - centroid;
+    const double swing = std::atan2(hang.head<2>().norm(), -hang.z());
+    if (s.t_s > 4.0) out.after_stop_rad = std::max(out.after_stop_rad, swing);
+    if (s.t_s > 8.0) out.last_2_s_rad = std::max(out.last_2_s_rad, swing);
+  });
+  out.status = sim.run().status;
+  return out;
+}
+
+// GIVEN the triangle's abrupt stop flown by the cooperative law, without and with swing feedback
+// THEN both come to rest, and the feedback (k_s = 0.5) lowers the swing after the stop, but
+// settles more slowly (its integral of the swing: the last 2 s swing 0.019 rad against 0.003). The
+// swing without it is the pendulum's: a payload at 1 m/s on 0.5 m lines whose top stops at once
+// swings to acos(1 - v^2 / (2 g L)) = 0.46 rad. Measured: 0.533 rad without, 0.469 with. (At 1.5
+// m/s the same k_s drives the thrusts into their 16 N limit and the team turns over at 5.9 s: a
+// gain for a gentle stop only.)
+TEST(TeamSimulationAbruptStop, SwingFeedbackLowersTheSwingAfterTheStop) {
+  const StopSwing without = triangleAbruptStop(0.0), with = triangleAbruptStop(0.5);
+  ASSERT_EQ(without.status, RunStatus::Completed);
+  ASSERT_EQ(with.status, RunStatus::Completed);
+  EXPECT_LT(without.last_2_s_rad, 0.01);
+  EXPECT_LT(with.last_2_s_rad, 0.03);
+  EXPECT_LT(with.after_stop_rad, without.after_stop_rad - 0.03);
+  EXPECT_NEAR(without.after_stop_rad, std::acos(1 - 1.0 / (2 * 9.81 * 0.5)), 0.1);
+}
+
 }  // namespace
 }  // namespace slungsim
