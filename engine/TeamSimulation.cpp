@@ -307,6 +307,19 @@ bool TeamSimulation::endedByTheStep() {
     return true;
   }
   track();
+  // A vehicle upside down cannot hold its line: the team has turned over (a crash, not a flight
+  // that "completed" with its payload above the vehicles).
+  for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+    const double tilt = tiltOf(model_->kinematics().vehicles[i].R_WB);
+    if (tilt > M_PI / 2) {
+      std::ostringstream msg;
+      msg << "crashed at t = " << time_s() << " s: vehicle " << i << " turned over (tilt "
+          << tilt * 180 / M_PI << " deg)";
+      notifyObservers(true);
+      finish(RunStatus::Crashed, msg.str());
+      return true;
+    }
+  }
   const TeamClearance clearance =
       teamClearance(model_->kinematics(), setup_.bodies, setup_.line_radius_m);
   metrics_.min_vehicle_gap_m = std::min(metrics_.min_vehicle_gap_m, clearance.min_vehicle_gap_m);

@@ -9,7 +9,8 @@
 //   3. motor lag, rotor forces, exactly one physics step of dt.
 // After the last tick observers get the final state. A state that is not finite or leaves the
 // divergence limits stops the run with Diverged; two vehicles, two lines or a vehicle and
-// another's line touching stop it with Crashed, named (engine/TeamGeometry.hpp); a throwing law
+// another's line touching stop it with Crashed, named (engine/TeamGeometry.hpp), and so does a
+// vehicle turned upside down (tilt beyond 90 degrees: the team turned over); a throwing law
 // gives ControllerError; the stop flag Interrupted.
 //
 // A loop of its own beside Simulation, sharing its parts (Mixer, the motor lag's exact

@@ -183,8 +183,9 @@ TEST(TeamSimulationOneVehicle, EqualsTodaysCableWorld) {
 struct StopSwing {
   double after_stop_rad = 0.0, last_2_s_rad = 0.0;
   RunStatus status = RunStatus::Completed;
+  std::string message;
 };
-StopSwing triangleAbruptStop(double swing_feedback_m_s_rad) {
+StopSwing triangleAbruptStop(double swing_feedback_m_s_rad, double speed_m_s = 1.0) {
   const TeamSetup setup = triangleTeam(10.0);
   GainValues gains{{"swing_feedback_m_s_rad", swing_feedback_m_s_rad}};
   TeamSimulation sim(
@@ -192,7 +193,7 @@ StopSwing triangleAbruptStop(double swing_feedback_m_s_rad) {
       TeamControllerRegistry::builtIn().make("cooperative-geometric", "", gains,
                                              teamPlantModel(setup)),
       std::make_shared<SawtoothVelocityReference>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(),
-                                                  1.0, 3.0, 6.0, 1, 1.0, 0.0));
+                                                  speed_m_s, 3.0, 6.0, 1, 1.0, 0.0));
   StopSwing out;
   sim.addObserver(1, [&](const TeamSample& s) {
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
@@ -202,7 +203,9 @@ StopSwing triangleAbruptStop(double swing_feedback_m_s_rad) {
     if (s.t_s > 4.0) out.after_stop_rad = std::max(out.after_stop_rad, swing);
     if (s.t_s > 8.0) out.last_2_s_rad = std::max(out.last_2_s_rad, swing);
   });
-  out.status = sim.run().status;
+  const RunResult r = sim.run();
+  out.status = r.status;
+  out.message = r.message;
   return out;
 }
 
@@ -221,6 +224,14 @@ TEST(TeamSimulationAbruptStop, SwingFeedbackLowersTheSwingAfterTheStop) {
   EXPECT_LT(with.last_2_s_rad, 0.03);
   EXPECT_LT(with.after_stop_rad, without.after_stop_rad - 0.03);
   EXPECT_NEAR(without.after_stop_rad, std::acos(1 - 1.0 / (2 * 9.81 * 0.5)), 0.1);
+}
+
+// GIVEN the same stop at 1.5 m/s with k_s = 0.5, which saturates the thrusts
+// THEN the team turns over, and the run says so: crashed, naming the vehicle, not "completed"
+TEST(TeamSimulationAbruptStop, ATeamThatTurnsOverEndsAsCrashed) {
+  const StopSwing flipped = triangleAbruptStop(0.5, 1.5);
+  EXPECT_EQ(flipped.status, RunStatus::Crashed);
+  EXPECT_NE(flipped.message.find("turned over"), std::string::npos) << flipped.message;
 }
 
 }  // namespace
