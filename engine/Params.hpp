@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/EnumNames.hpp"
+#include "engine/RotorFaults.hpp"
 #include "engine/Rotors.hpp"
 
 namespace slungsim {
@@ -56,6 +57,9 @@ struct VehicleParams {
   Eigen::Vector3d inertia_B_kgm2{0.0075, 0.0075, 0.013};  ///< principal (Ixx, Iyy, Izz)
   RotorParams rotors;
   double collision_radius_m = 0.05;  ///< sphere about the CoM that touches the ground
+  /// Rotors that fail during the run (engine/RotorFaults.hpp); none by default. The plant only:
+  /// plantModelFor and the mixer ignore them.
+  std::vector<RotorFault> faults;
 };
 
 /// A flat ground z = height_m with contact for the vehicle and the load (off by default: the

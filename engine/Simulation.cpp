@@ -74,6 +74,8 @@ Simulation::VehicleRuntime::VehicleRuntime(const VehicleSetup& setup, const Simu
   if (tau < 0) throw std::invalid_argument("RotorParams::motor_time_constant_s must be >= 0");
   const double dt_s = 1.0 / run.sim.rates.physics_rate_hz;
   motor_blend = tau > 0 ? 1.0 - std::exp(-dt_s / tau) : 1.0;
+  validateRotorFaults(setup.params.faults);
+  faults = setup.params.faults;
 }
 
 namespace {
@@ -278,16 +280,23 @@ void Simulation::accumulateFields(double t) {
   }
 }
 
-void Simulation::advanceBodies() {
-  for (std::size_t i = 0; i < vehicles_.size(); ++i) {
-    // Motor lag: exact discretisation of tau f' = f_cmd - f over one tick (motor_blend).
-    const double blend = vehicles_[i].motor_blend;
-    ActuatorState& act = vehicles_[i].actuators;
-    for (int r = 0; r < kRotorCount; ++r) {
-      act.rotor_force_N[r] += blend * (act.rotor_command_N[r] - act.rotor_force_N[r]);
-    }
-    model_->applyRotorForces(act.rotor_force_N);
+void Simulation::applyRotors(VehicleRuntime& v, double t_s) {
+  // Motor lag: exact discretisation of tau f' = f_cmd - f over one tick (motor_blend).
+  ActuatorState& act = v.actuators;
+  for (int r = 0; r < kRotorCount; ++r) {
+    act.rotor_force_N[r] += v.motor_blend * (act.rotor_command_N[r] - act.rotor_force_N[r]);
   }
+  // The motor state stays the unfaulted motor's; a fault scales what its rotor delivers.
+  if (v.faults.empty()) {
+    model_->applyRotorForces(act.rotor_force_N);
+  } else {
+    model_->applyRotorForces(deliveredRotorForces_N(act.rotor_force_N, v.faults, t_s));
+  }
+}
+
+void Simulation::advanceBodies() {
+  const double t = time_s();
+  for (VehicleRuntime& v : vehicles_) applyRotors(v, t);
   model_->applyPointForces(accumulator_.forces);
   // The closing speeds, before any solver acts (only where an impact can happen: the kinematics
   // are then computed before the step as well as after it).
@@ -311,6 +320,19 @@ bool Simulation::endedByTheStep() {
 }
 
 void Simulation::finish(RunStatus status, std::string message) {
+  if (status == RunStatus::Diverged || status == RunStatus::Crashed ||
+      status == RunStatus::RodLimitHit) {
+    // A run a rotor fault may have ended says which faults were in effect over its last step
+    // (these statuses are set after a step: it began at tick_ - 1).
+    const double last_step_s = static_cast<double>(tick_ - 1) * dt_s_;
+    for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+      const std::string faults = rotorFaultsInEffectText(vehicles_[i].faults, last_step_s);
+      if (faults.empty()) continue;
+      message += vehicles_.size() == 1 ? " (rotor faults in effect: " + faults + ")"
+                                       : " (vehicle " + std::to_string(i) +
+                                             " rotor faults in effect: " + faults + ")";
+    }
+  }
   result_.status = status;
   result_.message = std::move(message);
   finished_ = true;

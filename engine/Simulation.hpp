@@ -5,7 +5,8 @@
 //   2. the wind advanced once, then the force fields evaluated on the current state;
 //   3. observers whose period divides k get the SimSample of t_k (state + the inputs applied
 //      over [t_k, t_k + dt)): telemetry, rendering, ...;
-//   4. motor lag, rotor forces, field forces applied; exactly one Bullet step of dt.
+//   4. motor lag, rotor forces (scaled by the rotor faults in effect at t_k), field forces
+//      applied; exactly one Bullet step of dt.
 // After the last tick observers get the final state. A diverged state (NaN/Inf, out of bounds)
 // stops the run cleanly with status Diverged; an external stop flag gives Interrupted; a
 // controller that throws gives ControllerError; a body meeting the ground or another body faster
@@ -130,6 +131,7 @@ class Simulation {
     ActuatorState actuators;
     Observation truth;         ///< controlUpdate's true observation, refilled (not state: scratch)
     double motor_blend = 1.0;  ///< 1 - exp(-dt / tau): the motor lag's step (a parameter)
+    std::vector<RotorFault> faults;  ///< its rotor faults (a parameter: they depend on t only)
   };
   void validateSetup() const;
   // The steps of one tick, in order (step()).
@@ -143,7 +145,9 @@ class Simulation {
   void fillSample(SimSample& s) const;
   void finish(RunStatus status, std::string message);
   void applyCommand(VehicleRuntime& v, const Command& command);
-  void applyRotors(VehicleRuntime& v);
+  /// Motor lag, then the rotor forces as the rotors deliver them over [t_s, t_s + dt) (after
+  /// its rotor faults in effect at t_s).
+  void applyRotors(VehicleRuntime& v, double t_s);
   void notifyObservers(bool final_sample);
   bool checkDivergence(std::string& why) const;
   /// Counts the contacts' onsets of the last step and ends the run with Crashed when one was

@@ -73,10 +73,12 @@ void Simulation::fillSample(SimSample& s) const {
     out.line_tension_N = model_->lineTension_N();
     out.command = v.actuators.held_command;
     out.rotor_command_N = v.actuators.rotor_command_N;
-    out.rotor_thrust_N = v.actuators.rotor_force_N;
+    // Delivered, as applied over [t, t + dt): after the rotor faults in effect at t (the speed
+    // is that of the delivered force: a failed rotor is shown stopped).
+    out.rotor_thrust_N = deliveredRotorForces_N(v.actuators.rotor_force_N, v.faults, s.t_s);
     const double kf = setup_.vehicles[i].params.rotors.thrust_coefficient_N_s2;
     for (int r = 0; r < kRotorCount; ++r) {
-      const double f = std::max(0.0, v.actuators.rotor_force_N[r]);
+      const double f = std::max(0.0, out.rotor_thrust_N[r]);
       out.rotor_speed_rad_s[r] = v.mixer.rotors()[r].spin * (kf > 0 ? std::sqrt(f / kf) : 0);
     }
     out.reference = reference_->at(s.t_s);  // the reference at this sample's time, not the held

@@ -105,7 +105,7 @@ inline constexpr std::array<TelemetryColumnSpec, 47> kBaseTelemetryColumns = [] 
       {"tau_roll", "N m", G::Command, V, ""},
       {"tau_pitch", "N m", G::Command, V, ""},
       {"tau_yaw", "N m", G::Command, V, ""},
-      {"f1", "N", G::Rotors, V, "actual rotor forces (after limits and motor lag)"},
+      {"f1", "N", G::Rotors, V, "delivered rotor forces (after limits, motor lag, rotor faults)"},
       {"f2", "N", G::Rotors, V, ""},
       {"f3", "N", G::Rotors, V, ""},
       {"f4", "N", G::Rotors, V, ""},

@@ -17,7 +17,8 @@ namespace {
 #if defined(__x86_64__) && defined(__GLIBCXX__)
 static_assert(sizeof(RotorArm) == 48, "a RotorArm field: add it to writeVehicle");
 static_assert(sizeof(RotorParams) == 232, "a RotorParams field: add it to writeVehicle");
-static_assert(sizeof(VehicleParams) == 272, "a VehicleParams field: add it to writeVehicle");
+static_assert(sizeof(RotorFault) == 24, "a RotorFault field: add it to writeVehicle");
+static_assert(sizeof(VehicleParams) == 296, "a VehicleParams field: add it to writeVehicle");
 static_assert(sizeof(ChainLink) == 24, "a ChainLink field: add it to writePayload");
 static_assert(sizeof(CableParams) == 24, "a CableParams field: add it to writePayload");
 static_assert(sizeof(PayloadParams) == 128, "a PayloadParams field: add it to writePayload");
@@ -35,7 +36,7 @@ static_assert(sizeof(ShearParams) == 32, "a ShearParams field: add it to writeAe
 static_assert(sizeof(DragParams) == 88, "a DragParams field: add it to writeAero");
 static_assert(sizeof(WindParams) == 176, "a WindParams member: add it to writeAero");
 static_assert(sizeof(AeroParams) == 264, "an AeroParams member: add it to writeAero");
-static_assert(sizeof(VehicleSetup) == 408, "a VehicleSetup member: add it here");
+static_assert(sizeof(VehicleSetup) == 432, "a VehicleSetup member: add it here");
 static_assert(sizeof(SimulationSetup) == 616, "a SimulationSetup member: add it here");
 static_assert(sizeof(ReferenceSpec) == 136, "a ReferenceSpec field: add it to writeReference");
 static_assert(sizeof(ControllerChoice) == 112,
@@ -94,6 +95,13 @@ void writeVehicle(const VehicleParams& v, Lines& l) {
   l.number("rotors.motor_time_constant_s", r.motor_time_constant_s);
   l.number("rotors.yaw_moment_per_thrust_m", r.yaw_moment_per_thrust_m);
   l.number("rotors.thrust_coefficient_N_s2", r.thrust_coefficient_N_s2);
+  l.integer("faults.count", static_cast<std::int64_t>(v.faults.size()));
+  for (std::size_t i = 0; i < v.faults.size(); ++i) {
+    const std::string fault = "faults[" + std::to_string(i) + "].";
+    l.integer(fault + "rotor", v.faults[i].rotor);
+    l.number(fault + "at_s", v.faults[i].at_s);
+    l.number(fault + "thrust_fraction", v.faults[i].thrust_fraction);
+  }
 }
 
 void writePayload(const PayloadParams& p, Lines& l) {
