@@ -153,7 +153,7 @@ const std::vector<ScenarioSection>& scenarioSections() {
        },
        [] {
          return joined(listed(vehicleKeys()), listed(rotorKeys()), listed(armKeys()),
-                       std::vector<KeyInfo>{vehiclesListInfo()});
+                       listed(faultKeys()), std::vector<KeyInfo>{vehiclesListInfo()});
        }},
       {"payload",
        [](YamlSection& root, Scenario& sc) { readPayloadSection(root, sc.setup.payload); },

@@ -36,6 +36,7 @@ const KeyTable<RateParams>& rateKeys();              // rates
 const KeyTable<VehicleParams>& vehicleKeys();        // vehicle
 const KeyTable<RotorParams>& rotorKeys();            // vehicle.rotors
 const KeyTable<RotorArm>& armKeys();                 // vehicle.rotors.arms[]
+const KeyTable<RotorFault>& faultKeys();             // vehicle.faults[]
 const KeyTable<PayloadParams>& payloadKeys();        // payload (kind, shared and rod keys)
 const KeyTable<PayloadParams>& alphaLimitKeys();     // payload.alpha_limit
 const KeyTable<UniformChain>& uniformChainKeys();    // payload, kind chain, count form

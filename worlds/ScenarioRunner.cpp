@@ -309,6 +309,29 @@ nlohmann::ordered_json payloadJson(const PayloadParams& payload, const RunOutput
 
 }  // namespace
 
+namespace {
+
+/// Every vehicle's rotor faults as scenario.yaml gives them, each with whether it took effect:
+/// whether a physics tick the run stepped, at t_k = k dt >= at_s, came (the engine's rule,
+/// engine/RotorFaults.hpp). Empty when no vehicle has one.
+nlohmann::ordered_json faultsJson(const Scenario& sc, const RunOutput& out) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  const double last_step_s =
+      static_cast<double>(out.result.ticks - 1) * sc.setup.sim.rates.physicsPeriod_s();
+  for (std::size_t v = 0; v < sc.setup.vehicles.size(); ++v) {
+    for (const RotorFault& f : sc.setup.vehicles[v].params.faults) {
+      list.push_back({{"vehicle", v},
+                      {"rotor", f.rotor},
+                      {"at_s", f.at_s},
+                      {"thrust_fraction", f.thrust_fraction},
+                      {"took_effect", out.result.ticks > 0 && f.at_s <= last_step_s}});
+    }
+  }
+  return list;
+}
+
+}  // namespace
+
 std::string summaryJson(const Scenario& sc, const RunOutput& out,
                         const std::vector<std::pair<std::string, std::string>>& labels) {
   nlohmann::ordered_json j = provenanceJson(sc, out, labels);
@@ -322,6 +345,9 @@ std::string summaryJson(const Scenario& sc, const RunOutput& out,
   }
   if (sc.setup.payload.kind != PayloadKind::Rod) {  // only then: the rod worlds keep their summary
     j["payload"] = payloadJson(sc.setup.payload, out);
+  }
+  if (const nlohmann::ordered_json faults = faultsJson(sc, out); !faults.empty()) {
+    j["rotor_faults"] = faults;  // only then: worlds without faults keep their summary
   }
   return j.dump(2) + "\n";
 }

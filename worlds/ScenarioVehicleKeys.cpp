@@ -34,7 +34,50 @@ const KeyTable<VehicleParams>& vehicleKeys() {
        nested<VehicleParams>(
            "rotors", KeyType::Mapping, {},
            [](YamlSection& s, VehicleParams& v) { readRotors(s, v.rotors); },
-           [](const VehicleParams& v) { return keysNode(v.rotors, rotorKeys()); })}};
+           [](const VehicleParams& v) { return keysNode(v.rotors, rotorKeys()); }),
+       nested<VehicleParams>(
+           "faults", KeyType::List, {},
+           [](YamlSection& s, VehicleParams& v) {
+             readRotorFaults(s, v, sectionName(faultKeys().path));
+           },
+           [](const VehicleParams& v) -> std::optional<YAML::Node> {
+             if (v.faults.empty()) return std::nullopt;  // worlds without faults: as before
+             YAML::Node list(YAML::NodeType::Sequence);
+             for (const RotorFault& f : v.faults) list.push_back(*keysNode(f, faultKeys()));
+             return list;
+           },
+           "rotors that fail during the run (keys below), default none: from `at_s` on, the "
+           "rotor delivers `thrust_fraction` of its motor's force and reaction torque; the "
+           "controller is not told (its mixer keeps commanding the rotor)")}};
+  return t;
+}
+
+const KeyTable<RotorFault>& faultKeys() {
+  static const KeyTable<RotorFault> t = [] {
+    KeyTable<RotorFault> f{"vehicle.faults[]", {}};
+    Key<RotorFault> rotor{"rotor", &RotorFault::rotor, NumberRule::between(1, kRotorCount),
+                          "the failing rotor, numbered as the layout (telemetry f1..f4)"};
+    rotor.read = [](YamlSection& s, RotorFault& fault, const KeyView& k) {
+      if (!s.has(k.name))
+        s.fail("", "expected key '" + k.name + "' (1 to 4, the layout's numbering)");
+      fault.rotor =
+          s.integer(k.name, fault.rotor, static_cast<int>(k.rule.lo), static_cast<int>(k.rule.hi));
+    };
+    rotor.default_note = "required";
+    f.keys.push_back(rotor);
+    Key<RotorFault> at{"at_s", &RotorFault::at_s, NumberRule::nonNegative(kMaxDuration_s),
+                       "when it fails: from the first physics tick at or after it"};
+    at.read = [](YamlSection& s, RotorFault& fault, const KeyView& k) {
+      if (!s.has(k.name)) s.fail("", "expected key '" + k.name + "' (when the rotor fails, s)");
+      fault.at_s = s.number(k.name, fault.at_s, k.rule);
+    };
+    at.default_note = "required";
+    f.keys.push_back(at);
+    f.keys.push_back({"thrust_fraction", &RotorFault::thrust_fraction, NumberRule::between(0, 1),
+                      "share of the thrust still delivered; 0 = fully failed. A later fault of the "
+                      "same rotor replaces it"});
+    return f;
+  }();
   return t;
 }
 

@@ -46,6 +46,24 @@ void readRotors(YamlSection& vehicle, RotorParams& p) {
   r.finish();
 }
 
+void readRotorFaults(YamlSection& vehicle, VehicleParams& v, const std::string& key) {
+  v.faults.clear();
+  const std::string& at = nameOf(faultKeys(), &RotorFault::at_s);
+  for (YamlSection& f : vehicle.sections(key)) {
+    RotorFault fault;
+    readKeys(f, fault, faultKeys());
+    for (std::size_t j = 0; j < v.faults.size(); ++j) {
+      if (v.faults[j].rotor == fault.rotor && v.faults[j].at_s == fault.at_s) {
+        f.fail(at, "rotor " + std::to_string(fault.rotor) + " already fails at " +
+                       numberText(fault.at_s) + " s (" + key + "[" + std::to_string(j) +
+                       "]); give each of its faults its own time");
+      }
+    }
+    f.finish();
+    v.faults.push_back(fault);
+  }
+}
+
 void readVehicleSection(YamlSection& root, VehicleParams& v) {
   readSection(root, v, vehicleKeys());
 }

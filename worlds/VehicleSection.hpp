@@ -12,6 +12,9 @@ void readVehicleSection(YamlSection& root, VehicleParams& vehicle);
 void readRotors(YamlSection& vehicle, RotorParams& rotors);
 /// Reads the list `key` of `vehicle.rotors` (instead of the layout), if present.
 void readRotorArms(YamlSection& rotors, RotorParams& p, const std::string& key);
+/// Reads the list `key` of `vehicle` (its rotor faults), if present; two faults of one rotor at
+/// the same time are an error at the second's `at_s`.
+void readRotorFaults(YamlSection& vehicle, VehicleParams& v, const std::string& key);
 /// With the ground enabled, neither the vehicle's nor the load's contact sphere may start below
 /// it (resting on it is allowed); throws ScenarioError at initial.position_m or ground.height_m.
 void checkGroundClearance(YamlSection& root, const SimulationSetup& setup);
