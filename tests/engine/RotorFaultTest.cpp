@@ -226,8 +226,10 @@ TEST(RotorFault, ASnapshotRestoredAcrossTheFaultInstantContinuesBitForBit) {
     ASSERT_TRUE(later->step());
   }
   EXPECT_TRUE(sameBodies(later->state().bodies, original->state().bodies));
-  // ... and the rows after the fault do show it: f4 is half of what the mixer asks.
-  EXPECT_NE(rows.back()[columnIndex("f4")], 0.0);
+  // ... and the rows restored across it do fly the fault: the run without it is elsewhere by then.
+  auto plain = simulationOf(hoverYaml(""));
+  while (plain->tick() < kFaultTick + 9) ASSERT_TRUE(plain->step());
+  EXPECT_FALSE(sameBits(rowOf(*plain), rows.back()));
 }
 
 TEST(RotorFault, TheEngineRejectsAFaultItCannotApply) {

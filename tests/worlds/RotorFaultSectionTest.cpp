@@ -1,9 +1,15 @@
 // `vehicle.faults` (and the same list in a `vehicles:` element): what it loads to, the errors
 // with their positions, and the resolved scenario.yaml that carries it (a fixed point of loading).
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "support/LoaderErrors.hpp"
 #include "worlds/ScenarioLoader.hpp"
+#include "worlds/ScenarioRunner.hpp"
 #include "worlds/ScenarioSchema.hpp"
 
 namespace slungsim {
@@ -106,6 +112,41 @@ TEST(RotorFaultSection, TheResolvedScenarioRecordsTheFaultsAndLoadsBackToThem) {
   // ... while a scenario without faults writes no `faults` key (shipped worlds' files unchanged).
   EXPECT_FALSE(
       contains(resolvedScenarioYaml(ScenarioLoader::loadString("name: t\n", "t.yaml")), "faults:"));
+}
+
+TEST(RotorFaultSection, TheSummaryListsTheFaultsAndWhetherTheyTookEffect) {
+  // GIVEN a 1 s hover (1000 ticks: the last one starts at t = 0.999 s) with a fault at 0.5 s,
+  //       one at 0.999 s (the last tick's time) and one at 0.9995 s (after it, never reached)
+  const std::string dir = ::testing::TempDir() + "rotor-faults-" + std::to_string(::getpid());
+  const Scenario sc = ScenarioLoader::loadFile(
+      ScenarioLoader::resolve("hover"),
+      {"duration_s=1",
+       "vehicle.faults=[{rotor: 3, at_s: 0.5, thrust_fraction: 0.75}, {rotor: 1, at_s: 0.999}, "
+       "{rotor: 2, at_s: 0.9995}]"});
+  RunOptions options;
+  options.out_dir = dir;
+  runScenario(sc, options);
+  std::ifstream in(dir + "/summary.json");
+  const nlohmann::json faults = nlohmann::json::parse(in).at("rotor_faults");
+  // THEN summary.json's rotor_faults has each, as given, with took_effect
+  ASSERT_EQ(faults.size(), 3u) << faults.dump();
+  EXPECT_EQ(faults[0], nlohmann::json({{"vehicle", 0},
+                                       {"rotor", 3},
+                                       {"at_s", 0.5},
+                                       {"thrust_fraction", 0.75},
+                                       {"took_effect", true}}));
+  EXPECT_EQ(faults[1].at("took_effect"), true);
+  EXPECT_EQ(faults[2].at("took_effect"), false);
+  // ... and the run folder's scenario.yaml runs again with them.
+  const Scenario again = ScenarioLoader::loadFile(dir + "/scenario.yaml");
+  EXPECT_EQ(again.setup.vehicles[0].params.faults.size(), 3u);
+  // A run without faults has no rotor_faults key (its summary is as before faults existed).
+  options.out_dir = dir + "/plain";
+  runScenario(ScenarioLoader::loadFile(ScenarioLoader::resolve("hover"), {"duration_s=0.1"}),
+              options);
+  std::ifstream plain(dir + "/plain/summary.json");
+  EXPECT_FALSE(nlohmann::json::parse(plain).contains("rotor_faults"));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
