@@ -73,8 +73,9 @@ void Simulation::fillSample(SimSample& s) const {
     out.line_tension_N = model_->lineTension_N();
     out.command = v.actuators.held_command;
     out.rotor_command_N = v.actuators.rotor_command_N;
-    // Delivered, as applied over [t, t + dt): after the rotor faults in effect at t (the speed
-    // is that of the delivered force: a failed rotor is shown stopped).
+    // Delivered: the motor state times the share its rotor's fault in effect at t leaves, the
+    // share applied over [t, t + dt) (the speed is that of the delivered force: a failed rotor
+    // is shown stopped).
     out.rotor_thrust_N = deliveredRotorForces_N(v.actuators.rotor_force_N, v.faults, s.t_s);
     const double kf = setup_.vehicles[i].params.rotors.thrust_coefficient_N_s2;
     for (int r = 0; r < kRotorCount; ++r) {
