@@ -11,6 +11,7 @@
 #include "engine/AeroParams.hpp"
 #include "engine/EnumNames.hpp"
 #include "engine/Simulation.hpp"
+#include "worlds/WaypointReference.hpp"
 
 namespace slungsim {
 
@@ -21,7 +22,7 @@ struct ControllerChoice {
 };
 
 struct ReferenceSpec {
-  enum class Kind { Setpoint, ConstantVelocity, SawtoothVelocity };
+  enum class Kind { Setpoint, ConstantVelocity, SawtoothVelocity, Waypoints };
   Kind kind = Kind::Setpoint;
   Eigen::Vector3d position_W_m{2.0, 0.0, 5.0};  ///< setpoint, or start of the moving reference
   double yaw_rad = 0.0;
@@ -35,6 +36,8 @@ struct ReferenceSpec {
   double ramp_s = 5.0;
   double hold_s = 10.0;
   int cycles = 1;
+  // waypoints: times strictly increasing, the first >= 0; at least one when the kind is waypoints
+  std::vector<Waypoint> waypoints;  ///< an omitted yaw is filled in (the previous waypoint's)
 };
 
 struct Scenario {
@@ -48,10 +51,11 @@ struct Scenario {
 };
 
 /// The reference kinds' names (reference.kind), one table for the loader, the writer and toString.
-inline constexpr EnumNames<ReferenceSpec::Kind, 3> kReferenceKindNames = {{
+inline constexpr EnumNames<ReferenceSpec::Kind, 4> kReferenceKindNames = {{
     {ReferenceSpec::Kind::Setpoint, "setpoint"},
     {ReferenceSpec::Kind::ConstantVelocity, "constant-velocity"},
     {ReferenceSpec::Kind::SawtoothVelocity, "sawtooth-velocity"},
+    {ReferenceSpec::Kind::Waypoints, "waypoints"},
 }};
 std::string_view toString(ReferenceSpec::Kind kind);
 std::shared_ptr<const ReferenceTrajectory> makeReference(const ReferenceSpec& spec);

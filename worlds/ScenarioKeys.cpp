@@ -185,8 +185,12 @@ const std::vector<ScenarioSection>& scenarioSections() {
          writeSection(root, sc.controller, controllerKeys());
        },
        [] { return listed(controllerKeys()); }},
-      plainSection<ReferenceSpec>(referenceKeys,
-                                  [](Scenario& sc) -> ReferenceSpec& { return sc.reference; }),
+      {"reference",
+       [](YamlSection& root, Scenario& sc) { readSection(root, sc.reference, referenceKeys()); },
+       [](YAML::Node root, const Scenario& sc) {
+         writeSection(root, sc.reference, referenceKeys());
+       },
+       [] { return joined(listed(referenceKeys()), listed(waypointKeys())); }},
       plainSection<InputNoiseParams>(
           inputNoiseKeys,
           [](Scenario& sc) -> InputNoiseParams& { return sc.setup.sim.input_noise; }),

@@ -45,6 +45,7 @@ const KeyTable<CableParams>& elasticKeys();          // payload.elastic
 const KeyTable<InitialState>& initialKeys();         // initial
 const KeyTable<ControllerChoice>& controllerKeys();  // controller
 const KeyTable<ReferenceSpec>& referenceKeys();      // reference
+const KeyTable<Waypoint>& waypointKeys();            // reference.waypoints[]
 const KeyTable<InputNoiseParams>& inputNoiseKeys();  // input_noise
 const KeyTable<DivergenceLimits>& limitKeys();       // limits
 const KeyTable<SensorParams>& sensorKeys();          // sensors

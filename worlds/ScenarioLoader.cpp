@@ -15,6 +15,7 @@
 #include "worlds/ScenarioKeys.hpp"
 #include "worlds/ScenarioText.hpp"
 #include "worlds/VehicleSection.hpp"
+#include "worlds/WaypointReference.hpp"
 #include "worlds/YamlSection.hpp"
 
 namespace slungsim {
@@ -189,6 +190,8 @@ std::shared_ptr<const ReferenceTrajectory> makeReference(const ReferenceSpec& r)
       return std::make_shared<SawtoothVelocityReference>(r.position_W_m, r.direction_W, r.v_max_m_s,
                                                          r.ramp_s, r.hold_s, r.cycles, r.start_s,
                                                          r.yaw_rad);
+    case ReferenceSpec::Kind::Waypoints:
+      return std::make_shared<WaypointReference>(r.waypoints);
   }
   return nullptr;
 }

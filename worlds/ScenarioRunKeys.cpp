@@ -72,6 +72,65 @@ const KeyTable<RateParams>& rateKeys() {
   return t;
 }
 
+namespace {
+
+/// reference.waypoints: each waypoint's yaw defaults to the one before it (the first's to
+/// reference.yaw_rad, read before this key), times strictly increase; the kind needs one or more.
+void readWaypoints(YamlSection& s, ReferenceSpec& ref) {
+  const KeyTable<Waypoint>& table = waypointKeys();
+  const std::string key = sectionName(table.path);
+  const std::string& time = nameOf(table, &Waypoint::t_s);
+  ref.waypoints.clear();
+  for (YamlSection& e : s.sections(key)) {
+    Waypoint w;
+    w.yaw_rad = ref.waypoints.empty() ? ref.yaw_rad : ref.waypoints.back().yaw_rad;
+    readKeys(e, w, table);
+    e.finish();  // first: a misspelt required key gets its "did you mean"
+    for (const std::string& required : {time, nameOf(table, &Waypoint::position_W_m)}) {
+      if (!e.has(required)) e.fail("", "expected key '" + required + "' in every waypoint");
+    }
+    if (!ref.waypoints.empty() && !(w.t_s > ref.waypoints.back().t_s)) {
+      const auto [got, previous] = distinctNumberTexts(w.t_s, ref.waypoints.back().t_s);
+      e.fail(time, "expected a time after the previous waypoint's (" + previous + " s), got " +
+                       got + " s");
+    }
+    ref.waypoints.push_back(w);
+  }
+  if (ref.kind == ReferenceSpec::Kind::Waypoints && ref.waypoints.empty()) {
+    if (s.has(key)) s.fail(key, "expected at least one waypoint, got an empty list");
+    s.fail(nameOfCustom(referenceKeys(), KeyType::Text),
+           "kind waypoints needs the list '" + key +
+               "' of one or more waypoints ([{t_s: ..., position_m: [x, y, z]}, ...])");
+  }
+}
+
+}  // namespace
+
+const KeyTable<Waypoint>& waypointKeys() {
+  static const KeyTable<Waypoint> t{
+      "reference.waypoints[]",
+      {withNote<Waypoint>({"t_s", &Waypoint::t_s, NumberRule::nonNegative(kMaxDuration_s),
+                           "when the reference passes it; strictly increasing"},
+                          "required"),
+       withNote<Waypoint>({"position_m", &Waypoint::position_W_m, kAny, "where, world frame"},
+                          "required"),
+       withNote<Waypoint>({"yaw_rad", &Waypoint::yaw_rad, kHeading,
+                           "heading there, reached along the same minimum-jerk profile"},
+                          "the previous waypoint's (the first's: reference.yaw_rad)")}};
+  return t;
+}
+
+namespace {
+
+std::optional<YAML::Node> waypointsNode(const ReferenceSpec& ref) {
+  if (ref.waypoints.empty()) return std::nullopt;  // as before the kind existed
+  YAML::Node list(YAML::NodeType::Sequence);
+  for (const Waypoint& w : ref.waypoints) list.push_back(*keysNode(w, waypointKeys()));
+  return list;
+}
+
+}  // namespace
+
 const KeyTable<ReferenceSpec>& referenceKeys() {
   const std::vector<std::string> moving = {"constant-velocity", "sawtooth-velocity"};
   static const KeyTable<ReferenceSpec> t = [&] {
@@ -81,9 +140,13 @@ const KeyTable<ReferenceSpec>& referenceKeys() {
              "kind", &ReferenceSpec::kind, kReferenceKindNames,
              "every kind's keys are read whatever the kind, so `--set reference.kind=...` can "
              "switch"),
-         {"position_m", &ReferenceSpec::position_W_m, kAny,
-          "setpoint, or the start of the moving reference"},
-         {"yaw_rad", &ReferenceSpec::yaw_rad, kHeading, ""},
+         {"position_m",
+          &ReferenceSpec::position_W_m,
+          kAny,
+          "setpoint, or the start of the moving reference",
+          {"setpoint", "constant-velocity", "sawtooth-velocity"}},
+         {"yaw_rad", &ReferenceSpec::yaw_rad, kHeading,
+          "heading; kind waypoints: the first waypoint's default"},
          {"start_s", &ReferenceSpec::start_s, NumberRule::nonNegative(kMaxDuration_s),
           "hold `position_m` until then", moving},
          {"velocity_m_s", &ReferenceSpec::velocity_W_m_s, kAny, "", {"constant-velocity"}},
@@ -112,7 +175,12 @@ const KeyTable<ReferenceSpec>& referenceKeys() {
           &ReferenceSpec::cycles,
           {1, static_cast<double>(kMaxSawtoothCycles)},
           "number of teeth",
-          {"sawtooth-velocity"}}},
+          {"sawtooth-velocity"}},
+         withNote(nested<ReferenceSpec>("waypoints", KeyType::List, {"waypoints"}, readWaypoints,
+                                        waypointsNode,
+                                        "timed waypoints (keys below) joined by the "
+                                        "minimum-jerk spline, at rest at the first and the last"),
+                  "[]")},
         "reference.kind"};
     for (Key<ReferenceSpec>& k : r.keys) {
       if (k.name != "direction") continue;

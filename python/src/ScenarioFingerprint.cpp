@@ -37,7 +37,8 @@ static_assert(sizeof(WindParams) == 176, "a WindParams member: add it to writeAe
 static_assert(sizeof(AeroParams) == 264, "an AeroParams member: add it to writeAero");
 static_assert(sizeof(VehicleSetup) == 408, "a VehicleSetup member: add it here");
 static_assert(sizeof(SimulationSetup) == 616, "a SimulationSetup member: add it here");
-static_assert(sizeof(ReferenceSpec) == 136, "a ReferenceSpec field: add it to writeReference");
+static_assert(sizeof(Waypoint) == 40, "a Waypoint field: add it to writeReference");
+static_assert(sizeof(ReferenceSpec) == 160, "a ReferenceSpec field: add it to writeReference");
 static_assert(sizeof(ControllerChoice) == 112,
               "a ControllerChoice field: add it to writeController");
 #endif
@@ -224,6 +225,16 @@ void writeReference(const ReferenceSpec& r, Lines& l) {
   l.number("ramp_s", r.ramp_s);
   l.number("hold_s", r.hold_s);
   l.integer("cycles", r.cycles);
+  // Nothing without waypoints: the fingerprints of scenarios from before the kind stay the same.
+  if (r.waypoints.empty()) return;
+  l.integer("waypoints.count", static_cast<std::int64_t>(r.waypoints.size()));
+  for (std::size_t i = 0; i < r.waypoints.size(); ++i) {
+    const Waypoint& w = r.waypoints[i];
+    const std::string waypoint = "waypoints[" + std::to_string(i) + "].";
+    l.number(waypoint + "t_s", w.t_s);
+    l.vector(waypoint + "position_m", w.position_W_m);
+    l.number(waypoint + "yaw_rad", w.yaw_rad);
+  }
 }
 
 /// A registered law by its name and resolved gains (defaults, preset, explicit values: the same

@@ -241,6 +241,9 @@ FINGERPRINTED = [
     ("abrupt-stop", {"reference.v_max_m_s": 7}, "reference.v_max_m_s"),
     ("abrupt-stop", {"reference.cycles": 2}, "reference.cycles"),
     ("forward", {"reference.velocity_m_s": [2, 0, 0]}, "reference.velocity_m_s"),
+    ("hover", {"reference.kind": "waypoints",
+               "reference.waypoints": "[{t_s: 1, position_m: [2, 0, 5]}]"},
+     "reference.waypoints[0].position_m"),
     ("hover", {"controller.gains.k_z_N": 0.5}, "controller.gains.k_z_N"),
     ("hover", {"controller.name": "pid-cascade"}, "controller.name"),
 ]

@@ -59,7 +59,7 @@ TEST(ScenarioLoader, IntegerKeysHaveTheirRealRange) {
 // (NumberKeyRecorder, worlds/YamlSection.hpp) while loading every shipped world and the inputs
 // below, which between them take every branch that reads a number: each payload kind (a chain as
 // a count and as a list), rotor arms by degrees and by radians, every wind part (two gusts, by
-// duration and by length), drag, ground, limits, sensors, noise and a gain.
+// duration and by length), drag, ground, limits, sensors, noise, a gain and waypoints.
 const std::vector<std::string>& branchInputs() {
   static const std::vector<std::string> inputs = {
       // rod with beta, its stop and friction; arms in degrees; every section that has numbers
@@ -112,6 +112,12 @@ const std::vector<std::string>& branchInputs() {
       // an elastic cable starting slack
       "payload: {kind: cable, length_m: 1, elastic: {stiffness_EA_N: 100, damping_ratio: 0.1}}\n"
       "initial: {load_distance_m: 0.5}\n",
+      // waypoints, one with its own yaw
+      "reference:\n"
+      "  kind: waypoints\n"
+      "  waypoints:\n"
+      "    - {t_s: 1, position_m: [0, 0, 5], yaw_rad: 0.5}\n"
+      "    - {t_s: 3, position_m: [1, 0, 5]}\n",
   };
   return inputs;
 }
