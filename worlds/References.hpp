@@ -1,6 +1,7 @@
 #pragma once
 // Reference trajectories: setpoint, constant velocity, sawtooth velocity (the paper's abrupt
-// velocity change: v rises linearly from 0 to v_max over ramp_s, then drops to 0 at once).
+// velocity change: v rises linearly from 0 to v_max over ramp_s, then drops to 0 at once). Timed
+// waypoints joined by the minimum-jerk spline are worlds/WaypointReference.hpp.
 
 #include <vector>
 
