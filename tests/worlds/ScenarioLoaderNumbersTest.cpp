@@ -109,6 +109,8 @@ const std::vector<std::string>& branchInputs() {
       "  links:\n"
       "    - {length_m: 0.5, mass_kg: 0.01, line_mass_kg: 0.01}\n"
       "    - {length_m: 0.5, line_mass_kg: 0.01}\n",
+      // rotor faults
+      "vehicle:\n  faults:\n    - {rotor: 2, at_s: 1, thrust_fraction: 0.5}\n",
       // an elastic cable starting slack
       "payload: {kind: cable, length_m: 1, elastic: {stiffness_EA_N: 100, damping_ratio: 0.1}}\n"
       "initial: {load_distance_m: 0.5}\n",
