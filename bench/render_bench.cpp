@@ -41,6 +41,7 @@
 #include "render/FlightRecorder.hpp"
 #include "render/PngReader.hpp"
 #include "render/VideoEncoder.hpp"
+#include "render/Yuv420Converter.hpp"
 
 extern "C" {
 #include <libswscale/swscale.h>
@@ -190,29 +191,36 @@ void encodeOnly(benchmark::State& state, const char* name, const char* preset) {
   std::filesystem::remove(path);
 }
 
-/// The RGBA -> yuv420p conversion alone over the rendered frames: libswscale SWS_BILINEAR, what
-/// VideoEncoder uses.
-void convert(benchmark::State& state, const char* name) {
+/// The RGBA -> yuv420p conversion alone over the rendered frames: Yuv420Converter (what
+/// VideoEncoder uses), or libswscale with SWS_BILINEAR alone (the pair-averaging chroma input it
+/// used before; `sws_flags` != 0).
+void convert(benchmark::State& state, const char* name, int sws_flags) {
   const std::vector<Image>& frames = renderedFrames();
   const int w = 1280, h = 720;
   std::vector<std::uint8_t> y(w * h), u(w * h / 4), v(w * h / 4);
-  SwsContext* sws = sws_getContext(w, h, AV_PIX_FMT_RGBA, w, h, AV_PIX_FMT_YUV420P, SWS_BILINEAR,
-                                   nullptr, nullptr, nullptr);
+  std::uint8_t* const dst[3] = {y.data(), u.data(), v.data()};
+  const int dst_stride[3] = {w, w / 2, w / 2};
+  const Yuv420Converter converter(w, h);
+  SwsContext* sws = sws_flags ? sws_getContext(w, h, AV_PIX_FMT_RGBA, w, h, AV_PIX_FMT_YUV420P,
+                                               sws_flags, nullptr, nullptr, nullptr)
+                              : nullptr;
   double cpu_s = 0.0, wall_s = 0.0;
   for (auto _ : state) {
     const double cpu0 = processCpu_s(), wall0 = wallNow_s();
     for (const Image& f : frames) {
-      const std::uint8_t* src[1] = {f.rgba.data()};
-      const int src_stride[1] = {4 * w};
-      std::uint8_t* dst[3] = {y.data(), u.data(), v.data()};
-      const int dst_stride[3] = {w, w / 2, w / 2};
-      sws_scale(sws, src, src_stride, 0, h, dst, dst_stride);
+      if (sws) {
+        const std::uint8_t* src[1] = {f.rgba.data()};
+        const int src_stride[1] = {4 * w};
+        sws_scale(sws, src, src_stride, 0, h, dst, dst_stride);
+      } else {
+        converter.convert(f.rgba.data(), dst, dst_stride);
+      }
       benchmark::DoNotOptimize(y.data());
     }
     cpu_s += processCpu_s() - cpu0;
     wall_s += wallNow_s() - wall0;
   }
-  sws_freeContext(sws);
+  if (sws) sws_freeContext(sws);
   report(state, name, static_cast<double>(state.iterations() * kFrames), wall_s, cpu_s);
 }
 
@@ -350,7 +358,8 @@ const std::vector<std::pair<const char*, Case>>& cases() {
        rendering(on(withVideo(true, 0, "superfast"), "osmesa"))},
       {"BM_EncodeOnly_FXAA_superfast", [](auto& s, auto n) { encodeOnly(s, n, "superfast"); }},
       {"BM_EncodeOnly_FXAA_veryfast", [](auto& s, auto n) { encodeOnly(s, n, "veryfast"); }},
-      {"BM_Convert_swscale", [](auto& s, auto n) { convert(s, n); }},
+      {"BM_Convert_Yuv420Converter", [](auto& s, auto n) { convert(s, n, 0); }},
+      {"BM_Convert_swscale_pairbox", [](auto& s, auto n) { convert(s, n, SWS_BILINEAR); }},
       {"BM_FfmpegCli_testsrc2_superfast", [](auto& s, auto n) { ffmpegCli(s, n, "superfast"); }},
       {"BM_FfmpegCli_testsrc2_veryfast", [](auto& s, auto n) { ffmpegCli(s, n, "veryfast"); }},
   };

@@ -5,14 +5,15 @@ extern "C" {
 #include <libavformat/avformat.h>
 #include <libavutil/imgutils.h>
 #include <libavutil/opt.h>
-#include <libswscale/swscale.h>
 }
 
 #include <unistd.h>
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include "render/AvHandles.hpp"
+#include "render/Yuv420Converter.hpp"
 
 namespace slungsim {
 
@@ -21,9 +22,6 @@ void check(int err, const char* what) {
   if (err < 0)
     throw std::runtime_error(std::string("VideoEncoder: ") + what + ": " + av::errorText(err));
 }
-struct SwsDeleter {
-  void operator()(SwsContext* s) const { sws_freeContext(s); }
-};
 struct FormatDeleter {
   void operator()(AVFormatContext* f) const {
     if (f->pb) avio_closep(&f->pb);
@@ -66,7 +64,7 @@ struct VideoEncoder::Impl {
   std::unique_ptr<AVCodecContext, av::CodecContextDeleter> codec;
   std::unique_ptr<AVFrame, av::FrameDeleter> frame;
   std::unique_ptr<AVPacket, av::PacketDeleter> packet;
-  std::unique_ptr<SwsContext, SwsDeleter> sws;
+  std::optional<Yuv420Converter> converter;
   AVStream* stream = nullptr;
   std::int64_t next_pts = 0;
   bool finished = false;
@@ -160,9 +158,7 @@ struct VideoEncoder::Impl {
     frame->width = width;
     frame->height = height;
     check(av_frame_get_buffer(frame.get(), 0), "av_frame_get_buffer");
-    sws.reset(sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, AV_PIX_FMT_YUV420P,
-                             SWS_BILINEAR, nullptr, nullptr, nullptr));
-    if (!sws) throw std::runtime_error("VideoEncoder: sws_getContext failed");
+    converter.emplace(width, height);
   }
 };
 
@@ -189,9 +185,7 @@ void VideoEncoder::encode(const std::uint8_t* rgba) {
   Impl& m = *impl_;
   if (m.finished) throw std::logic_error("VideoEncoder: encode() after finish()");
   check(av_frame_make_writable(m.frame.get()), "av_frame_make_writable");
-  const std::uint8_t* src[1] = {rgba};
-  const int src_stride[1] = {4 * m.width};
-  sws_scale(m.sws.get(), src, src_stride, 0, m.height, m.frame->data, m.frame->linesize);
+  m.converter->convert(rgba, m.frame->data, m.frame->linesize);
   m.frame->pts = m.next_pts++;
   check(avcodec_send_frame(m.codec.get(), m.frame.get()), "avcodec_send_frame");
   m.drain();
