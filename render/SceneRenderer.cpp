@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "render/GlHandle.hpp"
+#include "render/GroundPass.hpp"
 #include "render/InstancedMesh.hpp"
 #include "render/PayloadShape.hpp"
 #include "render/Ribbons.hpp"
@@ -36,11 +37,7 @@ struct SceneRenderer::Impl {
   std::vector<Eigen::Vector3d> reference_W;  // decimated
 
   ShaderProgram sky{"sky", shaders::sky_vert, shaders::sky_frag};
-  // The ground without and with the ring code (costly even with both rings off; plane.frag).
-  ShaderProgram plane_plain{"ground", shaders::plane_vert, shaders::plane_frag};
-  ShaderProgram plane_rings{"ground+rings", shaders::plane_vert,
-                            ShaderProgram::withDefine(shaders::plane_frag, "GROUND_RINGS").c_str()};
-  ShaderProgram* plane = &plane_plain;  // the one drawGround picked for this frame
+  GroundPass ground;
   ShaderProgram mesh{"mesh", shaders::mesh_vert, shaders::mesh_frag};
   ShaderProgram ribbon{"ribbon", shaders::ribbon_vert, shaders::ribbon_frag};
   ShaderProgram fxaa{"fxaa", shaders::fullscreen_vert, shaders::fxaa_frag};
@@ -62,8 +59,11 @@ struct SceneRenderer::Impl {
   std::vector<float> ribbon_data;
   long triangles = 0;
 
-  Impl(const Options& o, const SceneInfo& s) : opt(o), scene(s) {
-    mass_radius_m = s.mass_radius_m > 0.0 ? s.mass_radius_m : 0.03;
+  Impl(const Options& o, const SceneInfo& s)
+      : opt(o),
+        scene(s),
+        mass_radius_m(s.mass_radius_m > 0.0 ? s.mass_radius_m : 0.03),
+        ground(s, mass_radius_m, o.width_px, o.height_px, o.ground_full_shader) {
     const std::size_t n = s.reference_path_W.size(), max_points = 600;
     const std::size_t stride = n > max_points ? (n + max_points - 1) / max_points : 1;
     for (std::size_t i = 0; i < n; i += stride) reference_W.push_back(s.reference_path_W[i]);
@@ -190,81 +190,6 @@ struct SceneRenderer::Impl {
     triangles += 1;
   }
 
-  void drawPlane(const Eigen::Vector3d& origin, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
-                 double half, const Eigen::Vector3f& base, bool blobs,
-                 const std::array<Eigen::Vector4f, 2>& blob_data,
-                 const std::array<Eigen::Vector4f, 2>& rings) {
-    plane->set("u_origin", Eigen::Vector3f(origin.cast<float>()));
-    plane->set("u_half_u", Eigen::Vector3f((half * u).cast<float>()));
-    plane->set("u_half_v", Eigen::Vector3f((half * v).cast<float>()));
-    plane->set("u_axis_u", Eigen::Vector3f(u.cast<float>()));
-    plane->set("u_axis_v", Eigen::Vector3f(v.cast<float>()));
-    plane->set("u_base", base);
-    plane->set("u_blob_on", blobs ? 1.0f : 0.0f);
-    glUniform4fv(plane->uniform("u_blobs"), 2, blob_data[0].data());
-    glUniform4fv(plane->uniform("u_rings"), 2, rings[0].data());  // -1 (a no-op) without rings
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-    triangles += 2;
-  }
-
-  /// Soft shadows of the vehicle and the mass: {x, y, radius, strength}.
-  std::array<Eigen::Vector4f, 2> shadowBlobs(const SimSample& s) const {
-    const double d = scene.arm_length_m, g = scene.groundZ_m();
-    const Eigen::Vector3d& pv = s.body.vehicles.front().p_W;
-    const Eigen::Vector3d& pm = s.body.p_mass_W;
-    const double zv = std::max(pv.z() - g, 0.0), zm = std::max(pm.z() - g, 0.0);
-    return {
-        Eigen::Vector4d(pv.x(), pv.y(), 1.3 * d + 0.25 * zv, 0.55 * std::exp(-zv / 6.0))
-            .cast<float>(),
-        Eigen::Vector4d(pm.x(), pm.y(), 2.0 * mass_radius_m + 0.25 * zm, 0.45 * std::exp(-zm / 6.0))
-            .cast<float>()};
-  }
-
-  /// Rings on the ground around the vehicle and the load while they touch it: {x, y, r, on}.
-  std::array<Eigen::Vector4f, 2> contactRings(const SimSample& s) const {
-    const GroundTouch touch = groundTouch(s, scene);
-    const Eigen::Vector3d& pv = s.body.vehicles.front().p_W;
-    const Eigen::Vector3d& pm = s.body.p_mass_W;
-    return {
-        Eigen::Vector4d(pv.x(), pv.y(), 1.6 * scene.arm_length_m, touch.vehicle ? 1.0 : 0.0)
-            .cast<float>(),
-        Eigen::Vector4d(pm.x(), pm.y(), std::max(3.0 * mass_radius_m, 0.12), touch.load ? 1.0 : 0.0)
-            .cast<float>()};
-  }
-
-  /// Ground (and the x–z backdrop of the side views).
-  void drawGround(const SceneFrame& f, const Camera& cam, const Eigen::Matrix4f& vp) {
-    glBindVertexArray(empty_vao.get());
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    const SimSample& s = f.sample;
-    const std::array<Eigen::Vector4f, 2> rings = contactRings(s);
-    const bool ring = rings[0].w() > 0.0f || rings[1].w() > 0.0f || opt.ground_rings_always;
-    plane = ring ? &plane_rings : &plane_plain;
-    plane->use();
-    plane->set("u_vp", vp);
-    plane->set("u_eye", Eigen::Vector3f(cam.eye_W().cast<float>()));
-    plane->set("u_fog", Eigen::Vector3f(0.80f, 0.86f, 0.93f));
-    plane->set("u_fog_range", Eigen::Vector2f(40.0f, 220.0f));
-    plane->set("u_color_u", scene_colors::kAxisX);
-    plane->set("u_color_v", scene_colors::kAxisY);
-    plane->set("u_ring_color", scene_colors::kContact);
-    const auto blobs = shadowBlobs(s);
-    const double g = scene.groundZ_m();
-    const bool above = s.body.vehicles.front().p_W.z() > g - 0.01;
-    const Eigen::Vector3d ground_c(std::round(cam.eye_W().x()), std::round(cam.eye_W().y()), g);
-    drawPlane(ground_c, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 400.0,
-              Eigen::Vector3f(0.60f, 0.64f, 0.56f), above, blobs, rings);
-    if (f.xz_backdrop) {
-      const Eigen::Vector3d back_c(std::round(s.body.vehicles.front().p_W.x()),
-                                   s.body.vehicles.front().p_W.y() + 8.0, 0.0);
-      drawPlane(back_c, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(), 300.0,
-                Eigen::Vector3f(0.86f, 0.89f, 0.93f), false, blobs,
-                {Eigen::Vector4f::Zero(), Eigen::Vector4f::Zero()});
-    }
-  }
-
   /// Sky: one full-screen triangle at the far plane, only where nothing was drawn (early z).
   void drawSky(const Eigen::Matrix4f& inv_vp, const Eigen::Vector3f& sun) {
     glDepthFunc(GL_LEQUAL);
@@ -335,7 +260,7 @@ struct SceneRenderer::Impl {
     glDepthMask(GL_TRUE);
     glClearDepth(1.0);
     glClear(GL_DEPTH_BUFFER_BIT);
-    drawGround(f, cam, vp);
+    triangles += ground.draw(f, cam, vp);
 
     buildParts(f, cam);
     mesh.use();

@@ -38,9 +38,10 @@ class SceneRenderer {
     Eigen::Vector3f link_marker_rgb{0.0f, 1.0f, 1.0f};
     /// GL framebuffer to draw into: RenderContext::framebuffer() (0 = the default one).
     unsigned target_framebuffer = 0;
-    /// The ground shader with the contact-ring code in every frame, not only while a ring is on
-    /// (the frames are the same; this is the reference the tests compare the faster one with).
-    bool ground_rings_always = false;
+    /// The full ground shader (shadow blobs and contact rings) over the whole ground in every
+    /// frame, instead of the rings only while one is on and the blobs only inside their screen
+    /// rectangle (the frames are the same; this is the reference the tests compare with).
+    bool ground_full_shader = false;
   };
 
   SceneRenderer(const Options& options, const SceneInfo& scene);

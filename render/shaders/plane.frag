@@ -27,12 +27,18 @@ void main() {
   col = mix(col, col * 0.40, grid(c, 5.0, 2.2));
   col = mix(col, u_color_u, axisLine(c.y, 2.5));  // the u axis (world x)
   col = mix(col, u_color_v, axisLine(c.x, 2.5));  // the v axis
+  // The shadow blobs, compiled in only where they can darken a pixel (GROUND_SHADOWS: the
+  // program SceneRenderer draws inside the blobs' screen rectangle). Beyond 3 blob radii
+  // w exp(-2.5 d^2) < 0.55 exp(-22.5) < 2^-25, so 1 - it rounds to 1.0 in float and col is
+  // unchanged: the program without them draws the same pixels there.
+#ifdef GROUND_SHADOWS
   float shade = 1.0;
   for (int i = 0; i < 2; ++i) {
     float d = length(v_p.xy - u_blobs[i].xy) / max(u_blobs[i].z, 1e-3);
     shade *= 1.0 - u_blob_on * u_blobs[i].w * exp(-2.5 * d * d);
   }
   col *= shade;
+#endif
   // Compiled in only while a ring is on (SceneRenderer's "ground+rings" program): llvmpipe runs
   // both sides of a branch under a mask, so the loop cost every ground pixel ~3 ms a 720p frame
   // even with both rings off, when it leaves col as it is.

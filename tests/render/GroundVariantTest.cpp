@@ -1,15 +1,19 @@
-// The ground is drawn by one of two programs built from render/shaders/plane.frag: without the
-// contact-ring code (most frames: no body touches the ground) or with it (GROUND_RINGS). The
-// ring-free one is only faster: every frame must be pixel for pixel what the full shader draws
-// (SceneRenderer::Options::ground_rings_always, the reference), rings on or off, perspective or
-// side view with its backdrop plane, FXAA or none.
+// The ground is drawn by programs built from render/shaders/plane.frag: without the contact-ring
+// code (most frames: no body touches the ground) or with it (GROUND_RINGS), and with the shadow
+// blobs (GROUND_SHADOWS) only inside their screen rectangle, the rest of the ground by the
+// program without them. They are only faster: every frame must be pixel for pixel what the full
+// shader draws over the whole ground (SceneRenderer::Options::ground_full_shader, the reference),
+// rings on or off, the blobs' rectangle part of the view or all of it, perspective or side view
+// with its backdrop plane, FXAA or none.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <vector>
 
 #include "RenderTestUtil.hpp"
+#include "render/GroundPass.hpp"
 #include "render/OsmesaContext.hpp"
 #include "render/SceneRenderer.hpp"
 
@@ -19,13 +23,13 @@ namespace {
 constexpr int kW = 320, kH = 180;
 
 Image render(const SceneInfo& scene, const SceneFrame& frame, const Camera& cam, Antialias aa,
-             bool rings_always) {
+             bool full_shader) {
   OsmesaContext ctx(kW, kH);
   SceneRenderer::Options opt;
   opt.width_px = kW;
   opt.height_px = kH;
   opt.antialias = aa;
-  opt.ground_rings_always = rings_always;
+  opt.ground_full_shader = full_shader;
   SceneRenderer renderer(opt, scene);
   renderer.render(frame, cam);
   Image img;
@@ -85,6 +89,21 @@ TEST(GroundVariantTest, EveryFrameIsPixelExactlyTheFullGroundShaders) {
   EXPECT_GT(differingPixels(render(grounded, low, oblique, Antialias::None, false),
                             render(clear, low, oblique, Antialias::None, false)),
             100);
+}
+
+// At blobReach(w) radii the blob's factor in plane.frag, 1 - w exp(-2.5 d^2) in float, is exactly
+// 1: w exp(-2.5 d^2) is below 2^-25 (half the spacing of the floats just below 1) with e^-1 to
+// spare, for every strength the renderer uses (0.55 exp(-z / 6) and 0.45 exp(-z / 6)).
+TEST(GroundVariantTest, BeyondTheBlobReachTheShadowFactorIsExactlyOne) {
+  for (double w : {0.55, 0.45, 0.2, 1e-3}) {
+    const double d = GroundPass::blobReach(w);
+    EXPECT_LE(w * std::exp(-2.5 * d * d), std::ldexp(1.0, -25) * std::exp(-1.0) * (1 + 1e-12));
+    for (double k : {1.0, 1.5, 4.0}) {  // and further out
+      const float df = static_cast<float>(k * d);
+      EXPECT_EQ(1.0f - static_cast<float>(w) * std::exp(-2.5f * df * df), 1.0f) << w << " " << k;
+    }
+  }
+  EXPECT_NEAR(GroundPass::blobReach(0.55), 2.66, 0.01);  // the value the comments quote
 }
 
 }  // namespace
