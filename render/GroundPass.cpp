@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <string>
+#include <vector>
 
 #include "render/GlHeaders.hpp"
 #include "render/PayloadShape.hpp"
@@ -9,6 +12,15 @@
 #include "render/ShaderSources.hpp"  // generated from render/shaders/
 
 namespace slungsim {
+
+namespace {
+/// plane.frag with these parts compiled in.
+std::string variant(std::initializer_list<const char*> defines) {
+  std::string src = shaders::plane_frag;
+  for (const char* d : defines) src = ShaderProgram::withDefine(src.c_str(), d);
+  return src;
+}
+}  // namespace
 
 GroundPass::GroundPass(const SceneInfo& scene, double mass_radius_m, int width_px, int height_px,
                        bool full_shader)
@@ -18,13 +30,12 @@ GroundPass::GroundPass(const SceneInfo& scene, double mass_radius_m, int width_p
       height_px_(height_px),
       full_shader_(full_shader),
       bare_("ground", shaders::plane_vert, shaders::plane_frag),
-      shadows_("ground+shadows", shaders::plane_vert,
-               ShaderProgram::withDefine(shaders::plane_frag, "GROUND_SHADOWS").c_str()),
-      full_("ground+shadows+rings", shaders::plane_vert,
-            ShaderProgram::withDefine(
-                ShaderProgram::withDefine(shaders::plane_frag, "GROUND_SHADOWS").c_str(),
-                "GROUND_RINGS")
-                .c_str()) {}
+      fog_("ground+fog", shaders::plane_vert, variant({"GROUND_FOG"}).c_str()),
+      shadows_("ground+shadows", shaders::plane_vert, variant({"GROUND_SHADOWS"}).c_str()),
+      shadows_fog_("ground+shadows+fog", shaders::plane_vert,
+                   variant({"GROUND_SHADOWS", "GROUND_FOG"}).c_str()),
+      full_("ground+shadows+fog+rings", shaders::plane_vert,
+            variant({"GROUND_SHADOWS", "GROUND_FOG", "GROUND_RINGS"}).c_str()) {}
 
 void GroundPass::drawPlane(ShaderProgram& prog, const Plane& p, const Camera& cam,
                            const Eigen::Matrix4f& vp) {
@@ -95,23 +106,66 @@ double GroundPass::blobReach(double w) {
   return std::sqrt(std::max(std::log(w) + 25.0 * std::log(2.0) + 1.0, 0.0) / 2.5);
 }
 
-/// The ground with the blobs' program inside `rect` and the blob-free one in the (up to) four
-/// bands around it, each under a scissor: every pixel is drawn once, as one draw would.
-void GroundPass::drawSplitGround(const Plane& p, const std::array<int, 4>& rect, const Camera& cam,
+/// The window rows [first, last) (GL, bottom-up) that may see ground fogged, i.e. farther than
+/// kFogStart_m from the eye (plane.frag: nearer, smoothstep is 0 and mix leaves col exactly as
+/// it is). A row sees the plane inside the quadrilateral its four corner rays cut out of it, and
+/// the distance from the eye is largest at a vertex of it (convex), so a row is fog-free if its
+/// four corner rays hit the plane in front of the eye within kFogStart_m - 1 m (1 m for the
+/// interpolation of the ground point; a ray that misses the plane counts as far).
+std::array<int, 2> GroundPass::fogRows(const Camera& cam, double ground_z_m) const {
+  const Eigen::Matrix4d inv_vp = cam.viewProjection().inverse();
+  const Eigen::Vector3d eye = cam.eye_W();
+  auto onPlane = [&](double wx, double wy) {  // the ray through window point (wx, wy) and z = g
+    const Eigen::Vector2d ndc(2.0 * wx / width_px_ - 1.0, 2.0 * wy / height_px_ - 1.0);
+    const Eigen::Vector4d n = inv_vp * Eigen::Vector4d(ndc.x(), ndc.y(), -1.0, 1.0);
+    const Eigen::Vector4d f = inv_vp * Eigen::Vector4d(ndc.x(), ndc.y(), 1.0, 1.0);
+    const Eigen::Vector3d a = n.head<3>() / n.w(), b = f.head<3>() / f.w();
+    const double t = (ground_z_m - a.z()) / (b.z() - a.z());
+    return std::isfinite(t) && t >= 0.0 && std::isfinite(n.w() * f.w()) &&
+           (a + t * (b - a) - eye).norm() < kFogStart_m - 1.0;
+  };
+  std::vector<char> near_edge(height_px_ + 1);  // both ends of row boundary y near
+  for (int y = 0; y <= height_px_; ++y) near_edge[y] = onPlane(0, y) && onPlane(width_px_, y);
+  int first = height_px_, last = 0;
+  for (int y = 0; y < height_px_; ++y) {
+    if (near_edge[y] && near_edge[y + 1]) continue;
+    first = std::min(first, y);
+    last = y + 1;
+  }
+  return {std::max(first - 2, 0), last > 0 ? std::min(last + 2, height_px_) : 0};
+}
+
+/// The ground in scissored cells of one draw each: the rows split where the blobs' rectangle and
+/// the fogged rows begin and end, the blobs' rows split where the rectangle's columns do; each
+/// cell by the program with only what can change its pixels (blobs inside the rectangle, fog in
+/// the fogged rows). The same triangle each time, and every pixel in one cell: each pixel is
+/// computed as one draw with the full program would.
+void GroundPass::drawSplitGround(const Plane& p, const std::array<int, 4>& blob_rect,
+                                 const std::array<int, 2>& fog_rows, const Camera& cam,
                                  const Eigen::Matrix4f& vp) {
   const int W = width_px_, H = height_px_;
-  const auto [x, y, w, h] = rect;  // GL window coordinates, bottom-up
-  const std::array<std::array<int, 4>, 4> bands = {
-      {{0, 0, W, y}, {0, y + h, W, H - y - h}, {0, y, x, h}, {x + w, y, W - x - w, h}}};
+  const auto [bx, by, bw, bh] = blob_rect;  // GL window coordinates, bottom-up
+  const bool blobs = bw > 0 && bh > 0;
+  std::vector<int> cuts = {0, H, fog_rows[0], fog_rows[1]};
+  if (blobs) cuts.insert(cuts.end(), {by, by + bh});
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
   glEnable(GL_SCISSOR_TEST);
-  if (w > 0 && h > 0) {
-    glScissor(x, y, w, h);
-    drawPlane(shadows_, p, cam, vp);
-  }
-  for (const auto& b : bands) {
-    if (b[2] <= 0 || b[3] <= 0) continue;
-    glScissor(b[0], b[1], b[2], b[3]);
-    drawPlane(bare_, p, cam, vp);
+  auto cell = [&](int x0, int x1, int y0, int y1, bool shadows, bool fog) {
+    if (x1 <= x0 || y1 <= y0) return;
+    glScissor(x0, y0, x1 - x0, y1 - y0);
+    drawPlane(shadows ? (fog ? shadows_fog_ : shadows_) : (fog ? fog_ : bare_), p, cam, vp);
+  };
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const int y0 = std::max(cuts[i], 0), y1 = std::min(cuts[i + 1], H);
+    const bool fog = y0 >= fog_rows[0] && y1 <= fog_rows[1];
+    if (blobs && y0 >= by && y1 <= by + bh) {
+      cell(0, bx, y0, y1, false, fog);
+      cell(bx, bx + bw, y0, y1, true, fog);
+      cell(bx + bw, W, y0, y1, false, fog);
+    } else {
+      cell(0, W, y0, y1, false, fog);
+    }
   }
   glDisable(GL_SCISSOR_TEST);
 }
@@ -163,10 +217,10 @@ long GroundPass::draw(const SceneFrame& f, const Camera& cam, const Eigen::Matri
                      rings};
   if (ring) {
     drawPlane(full_, ground, cam, vp);
-  } else if (!above) {  // u_blob_on = 0: shade = 1 - 0 exp(..) = 1 exactly
-    drawPlane(bare_, ground, cam, vp);
-  } else {
-    drawSplitGround(ground, blobRect(cam, ground.blob_data, g), cam, vp);
+  } else {  // !above: u_blob_on = 0, shade = 1 - 0 exp(..) = 1 exactly: no blob rectangle
+    const std::array<int, 4> none = {0, 0, 0, 0};
+    drawSplitGround(ground, above ? blobRect(cam, ground.blob_data, g) : none, fogRows(cam, g), cam,
+                    vp);
   }
   long triangles = 2;
   if (f.xz_backdrop) {
@@ -179,7 +233,7 @@ long GroundPass::draw(const SceneFrame& f, const Camera& cam, const Eigen::Matri
                      false,
                      ground.blob_data,
                      {Eigen::Vector4f::Zero(), Eigen::Vector4f::Zero()}};
-    drawPlane(full_shader_ ? full_ : bare_, back, cam, vp);
+    drawPlane(full_shader_ ? full_ : fog_, back, cam, vp);
     triangles += 2;
   }
   return triangles;

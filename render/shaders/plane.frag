@@ -53,7 +53,11 @@ void main() {
     }
   }
 #endif
+  // The fog, compiled in only for the rows that see ground beyond u_fog_range.x (GROUND_FOG):
+  // nearer, smoothstep is 0 and mix leaves col exactly as it is.
+#ifdef GROUND_FOG
   float dist = length(v_p - u_eye);
   col = mix(col, u_fog, smoothstep(u_fog_range.x, u_fog_range.y, dist));
+#endif
   o_color = vec4(col, 1.0);
 }

@@ -68,6 +68,10 @@ TEST(GroundVariantTest, EveryFrameIsPixelExactlyTheFullGroundShaders) {
   flying.xz_backdrop = true;
   const Camera side = Camera::perspective({2.6, -4.0, 2.0}, {2.6, 0.0, 2.0},
                                           Eigen::Vector3d::UnitZ(), 60.0, kW, kH);
+  SceneFrame chase = flying;  // towards the horizon, no backdrop: the fog and the blobs in view
+  chase.xz_backdrop = false;
+  const Camera towards_horizon = Camera::perspective({5.0, -1.5, 3.0}, {2.6, 0.0, 1.8},
+                                                     Eigen::Vector3d::UnitZ(), 60.0, kW, kH);
   struct Case {
     const char* name;
     const SceneInfo* scene;
@@ -77,7 +81,8 @@ TEST(GroundVariantTest, EveryFrameIsPixelExactlyTheFullGroundShaders) {
   const SceneInfo plain = test::makeScene();
   const Case cases[] = {{"rings on", &grounded, &low, &oblique},
                         {"rings off", &clear, &low, &oblique},
-                        {"side view, backdrop", &plain, &flying, &side}};
+                        {"side view, backdrop", &plain, &flying, &side},
+                        {"towards the horizon", &plain, &chase, &towards_horizon}};
   for (const Case& c : cases) {
     for (Antialias aa : {Antialias::None, Antialias::Fxaa}) {
       const Image fast = render(*c.scene, *c.frame, *c.cam, aa, false);
