@@ -15,7 +15,7 @@
 //                               through VideoEncoder alone (RGBA -> yuv420p, libx264, MP4)
 //   RenderEncode_FXAA_<preset>  together, through FlightRecorder
 //   FfmpegCli_testsrc2_<preset> `ffmpeg -f lavfi -i testsrc2=size=1280x720:rate=100 -frames:v N
-//                               -c:v libx264 -preset P -crf 20 -threads 2 -f null -` (the Debian
+//                               -c:v libx264 -preset P -crf 20 -threads 1 -f null -` (the Debian
 //                               ffmpeg CLI, package `ffmpeg`), timed as a child process (wall
 //                               clock and its CPU time); skipped if /usr/bin/ffmpeg is missing
 // and a table of the ratios against the baseline is printed at the end.
@@ -330,8 +330,8 @@ using Case = std::function<void(benchmark::State&, const char*)>;
 Case rendering(RenderConfig c) {
   return [c](benchmark::State& s, const char* name) { run(s, name, c); };
 }
-RenderConfig oneEncoderThread(RenderConfig c) {
-  c.video_threads = 1;
+RenderConfig twoEncoderThreads(RenderConfig c) {
+  c.video_threads = 2;
   return c;
 }
 
@@ -346,8 +346,8 @@ const std::vector<std::pair<const char*, Case>>& cases() {
       {"BM_RenderEncode_FXAA_veryfast", rendering(withVideo(true, 0, "veryfast"))},
       {"BM_RenderEncode_FXAA_ultrafast", rendering(withVideo(true, 0, "ultrafast"))},
       {"BM_RenderEncode_FXAA_superfast", rendering(withVideo(true, 0, "superfast"))},
-      {"BM_RenderEncode_FXAA_superfast_1thread",
-       rendering(oneEncoderThread(withVideo(true, 0, "superfast")))},
+      {"BM_RenderEncode_FXAA_superfast_2threads",
+       rendering(twoEncoderThreads(withVideo(true, 0, "superfast")))},
       {"BM_RenderEncode_MSAA4_veryfast", rendering(withVideo(true, 4, "veryfast"))},
       {"BM_Render_NoAA_EGL", rendering(on(renderOnly(false, 0), "egl"))},
       {"BM_Render_NoAA_OSMesa", rendering(on(renderOnly(false, 0), "osmesa"))},

@@ -19,7 +19,7 @@ struct RenderConfig {
   std::string frames_dir;        ///< empty = no PNGs; frame_000000.png, ...
   std::string video_preset = "superfast";  ///< libx264 preset (README: >= 60 fps with FXAA)
   int video_crf = 20;                      ///< libx264 constant rate factor (0..51)
-  int video_threads = 2;                   ///< encoder threads (0 = libav's choice)
+  int video_threads = 1;                   ///< encoder threads (VideoEncoder::Options::threads)
   int trail_max_points = 2000;             ///< oldest trail points are dropped beyond this
   std::string font_path;                   ///< empty = the built-in DejaVuSans path
   std::string gl = "auto";  ///< GL back end: auto (EGL if possible, else OSMesa) | egl | osmesa

@@ -16,7 +16,10 @@ class VideoEncoder {
   struct Options {
     std::string preset = "veryfast";
     int crf = 20;
-    int threads = 2;  ///< 0 = libav's choice
+    /// x264 threads; 0 = libav's choice. 1: x264 encodes on the calling thread (FrameWorker's),
+    /// the renderer has the other core; frame threads cost 7 % more CPU a frame for the same
+    /// output (bench/render_bench, README "720p video").
+    int threads = 1;
   };
   /// width_px and height_px must be even; throws std::invalid_argument / std::runtime_error.
   VideoEncoder(std::string path, int width_px, int height_px, double fps, const Options& options);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "RenderTestUtil.hpp"
+#include "render/RenderConfig.hpp"
 #include "render/VideoProbe.hpp"
 
 namespace slungsim {
@@ -81,6 +82,22 @@ TEST(VideoEncoderTest, SameFramesGiveIdenticalBytes) {
   }
   ASSERT_GT(bytes[0].size(), 1000u);
   EXPECT_TRUE(bytes[0] == bytes[1]) << "two runs with 2 encoder threads differ";
+}
+
+// The default encoder (what FlightRecorder uses) runs x264 on the calling thread, FrameWorker's:
+// it starts no threads of its own (frame threads cost more CPU a frame for the same output).
+TEST(VideoEncoderTest, TheDefaultEncoderStartsNoThreads) {
+  auto threads = [] {
+    const auto tasks = std::filesystem::directory_iterator("/proc/self/task");
+    return std::distance(std::filesystem::begin(tasks), std::filesystem::end(tasks));
+  };
+  const test::TempDir dir("slungsim_encoder_threads");
+  const long before = threads();
+  VideoEncoder encoder((dir.path / "t.mp4").string(), kWidth, kHeight, 25.0);
+  for (int k = 0; k < 4; ++k) encoder.encode(frame(k).data());
+  EXPECT_EQ(threads(), before);
+  encoder.finish();
+  EXPECT_EQ(RenderConfig{}.video_threads, VideoEncoder::Options{}.threads);
 }
 
 }  // namespace
