@@ -3,9 +3,10 @@
 // bench/render_bench use. SWS_BILINEAR | SWS_FULL_CHR_H_INP: the chroma is filtered from every
 // RGBA column (a 2:1 tent, taps 1/8 3/8 3/8 1/8 over columns 2i-1 .. 2i+2, centred between
 // columns 2i and 2i+1 as before) instead of the average of the column pair 2i, 2i+1 (a box):
-// libswscale's full-chroma input path has SIMD input functions for RGBA, the pair-averaging one
-// does not (1.2 instead of 2.1 ms a 720p frame, bench/render_bench BM_Convert_*). Luma is the
-// same; chroma differs only at colour edges (1 % of the bench flight's chroma bytes).
+// libswscale's full-chroma input path is the faster one here (1.2 instead of 2.1 ms a 720p frame,
+// bench/render_bench BM_Convert_*; presumably SIMD input functions for RGBA, not profiled
+// further). Luma is byte-identical; chroma differs only at colour edges (3 % of the bench
+// flight's chroma bytes, at most 13 levels).
 
 #include <cstdint>
 #include <memory>
