@@ -8,6 +8,7 @@
 #include <string>
 
 #include "engine/RodAngles.hpp"
+#include "engine/RotorFaults.hpp"
 
 namespace slungsim {
 
@@ -88,6 +89,7 @@ TeamSimulation::TeamSimulation(const TeamSetup& setup, std::unique_ptr<TeamContr
   checkTeamPlant(plant_);
   const std::size_t n = setup.bodies.vehicles.size();
   for (const VehicleParams& v : setup.bodies.vehicles) {
+    validateRotorFaults(v.faults);
     VehicleRuntime runtime(v.rotors);
     const double tau = v.rotors.motor_time_constant_s;
     if (tau < 0) throw std::invalid_argument("RotorParams::motor_time_constant_s must be >= 0");
@@ -230,7 +232,9 @@ bool TeamSimulation::step() {
     for (int r = 0; r < kRotorCount; ++r) {  // motor lag, as Simulation::advanceBodies
       v.rotor_force_N[r] += v.motor_blend * (v.rotor_command_N[r] - v.rotor_force_N[r]);
     }
-    model_->applyRotorForces(i, v.rotor_force_N);
+    const std::vector<RotorFault>& faults = setup_.bodies.vehicles[i].faults;
+    model_->applyRotorForces(
+        i, faults.empty() ? v.rotor_force_N : deliveredRotorForces_N(v.rotor_force_N, faults, t));
   }
   model_->step();
   ++tick_;
@@ -334,6 +338,15 @@ bool TeamSimulation::endedByTheStep() {
 }
 
 void TeamSimulation::finish(RunStatus status, std::string message) {
+  // a run a rotor fault may have ended says which faults were in effect over its last step
+  if (status == RunStatus::Crashed || status == RunStatus::Diverged) {
+    const double last_step_s = static_cast<double>(std::max<std::int64_t>(tick_ - 1, 0)) * dt_s_;
+    for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+      const std::string faults =
+          rotorFaultsInEffectText(setup_.bodies.vehicles[i].faults, last_step_s);
+      if (!faults.empty()) message += " (vehicle " + std::to_string(i) + ": " + faults + ")";
+    }
+  }
   result_.status = status;
   result_.message = std::move(message);
   finished_ = true;

@@ -6,7 +6,9 @@
 //      alpha/beta) and the payload's state -> TeamController::update -> one Command per vehicle,
 //      mixed into rotor forces and held (zero-order hold);
 //   2. observers whose period divides k get the TeamSample of t_k;
-//   3. motor lag, rotor forces, exactly one physics step of dt.
+//   3. motor lag, rotor forces (as the vehicles' rotor faults deliver them,
+//   engine/RotorFaults.hpp),
+//      exactly one physics step of dt.
 // After the last tick observers get the final state. A state that is not finite or leaves the
 // divergence limits stops the run with Diverged; two vehicles, two lines or a vehicle and
 // another's line touching stop it with Crashed, named (engine/TeamGeometry.hpp), and so does a

@@ -11,6 +11,7 @@
 #include "controllers/ControllerRegistry.hpp"
 #include "controllers/TeamControllerRegistry.hpp"
 #include "engine/RodAngles.hpp"
+#include "engine/RotorFaults.hpp"
 #include "engine/Simulation.hpp"
 #include "engine/TeamSimulation.hpp"
 #include "worlds/References.hpp"
@@ -232,6 +233,55 @@ TEST(TeamSimulationAbruptStop, ATeamThatTurnsOverEndsAsCrashed) {
   const StopSwing flipped = triangleAbruptStop(0.5, 1.5);
   EXPECT_EQ(flipped.status, RunStatus::Crashed);
   EXPECT_NE(flipped.message.find("turned over"), std::string::npos) << flipped.message;
+}
+
+/// Four of the paper's vehicles over the corners of a 0.6 x 0.6 x 0.2 m, 0.6 kg box on 1 m lines,
+/// hovering it at 0.5 m; rotor 1 of vehicle 2 keeps `thrust_fraction` of its force from t = 3 s.
+RunResult boxWithAFault(const std::string& law, double thrust_fraction, TeamKinematics* end) {
+  TeamSetup s;
+  s.bodies.payload.mass_kg = 0.6;
+  s.bodies.payload.shape = PayloadShape::Box;
+  s.bodies.payload.box_size_m = Eigen::Vector3d(0.6, 0.6, 0.2);
+  const double m = 0.6, a = 0.6, c = 0.2;  // a uniform box's principal moments
+  s.bodies.payload.inertia_P_kgm2 =
+      Eigen::Vector3d(m * (a * a + c * c) / 12, m * (a * a + c * c) / 12, m * (2 * a * a) / 12);
+  for (std::size_t i = 0; i < 4; ++i) {
+    s.bodies.vehicles.push_back(VehicleParams{});
+    TeamLine l;
+    l.vehicle = i;
+    const double corner = M_PI / 4 + M_PI / 2 * static_cast<double>(i);
+    l.point_P_m = Eigen::Vector3d(0.3 * std::sqrt(2.0) * std::cos(corner),
+                                  0.3 * std::sqrt(2.0) * std::sin(corner), 0.1);
+    l.line.length_m = 1.0;
+    s.bodies.lines.push_back(l);
+  }
+  s.bodies.vehicles[2].faults = {RotorFault{1, 3.0, thrust_fraction}};
+  s.sim.duration_s = 10.0;
+  TeamSimulation sim(s, teamLaw(law, s),
+                     std::make_shared<SetpointReference>(Eigen::Vector3d(0, 0, 0.5), 0.0));
+  const RunResult r = sim.run();
+  *end = sim.bodies().kinematics();
+  return r;
+}
+
+// GIVEN four vehicles hovering a box, one rotor of vehicle 2 failing at t = 3 s
+// THEN at half thrust the team holds the box (measured: 0.118 m off with the cooperative law, which
+// has no integral action, 0.047 m with pid-cascade on every vehicle); with the rotor dead vehicle 2
+// turns over within a second and the run is crashed, naming the vehicle and the fault in effect
+TEST(TeamSimulationFaults, FourVehiclesLosingOneRotorOfOne) {
+  for (const char* law : {"cooperative-geometric", "decentralized:pid-cascade"}) {
+    TeamKinematics end;
+    const RunResult half = boxWithAFault(law, 0.5, &end);
+    EXPECT_EQ(half.status, RunStatus::Completed) << law << ": " << half.message;
+    EXPECT_LT((end.payload.p_W - Eigen::Vector3d(0, 0, 0.5)).norm(), 0.2) << law;
+    const RunResult dead = boxWithAFault(law, 0.0, &end);
+    EXPECT_EQ(dead.status, RunStatus::Crashed) << law;
+    EXPECT_NE(dead.message.find("vehicle 2 turned over"), std::string::npos) << dead.message;
+    EXPECT_NE(dead.message.find("(vehicle 2: rotor 1 at thrust fraction 0 since t = 3 s)"),
+              std::string::npos)
+        << dead.message;
+    EXPECT_LT(dead.t_end_s, 4.0);
+  }
 }
 
 }  // namespace
