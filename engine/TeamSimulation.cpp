@@ -205,6 +205,55 @@ TeamSample TeamSimulation::sample() const {
   return s;
 }
 
+TeamState TeamSimulation::state() const {
+  std::unique_ptr<TeamController> law = controller_->clone();
+  if (!law) {
+    throw std::logic_error("team law '" + std::string(controller_->name()) +
+                           "' cannot be copied: its state cannot be taken");
+  }
+  TeamState s;
+  s.bodies = model_->state();
+  for (const VehicleRuntime& v : vehicles_) {
+    s.vehicles.push_back({v.held, v.rotor_command_N, v.rotor_force_N, v.first_command});
+  }
+  s.controller = std::move(law);
+  s.tick = tick_;
+  s.result = result_;
+  s.finished = finished_;
+  s.metrics = metrics_;
+  s.line_taut = taut_;
+  s.error_sq_sum = error_sq_sum_;
+  s.tilt_sq_sum = tilt_sq_sum_;
+  s.tracked = tracked_;
+  return s;
+}
+
+void TeamSimulation::setState(const TeamState& s) {
+  if (s.vehicles.size() != vehicles_.size() || s.line_taut.size() != taut_.size() ||
+      !s.controller) {
+    throw std::invalid_argument("team state: it has " + std::to_string(s.vehicles.size()) +
+                                " vehicles" + (s.controller ? "" : " and no team law") +
+                                "; this team has " + std::to_string(vehicles_.size()));
+  }
+  model_->setState(s.bodies);  // checks the coordinate counts
+  for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+    VehicleRuntime& v = vehicles_[i];
+    v.held = s.vehicles[i].held;
+    v.rotor_command_N = s.vehicles[i].rotor_command_N;
+    v.rotor_force_N = s.vehicles[i].rotor_force_N;
+    v.first_command = s.vehicles[i].first_command;
+  }
+  controller_ = s.controller->clone();
+  tick_ = s.tick;
+  result_ = s.result;
+  finished_ = s.finished;
+  metrics_ = s.metrics;
+  taut_ = s.line_taut;
+  error_sq_sum_ = s.error_sq_sum;
+  tilt_sq_sum_ = s.tilt_sq_sum;
+  tracked_ = s.tracked;
+}
+
 void TeamSimulation::notifyObservers(bool final_sample) {
   bool any = false;
   for (const auto& [period, callback] : observers_) {

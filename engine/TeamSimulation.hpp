@@ -78,6 +78,28 @@ struct TeamMetrics {
   std::vector<Vehicle> vehicles;
 };
 
+/// Everything of a TeamSimulation that moves, copied: the bodies' coordinates, each vehicle's held
+/// command and motor state, the team law (a clone, with its integrals and filters), the tick, the
+/// result and the metrics so far. setState() of a state taken from a TeamSimulation of the same
+/// setup continues bit for bit as the one it was taken from.
+struct TeamState {
+  MultibodyState bodies;
+  struct Vehicle {
+    Command held;
+    RotorValues rotor_command_N{}, rotor_force_N{};
+    bool first_command = true;
+  };
+  std::vector<Vehicle> vehicles;
+  std::shared_ptr<const TeamController> controller;  ///< null when the law cannot be cloned
+  std::int64_t tick = 0;
+  RunResult result;
+  bool finished = false;
+  TeamMetrics metrics;
+  std::vector<bool> line_taut;
+  double error_sq_sum = 0.0, tilt_sq_sum = 0.0;
+  std::int64_t tracked = 0;
+};
+
 /// The plant a team law may know, from the setup: each vehicle's PlantModel (as plantModelFor)
 /// with its static share of the payload's weight (the least-norm tensions of plumb lines holding
 /// the level payload) as its payload_mass_kg and its line's length as rod_length_m. The laws
@@ -100,6 +122,12 @@ class TeamSimulation {
   RunResult result() const;
   const TeamMetrics& metrics() const { return metrics_; }
   TeamSample sample() const;
+  /// Everything that moves (TeamState). Throws std::logic_error when the team law cannot be
+  /// cloned (its state could not be restored).
+  TeamState state() const;
+  /// Restores a state of a TeamSimulation of the same setup. Throws std::invalid_argument for a
+  /// state of another team (vehicle or coordinate counts) or without a law.
+  void setState(const TeamState& state);
   const TeamModel& bodies() const { return *model_; }
   const TeamSetup& setup() const { return setup_; }
   const TeamPlantModel& plant() const { return plant_; }

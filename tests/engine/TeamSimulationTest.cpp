@@ -284,5 +284,60 @@ TEST(TeamSimulationFaults, FourVehiclesLosingOneRotorOfOne) {
   }
 }
 
+/// Every sample's payload and vehicle positions, attitudes and line tensions, in order.
+struct Trace {
+  std::vector<double> values;
+  void record(const TeamSample& x) {
+    for (int i = 0; i < 3; ++i) values.push_back(x.bodies.payload.p_W[i]);
+    for (const TeamKinematics::Body& v : x.bodies.vehicles) {
+      for (int i = 0; i < 3; ++i) values.push_back(v.p_W[i]);
+      for (int i = 0; i < 9; ++i) values.push_back(v.R_WB.data()[i]);
+    }
+    values.insert(values.end(), x.line_tension_N.begin(), x.line_tension_N.end());
+  }
+};
+
+// GIVEN the triangle's abrupt stop with swing feedback (the law's integral is state) and a rotor
+// fault after the snapshot, for a team law with integrals in each vehicle's law too
+// WHEN the state is taken at 3 s, the run continued, and the state restored into a new simulation
+// THEN the continuation is the same bit for bit: every sample, the result and the metrics
+TEST(TeamSimulationState, ARestoredTeamContinuesBitForBit) {
+  for (const char* law : {"cooperative-geometric", "decentralized:pid-cascade"}) {
+    TeamSetup setup = triangleTeam(7.0);
+    setup.bodies.vehicles[1].faults = {RotorFault{3, 4.5, 0.8}};
+    for (VehicleParams& v : setup.bodies.vehicles) v.rotors.motor_time_constant_s = 0.02;  // state
+    const GainValues gains = std::string(law) == "cooperative-geometric"
+                                 ? GainValues{{"swing_feedback_m_s_rad", 0.5}}
+                                 : GainValues{};
+    auto make = [&] {
+      return std::make_unique<TeamSimulation>(
+          setup, TeamControllerRegistry::builtIn().make(law, "", gains, teamPlantModel(setup)),
+          std::make_shared<SawtoothVelocityReference>(
+              Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), 1.0, 3.0, 6.0, 1, 1.0, 0.0));
+    };
+    const auto first = make();
+    while (first->time_s() < 3.0) first->step();
+    const TeamState snapshot = first->state();
+    Trace a, b;
+    first->addObserver(1, [&](const TeamSample& x) { a.record(x); });
+    const RunResult ra = first->run();
+    const auto second = make();
+    second->setState(snapshot);
+    second->addObserver(1, [&](const TeamSample& x) { b.record(x); });
+    const RunResult rb = second->run();
+    // (with swing feedback the stop and the fault together turn vehicle 1 over at 6.3 s: the
+    // continuation must end the same way, at the same tick, with the same message)
+    EXPECT_EQ(rb.status, ra.status) << law;
+    EXPECT_EQ(rb.message, ra.message) << law;
+    EXPECT_EQ(rb.ticks, ra.ticks) << law;
+    ASSERT_EQ(a.values.size(), b.values.size()) << law;
+    EXPECT_TRUE(a.values == b.values) << law;  // exact: every double equal
+    EXPECT_EQ(second->metrics().payload_swing_max_rad, first->metrics().payload_swing_max_rad);
+    EXPECT_EQ(second->metrics().lines[1].max_tension_N, first->metrics().lines[1].max_tension_N);
+    EXPECT_EQ(second->metrics().payload_position_error_rms_m,
+              first->metrics().payload_position_error_rms_m);
+  }
+}
+
 }  // namespace
 }  // namespace slungsim
