@@ -1,6 +1,5 @@
 #include "engine/Simulation.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -8,6 +7,7 @@
 #include "controllers/Attitude.hpp"
 #include "engine/AeroFields.hpp"
 #include "engine/RandomStreams.hpp"
+#include "engine/RunLoop.hpp"
 #include "engine/SlungPayload.hpp"
 
 namespace slungsim {
@@ -352,15 +352,7 @@ RunResult Simulation::result() const {
 }
 
 RunResult Simulation::run(const std::atomic<bool>* stop_requested) {
-  const auto start = std::chrono::steady_clock::now();
-  while (step()) {
-    if (stop_requested != nullptr && stop_requested->load(std::memory_order_relaxed)) {
-      interrupt();
-      break;
-    }
-  }
-  result_.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result_.wall_time_s = stepUntilDone_s(*this, stop_requested);
   return result();
 }
 

@@ -186,45 +186,20 @@ void TeamModel::setInitialState(const TeamInitialState& s) {
 }
 
 MultibodyState TeamModel::state() const {
-  const btMultiBody& body = *bullet_->body;
-  MultibodyState s;
-  s.base_position_W_m = toEigen(body.getBasePos());
-  const btQuaternion& q = body.getWorldToBaseRot();
-  s.base_rotation_BW_xyzw = Eigen::Vector4d(q.x(), q.y(), q.z(), q.w());
-  s.base_velocity_W_m_s = toEigen(body.getBaseVel());
-  s.base_angular_velocity_W_rad_s = toEigen(body.getBaseOmega());
-  for (int i = 0; i < body.getNumLinks(); ++i) {
-    const btScalar* pos = body.getJointPosMultiDof(i);
-    const btScalar* vel = body.getJointVelMultiDof(i);
-    s.joint_positions.insert(s.joint_positions.end(), pos, pos + body.getLink(i).m_posVarCount);
-    s.joint_velocities.insert(s.joint_velocities.end(), vel, vel + body.getLink(i).m_dofCount);
-  }
+  MultibodyState s = multibody::coordinatesOf(*bullet_->body);
   s.line_tensions_N = bullet_->tension_N;
   return s;
 }
 
 void TeamModel::setState(const MultibodyState& s) {
   btMultiBody& body = *bullet_->body;
-  if (s.joint_positions.size() != static_cast<std::size_t>(body.getNumPosVars()) ||
-      s.joint_velocities.size() != static_cast<std::size_t>(body.getNumDofs()) ||
-      s.line_tensions_N.size() != lineCount()) {
-    throw std::invalid_argument(
-        "state has " + std::to_string(s.joint_positions.size()) + " joint positions and " +
-        std::to_string(s.joint_velocities.size()) + " joint velocities; this team has " +
-        std::to_string(body.getNumPosVars()) + " and " + std::to_string(body.getNumDofs()));
+  multibody::checkCoordinateCounts(body, s, "team");
+  if (s.line_tensions_N.size() != lineCount()) {
+    throw std::invalid_argument("state has " + std::to_string(s.line_tensions_N.size()) +
+                                " line tensions; this team has " + std::to_string(lineCount()) +
+                                " lines");
   }
-  const Eigen::Vector4d& q = s.base_rotation_BW_xyzw;
-  body.setBasePos(toBt(s.base_position_W_m));
-  body.setWorldToBaseRot(btQuaternion(q[0], q[1], q[2], q[3]));
-  body.setBaseVel(toBt(s.base_velocity_W_m_s));
-  body.setBaseOmega(toBt(s.base_angular_velocity_W_rad_s));
-  std::size_t next_q = 0, next_qd = 0;
-  for (int i = 0; i < body.getNumLinks(); ++i) {
-    body.setJointPosMultiDof(i, s.joint_positions.data() + next_q);
-    body.setJointVelMultiDof(i, s.joint_velocities.data() + next_qd);
-    next_q += static_cast<std::size_t>(body.getLink(i).m_posVarCount);
-    next_qd += static_cast<std::size_t>(body.getLink(i).m_dofCount);
-  }
+  multibody::restoreCoordinates(body, s);
   bullet_->tension_N = s.line_tensions_N;
   body.clearForcesAndTorques();
   kinematics_valid_ = false;

@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "engine/MultibodyCoordinates.hpp"
 #include "engine/TeamModel.hpp"
 
 static_assert(sizeof(btScalar) == sizeof(double), "slungsim needs Bullet in double precision");
@@ -18,12 +19,8 @@ static_assert(sizeof(btScalar) == sizeof(double), "slungsim needs Bullet in doub
 namespace slungsim {
 namespace team_bullet {
 
-inline btVector3 toBt(const Eigen::Vector3d& v) {
-  return btVector3(v.x(), v.y(), v.z());
-}
-inline Eigen::Vector3d toEigen(const btVector3& v) {
-  return {v.x(), v.y(), v.z()};
-}
+using multibody::toBt;
+using multibody::toEigen;
 /// A spherical joint's position (x, y, z, w) as a rotation matrix.
 inline Eigen::Matrix3d rotationOf(const btScalar* xyzw) {
   return Eigen::Quaterniond(xyzw[3], xyzw[0], xyzw[1], xyzw[2]).toRotationMatrix();

@@ -1,6 +1,5 @@
 #include "engine/TeamSimulation.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -8,6 +7,7 @@
 
 #include "engine/RodAngles.hpp"
 #include "engine/RotorFaults.hpp"
+#include "engine/RunLoop.hpp"
 
 namespace slungsim {
 
@@ -326,15 +326,7 @@ RunResult TeamSimulation::result() const {
 }
 
 RunResult TeamSimulation::run(const std::atomic<bool>* stop_requested) {
-  const auto start = std::chrono::steady_clock::now();
-  while (step()) {
-    if (stop_requested != nullptr && stop_requested->load(std::memory_order_relaxed)) {
-      interrupt();
-      break;
-    }
-  }
-  result_.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result_.wall_time_s = stepUntilDone_s(*this, stop_requested);
   return result();
 }
 

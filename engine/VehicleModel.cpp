@@ -12,34 +12,13 @@ namespace slungsim {
 using namespace vehicle_bullet;  // the private helpers of VehicleModel*.cpp
 
 MultibodyState VehicleModel::state() const {
-  const btMultiBody& body = *bullet_->body;
-  MultibodyState s;
-  s.base_position_W_m = toEigen(body.getBasePos());
-  const btQuaternion& q = body.getWorldToBaseRot();
-  s.base_rotation_BW_xyzw = Eigen::Vector4d(q.x(), q.y(), q.z(), q.w());
-  s.base_velocity_W_m_s = toEigen(body.getBaseVel());
-  s.base_angular_velocity_W_rad_s = toEigen(body.getBaseOmega());
-  for (int i = 0; i < body.getNumLinks(); ++i) {
-    const btScalar* q = body.getJointPosMultiDof(i);
-    const btScalar* qd = body.getJointVelMultiDof(i);
-    const int positions = body.getLink(i).m_posVarCount, velocities = body.getLink(i).m_dofCount;
-    s.joint_positions.insert(s.joint_positions.end(), q, q + positions);
-    s.joint_velocities.insert(s.joint_velocities.end(), qd, qd + velocities);
-  }
+  MultibodyState s = multibody::coordinatesOf(*bullet_->body);
   s.line_tension_N = bullet_->line_tension_N;
   return s;
 }
 
 void VehicleModel::setState(const MultibodyState& s) {
-  const btMultiBody& model = *bullet_->body;
-  const auto positions = static_cast<std::size_t>(model.getNumPosVars());
-  const auto velocities = static_cast<std::size_t>(model.getNumDofs());
-  if (s.joint_positions.size() != positions || s.joint_velocities.size() != velocities) {
-    throw std::invalid_argument(
-        "state has " + std::to_string(s.joint_positions.size()) + " joint positions and " +
-        std::to_string(s.joint_velocities.size()) + " joint velocities; this model has " +
-        std::to_string(positions) + " and " + std::to_string(velocities));
-  }
+  multibody::checkCoordinateCounts(*bullet_->body, s, "model");
   // Contacts keep state of their own in Bullet (persistent manifolds: cached points and applied
   // impulses). It is not part of MultibodyState, so with a ground the caches are emptied, as in
   // a fresh model: the collision algorithms and their manifolds are freed and rebuilt by the next
@@ -48,18 +27,7 @@ void VehicleModel::setState(const MultibodyState& s) {
   // tests/engine/GroundContactTest.cpp.)
   if (bullet_->ground) bullet_->clearContacts();
   Bullet& b = *bullet_;
-  const Eigen::Vector4d& q = s.base_rotation_BW_xyzw;
-  b.body->setBasePos(toBt(s.base_position_W_m));
-  b.body->setWorldToBaseRot(btQuaternion(q[0], q[1], q[2], q[3]));
-  b.body->setBaseVel(toBt(s.base_velocity_W_m_s));
-  b.body->setBaseOmega(toBt(s.base_angular_velocity_W_rad_s));
-  std::size_t next_q = 0, next_qd = 0;
-  for (int i = 0; i < b.body->getNumLinks(); ++i) {
-    b.body->setJointPosMultiDof(i, s.joint_positions.data() + next_q);
-    b.body->setJointVelMultiDof(i, s.joint_velocities.data() + next_qd);
-    next_q += static_cast<std::size_t>(b.body->getLink(i).m_posVarCount);
-    next_qd += static_cast<std::size_t>(b.body->getLink(i).m_dofCount);
-  }
+  multibody::restoreCoordinates(*b.body, s);
   b.line_tension_N = s.line_tension_N;
   b.body->clearForcesAndTorques();
   b.placeColliders();

@@ -14,6 +14,7 @@
 #include <memory>
 #include <vector>
 
+#include "engine/MultibodyCoordinates.hpp"
 #include "engine/SlungPayload.hpp"
 #include "engine/VehicleModel.hpp"
 
@@ -22,12 +23,8 @@ static_assert(sizeof(btScalar) == sizeof(double), "slungsim needs Bullet in doub
 namespace slungsim {
 namespace vehicle_bullet {
 
-inline btVector3 toBt(const Eigen::Vector3d& v) {
-  return btVector3(v.x(), v.y(), v.z());
-}
-inline Eigen::Vector3d toEigen(const btVector3& v) {
-  return {v.x(), v.y(), v.z()};
-}
+using multibody::toBt;
+using multibody::toEigen;
 
 inline Eigen::Matrix3d rotY(double a) {
   return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
