@@ -31,38 +31,47 @@ int writeAll(int fd, const std::string& text) {
 
 TelemetryCsvWriter::TelemetryCsvWriter(std::string path, std::vector<TelemetryColumn> columns)
     : path_(std::move(path)), temporary_(temporaryPathFor(path_)), columns_(std::move(columns)) {
-  fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0) {
-    failed_ = true;
-    const std::string message = "cannot write " + temporary_ + ": " + std::strerror(errno);
-    temporary_.clear();  // nothing was created
-    throw std::runtime_error(message);
-  }
-  std::string header;
-  appendCsvHeader(header, columns_);
-  if (const int error = writeAll(fd_, header)) fail("write failed for " + temporary_, error);
   filling_.reserve(kRowsPerBlock * columns_.size());
   // The worker blocks every signal (it inherits the mask it is created with): SIGINT/SIGTERM
-  // reach the thread that runs the loop, as without the worker.
+  // reach the thread that runs the loop, as without the worker. It starts before the temporary
+  // is created, so that a file on disk means the loop's thread has its own mask back (what
+  // tests/studies/SweepCliTest.cpp relies on when it signals a run it saw start).
   sigset_t all, previous;
   sigfillset(&all);
   pthread_sigmask(SIG_SETMASK, &all, &previous);
   worker_ = std::thread([this] { formatLoop(); });
   pthread_sigmask(SIG_SETMASK, &previous, nullptr);
+  fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) {
+    failed_ = true;
+    const std::string message = "cannot write " + temporary_ + ": " + std::strerror(errno);
+    temporary_.clear();  // nothing was created
+    abandonWorker();
+    throw std::runtime_error(message);
+  }
+  std::string header;
+  appendCsvHeader(header, columns_);
+  if (const int error = writeAll(fd_, header)) {
+    abandonWorker();
+    fail("write failed for " + temporary_, error);
+  }
 }
 
 TelemetryCsvWriter::~TelemetryCsvWriter() {
-  if (worker_.joinable()) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stopping_ = true;
-      handed_.clear();  // abandoned: nothing more is written
-    }
-    changed_.notify_all();
-    worker_.join();
-  }
+  abandonWorker();
   if (fd_ >= 0) ::close(fd_);
   if (!temporary_.empty()) ::unlink(temporary_.c_str());
+}
+
+void TelemetryCsvWriter::abandonWorker() {
+  if (!worker_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+    handed_.clear();  // abandoned: nothing more is written
+  }
+  changed_.notify_all();
+  worker_.join();
 }
 
 void TelemetryCsvWriter::fail(const std::string& what, int error_number) {

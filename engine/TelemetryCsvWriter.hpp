@@ -45,10 +45,11 @@ class TelemetryCsvWriter {
   bool failed() const { return failed_; }
 
  private:
-  void handOver();     ///< gives the filled block to the worker (waits while it is busy)
-  void formatLoop();   ///< the worker: formats and writes each block handed over
-  void stopWorker();   ///< hands over what is left and joins the worker
-  void checkWorker();  ///< throws (fail) if the worker's write failed
+  void handOver();       ///< gives the filled block to the worker (waits while it is busy)
+  void formatLoop();     ///< the worker: formats and writes each block handed over
+  void abandonWorker();  ///< drops what is handed over, ends and joins the worker
+  void stopWorker();     ///< hands over what is left and joins the worker
+  void checkWorker();    ///< throws (fail) if the worker's write failed
   [[noreturn]] void fail(const std::string& what, int error_number);
 
   std::string path_;

@@ -20,7 +20,6 @@
 #include <set>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 extern char** environ;
@@ -86,30 +85,6 @@ struct TempDir {
   }
   ~TempDir() { std::filesystem::remove_all(path); }
 };
-
-/// True once process `pid` is blocked waiting for an flock (a "->" waiter line of /proc/locks
-/// names it), false if `timeout` passes or the process exits first. Polls every 5 ms: the kernel
-/// sends no event when a process starts to wait on a lock.
-inline bool waitForFlockWaiter(pid_t pid, std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  const std::string tag = " " + std::to_string(pid) + " ";
-  while (std::chrono::steady_clock::now() < deadline) {
-    std::ifstream locks("/proc/locks");
-    std::string line;
-    while (std::getline(locks, line)) {
-      if (line.find("-> FLOCK") != std::string::npos && line.find(tag) != std::string::npos) {
-        return true;
-      }
-    }
-    siginfo_t info{};
-    if (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
-        info.si_pid == pid) {
-      return false;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return false;
-}
 
 /// Waits until `ready()` holds, re-checking it each time an entry of `dir` is created, written,
 /// closed or renamed (inotify), never on a fixed interval. `dir` must exist. Returns false if

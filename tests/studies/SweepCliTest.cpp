@@ -77,9 +77,8 @@ TEST_F(SweepCli, InterruptedSweepResumesToTheSameTable) {
   const fs::path telemetry_tmp = held / ("telemetry.csv.tmp" + std::to_string(pid));
   const bool inside = testing::waitFor(
       held, [&] { return fs::exists(telemetry_tmp); }, std::chrono::minutes(2), pid);
-  // ... and waiting in flock(): only then is the signal mask final (the telemetry writer blocks
-  // every signal of the spawning thread for the instant it starts its worker)
-  const bool waiting = inside && testing::waitForFlockWaiter(pid, std::chrono::minutes(2));
+  // (the telemetry writer starts its worker, blocking the spawning thread's signals for that
+  // instant, before it creates the temporary: with the file there, every mask is final)
   // WHEN SIGINT is sent, and only then the lock released. With --jobs 1 one thread of the sweep
   // takes signals (checked: the telemetry writer's worker blocks them all), so that thread runs
   // the handler before it returns from flock(): the stop is requested before run 3 ends,
@@ -98,7 +97,6 @@ TEST_F(SweepCli, InterruptedSweepResumesToTheSameTable) {
   ::close(lock);
   const int code = testing::waitExitCode(pid);
   ASSERT_TRUE(inside) << readFile(out("stopped.err"));
-  ASSERT_TRUE(waiting) << readFile(out("stopped.err"));
   EXPECT_EQ(threads, 1u);
   // THEN the run in flight finished, no other started, none is half-written, no table is claimed
   EXPECT_EQ(code, 130) << readFile(out("stopped.err"));
