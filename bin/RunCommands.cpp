@@ -18,6 +18,7 @@ struct VideoOptions {
 }  // namespace slungsim::cli
 #endif
 #include "controllers/ControllerRegistry.hpp"
+#include "controllers/TeamControllerRegistry.hpp"
 #include "worlds/InputText.hpp"
 #include "worlds/RunReport.hpp"
 #include "worlds/ScenarioLoader.hpp"
@@ -72,34 +73,54 @@ int commandValidate(const std::string& scenario_arg, const std::vector<std::stri
   return exit_code::kOk;
 }
 
-int commandList(const std::string& gains_of) {
-  const auto& registry = ControllerRegistry::builtIn();
-  if (!gains_of.empty()) {
-    const ControllerEntry* e = registry.find(gains_of);
-    if (e == nullptr) {
-      std::vector<std::string> names;
-      for (const ControllerEntry& entry : registry.entries()) names.push_back(entry.name);
-      std::cerr << "error: --gains " << printable(gains_of) << ": unknown controller"
-                << didYouMean(gains_of, names) << " (controllers: " << joinNames(names) << ")\n";
-      return exit_code::kBadInput;
-    }
-    std::cout << e->name << " - " << e->description << "\ngains (controller.gains.<name>):\n";
-    for (const GainSpec& g : e->gains) {
-      std::cout << "  " << g.name << " = " << g.default_value << "  - " << g.description << " ("
-                << g.domain.expectation() << ")\n";
-    }
-    for (const auto& [preset, values] : e->presets) {
-      std::cout << "preset " << preset << ":";
-      for (const auto& [name, value] : values) std::cout << " " << name << "=" << value;
-      std::cout << "\n";
-    }
-    return exit_code::kOk;
+/// A gain table: every gain with its default, meaning and domain, then the presets. `Entry` is a
+/// ControllerEntry or a TeamControllerEntry (the same fields).
+template <class Entry>
+void printGainTable(const Entry& e, const std::string& key_prefix) {
+  std::cout << e.name << " - " << e.description << "\ngains (" << key_prefix << "):\n";
+  for (const GainSpec& g : e.gains) {
+    std::cout << "  " << g.name << " = " << g.default_value << "  - " << g.description << " ("
+              << g.domain.expectation() << ")\n";
   }
-  std::cout << "controllers (slungsim list --gains NAME shows a gain table):\n";
-  for (const ControllerEntry& e : registry.entries()) {
+  for (const auto& [preset, values] : e.presets) {
+    std::cout << "preset " << preset << ":";
+    for (const auto& [name, value] : values) std::cout << " " << name << "=" << value;
+    std::cout << "\n";
+  }
+}
+
+template <class Entry>
+void printEntries(const std::vector<Entry>& entries) {
+  for (const Entry& e : entries) {
     std::cout << "  " << e.name << " - " << e.description << "\n";
     for (const auto& [preset, unused] : e.presets) std::cout << "      preset: " << preset << "\n";
   }
+}
+
+int commandList(const std::string& gains_of) {
+  const auto& registry = ControllerRegistry::builtIn();
+  const auto& teams = TeamControllerRegistry::builtIn();
+  if (!gains_of.empty()) {
+    if (const ControllerEntry* e = registry.find(gains_of)) {
+      printGainTable(*e, "controller.gains.<name>");
+      return exit_code::kOk;
+    }
+    if (const TeamControllerEntry* e = teams.find(gains_of)) {
+      printGainTable(*e, "a team law's gains; teams have no scenario keys yet");
+      return exit_code::kOk;
+    }
+    std::vector<std::string> names;
+    for (const ControllerEntry& entry : registry.entries()) names.push_back(entry.name);
+    for (const TeamControllerEntry& entry : teams.entries()) names.push_back(entry.name);
+    std::cerr << "error: --gains " << printable(gains_of) << ": unknown controller"
+              << didYouMean(gains_of, names) << " (controllers: " << joinNames(names) << ")\n";
+    return exit_code::kBadInput;
+  }
+  std::cout << "controllers (slungsim list --gains NAME shows a gain table):\n";
+  printEntries(registry.entries());
+  std::cout << "team laws (several vehicles, one payload: the C++ API, engine/TeamSimulation.hpp;"
+               " no scenario keys yet):\n";
+  printEntries(teams.entries());
   std::cout << "worlds:\n";
   for (const std::string& path : ScenarioLoader::shippedWorlds()) {
     try {

@@ -78,6 +78,25 @@ TEST(Cli, ListShowsAControllersGainTableWithItsDefaults) {
   EXPECT_EQ(runCli("list --gains nope").exit_code, 2);
 }
 
+TEST(Cli, ListShowsTheTeamLawsAndTheirGains) {
+  const auto r = runCli("list");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* name : {"team laws", "cooperative-geometric", "decentralized:sliding-mode",
+                           "preset: swing-feedback"}) {
+    EXPECT_NE(r.output.find(name), std::string::npos) << name << "\n" << r.output;
+  }
+  // the cooperative law's defaults (controllers/CooperativeGeometricTeam.hpp)
+  const auto gains = runCli("list --gains cooperative-geometric");
+  EXPECT_EQ(gains.exit_code, 0) << gains.output;
+  for (const char* line : {"swing_feedback_m_s_rad = 0", "splay_angle_rad = 0",
+                           "preset swing-feedback: swing_feedback_m_s_rad=0.5"}) {
+    EXPECT_NE(gains.output.find(line), std::string::npos) << line << "\n" << gains.output;
+  }
+  const auto typo = runCli("list --gains cooperative-geometrik");
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_NE(typo.output.find("cooperative-geometric"), std::string::npos) << typo.output;
+}
+
 TEST(Cli, ValidatePrintsTheRates) {
   const auto r = runCli("validate abrupt-stop");
   EXPECT_EQ(r.exit_code, 0) << r.output;
