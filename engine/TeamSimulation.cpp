@@ -17,6 +17,15 @@ double tiltOf(const Eigen::Matrix3d& R_WB) {
   return std::acos(std::clamp(R_WB(2, 2), -1.0, 1.0));
 }
 
+/// The angle from down-vertical of the line from the vehicles' centroid to the payload's CoM.
+double hangAngle_rad(const TeamKinematics& k) {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  const double n = static_cast<double>(k.vehicles.size());
+  for (const TeamKinematics::Body& v : k.vehicles) centroid += v.p_W / n;
+  const Eigen::Vector3d hang = k.payload.p_W - centroid;
+  return std::atan2(hang.head<2>().norm(), -hang.z());
+}
+
 }  // namespace
 
 TeamSimulation::TeamSimulation(const TeamSetup& setup, std::unique_ptr<TeamController> controller,
@@ -65,11 +74,7 @@ TeamSimulation::TeamSimulation(const TeamSetup& setup, std::unique_ptr<TeamContr
     taut_[i] = model_->lineTaut(i);
     if (taut_[i]) metrics_.lines[i].first_taut_s = 0.0;
   }
-  const TeamKinematics& k = model_->kinematics();
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (const TeamKinematics::Body& v : k.vehicles) centroid += v.p_W / static_cast<double>(n);
-  const Eigen::Vector3d hang = k.payload.p_W - centroid;
-  swing_start_rad_ = std::atan2(hang.head<2>().norm(), -hang.z());
+  swing_start_rad_ = hangAngle_rad(model_->kinematics());
   controller_->reset();
 }
 
@@ -215,11 +220,7 @@ void TeamSimulation::track() {
   metrics_.payload_position_error_rms_m = std::sqrt(error_sq_sum_ / static_cast<double>(tracked_));
   metrics_.payload_tilt_max_rad = std::max(metrics_.payload_tilt_max_rad, tilt);
   metrics_.payload_tilt_rms_rad = std::sqrt(tilt_sq_sum_ / static_cast<double>(tracked_));
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  const double n = static_cast<double>(k.vehicles.size());
-  for (const TeamKinematics::Body& v : k.vehicles) centroid += v.p_W / n;
-  const Eigen::Vector3d hang = k.payload.p_W - centroid;
-  const double swing = std::abs(std::atan2(hang.head<2>().norm(), -hang.z()) - swing_start_rad_);
+  const double swing = std::abs(hangAngle_rad(k) - swing_start_rad_);
   metrics_.payload_swing_max_rad = std::max(metrics_.payload_swing_max_rad, swing);
   const std::vector<double>& tension = model_->lineTensions_N();
   for (std::size_t i = 0; i < k.lines.size(); ++i) {
@@ -272,9 +273,10 @@ bool TeamSimulation::endedByTheStep() {
   }
   track();
   // A vehicle upside down cannot hold its line: the team has turned over (a crash, not a flight
-  // that "completed" with its payload above the vehicles).
+  // that "completed" with its payload above the vehicles). track() has just measured each tilt;
+  // the run ends at the first tick one passes 90 degrees, so its largest is this tick's.
   for (std::size_t i = 0; i < vehicles_.size(); ++i) {
-    const double tilt = tiltOf(model_->kinematics().vehicles[i].R_WB);
+    const double tilt = metrics_.vehicles[i].tilt_max_rad;
     if (tilt > M_PI / 2) {
       std::ostringstream msg;
       msg << "crashed at t = " << time_s() << " s: vehicle " << i << " turned over (tilt "
